@@ -1,0 +1,182 @@
+//! Lobes over slices: `c = N·H` values in, lobe values out, written so that the compiler
+//! vectorises the loops (no branches in the loop bodies, selects instead).
+//!
+//! The combined lobe `f_ab` is evaluated without branches as
+//! `t = max(0, 1 − x·k)`, `k = 1/a` in the epicentre and `1/b` beyond; `p = t^a`;
+//! `q = p^(b/a)`; result `p` in the epicentre, `q` beyond. That costs the squarings of `f_b`
+//! plus one compare and two selects: on SIMD hardware, where lanes cannot skip work, this is
+//! the cheapest exact form, and it shows why the paper's scalar saving cannot appear there.
+
+use crate::lobe::{CosinePower, TwoPieceLobe, blinn, cosine_power_of_x, gauss, lobe_x, schlick};
+
+/// A lobe chosen at run time, for benchmarks and tables that iterate over lobes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lobe {
+    /// `c^n` by `powf`.
+    Blinn { n: f32 },
+    /// `f_a`.
+    CosinePower { power: CosinePower, n: f32 },
+    /// `f_416` or `f_ab`.
+    TwoPiece(TwoPieceLobe),
+    /// `c/(n − nc + c)`.
+    Schlick { n: f32 },
+    /// `exp(−n acos(c)²/2)`.
+    Gauss { n: f32 },
+}
+
+impl Lobe {
+    /// A short label for tables (`powf`, `f16`, `f416`, `f2,8`, …).
+    pub fn label(&self) -> String {
+        match self {
+            Lobe::Blinn { .. } => "powf".to_string(),
+            Lobe::CosinePower { power, .. } => format!("f{}", power.exponent()),
+            Lobe::TwoPiece(t) if (t.near, t.far) == (CosinePower::A4, CosinePower::A16) => {
+                "f416".to_string()
+            }
+            Lobe::TwoPiece(t) => format!("f{},{}", t.near.exponent(), t.far.exponent()),
+            Lobe::Schlick { .. } => "schlick".to_string(),
+            Lobe::Gauss { .. } => "gauss".to_string(),
+        }
+    }
+
+    /// The lobe at one `c` (scalar path; the two-piece lobe branches here).
+    #[inline]
+    pub fn eval(&self, c: f32) -> f32 {
+        match *self {
+            Lobe::Blinn { n } => blinn(c, n),
+            Lobe::CosinePower { power, n } => power.eval(c, n),
+            Lobe::TwoPiece(t) => t.eval(c),
+            Lobe::Schlick { n } => schlick(c, n),
+            Lobe::Gauss { n } => gauss(c, n),
+        }
+    }
+
+    /// The lobe over a slice. Panics if the lengths differ (a programming error).
+    pub fn eval_batch(&self, c: &[f32], out: &mut [f32]) {
+        assert_eq!(c.len(), out.len(), "batch input and output lengths differ");
+        match *self {
+            Lobe::Blinn { n } => map(c, out, |c| blinn(c, n)),
+            Lobe::CosinePower { power, n } => cosine_power_batch(power, n, c, out),
+            Lobe::TwoPiece(t) => two_piece_batch(&t, c, out),
+            Lobe::Schlick { n } => map(c, out, |c| schlick(c, n)),
+            Lobe::Gauss { n } => map(c, out, |c| gauss(c, n)),
+        }
+    }
+}
+
+#[inline(always)]
+fn map(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
+    for (o, &c) in out.iter_mut().zip(c) {
+        *o = f(c);
+    }
+}
+
+fn cosine_power_kernel<const S: u32>(n: f32, c: &[f32], out: &mut [f32]) {
+    map(c, out, |c| cosine_power_of_x::<S, f32>(lobe_x(c, n)));
+}
+
+/// `f_a` over a slice.
+pub fn cosine_power_batch(power: CosinePower, n: f32, c: &[f32], out: &mut [f32]) {
+    match power {
+        CosinePower::A2 => cosine_power_kernel::<1>(n, c, out),
+        CosinePower::A4 => cosine_power_kernel::<2>(n, c, out),
+        CosinePower::A8 => cosine_power_kernel::<3>(n, c, out),
+        CosinePower::A16 => cosine_power_kernel::<4>(n, c, out),
+        CosinePower::A32 => cosine_power_kernel::<5>(n, c, out),
+        CosinePower::A64 => cosine_power_kernel::<6>(n, c, out),
+    }
+}
+
+fn two_piece_kernel<const NEAR: u32, const FAR: u32>(
+    lobe: &TwoPieceLobe,
+    c: &[f32],
+    out: &mut [f32],
+) {
+    let (n, x_merge) = (lobe.n, lobe.x_merge);
+    let k_near = 1.0 / (1u32 << NEAR) as f32;
+    let k_far = 1.0 / (1u32 << FAR) as f32;
+    map(c, out, |c| {
+        let x = lobe_x(c, n);
+        let epicentre = x <= x_merge;
+        let k = if epicentre { k_near } else { k_far };
+        let mut p = (1.0 - x * k).max(0.0);
+        for _ in 0..NEAR {
+            p *= p;
+        }
+        let mut q = p;
+        for _ in NEAR..FAR {
+            q *= q;
+        }
+        if epicentre { p } else { q }
+    });
+}
+
+macro_rules! dispatch_far {
+    ($near:literal, $lobe:expr, $c:expr, $out:expr) => {
+        match $lobe.far {
+            CosinePower::A2 => two_piece_kernel::<$near, 1>($lobe, $c, $out),
+            CosinePower::A4 => two_piece_kernel::<$near, 2>($lobe, $c, $out),
+            CosinePower::A8 => two_piece_kernel::<$near, 3>($lobe, $c, $out),
+            CosinePower::A16 => two_piece_kernel::<$near, 4>($lobe, $c, $out),
+            CosinePower::A32 => two_piece_kernel::<$near, 5>($lobe, $c, $out),
+            CosinePower::A64 => two_piece_kernel::<$near, 6>($lobe, $c, $out),
+        }
+    };
+}
+
+/// `f_416` / `f_ab` over a slice, branch-free (see the module documentation).
+pub fn two_piece_batch(lobe: &TwoPieceLobe, c: &[f32], out: &mut [f32]) {
+    match lobe.near {
+        CosinePower::A2 => dispatch_far!(1, lobe, c, out),
+        CosinePower::A4 => dispatch_far!(2, lobe, c, out),
+        CosinePower::A8 => dispatch_far!(3, lobe, c, out),
+        CosinePower::A16 => dispatch_far!(4, lobe, c, out),
+        CosinePower::A32 => dispatch_far!(5, lobe, c, out),
+        CosinePower::A64 => dispatch_far!(6, lobe, c, out),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::join::JoinRule;
+
+    fn all_lobes(n: f32) -> Vec<Lobe> {
+        let mut lobes = vec![Lobe::Blinn { n }, Lobe::Schlick { n }, Lobe::Gauss { n }];
+        for power in CosinePower::ALL {
+            lobes.push(Lobe::CosinePower { power, n });
+            for far in CosinePower::ALL.into_iter().filter(|f| *f > power) {
+                lobes.push(Lobe::TwoPiece(TwoPieceLobe::new(
+                    power,
+                    far,
+                    n,
+                    JoinRule::Exact,
+                )));
+            }
+        }
+        lobes.push(Lobe::TwoPiece(TwoPieceLobe::f416(
+            n,
+            JoinRule::PaperChebyshev,
+        )));
+        lobes
+    }
+
+    #[test]
+    fn batch_matches_scalar() {
+        let c: Vec<f32> = (0..1001).map(|i| -0.1 + 1.1 * i as f32 / 1000.0).collect();
+        let mut out = vec![0.0; c.len()];
+        for n in [1.0, 7.5, 16.0, 120.0, 1000.0, 10000.0] {
+            for lobe in all_lobes(n) {
+                lobe.eval_batch(&c, &mut out);
+                for (&ci, &o) in c.iter().zip(&out) {
+                    let s = lobe.eval(ci);
+                    assert!(
+                        (s - o).abs() <= 1e-6 * s.max(1.0),
+                        "{} n={n} c={ci}: {s} vs {o}",
+                        lobe.label()
+                    );
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,34 @@
+//! # brdfx-core
+//!
+//! Reflectance models and the maths behind them, with no dependency heavier than `glam`:
+//!
+//! * [`geometry`]: the local shading frame, directions from angles, the half vector and
+//!   Rusinkiewicz's half/difference angles;
+//! * [`lobe`]: specular lobes as scalar functions of `c = N·H` and `n` (Blinn, the cosine-power
+//!   family `f_a`, the combined `f_416` and `f_ab`, Schlick, Gauss);
+//! * [`join`]: `merge(n)` and `lim(n)`, exact and approximated;
+//! * [`chebyshev`]: Chebyshev fitting and conversion to ordinary polynomials;
+//! * [`model`], [`models`]: the [`Brdf`] trait, model metadata and every built-in model;
+//! * [`batch`]: lobes over slices, written to vectorise;
+//! * [`albedo`]: directional albedo by quasi-Monte Carlo;
+//! * [`timing`]: a small harness for medians of repeated timings.
+//!
+//! Conventions: the normal is `+Z`; `L` and `V` point away from the surface; angles are radians;
+//! `f` is in sr⁻¹ and excludes the cosine factor.
+
+pub mod albedo;
+pub mod batch;
+pub mod chebyshev;
+pub mod geometry;
+pub mod join;
+pub mod lobe;
+pub mod microfacet;
+pub mod model;
+pub mod models;
+pub mod params;
+pub mod real;
+pub mod timing;
+
+pub use glam;
+pub use model::{Brdf, ModelInfo};
+pub use params::{ParamError, ParamKind, ParamSpec, ParamValue, ParamValues};

@@ -1,0 +1,164 @@
+//! The one trait every reflectance model implements, and the metadata that describes it.
+//!
+//! In the manner of pbrt-v4's BxDFs, a model is a small value type built from its parameters.
+//! It evaluates `f(L, V)` in the local frame (normal `+Z`, tangent `+X`, bitangent `+Y`; both
+//! vectors point away from the surface), returns linear RGB in sr⁻¹, and does **not** include the
+//! cosine factor `N·L`.
+
+use crate::params::{ParamError, ParamSpec, ParamValues};
+use glam::Vec3;
+use std::f32::consts::FRAC_1_PI;
+
+/// A BRDF built from a set of parameter values.
+pub trait Brdf: Send + Sync + std::fmt::Debug {
+    /// `f(L, V)` for unit `l` and `v` strictly above the horizon (`z > 0`). Implementations may
+    /// rely on that; callers should use [`Brdf::f`], which guarantees it.
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3;
+
+    /// `f(L, V)` for any input: directions are normalised; a zero or non-finite vector, or one
+    /// at or below the horizon, gives zero (no transmission is modelled). Never NaN, never
+    /// negative.
+    fn f(&self, l: Vec3, v: Vec3) -> Vec3 {
+        let (Some(l), Some(v)) = (l.try_normalize(), v.try_normalize()) else {
+            return Vec3::ZERO;
+        };
+        if l.z <= 0.0 || v.z <= 0.0 {
+            return Vec3::ZERO;
+        }
+        let value = self.eval_local(l, v);
+        if value.is_finite() {
+            value.max(Vec3::ZERO)
+        } else {
+            Vec3::ZERO
+        }
+    }
+}
+
+/// What a model is, for listings, UIs and tests.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// Stable identifier used on the command line and in files (`f416`, `ward_aniso`, …).
+    pub id: &'static str,
+    /// Display name.
+    pub name: &'static str,
+    /// The formula in one line and where it comes from.
+    pub source: &'static str,
+    /// `f(L, V) = f(V, L)` for every pair (checked by the tests).
+    pub reciprocal: bool,
+    /// Directional albedo `∫ f cos θ dω ≤ 1` for every direction and every admissible parameter
+    /// value, given `diffuse + specular ≤ 1` where the model has both (checked by the tests).
+    pub energy_normalised: bool,
+    /// Whether the model uses the tangent frame (anisotropic).
+    pub anisotropic: bool,
+    pub params: &'static [ParamSpec],
+    /// Builds the model; may refuse combinations that no single range can express.
+    pub build: fn(&ParamValues) -> Result<Box<dyn Brdf>, ParamError>,
+}
+
+impl ModelInfo {
+    /// Every parameter at its default.
+    pub fn defaults(&self) -> ParamValues {
+        ParamValues::defaults(self.id, self.params)
+    }
+
+    /// The model with these values.
+    pub fn instantiate(&self, values: &ParamValues) -> Result<Box<dyn Brdf>, ParamError> {
+        (self.build)(values)
+    }
+
+    /// The model at its defaults.
+    pub fn default_model(&self) -> Box<dyn Brdf> {
+        self.instantiate(&self.defaults())
+            .expect("every model builds from its defaults")
+    }
+}
+
+/// The parameter every model with a diffuse term declares: the Lambert albedo.
+pub const DIFFUSE: ParamSpec = ParamSpec::colour(
+    "diffuse",
+    "Lambert albedo of the diffuse term (linear RGB)",
+    [0.0, 0.0, 0.0],
+);
+
+/// The parameter every specular model declares: the colour the lobe is scaled by.
+pub const SPECULAR: ParamSpec = ParamSpec::colour(
+    "specular",
+    "colour the specular lobe is multiplied by (linear RGB)",
+    [1.0, 1.0, 1.0],
+);
+
+/// The shininess `n` of the cosine-power lobes.
+pub const SHININESS: ParamSpec = ParamSpec::float(
+    "n",
+    "shininess exponent (dimensionless)",
+    1.0,
+    10000.0,
+    120.0,
+);
+
+/// The Lambert term `diffuse/π`.
+#[inline]
+pub fn lambert_term(diffuse: Vec3) -> Vec3 {
+    diffuse * FRAC_1_PI
+}
+
+/// A lobe of the half-vector cosine `c = N·H`, peak 1, without normalisation.
+pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
+    fn eval(&self, c: f32) -> f32;
+}
+
+/// `f = diffuse/π + specular · lobe(N·H)`: how the paper's lobes (Blinn, the cosine-power
+/// family, `f_416`, Schlick, Gauss) combine with a diffuse and a specular colour.
+#[derive(Clone, Copy, Debug)]
+pub struct DiffusePlusLobe<L> {
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    pub lobe: L,
+}
+
+impl<L: HalfVectorLobe> DiffusePlusLobe<L> {
+    /// Reads `diffuse` and `specular` from `values` and wraps `lobe`.
+    pub fn from_values(values: &ParamValues, lobe: L) -> Self {
+        Self {
+            diffuse: values.colour(DIFFUSE.name),
+            specular: values.colour(SPECULAR.name),
+            lobe,
+        }
+    }
+}
+
+impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+        let c = (l + v).normalize().z;
+        lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
+    }
+}
+
+/// A lobe given by a scalar function of `(c, n)`, e.g. [`crate::lobe::blinn`].
+#[derive(Clone, Copy, Debug)]
+pub struct ShininessLobe {
+    pub n: f32,
+    pub function: fn(f32, f32) -> f32,
+}
+
+impl HalfVectorLobe for ShininessLobe {
+    #[inline]
+    fn eval(&self, c: f32) -> f32 {
+        (self.function)(c, self.n)
+    }
+}
+
+/// The parameters of a model built by [`build_shininess_lobe`].
+pub const SHININESS_LOBE_PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
+
+/// `diffuse/π + specular · function(N·H, n)` from `values` (see [`SHININESS_LOBE_PARAMS`]).
+pub fn build_shininess_lobe(
+    values: &ParamValues,
+    function: fn(f32, f32) -> f32,
+) -> Result<Box<dyn Brdf>, ParamError> {
+    let lobe = ShininessLobe {
+        n: values.float(SHININESS.name),
+        function,
+    };
+    Ok(Box::new(DiffusePlusLobe::from_values(values, lobe)))
+}

@@ -1,0 +1,48 @@
+//! The paper's combined model: `f = diffuse/π + specular · f_416(N·H)`, unnormalised, where
+//! `f_416` is `f_4` in the highlight's epicentre (`γ ≤ merge(n)`), `f_16` in the attenuation
+//! zone and zero past `lim(n)` (Romanyuk et al. 2023; see `shared/paper/SPEC.md`).
+//! The `join` parameter picks how `merge(n)` is found (exact `x*`, the published Chebyshev
+//! pieces, or their power-of-two form).
+
+use crate::join::JoinRule;
+use crate::lobe::TwoPieceLobe;
+use crate::model::{
+    Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, ModelInfo, SHININESS, SPECULAR,
+};
+use crate::params::{ParamError, ParamSpec, ParamValues};
+
+impl HalfVectorLobe for TwoPieceLobe {
+    #[inline]
+    fn eval(&self, c: f32) -> f32 {
+        TwoPieceLobe::eval(self, c)
+    }
+}
+
+/// The `join` parameter shared by the combined lobes.
+pub const JOIN: ParamSpec = ParamSpec::choice(
+    "join",
+    "how merge(n) is found: exact x*, the paper's Chebyshev pieces, or their power-of-two form",
+    JoinRule::NAMES,
+    0,
+);
+
+const PARAMS: &[ParamSpec] = &[SHININESS, JOIN, DIFFUSE, SPECULAR];
+
+fn build(values: &ParamValues) -> Result<Box<dyn Brdf>, ParamError> {
+    let lobe = TwoPieceLobe::f416(
+        values.float("n"),
+        JoinRule::from_index(values.choice("join")),
+    );
+    Ok(Box::new(DiffusePlusLobe::from_values(values, lobe)))
+}
+
+pub const INFO: ModelInfo = ModelInfo {
+    id: "f416",
+    name: "combined f_416 (Romanyuk et al. 2023)",
+    source: "diffuse/π + specular·{f_4 if γ ≤ merge(n); f_16 if γ ≤ lim(n); 0}; Romanyuk et al. 2023",
+    reciprocal: true,
+    energy_normalised: false,
+    anisotropic: false,
+    params: PARAMS,
+    build,
+};

@@ -1,0 +1,33 @@
+//! The energy-normalised Phong of Lewis (1994) and Lafortune & Willems (1994):
+//! `f = diffuse/π + specular · (n + 2)/(2π) · max(0, R·V)^n`. Energy-conserving when
+//! `diffuse + specular ≤ 1` (Lafortune & Willems, KU Leuven CW197).
+
+use super::phong::{PARAMS, Phong, mirror_lobe, read};
+use crate::model::{Brdf, ModelInfo, lambert_term};
+use crate::params::{ParamError, ParamValues};
+use glam::Vec3;
+use std::f32::consts::PI;
+
+#[derive(Clone, Copy, Debug)]
+pub struct Lafortune(pub Phong);
+
+impl Brdf for Lafortune {
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+        let p = &self.0;
+        let norm = (p.n + 2.0) / (2.0 * PI);
+        lambert_term(p.diffuse) + p.specular * (norm * mirror_lobe(l, v, p.n))
+    }
+}
+
+pub const INFO: ModelInfo = ModelInfo {
+    id: "lafortune",
+    name: "Lewis/Lafortune normalised Phong",
+    source: "diffuse/π + specular·(n+2)/(2π)·max(0, R·V)^n; Lewis 1994, Lafortune & Willems 1994",
+    reciprocal: true,
+    energy_normalised: true,
+    anisotropic: false,
+    params: PARAMS,
+    build: |values: &ParamValues| -> Result<Box<dyn Brdf>, ParamError> {
+        Ok(Box::new(Lafortune(read(values))))
+    },
+};

@@ -1,0 +1,155 @@
+//! Invariants every registered model must satisfy, checked for all of them at once.
+
+use super::REGISTRY;
+use crate::albedo::directional_albedo;
+use crate::geometry::direction_from_spherical;
+use crate::model::ModelInfo;
+use crate::params::{ParamKind, ParamValue, ParamValues};
+use glam::Vec3;
+use proptest::prelude::*;
+
+/// A direction from a (θ, φ) pair where θ may run past the horizon.
+fn dir(theta: f32, phi: f32) -> Vec3 {
+    direction_from_spherical(theta, phi)
+}
+
+/// Parameter sets that sweep each float over its range (low, default, high).
+fn parameter_sweep(info: &ModelInfo) -> Vec<ParamValues> {
+    let mut sets = vec![info.defaults()];
+    for spec in info.params {
+        if let ParamKind::Float { min, max } = spec.kind {
+            for x in [min, max, min + 0.1 * (max - min)] {
+                let mut p = info.defaults();
+                p.set(spec.name, ParamValue::Float(x)).unwrap();
+                sets.push(p);
+            }
+        }
+        if let ParamKind::Choice { options } = spec.kind {
+            for i in 0..options.len() {
+                let mut p = info.defaults();
+                p.set(spec.name, ParamValue::Choice(i)).unwrap();
+                sets.push(p);
+            }
+        }
+    }
+    sets
+}
+
+#[test]
+fn ids_are_unique_and_defaults_build() {
+    let mut ids: Vec<&str> = REGISTRY.iter().map(|m| m.id).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    assert_eq!(ids.len(), REGISTRY.len());
+    for info in REGISTRY {
+        assert!(!info.params.is_empty(), "{}", info.id);
+        for spec in info.params {
+            spec.validate(spec.default)
+                .unwrap_or_else(|e| panic!("{}: {e}", info.id));
+            assert!(
+                spec.name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_')
+            );
+        }
+        info.default_model();
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn finite_non_negative_and_zero_below_the_horizon(
+        tl in 0.0f32..std::f32::consts::PI, pl in -3.2f32..3.2, tv in 0.0f32..std::f32::consts::PI, pv in -3.2f32..3.2,
+    ) {
+        let (l, v) = (dir(tl, pl), dir(tv, pv));
+        for info in REGISTRY {
+            for params in parameter_sweep(info) {
+                let Ok(model) = info.instantiate(&params) else { continue };
+                let f = model.f(l, v);
+                prop_assert!(f.is_finite() && f.min_element() >= 0.0, "{} {params:?}: {f}", info.id);
+                if l.z <= 0.0 || v.z <= 0.0 {
+                    prop_assert_eq!(f, Vec3::ZERO, "{} below the horizon", info.id);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reciprocal_where_claimed(
+        tl in 0.01f32..1.56, pl in -3.2f32..3.2, tv in 0.01f32..1.56, pv in -3.2f32..3.2,
+    ) {
+        let (l, v) = (dir(tl, pl), dir(tv, pv));
+        for info in REGISTRY.iter().filter(|m| m.reciprocal) {
+            for params in parameter_sweep(info) {
+                let Ok(model) = info.instantiate(&params) else { continue };
+                let (a, b) = (model.f(l, v), model.f(v, l));
+                let tolerance = 1e-4 * a.max(b).max_element().max(1.0);
+                prop_assert!((a - b).abs().max_element() <= tolerance,
+                    "{} {params:?}: f(L,V) = {a}, f(V,L) = {b}", info.id);
+            }
+        }
+    }
+}
+
+#[test]
+fn degenerate_inputs_give_zero() {
+    let nan = Vec3::splat(f32::NAN);
+    for info in REGISTRY {
+        let model = info.default_model();
+        for (l, v) in [
+            (Vec3::ZERO, Vec3::Z),
+            (Vec3::Z, Vec3::ZERO),
+            (nan, Vec3::Z),
+            (Vec3::X, Vec3::Z),
+        ] {
+            assert_eq!(model.f(l, v), Vec3::ZERO, "{}", info.id);
+        }
+        // Unnormalised input is normalised first.
+        let f1 = model.f(Vec3::new(0.2, 0.1, 0.9), Vec3::new(-0.3, 0.0, 0.8));
+        let f2 = model.f(Vec3::new(2.0, 1.0, 9.0), Vec3::new(-0.3, 0.0, 0.8) * 5.0);
+        assert!(
+            (f1 - f2).abs().max_element() <= 1e-4 * f1.max_element().max(1.0),
+            "{}",
+            info.id
+        );
+    }
+}
+
+/// Energy-normalised models with `diffuse + specular ≤ 1` reflect at most what arrives.
+#[test]
+fn albedo_is_at_most_one_where_normalised() {
+    for info in REGISTRY.iter().filter(|m| m.energy_normalised) {
+        for mut params in parameter_sweep(info) {
+            // Split the budget: diffuse 0.3 and specular 0.7 where the model has both.
+            let has_diffuse = params.has("diffuse");
+            let has_specular = params.has("specular");
+            match (has_diffuse, has_specular) {
+                (true, true) => {
+                    params.set("diffuse", ParamValue::Colour([0.3; 3])).unwrap();
+                    params
+                        .set("specular", ParamValue::Colour([0.7; 3]))
+                        .unwrap();
+                }
+                (true, false) => params.set("diffuse", ParamValue::Colour([1.0; 3])).unwrap(),
+                (false, true) => params
+                    .set("specular", ParamValue::Colour([1.0; 3]))
+                    .unwrap(),
+                (false, false) => {}
+            }
+            let Ok(model) = info.instantiate(&params) else {
+                continue;
+            };
+            for theta in [0.0f32, 0.5, 1.0, 1.3, 1.5] {
+                let v = dir(theta, 0.4);
+                let albedo = directional_albedo(model.as_ref(), v, 200_000).max_element();
+                assert!(
+                    albedo <= 1.01,
+                    "{} {params:?} θ={theta}: albedo {albedo}",
+                    info.id
+                );
+            }
+        }
+    }
+}
