@@ -51,6 +51,19 @@ impl Lobe {
         }
     }
 
+    /// The lobe at one `c` in `f64`, for error analysis: the same formulas as [`Self::eval`]
+    /// with the lobe's parameters widened to `f64` (a two-piece lobe keeps its `f32` join,
+    /// see [`TwoPieceLobe::eval_f64`]).
+    pub fn eval_f64(&self, c: f64) -> f64 {
+        match *self {
+            Lobe::Blinn { n } => blinn(c, f64::from(n)),
+            Lobe::CosinePower { power, n } => power.eval(c, f64::from(n)),
+            Lobe::TwoPiece(t) => t.eval_f64(c),
+            Lobe::Schlick { n } => schlick(c, f64::from(n)),
+            Lobe::Gauss { n } => gauss(c, f64::from(n)),
+        }
+    }
+
     /// The lobe over a slice. Panics if the lengths differ (a programming error).
     pub fn eval_batch(&self, c: &[f32], out: &mut [f32]) {
         assert_eq!(c.len(), out.len(), "batch input and output lengths differ");
@@ -159,6 +172,23 @@ mod tests {
             JoinRule::PaperChebyshev,
         )));
         lobes
+    }
+
+    #[test]
+    fn f64_matches_f32() {
+        let c: Vec<f32> = (0..1001).map(|i| -0.1 + 1.1 * i as f32 / 1000.0).collect();
+        for n in [1.0, 16.0, 120.0, 1000.0] {
+            for lobe in all_lobes(n) {
+                for &ci in &c {
+                    let (single, double) = (lobe.eval(ci), lobe.eval_f64(f64::from(ci)));
+                    assert!(
+                        (f64::from(single) - double).abs() <= 1e-5,
+                        "{} n={n} c={ci}: {single} vs {double}",
+                        lobe.label()
+                    );
+                }
+            }
+        }
     }
 
     #[test]
