@@ -44,3 +44,157 @@ mod tests {
         assert!(median(&mut []).is_nan());
     }
 }
+
+/// Nanoseconds per evaluation of one lobe, on the scalar and on the batched path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LobeTiming {
+    pub label: String,
+    /// One call of [`crate::batch::Lobe::eval`] per input, each input passed through
+    /// `black_box` so the loop cannot be vectorised: the cost a branchy shader pays per point.
+    pub scalar_ns: f64,
+    /// The scalar path over the same inputs sorted by angle, as neighbouring pixels of a
+    /// highlight arrive: branches become predictable.
+    pub scalar_coherent_ns: f64,
+    /// [`crate::batch::Lobe::eval_batch`] over the whole input slice, divided by its length.
+    pub batch_ns: f64,
+}
+
+/// `count` values of `c = cos γ` with `γ` spread evenly over `[0, 1.25 · lim(n)]` (capped at
+/// `π/2`), in a fixed pseudo-random order: the highlight and a margin past its cut, where a
+/// renderer spends its specular work, with branches that a predictor cannot learn.
+pub fn highlight_inputs(count: usize, n: f32) -> Vec<f32> {
+    let lim = crate::join::lim_angle(crate::lobe::CosinePower::A16, f64::from(n))
+        .unwrap_or(std::f64::consts::FRAC_PI_2);
+    let gamma_max = (1.25 * lim).min(std::f64::consts::FRAC_PI_2);
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut values: Vec<f32> = (0..count)
+        .map(|i| ((i as f64 + 0.5) / count as f64 * gamma_max).cos() as f32)
+        .collect();
+    // Fisher-Yates with a fixed xorshift sequence: the same order on every run.
+    for i in (1..values.len()).rev() {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        values.swap(i, (state % (i as u64 + 1)) as usize);
+    }
+    values
+}
+
+/// Times `lobe` over `inputs` (see [`LobeTiming`]), median of `repeats` runs after a warm-up.
+pub fn time_lobe(lobe: &crate::batch::Lobe, inputs: &[f32], repeats: usize) -> LobeTiming {
+    use std::hint::black_box;
+    let count = inputs.len().max(1) as f64;
+    let scalar_over = |values: &[f32]| {
+        median_seconds(2, repeats, || {
+            let mut sum = 0.0f32;
+            for &c in values {
+                sum += lobe.eval(black_box(c));
+            }
+            black_box(sum);
+        })
+    };
+    let scalar = scalar_over(inputs);
+    let mut sorted = inputs.to_vec();
+    sorted.sort_by(|a, b| b.total_cmp(a));
+    let scalar_coherent = scalar_over(&sorted);
+    let mut out = vec![0.0f32; inputs.len()];
+    let batch = median_seconds(2, repeats, || {
+        lobe.eval_batch(black_box(inputs), &mut out);
+        black_box(&out);
+    });
+    LobeTiming {
+        label: lobe.label(),
+        scalar_ns: scalar * 1e9 / count,
+        scalar_coherent_ns: scalar_coherent * 1e9 / count,
+        batch_ns: batch * 1e9 / count,
+    }
+}
+
+/// Nanoseconds per call of [`crate::Brdf::f`] over the direction pairs, median of `repeats`.
+pub fn time_brdf(
+    model: &dyn crate::Brdf,
+    pairs: &[(glam::Vec3, glam::Vec3)],
+    repeats: usize,
+) -> f64 {
+    use std::hint::black_box;
+    let seconds = median_seconds(2, repeats, || {
+        let mut sum = glam::Vec3::ZERO;
+        for &(l, v) in pairs {
+            sum += model.f(black_box(l), black_box(v));
+        }
+        black_box(sum);
+    });
+    seconds * 1e9 / pairs.len().max(1) as f64
+}
+
+/// The lobe table of `brdfx bench`: every lobe timed in one run, with the ratios the paper's
+/// claim and this project's aims are about.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LobeBenchmark {
+    pub n: f32,
+    pub inputs: usize,
+    pub repeats: usize,
+    pub timings: Vec<LobeTiming>,
+}
+
+impl LobeBenchmark {
+    /// Times powf Blinn, `f_2 … f_64`, `f_416` (exact and Chebyshev join), Schlick and Gauss.
+    pub fn run(n: f32, inputs: usize, repeats: usize) -> Self {
+        use crate::batch::Lobe;
+        use crate::join::JoinRule;
+        use crate::lobe::{CosinePower, TwoPieceLobe};
+        let values = highlight_inputs(inputs, n);
+        let mut lobes = vec![Lobe::Blinn { n }];
+        lobes.extend(CosinePower::ALL.map(|power| Lobe::CosinePower { power, n }));
+        lobes.push(Lobe::TwoPiece(TwoPieceLobe::f416(n, JoinRule::Exact)));
+        lobes.push(Lobe::Schlick { n });
+        lobes.push(Lobe::Gauss { n });
+        let timings = lobes
+            .iter()
+            .map(|lobe| time_lobe(lobe, &values, repeats))
+            .collect();
+        Self {
+            n,
+            inputs,
+            repeats,
+            timings,
+        }
+    }
+
+    /// The timing with this label (`powf`, `f16`, `f416`, …).
+    pub fn get(&self, label: &str) -> Option<&LobeTiming> {
+        self.timings.iter().find(|t| t.label == label)
+    }
+
+    /// `numerator / denominator` of scalar and of batched ns per evaluation.
+    pub fn ratio(&self, numerator: &str, denominator: &str) -> Option<(f64, f64)> {
+        let (a, b) = (self.get(numerator)?, self.get(denominator)?);
+        Some((a.scalar_ns / b.scalar_ns, a.batch_ns / b.batch_ns))
+    }
+}
+
+#[cfg(test)]
+mod lobe_benchmark_tests {
+    use super::*;
+
+    #[test]
+    fn highlight_inputs_cover_the_lobe_in_a_fixed_order() {
+        let a = highlight_inputs(1000, 120.0);
+        assert_eq!(a, highlight_inputs(1000, 120.0));
+        assert!(a.iter().all(|c| (0.0..=1.0).contains(c)));
+        let lim_cos = (120.0f32 - 16.0) / 120.0;
+        let past_cut = a.iter().filter(|&&c| c < lim_cos).count();
+        assert!((150..250).contains(&past_cut), "{past_cut}");
+    }
+
+    #[test]
+    fn benchmark_reports_every_lobe_and_ratios() {
+        let b = LobeBenchmark::run(120.0, 256, 3);
+        for label in ["powf", "f4", "f16", "f416", "schlick", "gauss"] {
+            let t = b.get(label).unwrap();
+            assert!(t.scalar_ns > 0.0 && t.batch_ns > 0.0, "{label}");
+        }
+        assert!(b.ratio("f416", "f16").is_some());
+        assert!(b.ratio("f416", "nothing").is_none());
+    }
+}

@@ -1,0 +1,105 @@
+//! The command line, declared with clap. Each subcommand has `--help`.
+
+use clap::{Args, Parser, Subcommand};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "brdfx",
+    version,
+    about = "Reflectance models (BRDFs): evaluate, compare, render, and check the f_416 paper"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// List every model with its parameters (name, kind, range, default).
+    Models(ModelsArgs),
+    /// Evaluate f(L, V) of one model for one pair of directions.
+    Eval(EvalArgs),
+    /// Measure nanoseconds per evaluation of each lobe and model (medians, one run).
+    Bench(BenchArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ModelsArgs {
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A direction given as `THETA,PHI` in degrees.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angles {
+    pub theta_degrees: f32,
+    pub phi_degrees: f32,
+}
+
+impl std::str::FromStr for Angles {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = text.split(',').collect();
+        let [theta, phi] = parts.as_slice() else {
+            return Err(format!("expected THETA,PHI in degrees, got '{text}'"));
+        };
+        let number = |s: &str| -> Result<f32, String> {
+            let x: f32 = s
+                .trim()
+                .parse()
+                .map_err(|_| format!("'{s}' is not a number"))?;
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(format!("'{s}' is not a finite angle"))
+            }
+        };
+        Ok(Self {
+            theta_degrees: number(theta)?,
+            phi_degrees: number(phi)?,
+        })
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct EvalArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Set a parameter: NAME=VALUE (colours as R,G,B). Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Direction to the light: polar angle from the normal and azimuth, degrees.
+    #[arg(
+        long,
+        value_name = "THETA,PHI",
+        allow_hyphen_values = true,
+        default_value = "45,0"
+    )]
+    pub light: Angles,
+    /// Direction to the viewer: polar angle from the normal and azimuth, degrees.
+    #[arg(
+        long,
+        value_name = "THETA,PHI",
+        allow_hyphen_values = true,
+        default_value = "45,180"
+    )]
+    pub view: Angles,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Print JSON instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Fewer repeats and inputs: a rough result in about a second.
+    #[arg(long)]
+    pub quick: bool,
+    /// Shininess used for every lobe.
+    #[arg(long, default_value_t = 120.0)]
+    pub n: f32,
+}

@@ -1,0 +1,102 @@
+//! `brdfx bench`: nanoseconds per evaluation of each lobe and model, measured in one run.
+
+use crate::CliResult;
+use crate::args::BenchArgs;
+use brdfx_core::albedo::{cosine_sample, fibonacci_point};
+use brdfx_core::models::REGISTRY;
+use brdfx_core::timing::{LobeBenchmark, time_brdf};
+use serde_json::json;
+
+pub fn bench(args: &BenchArgs) -> CliResult {
+    if !(args.n.is_finite() && args.n >= 1.0) {
+        return Err(format!(
+            "--n must be a finite shininess ≥ 1, got {}",
+            args.n
+        ));
+    }
+    let (inputs, repeats) = if args.quick { (4096, 21) } else { (4096, 201) };
+    let lobes = LobeBenchmark::run(args.n, inputs, repeats);
+    let pairs: Vec<_> = (0..1024)
+        .map(|k| {
+            let l = cosine_sample(fibonacci_point(k, 1024));
+            let v = cosine_sample(fibonacci_point((k * 7 + 3) % 1024, 1024));
+            (l, v)
+        })
+        .collect();
+    let brdf_repeats = if args.quick { 11 } else { 101 };
+    let models: Vec<(&str, f64)> = REGISTRY
+        .iter()
+        .map(|info| {
+            (
+                info.id,
+                time_brdf(info.default_model().as_ref(), &pairs, brdf_repeats),
+            )
+        })
+        .collect();
+    let ratio = |a: &str, b: &str| lobes.ratio(a, b).unwrap_or((f64::NAN, f64::NAN));
+    let (f416_f16_scalar, f416_f16_batch) = ratio("f416", "f16");
+    let (f16_powf_scalar, f16_powf_batch) = ratio("f16", "powf");
+    let coherent = |label: &str| lobes.get(label).map_or(f64::NAN, |t| t.scalar_coherent_ns);
+    let f416_f16_coherent = coherent("f416") / coherent("f16");
+    if args.json {
+        let lobe_rows: Vec<_> = lobes
+            .timings
+            .iter()
+            .map(|t| {
+                json!({"lobe": t.label, "scalar_ns": t.scalar_ns,
+                            "scalar_coherent_ns": t.scalar_coherent_ns, "batch_ns": t.batch_ns})
+            })
+            .collect();
+        let model_rows: Vec<_> = models
+            .iter()
+            .map(|(id, ns)| json!({"model": id, "f_ns": ns}))
+            .collect();
+        let out = json!({
+            "n": args.n, "inputs": inputs, "repeats": repeats, "statistic": "median",
+            "lobes": lobe_rows, "models": model_rows,
+            "ratios": {
+                "f416_over_f16_scalar": f416_f16_scalar,
+                "f416_over_f16_scalar_coherent": f416_f16_coherent,
+                "f416_over_f16_batch": f416_f16_batch,
+                "f16_over_powf_scalar": f16_powf_scalar,
+                "f16_over_powf_batch": f16_powf_batch,
+            },
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
+        );
+        return Ok(());
+    }
+    println!(
+        "Lobes, n = {}, {inputs} values of N·H over the highlight, median of {repeats} runs (ns per evaluation)",
+        args.n
+    );
+    println!(
+        "{:<10} {:>12} {:>14} {:>10}",
+        "lobe", "scalar", "scalar sorted", "batched"
+    );
+    for t in &lobes.timings {
+        println!(
+            "{:<10} {:>12.3} {:>14.3} {:>10.3}",
+            t.label, t.scalar_ns, t.scalar_coherent_ns, t.batch_ns
+        );
+    }
+    println!();
+    println!(
+        "f416 / f16: scalar {f416_f16_scalar:.2}, scalar sorted {f416_f16_coherent:.2}, batched {f416_f16_batch:.2}  (the paper claims 0.73)"
+    );
+    println!(
+        "f16 / powf: scalar {f16_powf_scalar:.3} ({:.1}× faster), batched {f16_powf_batch:.3} ({:.1}× faster)",
+        1.0 / f16_powf_scalar,
+        1.0 / f16_powf_batch
+    );
+    println!();
+    println!(
+        "Models at their defaults, f(L, V) over 1024 direction pairs, median of {brdf_repeats} runs"
+    );
+    for (id, ns) in &models {
+        println!("{id:<18} {ns:>8.2} ns");
+    }
+    Ok(())
+}
