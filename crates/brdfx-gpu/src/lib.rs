@@ -1,1 +1,18 @@
+//! # brdfx-gpu
+//!
+//! The GPU path of brdfx: one WGSL shader library for every built-in model ([`shaders`]),
+//! its translation to GLSL, HLSL and MSL with naga ([`export`]), a wgpu compute evaluator
+//! ([`evaluator`]) that is checked against the CPU models, Disney BRDF Explorer `.brdf` files
+//! ([`brdf_file`]), instruction counts of the lobes in SPIR-V ([`spirv_cost`]) and GPU
+//! throughput measurements ([`bench`]).
+//!
+//! Conventions are brdfx-core's: local frame with the normal `+Z`, tangent `+X`, bitangent
+//! `+Y`; `L` and `V` point away from the surface; `f` is in sr⁻¹ without the cosine factor.
 
+pub mod error;
+pub mod export;
+pub mod shaders;
+
+pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
+pub use export::{Lang, shader_export};
+pub use shaders::shader_source;
