@@ -68,24 +68,58 @@ impl Lobe {
     pub fn eval_batch(&self, c: &[f32], out: &mut [f32]) {
         assert_eq!(c.len(), out.len(), "batch input and output lengths differ");
         match *self {
-            Lobe::Blinn { n } => map(c, out, |c| blinn(c, n)),
+            Lobe::Blinn { n } => map(c, out, move |c| blinn(c, n)),
             Lobe::CosinePower { power, n } => cosine_power_batch(power, n, c, out),
             Lobe::TwoPiece(t) => two_piece_batch(&t, c, out),
-            Lobe::Schlick { n } => map(c, out, |c| schlick(c, n)),
-            Lobe::Gauss { n } => map(c, out, |c| gauss(c, n)),
+            Lobe::Schlick { n } => map(c, out, move |c| schlick(c, n)),
+            Lobe::Gauss { n } => map(c, out, move |c| gauss(c, n)),
         }
     }
 }
 
 #[inline(always)]
-fn map(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
+fn map_portable(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
     for (o, &c) in out.iter_mut().zip(c) {
         *o = f(c);
     }
 }
 
+/// The same loop compiled for AVX2 (8 lanes, one-instruction selects).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn map_avx2(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
+    map_portable(c, out, f);
+}
+
+/// The same loop compiled for AVX-512 (16 lanes, masked selects).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn map_avx512(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
+    map_portable(c, out, f);
+}
+
+/// Applies `f` elementwise, with the loop compiled for the widest vector unit this CPU has
+/// (checked at run time, so one binary runs everywhere; results are bit-identical, since no
+/// operation is fused or reordered).
+#[inline(always)]
+fn map(c: &[f32], out: &mut [f32], f: impl Fn(f32) -> f32) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU supports AVX-512F, checked just above.
+        unsafe { map_avx512(c, out, f) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        unsafe { map_avx2(c, out, f) };
+        return;
+    }
+    map_portable(c, out, f);
+}
+
 fn cosine_power_kernel<const S: u32>(n: f32, c: &[f32], out: &mut [f32]) {
-    map(c, out, |c| cosine_power_of_x::<S, f32>(lobe_x(c, n)));
+    map(c, out, move |c| cosine_power_of_x::<S, f32>(lobe_x(c, n)));
 }
 
 /// `f_a` over a slice.
@@ -100,26 +134,35 @@ pub fn cosine_power_batch(power: CosinePower, n: f32, c: &[f32], out: &mut [f32]
     }
 }
 
+/// `x^(2^times)`; `times` is a constant after monomorphisation, so this unrolls.
+#[inline(always)]
+fn square_repeatedly(mut x: f32, times: u32) -> f32 {
+    let mut i = 0;
+    while i < times {
+        x *= x;
+        i += 1;
+    }
+    x
+}
+
 fn two_piece_kernel<const NEAR: u32, const FAR: u32>(
     lobe: &TwoPieceLobe,
     c: &[f32],
     out: &mut [f32],
 ) {
     let (n, x_merge) = (lobe.n, lobe.x_merge);
-    let k_near = 1.0 / (1u32 << NEAR) as f32;
-    let k_far = 1.0 / (1u32 << FAR) as f32;
-    map(c, out, |c| {
+    map(c, out, move |c| {
         let x = lobe_x(c, n);
         let epicentre = x <= x_merge;
-        let k = if epicentre { k_near } else { k_far };
-        let mut p = (1.0 - x * k).max(0.0);
-        for _ in 0..NEAR {
-            p *= p;
-        }
-        let mut q = p;
-        for _ in NEAR..FAR {
-            q *= q;
-        }
+        // Constants written inside the closure fold to immediates; captured ones would make
+        // LLVM turn this select into a gather from the closure's environment.
+        let k = if epicentre {
+            1.0 / (1u32 << NEAR) as f32
+        } else {
+            1.0 / (1u32 << FAR) as f32
+        };
+        let p = square_repeatedly((1.0 - x * k).max(0.0), NEAR);
+        let q = square_repeatedly(p, FAR - NEAR);
         if epicentre { p } else { q }
     });
 }

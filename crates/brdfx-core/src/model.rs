@@ -134,14 +134,24 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
     }
 }
 
-/// A lobe given by a scalar function of `(c, n)`, e.g. [`crate::lobe::blinn`].
-#[derive(Clone, Copy, Debug)]
-pub struct ShininessLobe {
+/// A lobe given by a scalar function of `(c, n)`, e.g. [`crate::lobe::blinn`]. Generic over the
+/// function so that a function item (a zero-sized type) is inlined into the evaluation.
+#[derive(Clone, Copy)]
+pub struct ShininessLobe<F> {
     pub n: f32,
-    pub function: fn(f32, f32) -> f32,
+    pub function: F,
 }
 
-impl HalfVectorLobe for ShininessLobe {
+impl<F> std::fmt::Debug for ShininessLobe<F> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShininessLobe")
+            .field("n", &self.n)
+            .field("function", &std::any::type_name::<F>())
+            .finish()
+    }
+}
+
+impl<F: Fn(f32, f32) -> f32 + Send + Sync> HalfVectorLobe for ShininessLobe<F> {
     #[inline]
     fn eval(&self, c: f32) -> f32 {
         (self.function)(c, self.n)
@@ -152,10 +162,13 @@ impl HalfVectorLobe for ShininessLobe {
 pub const SHININESS_LOBE_PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
 
 /// `diffuse/π + specular · function(N·H, n)` from `values` (see [`SHININESS_LOBE_PARAMS`]).
-pub fn build_shininess_lobe(
+pub fn build_shininess_lobe<F>(
     values: &ParamValues,
-    function: fn(f32, f32) -> f32,
-) -> Result<Box<dyn Brdf>, ParamError> {
+    function: F,
+) -> Result<Box<dyn Brdf>, ParamError>
+where
+    F: Fn(f32, f32) -> f32 + Send + Sync + 'static,
+{
     let lobe = ShininessLobe {
         n: values.float(SHININESS.name),
         function,

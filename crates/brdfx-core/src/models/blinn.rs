@@ -13,5 +13,5 @@ pub const INFO: ModelInfo = ModelInfo {
     energy_normalised: false,
     anisotropic: false,
     params: SHININESS_LOBE_PARAMS,
-    build: |values| build_shininess_lobe(values, blinn),
+    build: |values| build_shininess_lobe(values, blinn::<f32>),
 };

@@ -12,5 +12,5 @@ pub const INFO: ModelInfo = ModelInfo {
     energy_normalised: false,
     anisotropic: false,
     params: SHININESS_LOBE_PARAMS,
-    build: |values| build_shininess_lobe(values, schlick),
+    build: |values| build_shininess_lobe(values, schlick::<f32>),
 };
