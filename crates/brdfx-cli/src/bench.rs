@@ -62,41 +62,47 @@ pub fn bench(args: &BenchArgs) -> CliResult {
                 "f16_over_powf_batch": f16_powf_batch,
             },
         });
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
         );
         return Ok(());
     }
-    println!(
+    say!(
         "Lobes, n = {}, {inputs} values of N·H over the highlight, median of {repeats} runs (ns per evaluation)",
         args.n
     );
-    println!(
+    say!(
         "{:<10} {:>12} {:>14} {:>10}",
-        "lobe", "scalar", "scalar sorted", "batched"
+        "lobe",
+        "scalar",
+        "scalar sorted",
+        "batched"
     );
     for t in &lobes.timings {
-        println!(
+        say!(
             "{:<10} {:>12.3} {:>14.3} {:>10.3}",
-            t.label, t.scalar_ns, t.scalar_coherent_ns, t.batch_ns
+            t.label,
+            t.scalar_ns,
+            t.scalar_coherent_ns,
+            t.batch_ns
         );
     }
-    println!();
-    println!(
+    say!();
+    say!(
         "f416 / f16: scalar {f416_f16_scalar:.2}, scalar sorted {f416_f16_coherent:.2}, batched {f416_f16_batch:.2}  (the paper claims 0.73)"
     );
-    println!(
+    say!(
         "f16 / powf: scalar {f16_powf_scalar:.3} ({:.1}× faster), batched {f16_powf_batch:.3} ({:.1}× faster)",
         1.0 / f16_powf_scalar,
         1.0 / f16_powf_batch
     );
-    println!();
-    println!(
+    say!();
+    say!(
         "Models at their defaults, f(L, V) over 1024 direction pairs, median of {brdf_repeats} runs"
     );
     for (id, ns) in &models {
-        println!("{id:<18} {ns:>8.2} ns");
+        say!("{id:<18} {ns:>8.2} ns");
     }
     Ok(())
 }

@@ -38,7 +38,7 @@ pub fn models(args: &ModelsArgs) -> CliResult {
                 })
             })
             .collect();
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&list).map_err(|e| e.to_string())?
         );
@@ -55,8 +55,8 @@ pub fn models(args: &ModelsArgs) -> CliResult {
         .map(|(_, name)| *name)
         .collect::<Vec<_>>()
         .join(", ");
-        println!("{:<18} {}  [{flags}]", m.id, m.name);
-        println!("{:<18} {}", "", m.source);
+        say!("{:<18} {}  [{flags}]", m.id, m.name);
+        say!("{:<18} {}", "", m.source);
         for p in m.params {
             let default = match (p.kind, p.default) {
                 (ParamKind::Choice { options }, brdfx_core::ParamValue::Choice(i)) => {
@@ -64,7 +64,7 @@ pub fn models(args: &ModelsArgs) -> CliResult {
                 }
                 (_, d) => d.to_string(),
             };
-            println!(
+            say!(
                 "{:<18}   --set {}=…  {}; default {default}; {}",
                 "",
                 p.name,

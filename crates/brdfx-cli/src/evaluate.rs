@@ -47,9 +47,9 @@ pub fn eval(args: &EvalArgs) -> CliResult {
             "f": [f.x, f.y, f.z],
             "note": note,
         });
-        println!("{out}");
+        say!("{out}");
     } else {
-        println!("{:.9} {:.9} {:.9}", f.x, f.y, f.z);
+        say!("{:.9} {:.9} {:.9}", f.x, f.y, f.z);
         if let Some(note) = note {
             eprintln!("brdfx: note: {note}");
         }

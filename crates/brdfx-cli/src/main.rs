@@ -1,10 +1,17 @@
 //! `brdfx`: the command-line front end. It parses arguments and calls the libraries; every
 //! computation lives in the `brdfx-*` crates.
 
+/// `println!` that ends the program quietly when standard output is closed (piped into `head`).
+macro_rules! say {
+    () => { $crate::output::line(format_args!("")) };
+    ($($arg:tt)*) => { $crate::output::line(format_args!($($arg)*)) };
+}
+
 mod args;
 mod bench;
 mod catalogue;
 mod evaluate;
+mod output;
 
 use args::{Cli, Command};
 use clap::Parser;

@@ -1,0 +1,82 @@
+//! The command line as a user meets it: exit codes, one-line errors, no panics.
+
+use std::process::{Command, Output};
+
+fn brdfx(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_brdfx"))
+        .args(args)
+        .output()
+        .expect("the brdfx binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn eval_prints_the_lobe_value() {
+    // At the mirror configuration N·H = 1, so the unnormalised lobe is exactly 1.
+    let o = brdfx(&["eval", "f416", "--set", "n=120", "--light", "30,0", "--view", "30,180"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let values: Vec<f32> = text.split_whitespace().map(|s| s.parse().unwrap()).collect();
+    assert_eq!(values.len(), 3);
+    assert!(values.iter().all(|v| (v - 1.0).abs() < 1e-5), "{text}");
+}
+
+#[test]
+fn bad_input_gets_a_one_line_error() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["eval", "nope"], "unknown model 'nope'"),
+        (&["eval", "blinn", "--set", "n=0"], "parameter 'n'"),
+        (&["eval", "blinn", "--set", "n=-3"], "parameter 'n'"),
+        (&["eval", "blinn", "--set", "n=NaN"], "not a finite number"),
+        (&["eval", "blinn", "--set", "n=1e9"], "outside"),
+        (&["eval", "blinn", "--set", "q=1"], "has no parameter 'q'"),
+        (&["eval", "blinn", "--set", "n"], "NAME=VALUE"),
+        (&["eval", "blinn", "--light", "nan,0"], "finite"),
+        (&["eval", "blinn", "--light", "10"], "THETA,PHI"),
+        (&["eval", "fab", "--set", "a=16", "--set", "b=4"], "must exceed"),
+        (&["bench", "--n", "0"], "--n"),
+    ];
+    for (args, expected) in cases {
+        let o = brdfx(args);
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn below_the_horizon_is_zero_with_a_note() {
+    let o = brdfx(&["eval", "ggx", "--light", "100,0"]);
+    assert!(o.status.success());
+    assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "0.000000000 0.000000000 0.000000000");
+    assert!(stderr(&o).contains("horizon"));
+}
+
+#[test]
+fn models_lists_every_model_and_json_parses() {
+    let o = brdfx(&["models", "--json"]);
+    assert!(o.status.success());
+    let list: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ids: Vec<&str> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["id"].as_str().unwrap())
+        .collect();
+    for id in ["f416", "blinn", "f16", "ward_aniso", "beard_maxwell", "oren_nayar"] {
+        assert!(ids.contains(&id), "{id}");
+    }
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["models", "eval", "bench"] {
+        let o = brdfx(&[sub, "--help"]);
+        assert!(o.status.success(), "{sub}");
+        assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"), "{sub}");
+    }
+}
