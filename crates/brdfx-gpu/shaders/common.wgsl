@@ -38,9 +38,29 @@ fn is_finite_vec3(v: vec3<f32>) -> bool {
     return is_finite_f32(v.x) && is_finite_f32(v.y) && is_finite_f32(v.z);
 }
 
+// The dot product, cross product, length and normalisation below are spelled out in glam's
+// order of operations (brdfx-core's CPU vectors) rather than WGSL's built-ins, so that GPU and
+// CPU round alike: some models amplify one ulp of N.H by the shininess n.
+fn dot3(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+fn cross3(a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y);
+}
+
+fn length3(v: vec3<f32>) -> f32 {
+    return sqrt(dot3(v, v));
+}
+
+// v / |v| as glam writes it: v times the reciprocal of the length.
+fn unit(v: vec3<f32>) -> vec3<f32> {
+    return v * (1.0 / length3(v));
+}
+
 // `v / |v|`, or the zero vector when `v` is zero or not finite (glam's `try_normalize`).
 fn try_normalize(v: vec3<f32>) -> vec4<f32> {
-    let rcp = 1.0 / length(v);
+    let rcp = 1.0 / length3(v);
     if (is_finite_f32(rcp) && rcp > 0.0) {
         return vec4<f32>(v * rcp, 1.0);
     }
@@ -59,10 +79,10 @@ fn mirror(d: vec3<f32>) -> vec3<f32> {
 
 // The angle between two non-zero vectors, accurate near 0 and pi.
 fn angle_between(a: vec3<f32>, b: vec3<f32>) -> f32 {
-    return atan2(length(cross(a, b)), dot(a, b));
+    return atan2(length3(cross3(a, b)), dot3(a, b));
 }
 
 // The cosine N.H of the normalised half vector.
 fn half_cosine(L: vec3<f32>, V: vec3<f32>) -> f32 {
-    return normalize(L + V).z;
+    return unit(L + V).z;
 }

@@ -42,7 +42,7 @@ fn ggx_smith_g(cos_l: f32, cos_v: f32, alpha: f32) -> f32 {
 
 // The V-groove shadowing-masking of Torrance & Sparrow (1967).
 fn v_groove_g(l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {
-    let vh = max(dot(v, h), 1e-7);
+    let vh = max(dot3(v, h), 1e-7);
     let both = 2.0 * h.z / vh;
     return min(min(1.0, both * v.z), both * l.z);
 }

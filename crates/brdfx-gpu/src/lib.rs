@@ -16,3 +16,9 @@ pub mod shaders;
 pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use export::{Lang, shader_export};
 pub use shaders::shader_source;
+pub mod context;
+pub mod direction_pairs;
+pub mod evaluator;
+
+pub use context::GpuContext;
+pub use evaluator::{EvalKernel, evaluate_builtin};

@@ -10,13 +10,13 @@ fn brdf_ashikhmin_shirley_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> ve
     let nv = param(p, 1u);
     let rd = param_rgb(p, 2u);
     let rs = param_rgb(p, 5u);
-    let h = normalize(L + V);
+    let h = unit(L + V);
     let sin2 = h.x * h.x + h.y * h.y;
     var exponent = 0.5 * (nu + nv);
     if (sin2 > 1e-12) {
         exponent = (nu * h.x * h.x + nv * h.y * h.y) / sin2;
     }
-    let hl = max(dot(h, L), 1e-6);
+    let hl = max(dot3(h, L), 1e-6);
     let norm = sqrt((nu + 1.0) * (nv + 1.0)) / (8.0 * PI);
     let lobe = norm * pow(h.z, exponent) / (hl * max(L.z, V.z));
     let specular = fresnel_schlick(rs, hl) * lobe;

@@ -11,11 +11,11 @@ fn shadowing_obscuration(theta_n: f32, beta: f32, tau: f32, omega: f32) -> f32 {
 fn brdf_beard_maxwell_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32> {
     let n = param(p, 0u);
     let k = param(p, 1u);
-    let h = normalize(L + V);
+    let h = unit(L + V);
     let cos_n = clamp(h.z, -1.0, 1.0);
     let theta_n = angle_between(h, vec3<f32>(0.0, 0.0, 1.0));
     let beta = 0.5 * angle_between(L, V);
-    let cos_beta = min(0.5 * length(L + V), 1.0);
+    let cos_beta = min(0.5 * length3(L + V), 1.0);
     let fresnel_ratio = fresnel_conductor(cos_beta, n, k) / max(fresnel_conductor(1.0, n, k), 1e-8);
     let t = theta_n / param(p, 3u);
     let rho_fs = param(p, 2u) * exp(-(t * t));

@@ -5,14 +5,14 @@
 fn brdf_cook_torrance_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32> {
     let roughness = param(p, 0u);
     let ior = param(p, 3u);
-    let h = normalize(L + V);
+    let h = unit(L + V);
     var d: f32;
     if (param_choice(p, 1u) == 0u) {
         d = beckmann(h, roughness, roughness);
     } else {
         d = gaussian_angle(h, roughness);
     }
-    let cos_d = dot(V, h);
+    let cos_d = dot3(V, h);
     var f: f32;
     if (param_choice(p, 2u) == 0u) {
         f = fresnel_schlick(vec3<f32>(f0_from_ior(ior)), cos_d).x;

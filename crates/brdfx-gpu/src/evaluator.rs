@@ -1,0 +1,230 @@
+//! The GPU evaluator: a compute pass that evaluates one model, with one set of parameter
+//! values, over a batch of `(L, V)` pairs and reads the values back.
+//!
+//! Bindings of every evaluation kernel (group 0): `0` the parameter uniform (for built-in
+//! models the [`crate::shaders`] block, for `.brdf` files their std140 uniform block), `1` a
+//! read-only storage array of `vec4<f32>`, two per pair (`L.xyz`, `V.xyz`), `2` a storage
+//! array of `vec4<f32>` receiving `f(L, V)` in `.xyz`. Workgroups of [`WORKGROUP_SIZE`]
+//! invocations are dispatched on a 2-D grid (`i = gid.x + gid.y · groups.x · 64`) so that
+//! batches beyond 65 535 workgroups fit.
+
+use crate::context::GpuContext;
+use crate::error::{GpuError, Result};
+use crate::shaders::{function_name, pack_params, shader_source};
+use brdfx_core::ParamValues;
+use brdfx_core::glam::Vec3;
+use brdfx_core::models::lookup;
+use wgpu::util::DeviceExt;
+
+/// Invocations per workgroup of the evaluation kernels.
+pub const WORKGROUP_SIZE: u32 = 64;
+
+/// Name of the evaluation entry point.
+pub const EVAL_ENTRY_POINT: &str = "brdfx_evaluate";
+
+/// The WGSL evaluation entry point for the built-in model `model_id` (appended to
+/// [`shader_source`]).
+pub fn wgsl_eval_entry_point(model_id: &str) -> String {
+    let name = function_name(model_id);
+    format!(
+        "@group(0) @binding(0) var<uniform> brdfx_params: ParamBlock;\n\
+         @group(0) @binding(1) var<storage, read> brdfx_directions: array<vec4<f32>>;\n\
+         @group(0) @binding(2) var<storage, read_write> brdfx_values: array<vec4<f32>>;\n\
+         \n\
+         @compute @workgroup_size({WORKGROUP_SIZE})\n\
+         fn {EVAL_ENTRY_POINT}(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {{\n\
+         \x20   let i = gid.x + gid.y * groups.x * {WORKGROUP_SIZE}u;\n\
+         \x20   if (i >= arrayLength(&brdfx_values)) {{\n\
+         \x20       return;\n\
+         \x20   }}\n\
+         \x20   let value = {name}(brdfx_directions[2u * i].xyz, brdfx_directions[2u * i + 1u].xyz, brdfx_params);\n\
+         \x20   brdfx_values[i] = vec4<f32>(value, 0.0);\n\
+         }}\n"
+    )
+}
+
+/// A compiled evaluation pipeline for one model.
+#[derive(Debug)]
+pub struct EvalKernel {
+    pub label: String,
+    pipeline: wgpu::ComputePipeline,
+}
+
+/// The buffers and bind group of one batch, ready to dispatch repeatedly.
+#[derive(Debug)]
+pub struct EvalBatch {
+    pub count: u32,
+    bind_group: wgpu::BindGroup,
+    values: wgpu::Buffer,
+    groups: (u32, u32),
+}
+
+impl EvalKernel {
+    /// The kernel of a built-in model.
+    pub fn builtin(ctx: &GpuContext, model_id: &str) -> Result<EvalKernel> {
+        let source = format!(
+            "{}\n{}",
+            shader_source(model_id)?,
+            wgsl_eval_entry_point(model_id)
+        );
+        crate::shaders::parse_wgsl(model_id, &source)?;
+        Self::from_source(ctx, model_id, wgpu::ShaderSource::Wgsl(source.into()))
+    }
+
+    /// A kernel from shader source that has the bindings and entry point described in the
+    /// module documentation (already checked with naga by the caller).
+    pub fn from_source(
+        ctx: &GpuContext,
+        label: &str,
+        source: wgpu::ShaderSource<'_>,
+    ) -> Result<EvalKernel> {
+        let pipeline = ctx.validated(label, || {
+            let module = ctx
+                .device
+                .create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(label),
+                    source,
+                });
+            ctx.device
+                .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(label),
+                    layout: None,
+                    module: &module,
+                    entry_point: Some(EVAL_ENTRY_POINT),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
+        })?;
+        Ok(EvalKernel {
+            label: label.to_string(),
+            pipeline,
+        })
+    }
+
+    /// Uploads the parameters (`uniform`, the bytes of binding 0) and the pairs.
+    pub fn batch(
+        &self,
+        ctx: &GpuContext,
+        uniform: &[u8],
+        pairs: &[(Vec3, Vec3)],
+    ) -> Result<EvalBatch> {
+        let count = u32::try_from(pairs.len())
+            .map_err(|_| GpuError::Device(format!("{} pairs is too many", pairs.len())))?;
+        let mut directions = Vec::with_capacity(pairs.len() * 8);
+        for (l, v) in pairs {
+            directions.extend_from_slice(&[l.x, l.y, l.z, 0.0, v.x, v.y, v.z, 0.0]);
+        }
+        if directions.is_empty() {
+            directions.resize(8, 0.0);
+        }
+        let device = &ctx.device;
+        let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("brdfx params"),
+            contents: uniform,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let directions = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("brdfx directions"),
+            contents: bytemuck::cast_slice(&directions),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let values = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("brdfx values"),
+            size: 16 * u64::from(count.max(1)),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let bind_group = ctx.validated(&self.label, || {
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("brdfx evaluation"),
+                layout: &self.pipeline.get_bind_group_layout(0),
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: params.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: directions.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: values.as_entire_binding(),
+                    },
+                ],
+            })
+        })?;
+        let workgroups = count.max(1).div_ceil(WORKGROUP_SIZE);
+        let x = workgroups.min(65_535);
+        Ok(EvalBatch {
+            count,
+            bind_group,
+            values,
+            groups: (x, workgroups.div_ceil(x)),
+        })
+    }
+
+    /// Records one dispatch over the whole batch.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        batch: &EvalBatch,
+        timestamp_writes: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("brdfx evaluation"),
+            timestamp_writes,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &batch.bind_group, &[]);
+        pass.dispatch_workgroups(batch.groups.0, batch.groups.1, 1);
+    }
+
+    /// Reads the values of a dispatched batch back.
+    pub fn read(&self, ctx: &GpuContext, batch: &EvalBatch) -> Result<Vec<Vec3>> {
+        if batch.count == 0 {
+            return Ok(Vec::new());
+        }
+        let bytes = ctx.read_buffer(&batch.values, 16 * u64::from(batch.count))?;
+        let floats: &[f32] = bytemuck::cast_slice(&bytes);
+        Ok(floats
+            .chunks_exact(4)
+            .map(|c| Vec3::new(c[0], c[1], c[2]))
+            .collect())
+    }
+
+    /// `f(L, V)` for every pair: upload, one dispatch, read back.
+    pub fn evaluate(
+        &self,
+        ctx: &GpuContext,
+        uniform: &[u8],
+        pairs: &[(Vec3, Vec3)],
+    ) -> Result<Vec<Vec3>> {
+        let batch = self.batch(ctx, uniform, pairs)?;
+        let mut encoder = ctx
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        self.encode(&mut encoder, &batch, None);
+        ctx.queue.submit([encoder.finish()]);
+        self.read(ctx, &batch)
+    }
+}
+
+/// `f(L, V)` of the built-in model `model_id` with `values` for every pair, on the GPU. The
+/// values are first checked by building the CPU model (the same refusals as the CPU path).
+pub fn evaluate_builtin(
+    ctx: &GpuContext,
+    model_id: &str,
+    values: &ParamValues,
+    pairs: &[(Vec3, Vec3)],
+) -> Result<Vec<Vec3>> {
+    let info = lookup(model_id)?;
+    info.instantiate(values)?;
+    let kernel = EvalKernel::builtin(ctx, model_id)?;
+    let block = pack_params(values)?;
+    kernel.evaluate(ctx, bytemuck::cast_slice(&block), pairs)
+}
+
+#[cfg(test)]
+#[path = "evaluator_tests.rs"]
+pub(crate) mod tests;
