@@ -51,5 +51,32 @@ fn bench_lobes(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_lobes);
+/// Every registered model at its defaults, `f(L, V)` over 1024 cosine-distributed pairs.
+fn bench_models(c: &mut Criterion) {
+    use brdfx_core::albedo::{cosine_sample, fibonacci_point};
+    let pairs: Vec<_> = (0..1024)
+        .map(|k| {
+            let l = cosine_sample(fibonacci_point(k, 1024));
+            let v = cosine_sample(fibonacci_point((k * 7 + 3) % 1024, 1024));
+            (l, v)
+        })
+        .collect();
+    let mut group = c.benchmark_group("brdf");
+    group.throughput(Throughput::Elements(pairs.len() as u64));
+    for info in brdfx_core::models::REGISTRY {
+        let model = info.default_model();
+        group.bench_function(info.id, |b| {
+            b.iter(|| {
+                let mut sum = brdfx_core::glam::Vec3::ZERO;
+                for &(l, v) in &pairs {
+                    sum += model.f(black_box(l), black_box(v));
+                }
+                sum
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_lobes, bench_models);
 criterion_main!(benches);
