@@ -24,7 +24,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         })
         .collect();
     let brdf_repeats = if args.quick { 11 } else { 101 };
-    let models: Vec<(&str, f64)> = REGISTRY
+    let models: Vec<(&str, (f64, f64))> = REGISTRY
         .iter()
         .map(|info| {
             (
@@ -49,7 +49,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             .collect();
         let model_rows: Vec<_> = models
             .iter()
-            .map(|(id, ns)| json!({"model": id, "f_ns": ns}))
+            .map(|(id, (scalar, batched))| json!({"model": id, "scalar_ns": scalar, "batch_ns": batched}))
             .collect();
         let out = json!({
             "n": args.n, "inputs": inputs, "repeats": repeats, "statistic": "median",
@@ -99,10 +99,11 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     );
     say!();
     say!(
-        "Models at their defaults, f(L, V) over 1024 direction pairs, median of {brdf_repeats} runs"
+        "Models at their defaults, f(L, V) over 1024 direction pairs, median of {brdf_repeats} runs (ns)"
     );
-    for (id, ns) in &models {
-        say!("{id:<18} {ns:>8.2} ns");
+    say!("{:<18} {:>8} {:>8}", "model", "scalar", "batched");
+    for (id, (scalar, batched)) in &models {
+        say!("{id:<18} {scalar:>8.2} {batched:>8.2}");
     }
     Ok(())
 }

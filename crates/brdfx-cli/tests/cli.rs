@@ -16,10 +16,15 @@ fn stderr(o: &Output) -> String {
 #[test]
 fn eval_prints_the_lobe_value() {
     // At the mirror configuration N·H = 1, so the unnormalised lobe is exactly 1.
-    let o = brdfx(&["eval", "f416", "--set", "n=120", "--light", "30,0", "--view", "30,180"]);
+    let o = brdfx(&[
+        "eval", "f416", "--set", "n=120", "--light", "30,0", "--view", "30,180",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8_lossy(&o.stdout);
-    let values: Vec<f32> = text.split_whitespace().map(|s| s.parse().unwrap()).collect();
+    let values: Vec<f32> = text
+        .split_whitespace()
+        .map(|s| s.parse().unwrap())
+        .collect();
     assert_eq!(values.len(), 3);
     assert!(values.iter().all(|v| (v - 1.0).abs() < 1e-5), "{text}");
 }
@@ -36,7 +41,10 @@ fn bad_input_gets_a_one_line_error() {
         (&["eval", "blinn", "--set", "n"], "NAME=VALUE"),
         (&["eval", "blinn", "--light", "nan,0"], "finite"),
         (&["eval", "blinn", "--light", "10"], "THETA,PHI"),
-        (&["eval", "fab", "--set", "a=16", "--set", "b=4"], "must exceed"),
+        (
+            &["eval", "fab", "--set", "a=16", "--set", "b=4"],
+            "must exceed",
+        ),
         (&["bench", "--n", "0"], "--n"),
     ];
     for (args, expected) in cases {
@@ -52,7 +60,10 @@ fn bad_input_gets_a_one_line_error() {
 fn below_the_horizon_is_zero_with_a_note() {
     let o = brdfx(&["eval", "ggx", "--light", "100,0"]);
     assert!(o.status.success());
-    assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "0.000000000 0.000000000 0.000000000");
+    assert_eq!(
+        String::from_utf8_lossy(&o.stdout).trim(),
+        "0.000000000 0.000000000 0.000000000"
+    );
     assert!(stderr(&o).contains("horizon"));
 }
 
@@ -67,7 +78,14 @@ fn models_lists_every_model_and_json_parses() {
         .iter()
         .map(|m| m["id"].as_str().unwrap())
         .collect();
-    for id in ["f416", "blinn", "f16", "ward_aniso", "beard_maxwell", "oren_nayar"] {
+    for id in [
+        "f416",
+        "blinn",
+        "f16",
+        "ward_aniso",
+        "beard_maxwell",
+        "oren_nayar",
+    ] {
         assert!(ids.contains(&id), "{id}");
     }
 }
@@ -77,6 +95,9 @@ fn every_subcommand_has_help() {
     for sub in ["models", "eval", "bench"] {
         let o = brdfx(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
-        assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"), "{sub}");
+        assert!(
+            String::from_utf8_lossy(&o.stdout).contains("Usage"),
+            "{sub}"
+        );
     }
 }

@@ -32,6 +32,20 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
             Vec3::ZERO
         }
     }
+
+    /// [`Brdf::f`] over many pairs: one dynamic call per batch instead of one per pair, so the
+    /// loop is compiled for the concrete model. Panics if the lengths differ (a programming
+    /// error).
+    fn f_batch(&self, pairs: &[(Vec3, Vec3)], out: &mut [Vec3]) {
+        assert_eq!(
+            pairs.len(),
+            out.len(),
+            "batch input and output lengths differ"
+        );
+        for (o, &(l, v)) in out.iter_mut().zip(pairs) {
+            *o = self.f(l, v);
+        }
+    }
 }
 
 /// What a model is, for listings, UIs and tests.

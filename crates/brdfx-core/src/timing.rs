@@ -110,21 +110,29 @@ pub fn time_lobe(lobe: &crate::batch::Lobe, inputs: &[f32], repeats: usize) -> L
     }
 }
 
-/// Nanoseconds per call of [`crate::Brdf::f`] over the direction pairs, median of `repeats`.
+/// Nanoseconds per evaluation of a model: `(scalar, batched)`, where scalar is one dynamic call
+/// of [`crate::Brdf::f`] per pair and batched is [`crate::Brdf::f_batch`] over all pairs;
+/// medians of `repeats` runs.
 pub fn time_brdf(
     model: &dyn crate::Brdf,
     pairs: &[(glam::Vec3, glam::Vec3)],
     repeats: usize,
-) -> f64 {
+) -> (f64, f64) {
     use std::hint::black_box;
-    let seconds = median_seconds(2, repeats, || {
+    let count = pairs.len().max(1) as f64;
+    let scalar = median_seconds(2, repeats, || {
         let mut sum = glam::Vec3::ZERO;
         for &(l, v) in pairs {
             sum += model.f(black_box(l), black_box(v));
         }
         black_box(sum);
     });
-    seconds * 1e9 / pairs.len().max(1) as f64
+    let mut out = vec![glam::Vec3::ZERO; pairs.len()];
+    let batched = median_seconds(2, repeats, || {
+        model.f_batch(black_box(pairs), &mut out);
+        black_box(&out);
+    });
+    (scalar * 1e9 / count, batched * 1e9 / count)
 }
 
 /// The lobe table of `brdfx bench`: every lobe timed in one run, with the ratios the paper's
