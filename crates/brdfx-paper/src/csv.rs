@@ -1,0 +1,83 @@
+//! Plain CSV output: a header row, then one row of numbers per line.
+
+use crate::error::PaperError;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Writes `header` and `rows` to `path` as comma-separated values. Numbers are written in
+/// Rust's shortest round-trip form (`4` for an integer-valued `4.0`); text cells are written
+/// as given and must not contain commas.
+pub fn write_csv<R: AsRef<[Cell]>>(
+    path: &Path,
+    header: &[&str],
+    rows: impl IntoIterator<Item = R>,
+) -> Result<PathBuf, PaperError> {
+    let mut out = header.join(",");
+    out.push('\n');
+    for row in rows {
+        for (i, cell) in row.as_ref().iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            match cell {
+                Cell::Number(v) => write!(out, "{v}"),
+                Cell::Text(t) => write!(out, "{t}"),
+            }
+            .expect("writing to a String cannot fail");
+        }
+        out.push('\n');
+    }
+    std::fs::write(path, out).map_err(|e| PaperError::io(path, e))?;
+    Ok(path.to_path_buf())
+}
+
+/// One CSV cell.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Cell {
+    Number(f64),
+    Text(String),
+}
+
+impl From<f64> for Cell {
+    fn from(v: f64) -> Self {
+        Self::Number(v)
+    }
+}
+
+impl From<u32> for Cell {
+    fn from(v: u32) -> Self {
+        Self::Number(f64::from(v))
+    }
+}
+
+impl From<String> for Cell {
+    fn from(t: String) -> Self {
+        Self::Text(t)
+    }
+}
+
+/// A row of numbers.
+pub fn numbers(values: impl IntoIterator<Item = f64>) -> Vec<Cell> {
+    values.into_iter().map(Cell::Number).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_header_and_rows() {
+        let path = std::env::temp_dir().join(format!("brdfx-paper-csv-{}.csv", std::process::id()));
+        write_csv(
+            &path,
+            &["n", "v"],
+            [
+                numbers([4.0, 0.5]),
+                vec![Cell::from(5u32), Cell::from("x".to_string())],
+            ],
+        )
+        .unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "n,v\n4,0.5\n5,x\n");
+        std::fs::remove_file(path).unwrap();
+    }
+}
