@@ -68,14 +68,21 @@ impl EvalKernel {
             wgsl_eval_entry_point(model_id)
         );
         crate::shaders::parse_wgsl(model_id, &source)?;
-        Self::from_source(ctx, model_id, wgpu::ShaderSource::Wgsl(source.into()))
+        Self::from_source(
+            ctx,
+            model_id,
+            EVAL_ENTRY_POINT,
+            wgpu::ShaderSource::Wgsl(source.into()),
+        )
     }
 
-    /// A kernel from shader source that has the bindings and entry point described in the
-    /// module documentation (already checked with naga by the caller).
+    /// A kernel from shader source that has the bindings described in the module
+    /// documentation and the entry point `entry_point` (already checked with naga by the
+    /// caller; GLSL entry points are called `main`).
     pub fn from_source(
         ctx: &GpuContext,
         label: &str,
+        entry_point: &str,
         source: wgpu::ShaderSource<'_>,
     ) -> Result<EvalKernel> {
         let pipeline = ctx.validated(label, || {
@@ -90,7 +97,7 @@ impl EvalKernel {
                     label: Some(label),
                     layout: None,
                     module: &module,
-                    entry_point: Some(EVAL_ENTRY_POINT),
+                    entry_point: Some(entry_point),
                     compilation_options: Default::default(),
                     cache: None,
                 })

@@ -9,6 +9,7 @@
 //! Conventions are brdfx-core's: local frame with the normal `+Z`, tangent `+X`, bitangent
 //! `+Y`; `L` and `V` point away from the surface; `f` is in sr⁻¹ without the cosine factor.
 
+pub mod brdf_file;
 pub mod error;
 pub mod export;
 pub mod shaders;
@@ -20,5 +21,6 @@ pub mod context;
 pub mod direction_pairs;
 pub mod evaluator;
 
+pub use brdf_file::{BrdfFile, export_brdf};
 pub use context::GpuContext;
 pub use evaluator::{EvalKernel, evaluate_builtin};
