@@ -19,9 +19,8 @@
 use crate::lobes::LobeKind;
 use brdfx_core::batch::Lobe;
 use brdfx_core::lobe::{CosinePower, LobeZone};
-use brdfx_core::timing::median_seconds;
+use brdfx_core::timing::{highlight_inputs, time_lobe};
 use serde::Serialize;
-use std::hint::black_box;
 
 /// Operations of one evaluation along one code path.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -76,11 +75,14 @@ pub fn op_count(kind: LobeKind) -> LobeOps {
     }
 }
 
-/// Measured nanoseconds per evaluation (median of repeated runs).
+/// Measured nanoseconds per evaluation (median of repeated runs), from
+/// [`brdfx_core::timing::time_lobe`], the harness `brdfx bench` uses.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Timing {
-    /// [`Lobe::eval`] once per input in a loop, inputs and results through `black_box`.
+    /// [`Lobe::eval`] once per input, inputs through `black_box`, in shuffled order.
     pub scalar_ns: f64,
+    /// The same over the inputs sorted by angle (predictable branches).
+    pub scalar_coherent_ns: f64,
     /// [`Lobe::eval_batch`] over all inputs at once, per input.
     pub batch_ns: f64,
 }
@@ -104,25 +106,15 @@ impl TimingSetup {
             inputs: 4096,
             repeats: 31,
             available_parallelism: std::thread::available_parallelism().map_or(1, |p| p.get()),
-            input_distribution: "c = cos γ, γ evenly spaced over [0, π/2], in a fixed shuffled order",
+            input_distribution: "c = cos γ, γ evenly spaced over [0, 1.25·lim(n)], in a fixed \
+                                 shuffled order (brdfx_core::timing::highlight_inputs)",
         }
     }
 
-    /// The inputs: `cos γ` for `γ` spread evenly over `[0, π/2]`, shuffled by a fixed
-    /// xorshift sequence so that the branch of a two-piece lobe cannot be predicted.
+    /// The inputs, [`brdfx_core::timing::highlight_inputs`]: the highlight and a margin past
+    /// its cut, shuffled so that a two-piece lobe's branch cannot be predicted.
     pub fn inputs(&self) -> Vec<f32> {
-        let count = self.inputs.max(1);
-        let mut values: Vec<f32> = (0..count)
-            .map(|i| ((i as f64 + 0.5) / count as f64 * std::f64::consts::FRAC_PI_2).cos() as f32)
-            .collect();
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        for i in (1..values.len()).rev() {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            values.swap(i, (state % (i as u64 + 1)) as usize);
-        }
-        values
+        highlight_inputs(self.inputs, self.n as f32)
     }
 
     /// The share of the inputs, percent, that a two-piece lobe serves with its near member
@@ -139,27 +131,26 @@ impl TimingSetup {
         100.0 * near as f64 / inputs.len().max(1) as f64
     }
 
+    /// Times every lobe at the set-up's `n`, after one discarded warm-up pass over the first
+    /// (so that the first row does not pay for the CPU leaving its idle state).
+    pub fn time_all(&self, kinds: &[LobeKind]) -> Vec<Timing> {
+        let inputs = self.inputs();
+        if let Some(first) = kinds.first() {
+            self.time(&first.at(self.n), &inputs);
+        }
+        kinds
+            .iter()
+            .map(|kind| self.time(&kind.at(self.n), &inputs))
+            .collect()
+    }
+
     /// Times `lobe` on `inputs`.
     pub fn time(&self, lobe: &Lobe, inputs: &[f32]) -> Timing {
-        let per_input = 1e9 / inputs.len().max(1) as f64;
-        // The lobe is opaque to the optimiser but fixed for the loop, as a shader's uniform
-        // shininess is: the choice of kernel may be hoisted, the per-input work may not.
-        let lobe = black_box(*lobe);
-        let scalar = median_seconds(3, self.repeats, || {
-            let mut sum = 0.0f32;
-            for &c in inputs {
-                sum += lobe.eval(black_box(c));
-            }
-            black_box(sum);
-        });
-        let mut out = vec![0.0f32; inputs.len()];
-        let batch = median_seconds(3, self.repeats, || {
-            lobe.eval_batch(black_box(inputs), &mut out);
-            black_box(&mut out);
-        });
+        let t = time_lobe(lobe, inputs, self.repeats);
         Timing {
-            scalar_ns: scalar * per_input,
-            batch_ns: batch * per_input,
+            scalar_ns: t.scalar_ns,
+            scalar_coherent_ns: t.scalar_coherent_ns,
+            batch_ns: t.batch_ns,
         }
     }
 }
@@ -183,7 +174,7 @@ mod tests {
     }
 
     #[test]
-    fn inputs_are_a_fixed_permutation_of_the_sweep() {
+    fn inputs_are_a_fixed_shuffle_of_the_highlight() {
         let setup = TimingSetup {
             inputs: 100,
             ..TimingSetup::standard()
@@ -192,6 +183,9 @@ mod tests {
         assert_eq!(a, setup.inputs());
         assert!(a.iter().all(|c| (0.0..=1.0).contains(c)));
         assert!(a.windows(2).any(|w| w[0] < w[1]) && a.windows(2).any(|w| w[0] > w[1]));
+        let share = setup.near_branch_share_percent(LobeKind::F416);
+        assert!(share > 0.0 && share < 50.0, "{share}");
+        assert_eq!(setup.near_branch_share_percent(LobeKind::F16), 0.0);
     }
 
     #[test]

@@ -186,7 +186,7 @@ fn figures(study: &Study, out: &mut String) -> Section {
          | 5 | `fig5.png` | efficiency gain (arc-length share) against n ∈ [1, 1000] | mean {g:.2} % vs 27.3 %; the saw-tooth follows the pieces of `merge(n)` |\n\
          | 6 | `fig6.png` | max relative error in `γ ∈ [0, 1/√n]`, `f_4`, `f_16`, `f_416`, n ∈ [4, 1000] | `f_4` flat near 3.3 %, `f_416` arches to 2.4 % on (150, 1000] |\n\
          | 7 | `fig7.png` | max absolute error over `γ ∈ [0, π/2]` | `f_4` ≈ 0.07, `f_416` ≈ `f_16` ≈ 0.017 |\n\
-         | 8 | `fig8.png` | `|f_416 − f_B|` over n ∈ [4, 1000] × `γ ∈ [0, π/2]`, heat map (the paper shows a surface) | the error sits in a band just inside `lim(n)`; the thin line below it is the step at `merge(n)` |\n\
+         | 8 | `fig8.png` | `|f_416 − f_B|` over n ∈ [4, 1000] × `γ ∈ [0, π/2]`, heat map (the paper shows a surface) | the error sits in a band around `x = n(1 − cos γ) ≈ 2` (`γ ≈ 2/√n`), where `f_16` departs most from `f_B`, well inside `lim(n)` (`x = 16`); the thin line below it is the step at `merge(n)`; the bright column at n = 4 is `f_16 ≠ cos^4` |\n\
          | 9 | — | the teapot rendered in BRDF Explorer | not a figure of this crate (see `brdfx-render`) |"
     )
 }
@@ -413,8 +413,10 @@ fn cost_table(study: &Study, out: &mut String) -> Section {
             out,
             "\nTimings: ns per evaluation, median of {} runs over {} inputs ({}), n = {}, one \
              thread of a machine with {} hardware threads; scalar = `Lobe::eval` per input \
-             (inputs through `black_box`), batch = `Lobe::eval_batch` over the slice (in L1 \
-             cache, vectorised where the kernel allows). {} of these inputs take `f416`'s \
+             (inputs through `black_box`) in shuffled order, coherent = the same with the inputs \
+             sorted by angle, as neighbouring pixels arrive (`brdfx_core::timing::time_lobe`), \
+             batch = `Lobe::eval_batch` over the slice (in L1 cache, vectorised where the kernel \
+             allows). {} of these inputs take `f416`'s \
              `f_4` branch. Timings are noisy (±10 % between runs on a shared machine); compare \
              within one run only.",
             t.repeats,
@@ -431,13 +433,13 @@ fn cost_table(study: &Study, out: &mut String) -> Section {
     }
     writeln!(
         out,
-        "\n| lobe | max abs error: max / median | epicentre rel. error: max / median | operations | near share | scalar ns | batch ns |\n|---|---|---|---|---|---|---|"
+        "\n| lobe | max abs error: max / median | epicentre rel. error: max / median | operations | near share | scalar ns | coherent ns | batch ns |\n|---|---|---|---|---|---|---|---|"
     )?;
     let ns = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{v:.2}"));
     for r in &study.cost {
         writeln!(
             out,
-            "| {} | {:.4} / {:.4} | {} / {} | {} | {} | {} | {} |",
+            "| {} | {:.4} / {:.4} | {} / {} | {} | {} | {} | {} | {} |",
             r.label,
             r.max_abs_error.max,
             r.max_abs_error.median,
@@ -447,6 +449,7 @@ fn cost_table(study: &Study, out: &mut String) -> Section {
             r.near_solid_angle_share_percent
                 .map_or("—".to_string(), pct),
             ns(r.timing.map(|t| t.scalar_ns)),
+            ns(r.timing.map(|t| t.scalar_coherent_ns)),
             ns(r.timing.map(|t| t.batch_ns)),
         )?;
     }
@@ -539,13 +542,17 @@ fn best_pair(study: &Study, out: &mut String) -> Section {
             };
             writeln!(
                 out,
-                "* Measured (same run): `f416` {:.2} ns scalar, {:.3} ns batched; `f16` {:.2} ns \
-                 and {:.3} ns; `f416` relative to `f16`: {:+.0} % scalar, {:+.0} % batched. {verdict}.",
+                "* Measured (same run): `f416` {:.2} ns scalar, {:.2} ns coherent, {:.3} ns \
+                 batched; `f16` {:.2}, {:.2} and {:.3} ns; `f416` relative to `f16`: {:+.0} % \
+                 scalar, {:+.0} % coherent, {:+.0} % batched. {verdict}.",
                 a.scalar_ns,
+                a.scalar_coherent_ns,
                 a.batch_ns,
                 b.scalar_ns,
+                b.scalar_coherent_ns,
                 b.batch_ns,
                 100.0 * scalar,
+                100.0 * (a.scalar_coherent_ns / b.scalar_coherent_ns - 1.0),
                 100.0 * batch,
             )?;
         }

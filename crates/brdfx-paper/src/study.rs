@@ -77,19 +77,17 @@ impl Study {
             .map(|rule| (rule, coverage_curve(N_MIN, N_MAX, rule)))
             .to_vec();
         let timing_setup = timing.then(TimingSetup::standard);
-        let inputs = timing_setup.as_ref().map(TimingSetup::inputs);
+        let timings = timing_setup.as_ref().map(|setup| setup.time_all(&kinds));
         let cost = kinds
             .iter()
-            .map(|&kind| CostRow {
+            .enumerate()
+            .map(|(i, &kind)| CostRow {
                 label: kind.label(),
                 max_abs_error: Aggregate::of(accuracy.abs(kind)),
                 max_rel_error_epicentre_percent: Aggregate::of(accuracy.rel(kind)),
                 ops: op_count(kind),
                 near_solid_angle_share_percent: near_share(kind),
-                timing: timing_setup
-                    .as_ref()
-                    .zip(inputs.as_ref())
-                    .map(|(setup, inputs)| setup.time(&kind.at(setup.n), inputs)),
+                timing: timings.as_ref().map(|t| t[i]),
             })
             .collect();
         Self {

@@ -60,6 +60,7 @@ fn cost_table(study: &Study, dir: &Path) -> Result<PathBuf, PaperError> {
             Cell::from(r.ops.batch.transcendental.to_string()),
             optional(r.near_solid_angle_share_percent),
             optional(r.timing.map(|t| t.scalar_ns)),
+            optional(r.timing.map(|t| t.scalar_coherent_ns)),
             optional(r.timing.map(|t| t.batch_ns)),
         ]
     });
@@ -78,6 +79,7 @@ fn cost_table(study: &Study, dir: &Path) -> Result<PathBuf, PaperError> {
             "transcendental",
             "near_solid_angle_share_percent",
             "scalar_ns",
+            "scalar_coherent_ns",
             "batch_ns",
         ],
         rows,
