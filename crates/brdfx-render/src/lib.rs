@@ -2,7 +2,7 @@
 //!
 //! A CPU renderer for brdfx: triangle meshes (the Utah teapot built in, spheres, planes, any
 //! Wavefront OBJ) shaded per pixel with any model of [`brdfx_core::models::REGISTRY`], driven by
-//! a TOML [`scene::Scene`].
+//! a TOML [`Scene`].
 //!
 //! Radiometry: for a point light of radiant intensity `I` (W/sr) at distance `d`, the outgoing
 //! radiance is `L_o = f(L, V) · I · max(0, N·L) / d²`; for a directional light of irradiance
@@ -12,14 +12,31 @@
 //! background is black.
 //!
 //! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
-//! [`scene`].
+//! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`] (the frame
+//! loop), [`output`] (frames and image files).
+//!
+//! ```no_run
+//! use brdfx_render::{Scene, render};
+//! let mut scene = Scene::default_teapot();
+//! scene.set_model("blinn").unwrap();
+//! let frame = render(&scene, &|_| {}).unwrap();
+//! frame.save(std::path::Path::new("teapot.png"), scene.output.exposure).unwrap();
+//! ```
 
+pub mod bvh;
 pub mod camera;
 pub mod mesh;
 pub mod obj;
+pub mod output;
+pub mod raster;
+pub mod render;
 pub mod scene;
+pub mod shade;
 pub mod teapot;
 
 pub use camera::{Camera, Projection, Ray, RayGenerator};
 pub use mesh::{Mesh, MeshError};
+pub use output::{AuxBuffers, Frame, LitSample, OutputError};
+pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};
 pub use scene::{Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError};
+pub use shade::ShadingMode;

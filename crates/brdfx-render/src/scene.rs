@@ -67,7 +67,7 @@ const DEFAULT_FOV_Y_DEGREES: f32 = 30.0;
 const DEFAULT_DIFFUSE: [f32; 3] = [0.5; 3];
 const DEFAULT_SPECULAR: [f32; 3] = [1.0; 3];
 const DEFAULT_LIGHT_POSITION: [f32; 3] = [3.0, 5.0, 6.0];
-const DEFAULT_LIGHT_INTENSITY: [f32; 3] = [60.0; 3];
+const DEFAULT_LIGHT_INTENSITY: [f32; 3] = [80.0; 3];
 const DEFAULT_LIGHT_DIRECTION: [f32; 3] = [-0.4, -0.7, -0.6];
 const DEFAULT_LIGHT_IRRADIANCE: [f32; 3] = [2.0; 3];
 
@@ -231,16 +231,17 @@ impl Material {
     }
 
     /// Switches to another model, keeping the explicitly set parameters the new model also
-    /// has (the others are dropped: `n` means nothing to Lambert).
-    pub fn set_model(&mut self, model: &'static ModelInfo) -> Result<(), SceneError> {
+    /// has and accepts; the others are dropped (`n` means nothing to Lambert, and `n = 120`
+    /// is out of Beard–Maxwell's range).
+    pub fn set_model(&mut self, model: &'static ModelInfo) {
         let explicit = std::mem::take(&mut self.explicit);
         *self = Material::new(model);
         for (name, text) in explicit {
             if self.values.has(&name) {
-                self.set_param(&name, &text)?;
+                // A value the new model refuses is dropped, as documented.
+                let _ = self.set_param(&name, &text);
             }
         }
-        Ok(())
     }
 
     /// Builds the model.
@@ -487,19 +488,18 @@ impl Default for Scene {
 }
 
 impl Scene {
-    /// The paper's Fig. 9 setting: the teapot seen from slightly above with `f_416`,
-    /// `n = 120`, a grey diffuse term and a white highlight from one point light, on black.
+    /// The paper's Fig. 9 setting: the teapot seen from slightly above with `f_416` at its
+    /// default `n = 120`, a grey diffuse term and a white highlight from one point light, on black.
     pub fn default_teapot() -> Scene {
         let model = lookup("f416").expect("f416 is registered");
         let mut material = Material::new(model);
         material
             .set_colour_if_present("diffuse", DEFAULT_DIFFUSE)
             .and_then(|_| material.set_colour_if_present("specular", DEFAULT_SPECULAR))
-            .and_then(|_| material.set_param("n", "120"))
             .expect("the default material is valid");
         Scene {
             camera: Camera {
-                position: Vec3::new(0.0, 1.6, 6.0),
+                position: Vec3::new(0.0, 1.5, 4.6),
                 look_at: Vec3::new(0.0, 0.0, 0.0),
                 up: Vec3::Y,
                 projection: Projection::Perspective {
@@ -769,7 +769,8 @@ impl Scene {
     /// Replaces the model (see [`Material::set_model`]).
     pub fn set_model(&mut self, id: &str) -> Result<(), SceneError> {
         let model = lookup(id).map_err(SceneError::UnknownModel)?;
-        self.material.set_model(model)
+        self.material.set_model(model);
+        Ok(())
     }
 
     /// Sets a model parameter from text, e.g. `("n", "120")`.
@@ -808,12 +809,9 @@ impl Scene {
     }
 }
 
+/// The example scene of the issue that asked for this renderer, verbatim (for tests).
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The example of the issue, verbatim.
-    pub const ISSUE_SCENE: &str = r#"
+pub(crate) const ISSUE_SCENE: &str = r#"
 [camera]
 position = [0.0, 0.0, 5.0]
 look_at = [0.0, 0.0, 0.0]
@@ -841,6 +839,10 @@ params = { n = 120.0 }
 [output]
 exposure = 0.0
 "#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
 
     #[test]
     fn reads_the_issue_example() {
@@ -882,7 +884,7 @@ exposure = 0.0
             ("[[light]]\nkind = \"spot\"\n", "spot"),
             ("[[light]]\nintensity = [1.0, -1.0, 1.0]\n", "negative"),
             ("[camera]\nprojection = \"fisheye\"\n", "fisheye"),
-            ("[camera]\nlook_at = [0.0, 1.6, 6.0]\n", "equals"),
+            ("[camera]\nlook_at = [0.0, 1.5, 4.6]\n", "equals"),
             ("[object]\nscale = 0.0\n", "positive"),
             ("[camera]\nsamples_per_pixel = 0\n", "samples_per_pixel"),
             ("[output]\nexposure = nan\n", "exposure"),

@@ -1,0 +1,215 @@
+//! Shading a visible point: the local frame from the interpolated normal and tangent, then
+//! `L_o = Σ f(L, V) · E_light · max(0, N·L)` over the lights (see the crate documentation).
+//!
+//! Both sides of a surface are shaded: the geometric normal is turned to agree with the
+//! interpolated one, and when the viewer is on its back side the whole frame is flipped.
+
+use crate::bvh::Bvh;
+use crate::mesh::{Mesh, orthogonal_tangent};
+use crate::output::LitSample;
+use crate::scene::Light;
+use brdfx_core::Brdf;
+use glam::Vec3;
+
+/// Shadow rays start this far (relative to the scene's size) off the surface.
+const SHADOW_OFFSET: f32 = 1e-4;
+
+/// What the renderer computes at a visible sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShadingMode {
+    /// The model, every light, shadows as the scene asks.
+    Brdf,
+    /// Radiance 1 wherever the object is hit: the cost of visibility alone (for benchmarks).
+    Constant,
+}
+
+/// A light reduced to what the shading loop needs.
+#[derive(Clone, Copy, Debug)]
+enum PreparedLight {
+    Point {
+        position: Vec3,
+        intensity: Vec3,
+        shadows: bool,
+    },
+    Directional {
+        /// Unit vector towards the light.
+        towards: Vec3,
+        irradiance: Vec3,
+        shadows: bool,
+    },
+}
+
+/// Everything the per-pixel shading reads, built once per render.
+pub struct Shader<'a> {
+    mesh: &'a Mesh,
+    face_normals: Vec<Vec3>,
+    brdf: &'a dyn Brdf,
+    lights: Vec<PreparedLight>,
+    /// The eye for a pinhole; `None` for an orthographic camera, with `view_direction` set.
+    eye: Option<Vec3>,
+    /// Unit direction towards an orthographic camera.
+    view_direction: Vec3,
+    bvh: Option<Bvh>,
+    shadow_offset: f32,
+    mode: ShadingMode,
+}
+
+/// The result of shading one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shaded {
+    pub radiance: Vec3,
+    /// The first light's cosines where it lights the point (see [`LitSample`]).
+    pub first_light: Option<LitSample>,
+}
+
+impl<'a> Shader<'a> {
+    /// `eye` is the pinhole's position, or `None` with `towards_camera` for an orthographic
+    /// camera. Builds the shadow hierarchy only if some light casts shadows.
+    pub fn new(
+        mesh: &'a Mesh,
+        brdf: &'a dyn Brdf,
+        lights: &[Light],
+        shadows_by_default: bool,
+        eye: Option<Vec3>,
+        towards_camera: Vec3,
+        mode: ShadingMode,
+    ) -> Self {
+        let face_normals = mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+                (b - a).cross(c - a).normalize_or_zero()
+            })
+            .collect();
+        let lights: Vec<PreparedLight> = lights
+            .iter()
+            .map(|l| match *l {
+                Light::Point {
+                    position,
+                    intensity,
+                    ..
+                } => PreparedLight::Point {
+                    position,
+                    intensity,
+                    shadows: l.casts_shadows(shadows_by_default),
+                },
+                Light::Directional {
+                    direction,
+                    irradiance,
+                    ..
+                } => PreparedLight::Directional {
+                    towards: -direction.normalize_or_zero(),
+                    irradiance,
+                    shadows: l.casts_shadows(shadows_by_default),
+                },
+            })
+            .collect();
+        let any_shadows = mode == ShadingMode::Brdf
+            && lights.iter().any(|l| match *l {
+                PreparedLight::Point { shadows, .. }
+                | PreparedLight::Directional { shadows, .. } => shadows,
+            });
+        let size = mesh.bounds().map_or(1.0, |b| b.size().length().max(1e-6));
+        Self {
+            mesh,
+            face_normals,
+            brdf,
+            lights,
+            eye,
+            view_direction: towards_camera.normalize_or_zero(),
+            bvh: any_shadows.then(|| Bvh::build(mesh)),
+            shadow_offset: SHADOW_OFFSET * size,
+            mode,
+        }
+    }
+
+    /// Shades triangle `triangle` at barycentrics `(u, v)` (weights `1 − u − v`, `u`, `v` of its
+    /// corners).
+    #[inline]
+    pub fn shade(&self, triangle: u32, u: f32, v: f32) -> Shaded {
+        if self.mode == ShadingMode::Constant {
+            return Shaded {
+                radiance: Vec3::ONE,
+                first_light: None,
+            };
+        }
+        let [i0, i1, i2] = self.mesh.triangles[triangle as usize].map(|i| i as usize);
+        let w = 1.0 - u - v;
+        let m = self.mesh;
+        let p = w * m.positions[i0] + u * m.positions[i1] + v * m.positions[i2];
+        let mut n = (w * m.normals[i0] + u * m.normals[i1] + v * m.normals[i2]).normalize_or_zero();
+        let tangent = w * m.tangents[i0] + u * m.tangents[i1] + v * m.tangents[i2];
+        let view = match self.eye {
+            Some(eye) => (eye - p).normalize_or_zero(),
+            None => self.view_direction,
+        };
+        let mut ng = self.face_normals[triangle as usize];
+        if n == Vec3::ZERO {
+            n = ng;
+        }
+        if ng.dot(n) < 0.0 {
+            ng = -ng;
+        }
+        if ng.dot(view) < 0.0 {
+            n = -n;
+            ng = -ng;
+        }
+        let t = (tangent - n * n.dot(tangent))
+            .try_normalize()
+            .unwrap_or_else(|| orthogonal_tangent(n, Vec3::X));
+        let b = n.cross(t);
+        let to_local = |d: Vec3| Vec3::new(d.dot(t), d.dot(b), d.dot(n));
+        let v_local = to_local(view);
+
+        let mut radiance = Vec3::ZERO;
+        let mut first_light = None;
+        for (k, light) in self.lights.iter().enumerate() {
+            let (towards, irradiance, shadows, distance) = match *light {
+                PreparedLight::Point {
+                    position,
+                    intensity,
+                    shadows,
+                } => {
+                    let d = position - p;
+                    let d2 = d.length_squared();
+                    if d2 <= 0.0 {
+                        continue;
+                    }
+                    let dist = d2.sqrt();
+                    (d / dist, intensity / d2, shadows, dist)
+                }
+                PreparedLight::Directional {
+                    towards,
+                    irradiance,
+                    shadows,
+                } => (towards, irradiance, shadows, f32::INFINITY),
+            };
+            let cos_l = n.dot(towards);
+            if cos_l <= 0.0 || v_local.z <= 0.0 {
+                continue;
+            }
+            if shadows && let Some(bvh) = &self.bvh {
+                let side = if ng.dot(towards) >= 0.0 { ng } else { -ng };
+                let origin = p + side * self.shadow_offset;
+                let t_max = distance - 2.0 * self.shadow_offset;
+                if bvh.occluded(origin, towards, t_max) {
+                    continue;
+                }
+            }
+            let f = self.brdf.f(to_local(towards), v_local);
+            radiance += f * irradiance * cos_l;
+            if k == 0 {
+                first_light = Some(LitSample {
+                    n_dot_h: (towards + view).normalize_or_zero().dot(n),
+                    n_dot_l: cos_l,
+                    n_dot_v: v_local.z,
+                });
+            }
+        }
+        Shaded {
+            radiance,
+            first_light,
+        }
+    }
+}
