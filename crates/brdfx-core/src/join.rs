@@ -134,10 +134,20 @@ pub struct PowerOfTwoPair {
 impl PowerOfTwoPair {
     /// The best such pair for `k` (smallest absolute error), with exponents `0 ≤ p ≤ q ≤ 30`.
     pub fn best(k: f64) -> Self {
+        Self::search(k, &[false, true])
+    }
+
+    /// The best pair for `k` whose second term has the given sign (`minus`: subtracted), for
+    /// matching a printed form such as `2^−p − 2^−q`; exponents `0 ≤ p ≤ q ≤ 30`.
+    pub fn best_with_sign(k: f64, minus: bool) -> Self {
+        Self::search(k, &[minus])
+    }
+
+    fn search(k: f64, signs: &[bool]) -> Self {
         let mut best = (f64::INFINITY, Self::ZERO);
         for p in 0..=30 {
             for q in p..=30 {
-                for minus in [false, true] {
+                for &minus in signs {
                     let pair = Self {
                         negative: k < 0.0,
                         p,
@@ -305,6 +315,12 @@ mod tests {
         let k = PowerOfTwoPair::best(-5.526e-3);
         assert!(k.negative && (k.value() + 0.005_859_375).abs() < 1e-15);
         assert_eq!(PowerOfTwoPair::best(0.059).value(), 0.058_593_75);
+        // With the sign fixed: 5.567e-4 as a difference is 2^-10 − 2^-11 = 4.8828125e-4
+        // (independently searched), while the unrestricted best is a sum.
+        let minus = PowerOfTwoPair::best_with_sign(5.567e-4, true);
+        assert!(minus.minus && (minus.value() - 4.882_812_5e-4).abs() < 1e-15, "{minus}");
+        assert!(!PowerOfTwoPair::best(5.567e-4).minus);
+        assert_eq!(PowerOfTwoPair::best_with_sign(0.305, false), p);
     }
 
     #[test]
