@@ -56,7 +56,19 @@ pub struct PowerOfTwoCoefficient {
     pub form_value: f64,
     pub abs_error: f64,
     pub rel_error_percent: f64,
+    /// The sign between the two terms as the extracted paper text seems to print it
+    /// (`true`: `2^−p − 2^−q`), see [`TEXT_SIGNS`].
+    pub text_minus: bool,
+    /// The best pair with that sign, its value and its relative error.
+    pub text_form: String,
+    pub text_form_value: f64,
+    pub text_rel_error_percent: f64,
 }
+
+/// The inner sign of each power-of-two pair as far as the extracted text shows it, per linear
+/// piece `(slope, intercept)`, `true` for a difference: `−(2^−a − 2^−b)·n + 2^−c + 2^−d` on
+/// (8, 30] and (30, 150], `−(2^−a + 2^−b)·n + 2^−c − 2^−d` on (150, 1000]. The exponents are lost.
+pub const TEXT_SIGNS: [(bool, bool); 3] = [(true, false), (true, false), (false, true)];
 
 /// How far an approximation of `merge(n)` is from the exact join over `n ∈ [1, 1000]`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -108,9 +120,12 @@ impl MergeStudy {
             .collect();
         let mut power_of_two = Vec::new();
         for (source, set) in [("published", &published[..]), ("refit", &refit[..])] {
-            for piece in set.iter().skip(1) {
-                for (role, &value) in ["intercept", "slope"].into_iter().zip(&piece.coefficients) {
+            for (piece, &(slope_minus, intercept_minus)) in set.iter().skip(1).zip(&TEXT_SIGNS) {
+                let roles = [("intercept", intercept_minus), ("slope", slope_minus)];
+                for ((role, text_minus), &value) in roles.into_iter().zip(&piece.coefficients) {
                     let pair = PowerOfTwoPair::best(value);
+                    let text_pair = PowerOfTwoPair::best_with_sign(value, text_minus);
+                    let rel = |v: f64| 100.0 * ((v - value) / value).abs();
                     power_of_two.push(PowerOfTwoCoefficient {
                         piece: (piece.n_min, piece.n_max),
                         role,
@@ -119,7 +134,11 @@ impl MergeStudy {
                         form: pair.to_string(),
                         form_value: pair.value(),
                         abs_error: (pair.value() - value).abs(),
-                        rel_error_percent: 100.0 * ((pair.value() - value) / value).abs(),
+                        rel_error_percent: rel(pair.value()),
+                        text_minus,
+                        text_form: text_pair.to_string(),
+                        text_form_value: text_pair.value(),
+                        text_rel_error_percent: rel(text_pair.value()),
                     });
                 }
             }
@@ -234,6 +253,13 @@ mod tests {
             }
         }
         assert_eq!(study.power_of_two.len(), 12);
+        for c in &study.power_of_two {
+            // The unrestricted best is never worse than the best with the text's sign.
+            assert!(
+                c.rel_error_percent <= c.text_rel_error_percent + 1e-12,
+                "{c:?}"
+            );
+        }
     }
 
     #[test]

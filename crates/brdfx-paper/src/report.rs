@@ -239,15 +239,17 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
     writeln!(
         out,
         "**Power-of-two forms.** Each linear coefficient as the best `±(2^−p ± 2^−q)`, \
-         `0 ≤ p ≤ q ≤ 30`. The extracted text keeps only the sign pattern: \
-         `−(2^−a − 2^−b)·n + 2^−c + 2^−d` on (8, 30] and (30, 150], `−(2^−a + 2^−b)·n + 2^−c − 2^−d` \
-         on (150, 1000].\n\n\
-         | piece | coefficient | source | value | best form | form value | abs error | rel error |\n|---|---|---|---|---|---|---|---|"
+         `0 ≤ p ≤ q ≤ 30` (`brdfx_core::join::PowerOfTwoPair`). The extracted text keeps only \
+         the sign pattern, as far as it can be read: `−(2^−a − 2^−b)·n + 2^−c + 2^−d` on \
+         (8, 30] and (30, 150], `−(2^−a + 2^−b)·n + 2^−c − 2^−d` on (150, 1000]; the last \
+         columns give the best form with that sign. `JoinRule::PowerOfTwo` uses the best \
+         unrestricted forms of the published coefficients.\n\n\
+         | piece | coefficient | source | value | best form | form value | abs error | rel error | best with the text's sign | its rel error |\n|---|---|---|---|---|---|---|---|---|---|"
     )?;
     for c in &m.power_of_two {
         writeln!(
             out,
-            "| ({}, {}] | {} | {} | {:.6e} | {} | {:.6e} | {:.2e} | {:.2} % |",
+            "| ({}, {}] | {} | {} | {:.6e} | {} | {:.6e} | {:.2e} | {:.2} % | {} | {:.2} % |",
             c.piece.0,
             c.piece.1,
             c.role,
@@ -256,9 +258,22 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
             c.form,
             c.form_value,
             c.abs_error,
-            c.rel_error_percent
+            c.rel_error_percent,
+            c.text_form,
+            c.text_rel_error_percent
         )?;
     }
+    let agreeing = m
+        .power_of_two
+        .iter()
+        .filter(|c| c.source == "published" && c.form == c.text_form)
+        .count();
+    writeln!(
+        out,
+        "\n{agreeing} of the 6 published coefficients have their best form with the sign the \
+         text shows; where they differ the text's sign costs accuracy (or the extraction \
+         misread it)."
+    )?;
     writeln!(
         out,
         "\n**Resulting error of merge(n)** over n ∈ [1, 1000] (fine real grid), and the range of \

@@ -17,7 +17,7 @@
 
 use crate::coverage::mean;
 use crate::lobes::LobeKind;
-use crate::study::{Aggregate, Study};
+use crate::study::{Aggregate, MAJORITY_N_MIN, Study};
 use brdfx_core::join::JoinRule;
 use serde_json::{Map, Value, json};
 
@@ -85,6 +85,9 @@ pub fn summary(study: &Study) -> Value {
         "max_abs_error": per_lobe(&|k| abs(k).max),
         "median_max_abs_error": per_lobe(&|k| abs(k).median),
         "majority_max_abs_error": per_lobe(&|k| abs(k).max_majority),
+        "majority_reading": format!(
+            "\"at the majority of n\" read as the max over n ∈ [{MAJORITY_N_MIN}, 1000], where lim(n) ≤ π/2"
+        ),
         "published": {
             "mean_gain_percent": published::MEAN_GAIN_PERCENT,
             "f4_max_rel_error_epicentre_percent": published::F4_MAX_REL_EPICENTRE_PERCENT,
