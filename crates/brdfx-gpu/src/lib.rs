@@ -9,10 +9,12 @@
 //! Conventions are brdfx-core's: local frame with the normal `+Z`, tangent `+X`, bitangent
 //! `+Y`; `L` and `V` point away from the surface; `f` is in sr⁻¹ without the cosine factor.
 
+pub mod bench;
 pub mod brdf_file;
 pub mod error;
 pub mod export;
 pub mod shaders;
+pub mod spirv_cost;
 
 pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use export::{Lang, shader_export};
