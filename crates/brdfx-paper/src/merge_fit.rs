@@ -214,23 +214,24 @@ fn merge_error(rule: &str, approx: impl Fn(f64) -> f64) -> MergeError {
 }
 
 fn lim_error(k: f64) -> LimError {
-    let rel = |n: f64| {
+    // (absolute, relative) error of k/√n at n ≥ 16.
+    let errors = |n: f64| {
         let exact = lim_angle(CosinePower::A16, n).expect("lim is defined for n ≥ 16");
-        ((lim_angle_approx(n, k) - exact) / exact).abs()
+        let abs = (lim_angle_approx(n, k) - exact).abs();
+        (abs, abs / exact)
     };
-    let mut max_abs: f64 = 0.0;
-    let mut max_rel: f64 = 0.0;
+    let (mut max_abs, mut max_rel) = (0.0f64, 0.0f64);
     for n in crate::sampling::linspace(16.0, 1000.0, 4 * SAMPLES_PER_PIECE) {
-        let exact = lim_angle(CosinePower::A16, n).expect("lim is defined for n ≥ 16");
-        max_abs = max_abs.max((lim_angle_approx(n, k) - exact).abs());
-        max_rel = max_rel.max(rel(n));
+        let (abs, rel) = errors(n);
+        max_abs = max_abs.max(abs);
+        max_rel = max_rel.max(rel);
     }
     LimError {
         k,
         max_abs_error_rad: max_abs,
         max_rel_error_percent: 100.0 * max_rel,
-        rel_error_at_16_percent: 100.0 * rel(16.0),
-        rel_error_at_1000_percent: 100.0 * rel(1000.0),
+        rel_error_at_16_percent: 100.0 * errors(16.0).1,
+        rel_error_at_1000_percent: 100.0 * errors(1000.0).1,
     }
 }
 

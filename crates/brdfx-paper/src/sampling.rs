@@ -14,11 +14,6 @@ pub fn linspace(a: f64, b: f64, count: usize) -> Vec<f64> {
     (0..count).map(|i| a + step * i as f64).collect()
 }
 
-/// The integers `min ..= max` as `f64`-ready shininess values.
-pub fn shininess(min: u32, max: u32) -> impl Iterator<Item = u32> + Clone {
-    min..=max
-}
-
 /// The median of the values (NaN for none), without changing the input.
 pub fn median(values: &[f64]) -> f64 {
     let mut sorted = values.to_vec();
