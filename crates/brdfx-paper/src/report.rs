@@ -42,7 +42,8 @@ fn header(_: &Study, out: &mut String) -> Section {
          spaced `γ ∈ [0, π/2]`, the maximum relative error `|f − f_B|/f_B` over \
          {EPICENTRE_GRID_POINTS} evenly spaced `γ` in the epicentre `[0, 1/√n]`, both for every \
          integer `n ∈ [4, 1000]`. Unless a row says otherwise, `f_416` uses the paper's published \
-         Chebyshev `merge(n)` (the paper evaluates its approximated join), `x* = n(1 − cos merge)`."
+         Chebyshev `merge(n)` (its conclusion: \"the connection point … is calculated using the \
+         postulated approximated piecewise expression\"); `x = n(1 − cos γ)`, exact join at `x = x*`."
     )
 }
 
