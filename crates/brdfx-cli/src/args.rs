@@ -15,6 +15,8 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// Reproduce the paper: Figures 2–9, their CSV data, report.md and summary.json.
+    Paper(PaperArgs),
     /// List every model with its parameters (name, kind, range, default).
     Models(ModelsArgs),
     /// Evaluate f(L, V) of one model for one pair of directions.
@@ -102,4 +104,14 @@ pub struct BenchArgs {
     /// Shininess used for every lobe.
     #[arg(long, default_value_t = 120.0)]
     pub n: f32,
+}
+
+#[derive(Args, Debug)]
+pub struct PaperArgs {
+    /// Directory to write into (created if missing).
+    #[arg(long, default_value = "out/paper")]
+    pub out: std::path::PathBuf,
+    /// Skip the timing measurements (faster; the cost table then has no nanoseconds).
+    #[arg(long)]
+    pub no_timing: bool,
 }

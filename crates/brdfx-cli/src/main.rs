@@ -12,6 +12,7 @@ mod bench;
 mod catalogue;
 mod evaluate;
 mod output;
+mod paper;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -23,6 +24,7 @@ pub type CliResult = Result<(), String>;
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Paper(a) => paper::paper(&a),
         Command::Models(a) => catalogue::models(&a),
         Command::Eval(a) => evaluate::eval(&a),
         Command::Bench(a) => bench::bench(&a),

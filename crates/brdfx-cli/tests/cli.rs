@@ -92,7 +92,7 @@ fn models_lists_every_model_and_json_parses() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["models", "eval", "bench"] {
+    for sub in ["paper", "models", "eval", "bench"] {
         let o = brdfx(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(
@@ -100,4 +100,28 @@ fn every_subcommand_has_help() {
             "{sub}"
         );
     }
+}
+
+#[test]
+fn paper_writes_the_fixed_file_names() {
+    let dir = std::env::temp_dir().join(format!("brdfx-cli-paper-{}", std::process::id()));
+    let o = brdfx(&["paper", "--no-timing", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in [
+        "fig2.png",
+        "fig5.csv",
+        "fig6.csv",
+        "fig7.csv",
+        "fig8.svg",
+        "report.md",
+        "summary.json",
+    ] {
+        let meta = std::fs::metadata(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(meta.len() > 0, "{name} is empty");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
+    let x_star = summary["merge_x_star"].as_f64().unwrap();
+    assert!((x_star - 0.330_07).abs() < 1e-4, "{x_star}");
+    std::fs::remove_dir_all(&dir).ok();
 }
