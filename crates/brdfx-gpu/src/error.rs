@@ -21,6 +21,8 @@ pub enum GpuError {
     Device(String),
     /// Reading or writing a file failed.
     Io { path: String, message: String },
+    /// The scene cannot be rendered (invalid, or asks for what the GPU renderer lacks).
+    Render(String),
 }
 
 /// A `.brdf` problem with its file and, where known, its 1-based line in that file.
@@ -65,6 +67,7 @@ impl fmt::Display for GpuError {
             GpuError::BrdfFile(e) => e.fmt(f),
             GpuError::Device(message) => write!(f, "GPU: {message}"),
             GpuError::Io { path, message } => write!(f, "{path}: {message}"),
+            GpuError::Render(message) => write!(f, "GPU render: {message}"),
         }
     }
 }

@@ -13,6 +13,7 @@ pub mod bench;
 pub mod brdf_file;
 pub mod error;
 pub mod export;
+pub mod renderer;
 pub mod shaders;
 pub mod spirv_cost;
 
@@ -26,3 +27,4 @@ pub mod evaluator;
 pub use brdf_file::{BrdfFile, export_brdf};
 pub use context::GpuContext;
 pub use evaluator::{EvalKernel, evaluate_builtin};
+pub use renderer::render_gpu;

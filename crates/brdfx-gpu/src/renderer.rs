@@ -1,0 +1,468 @@
+//! The GPU renderer: the CPU renderer's scenes (`brdfx_render::Scene`: the same TOML file,
+//! camera, lights, mesh and material) drawn offscreen with a wgpu render pipeline to the same
+//! [`Frame`] (linear radiance; `Frame::save` writes the `.png` and `.exr` outputs).
+//!
+//! The fragment shader is `brdfx_render::shade` transcribed: the interpolated normal and
+//! tangent are renormalised per pixel, the geometric normal (flat per triangle) is turned to
+//! agree with the shading normal, the frame is flipped when the viewer is behind the surface,
+//! the tangent is re-orthogonalised against the normal (falling back to `orthogonal_tangent`),
+//! `B = N × T`, and `L_o = Σ f(L, V) · E · max(0, N·L)` with `E = I/d²` for point lights and the
+//! irradiance for directional ones; `f` is the shader library's `brdf_<id>` in that local
+//! frame. Vector maths use the library's glam-ordered helpers.
+//!
+//! Visibility is the GPU's rasteriser with a 32-bit depth buffer and no culling (both sides are
+//! shaded, as on the CPU); sample `s` of a pixel is placed at the CPU renderer's R2 offset by
+//! jittering the projection, and samples are averaged. Not supported: shadows (the CPU renderer
+//! traces them through a BVH) — a scene with a shadowing light is refused.
+
+use crate::context::GpuContext;
+use crate::error::{GpuError, Result};
+use crate::shaders::{function_name, pack_params, shader_source};
+use brdfx_core::glam::{Mat4, Vec3};
+use brdfx_render::render::sample_offset;
+use brdfx_render::{Frame, Light, Mesh, Scene};
+use wgpu::util::DeviceExt;
+
+const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The WGSL of the renderer for the built-in model `model_id`.
+pub fn renderer_source(model_id: &str) -> Result<String> {
+    let brdf = function_name(model_id);
+    Ok(format!(
+        "{}\n{}",
+        shader_source(model_id)?,
+        RENDER_WGSL.replace("BRDF_FUNCTION", &brdf)
+    ))
+}
+
+const RENDER_WGSL: &str = "
+struct Globals {
+    view_proj: mat4x4<f32>,
+    // xyz: the pinhole's position; w: 1 for a pinhole, 0 for an orthographic camera.
+    eye: vec4<f32>,
+    // xyz: unit direction towards an orthographic camera.
+    towards_camera: vec4<f32>,
+    light_count: vec4<u32>,
+};
+
+struct GpuLight {
+    // xyz: a point light's position or a directional light's unit direction towards it;
+    // w: 0 for a point light, 1 for a directional one.
+    where_: vec4<f32>,
+    // xyz: radiant intensity (W/sr) or irradiance (W/m^2).
+    power: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+@group(0) @binding(1) var<uniform> material: ParamBlock;
+@group(0) @binding(2) var<storage, read> lights: array<GpuLight>;
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) face_normal: vec3<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) @interpolate(flat) face_normal: vec3<f32>,
+};
+
+@vertex
+fn vs_main(v: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = globals.view_proj * vec4<f32>(v.position, 1.0);
+    out.world = v.position;
+    out.normal = v.normal;
+    out.tangent = v.tangent;
+    out.face_normal = v.face_normal;
+    return out;
+}
+
+// brdfx-render's `orthogonal_tangent(n, X)`: X projected off n, else the least aligned axis.
+fn orthogonal_tangent(n: vec3<f32>) -> vec3<f32> {
+    let preferred = vec3<f32>(1.0, 0.0, 0.0);
+    let t = try_normalize(preferred - n * dot3(n, preferred));
+    if (t.w != 0.0) {
+        return t.xyz;
+    }
+    let a = abs(n);
+    var axis = vec3<f32>(0.0, 0.0, 1.0);
+    if (a.x <= a.y && a.x <= a.z) {
+        axis = vec3<f32>(1.0, 0.0, 0.0);
+    } else if (a.y <= a.z) {
+        axis = vec3<f32>(0.0, 1.0, 0.0);
+    }
+    let u = try_normalize(axis - n * dot3(n, axis));
+    if (u.w != 0.0) {
+        return u.xyz;
+    }
+    return vec3<f32>(1.0, 0.0, 0.0);
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    let p = in.world;
+    let normal = try_normalize(in.normal);
+    var n = normal.xyz;
+    var view = globals.towards_camera.xyz;
+    if (globals.eye.w != 0.0) {
+        view = try_normalize(globals.eye.xyz - p).xyz;
+    }
+    var ng = in.face_normal;
+    if (normal.w == 0.0) {
+        n = ng;
+    }
+    if (dot3(ng, n) < 0.0) {
+        ng = -ng;
+    }
+    if (dot3(ng, view) < 0.0) {
+        n = -n;
+        ng = -ng;
+    }
+    let projected = try_normalize(in.tangent - n * dot3(n, in.tangent));
+    var t = projected.xyz;
+    if (projected.w == 0.0) {
+        t = orthogonal_tangent(n);
+    }
+    let b = cross3(n, t);
+    let v_local = vec3<f32>(dot3(view, t), dot3(view, b), dot3(view, n));
+    var radiance = vec3<f32>(0.0);
+    for (var k = 0u; k < globals.light_count.x; k++) {
+        let light = lights[k];
+        var towards = light.where_.xyz;
+        var irradiance = light.power.xyz;
+        if (light.where_.w == 0.0) {
+            let d = light.where_.xyz - p;
+            let d2 = dot3(d, d);
+            if (d2 <= 0.0) {
+                continue;
+            }
+            let dist = sqrt(d2);
+            towards = d / dist;
+            irradiance = light.power.xyz / d2;
+        }
+        let cos_l = dot3(n, towards);
+        if (cos_l <= 0.0 || v_local.z <= 0.0) {
+            continue;
+        }
+        let l_local = vec3<f32>(dot3(towards, t), dot3(towards, b), dot3(towards, n));
+        let f = BRDF_FUNCTION(l_local, v_local, material);
+        radiance += f * irradiance * cos_l;
+    }
+    return vec4<f32>(radiance, 1.0);
+}
+";
+
+/// Per-vertex data of the expanded (non-indexed) mesh: position, normal, tangent, face normal.
+fn vertex_data(mesh: &Mesh) -> Vec<f32> {
+    let mut data = Vec::with_capacity(mesh.triangles.len() * 36);
+    for tri in &mesh.triangles {
+        let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
+        let face = (b - a).cross(c - a).normalize_or_zero();
+        for &i in tri {
+            let i = i as usize;
+            for v in [mesh.positions[i], mesh.normals[i], mesh.tangents[i], face] {
+                data.extend_from_slice(&v.to_array());
+            }
+        }
+    }
+    data
+}
+
+/// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`).
+fn light_data(scene: &Scene) -> Result<Vec<f32>> {
+    let mut data = Vec::new();
+    for light in &scene.lights {
+        if light.casts_shadows(scene.output.shadows) {
+            return Err(GpuError::Render(
+                "shadows are not implemented on the GPU; render this scene on the CPU or turn shadows off"
+                    .to_string(),
+            ));
+        }
+        match *light {
+            Light::Point {
+                position,
+                intensity,
+                ..
+            } => {
+                data.extend_from_slice(&[position.x, position.y, position.z, 0.0]);
+                data.extend_from_slice(&[intensity.x, intensity.y, intensity.z, 0.0]);
+            }
+            Light::Directional {
+                direction,
+                irradiance,
+                ..
+            } => {
+                let towards = -direction.normalize_or_zero();
+                data.extend_from_slice(&[towards.x, towards.y, towards.z, 1.0]);
+                data.extend_from_slice(&[irradiance.x, irradiance.y, irradiance.z, 0.0]);
+            }
+        }
+    }
+    if data.is_empty() {
+        data.resize(8, 0.0);
+    }
+    Ok(data)
+}
+
+/// Near and far planes that enclose the mesh as seen from the camera.
+fn depth_range(scene: &Scene, mesh: &Mesh) -> (f32, f32) {
+    let basis = scene.camera.basis();
+    let depths = mesh
+        .positions
+        .iter()
+        .map(|p| (*p - scene.camera.position).dot(basis.forward));
+    let (lo, hi) = depths.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), d| {
+        (lo.min(d), hi.max(d))
+    });
+    let span = (hi - lo).max(1e-3);
+    let far = hi + 0.01 * span;
+    let near = (lo - 0.01 * span).max(far * 1e-5);
+    (near, far)
+}
+
+/// Renders `scene` on the GPU (built-in models; see the module documentation for what is not
+/// supported).
+pub fn render_gpu(ctx: &GpuContext, scene: &Scene) -> Result<Frame> {
+    scene
+        .validate()
+        .map_err(|e| GpuError::Render(e.to_string()))?;
+    let (mesh, _) = scene
+        .object
+        .build_mesh()
+        .map_err(|e| GpuError::Render(e.to_string()))?;
+    let model = scene.material.model();
+    let values = scene.material.values();
+    model.instantiate(values)?;
+    let lights = light_data(scene)?;
+    let camera = &scene.camera;
+    let (width, height) = (camera.width, camera.height);
+    let source = renderer_source(model.id)?;
+    crate::shaders::parse_wgsl(model.id, &source)?;
+    let device = &ctx.device;
+
+    let vertices = vertex_data(&mesh);
+    let vertex_count = u32::try_from(vertices.len() / 12)
+        .map_err(|_| GpuError::Render("the mesh is too large".to_string()))?;
+    let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("brdfx mesh"),
+        contents: bytemuck::cast_slice(&vertices),
+        usage: wgpu::BufferUsages::VERTEX,
+    });
+    let material = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("brdfx material"),
+        contents: bytemuck::cast_slice(&pack_params(values)?),
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let light_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("brdfx lights"),
+        contents: bytemuck::cast_slice(&lights),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let globals = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("brdfx globals"),
+        size: 112,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+
+    let pipeline = ctx.validated("render pipeline", || {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(model.id),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3];
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("brdfx render"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: 48,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &attributes,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                cull_mode: None,
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOUR_FORMAT,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })?;
+    let bind_group = ctx.validated("render bind group", || {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("brdfx render"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: globals.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: material.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: light_buffer.as_entire_binding(),
+                },
+            ],
+        })
+    })?;
+    let size = wgpu::Extent3d {
+        width,
+        height,
+        depth_or_array_layers: 1,
+    };
+    let target = |format, usage, label| {
+        device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    };
+    let colour = target(
+        COLOUR_FORMAT,
+        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        "brdfx colour",
+    );
+    let depth = target(
+        DEPTH_FORMAT,
+        wgpu::TextureUsages::RENDER_ATTACHMENT,
+        "brdfx depth",
+    );
+    let colour_view = colour.create_view(&Default::default());
+    let depth_view = depth.create_view(&Default::default());
+    let row_bytes = (16 * width).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("brdfx colour readback"),
+        size: u64::from(row_bytes) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+
+    let (near, far) = depth_range(scene, &mesh);
+    let view_proj = camera.projection_matrix(near, far) * camera.view_matrix();
+    let perspective = camera.ray_generator().is_perspective();
+    let towards_camera = -camera.basis().forward;
+    let spp = scene.samples_per_pixel.max(1);
+    let mut frame = Frame::black(width, height);
+    for sample in 0..spp {
+        // Move the sample point (i + ox, j + oy) onto the pixel centre the rasteriser samples.
+        let (ox, oy) = sample_offset(sample);
+        let jitter = Mat4::from_translation(Vec3::new(
+            (0.5 - ox) * 2.0 / width as f32,
+            -(0.5 - oy) * 2.0 / height as f32,
+            0.0,
+        ));
+        let mut uniform: Vec<f32> = (jitter * view_proj).to_cols_array().to_vec();
+        uniform.extend_from_slice(&[
+            camera.position.x,
+            camera.position.y,
+            camera.position.z,
+            if perspective { 1.0 } else { 0.0 },
+        ]);
+        uniform.extend_from_slice(&[towards_camera.x, towards_camera.y, towards_camera.z, 0.0]);
+        let mut bytes: Vec<u8> = bytemuck::cast_slice(&uniform).to_vec();
+        bytes.extend_from_slice(bytemuck::cast_slice(&[scene.lights.len() as u32, 0, 0, 0]));
+        ctx.queue.write_buffer(&globals, 0, &bytes);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("brdfx render"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &colour_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.set_vertex_buffer(0, vertex_buffer.slice(..));
+            pass.draw(0..vertex_count, 0..1);
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &colour,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row_bytes),
+                    rows_per_image: Some(height),
+                },
+            },
+            size,
+        );
+        ctx.queue.submit([encoder.finish()]);
+        let data = ctx.read_buffer(&readback, u64::from(row_bytes) * u64::from(height))?;
+        for y in 0..height as usize {
+            let row: &[f32] = bytemuck::cast_slice(
+                &data[y * row_bytes as usize..y * row_bytes as usize + 16 * width as usize],
+            );
+            for x in 0..width as usize {
+                let pixel = &mut frame.pixels[y * width as usize + x];
+                for c in 0..3 {
+                    pixel[c] += row[4 * x + c] / spp as f32;
+                }
+            }
+        }
+    }
+    Ok(frame)
+}
+
+#[cfg(test)]
+#[path = "renderer_tests.rs"]
+mod tests;
