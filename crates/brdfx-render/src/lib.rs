@@ -13,7 +13,8 @@
 //!
 //! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
 //! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`] (the frame
-//! loop), [`output`] (frames and image files).
+//! loop), [`output`] (frames and image files), [`fig9`] (the paper's Fig. 9), [`bench`] (frame
+//! timings), [`bitmap_font`] (figure labels).
 //!
 //! ```no_run
 //! use brdfx_render::{Scene, render};
@@ -23,8 +24,11 @@
 //! frame.save(std::path::Path::new("teapot.png"), scene.output.exposure).unwrap();
 //! ```
 
+pub mod bench;
+pub mod bitmap_font;
 pub mod bvh;
 pub mod camera;
+pub mod fig9;
 pub mod mesh;
 pub mod obj;
 pub mod output;
@@ -34,7 +38,9 @@ pub mod scene;
 pub mod shade;
 pub mod teapot;
 
+pub use bench::{FrameTiming, bench_frames, bench_scene};
 pub use camera::{Camera, Projection, Ray, RayGenerator};
+pub use fig9::{Fig9Report, fig9};
 pub use mesh::{Mesh, MeshError};
 pub use output::{AuxBuffers, Frame, LitSample, OutputError};
 pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};

@@ -75,6 +75,40 @@ pub struct Hit {
 }
 
 impl RasterTriangle {
+    /// The pixel columns of row `y` whose sample points, at `y + offset.1` and
+    /// `x + offset.0`, may be covered: the solution of the four affine inside conditions along
+    /// the row, widened by a pixel against rounding (the caller still tests each pixel).
+    #[inline]
+    pub fn row_span(&self, y: u32, offset: (f32, f32)) -> Option<(u32, u32)> {
+        let yy = y as f32 + offset.1 - self.oy;
+        let (mut lo, mut hi) = (f32::NEG_INFINITY, f32::INFINITY);
+        let w = self.w;
+        for (e, slack) in [
+            (self.e0, EDGE_SLACK),
+            (self.e1, EDGE_SLACK),
+            (self.e2, EDGE_SLACK),
+            (w, 0.0),
+        ] {
+            // e(x) + slack·w(x) ≥ 0 along the row.
+            let base = e.c + e.dy * yy + slack * (w.c + w.dy * yy);
+            let slope = e.dx + slack * w.dx;
+            if slope > 0.0 {
+                lo = lo.max(-base / slope);
+            } else if slope < 0.0 {
+                hi = hi.min(-base / slope);
+            } else if base < 0.0 {
+                return None;
+            }
+        }
+        // Columns x with x + offset.0 − ox in [lo, hi].
+        let shift = self.ox - offset.0;
+        let first = (lo + shift).floor() - 1.0;
+        let last = (hi + shift).ceil() + 1.0;
+        let first = first.max(self.x0 as f32);
+        let last = last.min(self.x1 as f32);
+        (first <= last).then_some((first as u32, last as u32))
+    }
+
     /// Coverage and depth at pixel coordinates `(x, y)`: the hit if the sample is inside and in
     /// front of the camera.
     #[inline(always)]
@@ -99,50 +133,72 @@ impl RasterTriangle {
     }
 }
 
-/// The screen position of `p` in pixel coordinates (the inverse of the ray generator), `None`
-/// at or behind a pinhole's eye.
-fn project(camera: &Camera, rays: &RayGenerator, p: Vec3) -> Option<(f32, f32)> {
-    let b = camera.basis();
-    let q = if rays.is_perspective() {
-        let rel = p - rays.origin0;
-        let z = rel.dot(b.forward);
-        if z <= 1e-9 {
-            return None;
+/// Maps world points to pixel coordinates: the inverse of the ray generator.
+struct Projector {
+    rays: RayGenerator,
+    right: Vec3,
+    up: Vec3,
+    forward: Vec3,
+    step_x: f32,
+    step_y: f32,
+}
+
+impl Projector {
+    fn new(camera: &Camera) -> Self {
+        let b = camera.basis();
+        let rays = camera.ray_generator();
+        // One pixel step moves the ray along `right` (x) or `up` (y) only.
+        Self {
+            rays,
+            right: b.right,
+            up: b.up,
+            forward: b.forward,
+            step_x: (rays.dir_dx + rays.origin_dx).dot(b.right),
+            step_y: (rays.dir_dy + rays.origin_dy).dot(b.up),
         }
-        rel / z - rays.dir0
-    } else {
-        p - rays.origin0
-    };
-    // One pixel step moves the ray along `right` (x) or `up` (y) only.
-    let step_x = (rays.dir_dx + rays.origin_dx).dot(b.right);
-    let step_y = (rays.dir_dy + rays.origin_dy).dot(b.up);
-    Some((q.dot(b.right) / step_x, q.dot(b.up) / step_y))
+    }
+
+    /// The screen position of `p`, `None` at or behind a pinhole's eye.
+    fn project(&self, p: Vec3) -> Option<(f32, f32)> {
+        let q = if self.rays.is_perspective() {
+            let rel = p - self.rays.origin0;
+            let z = rel.dot(self.forward);
+            if z <= 1e-9 {
+                return None;
+            }
+            rel / z - self.rays.dir0
+        } else {
+            p - self.rays.origin0
+        };
+        Some((
+            q.dot(self.right) / self.step_x,
+            q.dot(self.up) / self.step_y,
+        ))
+    }
 }
 
 /// Sets up every triangle of `mesh` for `camera`; `None` for a triangle that cannot be seen
 /// (behind the camera, off screen, or seen exactly edge-on).
 pub fn setup_triangles(mesh: &Mesh, camera: &Camera) -> Vec<Option<RasterTriangle>> {
     use rayon::prelude::*;
-    let rays = camera.ray_generator();
+    let projector = Projector::new(camera);
     mesh.triangles
         .par_iter()
-        .map(|tri| setup_triangle(mesh, camera, &rays, tri))
+        .map(|tri| setup_triangle(mesh, camera, &projector, tri))
         .collect()
 }
 
 fn setup_triangle(
     mesh: &Mesh,
     camera: &Camera,
-    rays: &RayGenerator,
+    projector: &Projector,
     tri: &[u32; 3],
 ) -> Option<RasterTriangle> {
+    let rays = &projector.rays;
     let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
     let (w_px, h_px) = (camera.width as f32, camera.height as f32);
     // Screen rectangle, the whole screen when the triangle crosses a pinhole's eye plane.
-    let projected: Vec<Option<(f32, f32)>> = [a, b, c]
-        .iter()
-        .map(|&p| project(camera, rays, p))
-        .collect();
+    let projected = [a, b, c].map(|p| projector.project(p));
     let (mut lo, mut hi) = (
         (f32::INFINITY, f32::INFINITY),
         (f32::NEG_INFINITY, f32::NEG_INFINITY),
@@ -303,9 +359,12 @@ impl VisibilityBuffer {
             };
             let (y0, y1) = (tri.y0.max(band_y0), tri.y1.min(band_y1));
             for y in y0..=y1 {
+                let Some((x0, x1)) = tri.row_span(y, offset) else {
+                    continue;
+                };
                 let row = ((y - band_y0) * self.width) as usize;
                 let sy = y as f32 + offset.1;
-                for x in tri.x0..=tri.x1 {
+                for x in x0..=x1 {
                     if let Some(hit) = tri.hit(x as f32 + offset.0, sy) {
                         let k = row + x as usize;
                         if hit.t < self.depth[k] {

@@ -5,9 +5,11 @@
 //! interpolated one, and when the viewer is on its back side the whole frame is flipped.
 
 use crate::bvh::Bvh;
+use crate::camera::Projection;
 use crate::mesh::{Mesh, orthogonal_tangent};
 use crate::output::LitSample;
-use crate::scene::Light;
+use crate::render::RenderOptions;
+use crate::scene::{Light, Scene};
 use brdfx_core::Brdf;
 use glam::Vec3;
 
@@ -52,6 +54,7 @@ pub struct Shader<'a> {
     bvh: Option<Bvh>,
     shadow_offset: f32,
     mode: ShadingMode,
+    record_first_light: bool,
 }
 
 /// The result of shading one sample.
@@ -63,17 +66,16 @@ pub struct Shaded {
 }
 
 impl<'a> Shader<'a> {
-    /// `eye` is the pinhole's position, or `None` with `towards_camera` for an orthographic
-    /// camera. Builds the shadow hierarchy only if some light casts shadows.
-    pub fn new(
-        mesh: &'a Mesh,
-        brdf: &'a dyn Brdf,
-        lights: &[Light],
-        shadows_by_default: bool,
-        eye: Option<Vec3>,
-        towards_camera: Vec3,
-        mode: ShadingMode,
-    ) -> Self {
+    /// The shading of `mesh` with `brdf` under the scene's lights, seen by its camera. Builds
+    /// the shadow hierarchy only if some light casts shadows; `options.aux` fills
+    /// [`Shaded::first_light`] (it costs a normalisation).
+    pub fn new(mesh: &'a Mesh, brdf: &'a dyn Brdf, scene: &Scene, options: RenderOptions) -> Self {
+        let camera = &scene.camera;
+        let eye =
+            matches!(camera.projection, Projection::Perspective { .. }).then_some(camera.position);
+        let towards_camera = -camera.basis().forward;
+        let (mode, record_first_light) = (options.shading, options.aux);
+        let shadows_by_default = scene.output.shadows;
         let face_normals = mesh
             .triangles
             .iter()
@@ -82,7 +84,8 @@ impl<'a> Shader<'a> {
                 (b - a).cross(c - a).normalize_or_zero()
             })
             .collect();
-        let lights: Vec<PreparedLight> = lights
+        let lights: Vec<PreparedLight> = scene
+            .lights
             .iter()
             .map(|l| match *l {
                 Light::Point {
@@ -121,6 +124,7 @@ impl<'a> Shader<'a> {
             bvh: any_shadows.then(|| Bvh::build(mesh)),
             shadow_offset: SHADOW_OFFSET * size,
             mode,
+            record_first_light,
         }
     }
 
@@ -199,7 +203,7 @@ impl<'a> Shader<'a> {
             }
             let f = self.brdf.f(to_local(towards), v_local);
             radiance += f * irradiance * cos_l;
-            if k == 0 {
+            if k == 0 && self.record_first_light {
                 first_light = Some(LitSample {
                     n_dot_h: (towards + view).normalize_or_zero().dot(n),
                     n_dot_l: cos_l,

@@ -144,17 +144,7 @@ pub fn render_mesh(
     let camera = &scene.camera;
     let (width, height) = (camera.width, camera.height);
     let spp = scene.samples_per_pixel.max(1);
-    let generator = camera.ray_generator();
-    let eye = generator.is_perspective().then_some(camera.position);
-    let shader = Shader::new(
-        mesh,
-        brdf,
-        &scene.lights,
-        scene.output.shadows,
-        eye,
-        -camera.basis().forward,
-        options.shading,
-    );
+    let shader = Shader::new(mesh, brdf, scene, options);
     let setups = setup_triangles(mesh, camera);
     let lists = bin_into_bands(&setups, height, BAND_HEIGHT);
 
@@ -198,23 +188,30 @@ pub fn render_mesh(
                 for (s, &offset) in offsets.iter().enumerate() {
                     vis.reset(width, rows);
                     vis.rasterise(&setups, list, y0, offset);
-                    for (k, &triangle) in vis.triangle.iter().enumerate() {
-                        if triangle == VisibilityBuffer::NONE {
-                            continue;
-                        }
-                        let x = (k % width as usize) as f32 + offset.0;
-                        let y = (y0 + (k / width as usize) as u32) as f32 + offset.1;
-                        let Some(hit) = setups[triangle as usize].and_then(|t| t.hit(x, y)) else {
-                            continue;
-                        };
-                        let shaded = shader.shade(triangle, hit.u, hit.v);
-                        for (sum, value) in pixels[k].iter_mut().zip(shaded.radiance.to_array()) {
-                            *sum += value;
-                        }
-                        if let Some((coverage, first)) = aux.as_mut() {
-                            coverage[k] += weight;
-                            if s == 0 {
-                                first[k] = shaded.first_light;
+                    let w = width as usize;
+                    for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
+                        let y = (y0 + row as u32) as f32 + offset.1;
+                        for (col, &triangle) in ids.iter().enumerate() {
+                            if triangle == VisibilityBuffer::NONE {
+                                continue;
+                            }
+                            let x = col as f32 + offset.0;
+                            let Some(hit) =
+                                setups[triangle as usize].as_ref().and_then(|t| t.hit(x, y))
+                            else {
+                                continue;
+                            };
+                            let shaded = shader.shade(triangle, hit.u, hit.v);
+                            let k = row * w + col;
+                            for (sum, value) in pixels[k].iter_mut().zip(shaded.radiance.to_array())
+                            {
+                                *sum += value;
+                            }
+                            if let Some((coverage, first)) = aux.as_mut() {
+                                coverage[k] += weight;
+                                if s == 0 {
+                                    first[k] = shaded.first_light;
+                                }
                             }
                         }
                     }
