@@ -58,16 +58,22 @@ fn cosine_power_64_of_x(x: f32) -> f32 {
     return t32 * t32;
 }
 
-// The member f_a of the family with a = 2^(member + 1) (member 0..5 = a 2..64).
+// The member f_a of the family with a = 2^(member + 1) (member 0..5 = a 2..64). An if-chain
+// rather than a switch: naga's GLSL round trip turns returning switch cases into fall-through
+// cases that its WGSL back end cannot write.
 fn cosine_power_member_of_x(member: u32, x: f32) -> f32 {
-    switch member {
-        case 0u: { return cosine_power_2_of_x(x); }
-        case 1u: { return cosine_power_4_of_x(x); }
-        case 2u: { return cosine_power_8_of_x(x); }
-        case 3u: { return cosine_power_16_of_x(x); }
-        case 4u: { return cosine_power_32_of_x(x); }
-        default: { return cosine_power_64_of_x(x); }
+    if (member == 0u) {
+        return cosine_power_2_of_x(x);
+    } else if (member == 1u) {
+        return cosine_power_4_of_x(x);
+    } else if (member == 2u) {
+        return cosine_power_8_of_x(x);
+    } else if (member == 3u) {
+        return cosine_power_16_of_x(x);
+    } else if (member == 4u) {
+        return cosine_power_32_of_x(x);
     }
+    return cosine_power_64_of_x(x);
 }
 
 // f_4(c) for shininess n.

@@ -416,6 +416,54 @@ impl BrdfFile {
         Ok(module)
     }
 
+    /// This file's BRDF as WGSL for other pipelines (the renderer): naga's translation of the
+    /// compiled GLSL without its entry point, every function, constant and global renamed
+    /// `user_*` (so they cannot clash with the shader library), the parameter uniform moved to
+    /// `@group(group) @binding(binding)` (the evaluator's storage buffers to group 3, unused),
+    /// and a guarded `fn NAME(L: vec3<f32>, V: vec3<f32>) -> vec3<f32>` calling `BRDF(L, V, N,
+    /// X, Y)` in the local frame (see [`crate::shaders::guarded_brdf`]). Needs the library
+    /// prelude in the same module.
+    pub fn wgsl_function(&self, name: &str, group: u32, binding: u32) -> Result<String> {
+        let mut module = self.compile()?;
+        module.entry_points.clear();
+        let rename = |old: &mut Option<String>, fallback: &str| {
+            *old = Some(format!("user_{}", old.as_deref().unwrap_or(fallback)));
+        };
+        for (_, function) in module.functions.iter_mut() {
+            rename(&mut function.name, "function");
+        }
+        for (_, constant) in module.constants.iter_mut() {
+            rename(&mut constant.name, "constant");
+        }
+        for (_, global) in module.global_variables.iter_mut() {
+            rename(&mut global.name, "global");
+            if let Some(resource) = global.binding.as_mut() {
+                *resource = if resource.binding == 0 {
+                    naga::ResourceBinding { group, binding }
+                } else {
+                    naga::ResourceBinding {
+                        group: 3,
+                        binding: resource.binding,
+                    }
+                };
+            }
+        }
+        let source = self.wrapped_glsl();
+        let info = crate::shaders::validate(self.id, &module, &source)?;
+        let wgsl =
+            naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+                .map_err(|e| GpuError::Shader {
+                    what: format!("{} (WGSL back end)", self.path),
+                    message: e.to_string(),
+                })?;
+        let call = "user_BRDF(l.xyz, v.xyz, vec3<f32>(0.0, 0.0, 1.0), vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0))";
+        Ok(format!(
+            "// From {} (GLSL translated by naga).\n{wgsl}\n{}",
+            self.path,
+            crate::shaders::guarded_brdf(name, "", call)
+        ))
+    }
+
     /// The evaluation kernel of this file.
     pub fn kernel(&self, ctx: &GpuContext) -> Result<EvalKernel> {
         self.compile()?;

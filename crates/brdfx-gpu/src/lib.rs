@@ -27,4 +27,4 @@ pub mod evaluator;
 pub use brdf_file::{BrdfFile, export_brdf};
 pub use context::GpuContext;
 pub use evaluator::{EvalKernel, evaluate_builtin};
-pub use renderer::render_gpu;
+pub use renderer::{RenderMaterial, render_gpu, render_gpu_with};

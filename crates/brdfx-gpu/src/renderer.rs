@@ -14,11 +14,16 @@
 //! shaded, as on the CPU); sample `s` of a pixel is placed at the CPU renderer's R2 offset by
 //! jittering the projection, and samples are averaged. Not supported: shadows (the CPU renderer
 //! traces them through a BVH) — a scene with a shadowing light is refused.
+//!
+//! A `.brdf` file renders like a built-in model ([`RenderMaterial::File`]): its GLSL is
+//! compiled by naga, translated to WGSL and called in the same fragment shader.
 
+use crate::brdf_file::BrdfFile;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
-use crate::shaders::{function_name, pack_params, shader_source};
+use crate::shaders::{function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
+use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_render::render::sample_offset;
 use brdfx_render::{Frame, Light, Mesh, Scene};
 use wgpu::util::DeviceExt;
@@ -26,14 +31,58 @@ use wgpu::util::DeviceExt;
 const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// The WGSL of the renderer for the built-in model `model_id`.
-pub fn renderer_source(model_id: &str) -> Result<String> {
-    let brdf = function_name(model_id);
-    Ok(format!(
-        "{}\n{}",
-        shader_source(model_id)?,
-        RENDER_WGSL.replace("BRDF_FUNCTION", &brdf)
-    ))
+/// What the renderer shades with: a built-in model or a `.brdf` file, with its values.
+#[derive(Clone, Copy, Debug)]
+pub enum RenderMaterial<'a> {
+    Builtin(&'static ModelInfo, &'a ParamValues),
+    File(&'a BrdfFile, &'a ParamValues),
+}
+
+impl RenderMaterial<'_> {
+    fn label(&self) -> &str {
+        match self {
+            RenderMaterial::Builtin(info, _) => info.id,
+            RenderMaterial::File(file, _) => file.id(),
+        }
+    }
+
+    /// WGSL defining the material uniform at `@group(0) @binding(1)` and
+    /// `fn shade_brdf(L, V) -> vec3<f32>`, after the library prelude.
+    fn shading_wgsl(&self) -> Result<String> {
+        match self {
+            RenderMaterial::Builtin(info, _) => {
+                let source = shader_source(info.id)?;
+                let brdf = function_name(info.id);
+                Ok(format!(
+                    "{source}\n@group(0) @binding(1) var<uniform> material: ParamBlock;\n\
+                     fn shade_brdf(L: vec3<f32>, V: vec3<f32>) -> vec3<f32> {{\n\
+                     \x20   return {brdf}(L, V, material);\n\
+                     }}\n"
+                ))
+            }
+            RenderMaterial::File(file, _) => Ok(format!(
+                "{}\n{}",
+                library_prelude(),
+                file.wgsl_function("shade_brdf", 0, 1)?
+            )),
+        }
+    }
+
+    /// The bytes of the material uniform.
+    fn uniform_bytes(&self) -> Result<Vec<u8>> {
+        match self {
+            RenderMaterial::Builtin(info, values) => {
+                info.instantiate(values)?;
+                Ok(bytemuck::cast_slice(&pack_params(values)?).to_vec())
+            }
+            RenderMaterial::File(file, values) => file.uniform_bytes(values),
+        }
+    }
+}
+
+/// The WGSL of the renderer for a material.
+pub fn renderer_source(material: &RenderMaterial<'_>) -> Result<String> {
+    Ok(format!("{}\n{RENDER_WGSL}", material.shading_wgsl()?))
 }
 
 const RENDER_WGSL: &str = "
@@ -55,7 +104,6 @@ struct GpuLight {
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
-@group(0) @binding(1) var<uniform> material: ParamBlock;
 @group(0) @binding(2) var<storage, read> lights: array<GpuLight>;
 
 struct VertexIn {
@@ -152,7 +200,7 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
             continue;
         }
         let l_local = vec3<f32>(dot3(towards, t), dot3(towards, b), dot3(towards, n));
-        let f = BRDF_FUNCTION(l_local, v_local, material);
+        let f = shade_brdf(l_local, v_local);
         radiance += f * irradiance * cos_l;
     }
     return vec4<f32>(radiance, 1.0);
@@ -227,9 +275,19 @@ fn depth_range(scene: &Scene, mesh: &Mesh) -> (f32, f32) {
     (near, far)
 }
 
-/// Renders `scene` on the GPU (built-in models; see the module documentation for what is not
-/// supported).
+/// Renders `scene` (with its material) on the GPU; see the module documentation for what is
+/// not supported.
 pub fn render_gpu(ctx: &GpuContext, scene: &Scene) -> Result<Frame> {
+    let material = RenderMaterial::Builtin(scene.material.model(), scene.material.values());
+    render_gpu_with(ctx, scene, &material)
+}
+
+/// Renders `scene` on the GPU with `material` in place of the scene's (e.g. a `.brdf` file).
+pub fn render_gpu_with(
+    ctx: &GpuContext,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+) -> Result<Frame> {
     scene
         .validate()
         .map_err(|e| GpuError::Render(e.to_string()))?;
@@ -237,14 +295,13 @@ pub fn render_gpu(ctx: &GpuContext, scene: &Scene) -> Result<Frame> {
         .object
         .build_mesh()
         .map_err(|e| GpuError::Render(e.to_string()))?;
-    let model = scene.material.model();
-    let values = scene.material.values();
-    model.instantiate(values)?;
+    let label = material.label();
+    let material_bytes = material.uniform_bytes()?;
     let lights = light_data(scene)?;
     let camera = &scene.camera;
     let (width, height) = (camera.width, camera.height);
-    let source = renderer_source(model.id)?;
-    crate::shaders::parse_wgsl(model.id, &source)?;
+    let source = renderer_source(material)?;
+    crate::shaders::parse_wgsl(label, &source)?;
     let device = &ctx.device;
 
     let vertices = vertex_data(&mesh);
@@ -257,7 +314,7 @@ pub fn render_gpu(ctx: &GpuContext, scene: &Scene) -> Result<Frame> {
     });
     let material = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("brdfx material"),
-        contents: bytemuck::cast_slice(&pack_params(values)?),
+        contents: &material_bytes,
         usage: wgpu::BufferUsages::UNIFORM,
     });
     let light_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -274,7 +331,7 @@ pub fn render_gpu(ctx: &GpuContext, scene: &Scene) -> Result<Frame> {
 
     let pipeline = ctx.validated("render pipeline", || {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(model.id),
+            label: Some(label),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
         let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3];

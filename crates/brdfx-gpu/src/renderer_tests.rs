@@ -67,3 +67,45 @@ fn shadows_and_several_samples() {
     let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
     assert!(mean < 0.5 && p999 < 2, "mean {mean}, p99.9 {p999}");
 }
+
+#[test]
+fn brdf_files_render_like_built_in_models() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let mut scene = Scene::default_teapot();
+    scene.camera.width = 256;
+    scene.camera.height = 256;
+    // blinn_phong.brdf with its normalisation off is `blinn` with the file's colours.
+    let file = BrdfFile::load(format!(
+        "{}/testdata/blinn_phong.brdf",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    scene.set_model("blinn").unwrap();
+    scene.material.set_param("diffuse", "0.1,0.2,0.3").unwrap();
+    scene.material.set_param("specular", "1").unwrap();
+    let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+    let gpu = render_gpu_with(ctx, &scene, &RenderMaterial::File(&file, &file.defaults())).unwrap();
+    let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
+    assert!(
+        mean < 0.5 && p999 < 2,
+        "blinn_phong.brdf: mean {mean}, p99.9 {p999}"
+    );
+    // An exported model renders as the model itself.
+    scene.set_model("ward_aniso").unwrap();
+    let text = crate::brdf_file::export_brdf("ward_aniso", scene.material.values()).unwrap();
+    let exported = BrdfFile::parse("ward_aniso.brdf", &text).unwrap();
+    let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+    let gpu = render_gpu_with(
+        ctx,
+        &scene,
+        &RenderMaterial::File(&exported, &exported.defaults()),
+    )
+    .unwrap();
+    let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
+    assert!(
+        mean < 0.5 && p999 < 2,
+        "ward_aniso.brdf: mean {mean}, p99.9 {p999}"
+    );
+}

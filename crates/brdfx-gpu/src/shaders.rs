@@ -209,24 +209,36 @@ pub fn library_prelude() -> String {
     .join("\n")
 }
 
-/// The public `brdf_<id>` wrapper around `brdf_<id>_local` (the guards of `Brdf::f`).
-fn public_wrapper(model_id: &str) -> String {
-    let name = function_name(model_id);
+/// A WGSL function `fn NAME(L: vec3<f32>, V: vec3<f32>EXTRA) -> vec3<f32>` with the guards of
+/// `Brdf::f` around `call`, an expression of the normalised `l.xyz`, `v.xyz` strictly above
+/// the horizon: zero/non-finite input and directions at or below the horizon give zero,
+/// non-finite values give zero, negative values are clamped.
+pub fn guarded_brdf(name: &str, extra_params: &str, call: &str) -> String {
     format!(
-        "// f(L, V) of `{model_id}` for any input (brdfx-core `Brdf::f`): normalised directions,\n\
-         // zero at or below the horizon and for zero or non-finite input, never NaN or negative.\n\
-         fn {name}(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32> {{\n\
+        "// f(L, V) for any input (brdfx-core `Brdf::f`): normalised directions, zero at or below\n\
+         // the horizon and for zero or non-finite input, never NaN or negative.\n\
+         fn {name}(L: vec3<f32>, V: vec3<f32>{extra_params}) -> vec3<f32> {{\n\
          \x20   let l = try_normalize(L);\n\
          \x20   let v = try_normalize(V);\n\
          \x20   if (l.w == 0.0 || v.w == 0.0 || l.z <= 0.0 || v.z <= 0.0) {{\n\
          \x20       return vec3<f32>(0.0);\n\
          \x20   }}\n\
-         \x20   let value = {name}_local(l.xyz, v.xyz, p);\n\
+         \x20   let value = {call};\n\
          \x20   if (!is_finite_vec3(value)) {{\n\
          \x20       return vec3<f32>(0.0);\n\
          \x20   }}\n\
          \x20   return max(value, vec3<f32>(0.0));\n\
          }}\n"
+    )
+}
+
+/// The public `brdf_<id>` of a model: its `brdf_<id>_local` behind [`guarded_brdf`].
+fn public_wrapper(model_id: &str) -> String {
+    let name = function_name(model_id);
+    guarded_brdf(
+        &name,
+        ", p: ParamBlock",
+        &format!("{name}_local(l.xyz, v.xyz, p)"),
     )
 }
 
