@@ -1,30 +1,41 @@
 //! # brdfx-gpu
 //!
-//! The GPU path of brdfx: one WGSL shader library for every built-in model ([`shaders`]),
-//! its translation to GLSL, HLSL and MSL with naga ([`export`]), a wgpu compute evaluator
-//! ([`evaluator`]) that is checked against the CPU models, Disney BRDF Explorer `.brdf` files
-//! ([`brdf_file`]), instruction counts of the lobes in SPIR-V ([`spirv_cost`]) and GPU
-//! throughput measurements ([`bench`]).
+//! The GPU path of brdfx, on wgpu 30 and naga 30:
+//!
+//! * [`shaders`]: one WGSL shader library for every built-in model, with the parameter block
+//!   layout ([`shader_source`]);
+//! * [`export`]: the library translated by naga's back ends to WGSL, GLSL, HLSL and MSL, with
+//!   round trips through naga's WGSL and GLSL front ends ([`shader_export`]);
+//! * [`context`], [`evaluator`]: a compute pass evaluating any model with any parameters over
+//!   a batch of `(L, V)` pairs, tested against the CPU models ([`evaluate_builtin`]);
+//! * [`brdf_file`]: Disney BRDF Explorer `.brdf` files read, compiled by naga and run like a
+//!   built-in model, and built-in models written as `.brdf` files ([`export_brdf`]);
+//! * [`spirv_cost`], [`bench`](mod@bench): the lobes' instruction counts in SPIR-V and their throughput on
+//!   the adapter found ([`bench::bench_lobes`]);
+//! * [`renderer`]: the CPU renderer's scenes drawn with a render pipeline ([`render_gpu`]).
 //!
 //! Conventions are brdfx-core's: local frame with the normal `+Z`, tangent `+X`, bitangent
 //! `+Y`; `L` and `V` point away from the surface; `f` is in sr⁻¹ without the cosine factor.
+//!
+//! GPU tests run when an adapter exists (Mesa's lavapipe is enough) and skip with a message
+//! otherwise, unless [`context::REQUIRE_GPU_ENV`] is set, which turns a missing adapter into a
+//! failure.
 
 pub mod bench;
 pub mod brdf_file;
+pub mod context;
+pub mod direction_pairs;
 pub mod error;
+pub mod evaluator;
 pub mod export;
 pub mod renderer;
 pub mod shaders;
 pub mod spirv_cost;
 
-pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
-pub use export::{Lang, shader_export};
-pub use shaders::shader_source;
-pub mod context;
-pub mod direction_pairs;
-pub mod evaluator;
-
 pub use brdf_file::{BrdfFile, export_brdf};
 pub use context::GpuContext;
+pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use evaluator::{EvalKernel, evaluate_builtin};
+pub use export::{Lang, shader_export};
 pub use renderer::{RenderMaterial, render_gpu, render_gpu_with};
+pub use shaders::shader_source;
