@@ -15,7 +15,7 @@
 
 use crate::camera::{Camera, RayGenerator};
 use crate::mesh::Mesh;
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec3, Vec4};
 
 /// Coverage slack in barycentric units.
 pub const EDGE_SLACK: f32 = 2e-5;
@@ -63,6 +63,51 @@ pub struct RasterTriangle {
     w: Affine2,
     /// `s·T`, so `t = T/w`.
     t: Affine2,
+    /// The inside conditions as bounds on the column, for [`RasterTriangle::row_span`].
+    bounds: [ColumnBound; 4],
+}
+
+/// One inside condition `g(x, y) = base(y) + slope·x ≥ 0` solved for `x` along a row:
+/// `x ≥ −base/slope` for a positive slope, `x ≤ −base/slope` for a negative one, all or
+/// nothing for a zero slope.
+#[derive(Clone, Copy, Debug)]
+struct ColumnBound {
+    c: f32,
+    dy: f32,
+    /// `−1/slope`, or 0 for a zero slope.
+    neg_inv_slope: f32,
+    side: BoundSide,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum BoundSide {
+    Lower,
+    Upper,
+    Constant,
+}
+
+impl ColumnBound {
+    /// `e + slack·w ≥ 0`.
+    fn new(e: Affine2, w: Affine2, slack: f32) -> Self {
+        let slope = e.dx + slack * w.dx;
+        let side = if slope > 0.0 {
+            BoundSide::Lower
+        } else if slope < 0.0 {
+            BoundSide::Upper
+        } else {
+            BoundSide::Constant
+        };
+        Self {
+            c: e.c + slack * w.c,
+            dy: e.dy + slack * w.dy,
+            neg_inv_slope: if side == BoundSide::Constant {
+                0.0
+            } else {
+                -1.0 / slope
+            },
+            side,
+        }
+    }
 }
 
 /// Where a ray meets a triangle: `P = (1 − u − v)·A + u·B + v·C`, at ray parameter `t` (the
@@ -77,36 +122,81 @@ pub struct Hit {
 impl RasterTriangle {
     /// The pixel columns of row `y` whose sample points, at `y + offset.1` and
     /// `x + offset.0`, may be covered: the solution of the four affine inside conditions along
-    /// the row, widened by a pixel against rounding (the caller still tests each pixel).
+    /// the row, widened against rounding (the caller still tests each pixel).
     #[inline]
     pub fn row_span(&self, y: u32, offset: (f32, f32)) -> Option<(u32, u32)> {
         let yy = y as f32 + offset.1 - self.oy;
         let (mut lo, mut hi) = (f32::NEG_INFINITY, f32::INFINITY);
-        let w = self.w;
-        for (e, slack) in [
-            (self.e0, EDGE_SLACK),
-            (self.e1, EDGE_SLACK),
-            (self.e2, EDGE_SLACK),
-            (w, 0.0),
-        ] {
-            // e(x) + slack·w(x) ≥ 0 along the row.
-            let base = e.c + e.dy * yy + slack * (w.c + w.dy * yy);
-            let slope = e.dx + slack * w.dx;
-            if slope > 0.0 {
-                lo = lo.max(-base / slope);
-            } else if slope < 0.0 {
-                hi = hi.min(-base / slope);
-            } else if base < 0.0 {
-                return None;
+        for bound in &self.bounds {
+            let base = bound.c + bound.dy * yy;
+            match bound.side {
+                BoundSide::Lower => lo = lo.max(base * bound.neg_inv_slope),
+                BoundSide::Upper => hi = hi.min(base * bound.neg_inv_slope),
+                BoundSide::Constant if base < 0.0 => return None,
+                BoundSide::Constant => {}
             }
         }
         // Columns x with x + offset.0 − ox in [lo, hi].
         let shift = self.ox - offset.0;
-        let first = (lo + shift).floor() - 1.0;
-        let last = (hi + shift).ceil() + 1.0;
-        let first = first.max(self.x0 as f32);
-        let last = last.min(self.x1 as f32);
+        // Widened by two pixels, so truncation can stand in for floor and ceil (which are
+        // library calls on baseline x86-64).
+        let first = (lo + shift - 2.0).max(self.x0 as f32);
+        let last = (hi + shift + 2.0).min(self.x1 as f32);
         (first <= last).then_some((first as u32, last as u32))
+    }
+
+    /// The barycentrics `(u, v)` of the ray through `(x, y)`, without the coverage test (for
+    /// shading a sample the visibility pass found covered).
+    #[inline(always)]
+    pub fn barycentrics(&self, x: f32, y: f32) -> (f32, f32) {
+        let (x, y) = (x - self.ox, y - self.oy);
+        let inv_w = 1.0 / self.w.at(x, y);
+        (self.e0.at(x, y) * inv_w, self.e1.at(x, y) * inv_w)
+    }
+
+    /// Depth-tests row `y`, columns `columns` (from [`RasterTriangle::row_span`]), against
+    /// the row's `depth` and `ids` slices (indexed by column), writing `index` where this
+    /// triangle is nearer. The inside conditions `e + slack·w ≥ 0` (which also imply `w > 0`)
+    /// are stepped along the row as one four-lane vector; a sample with `w = 0` gets an
+    /// infinite depth and never wins.
+    #[inline]
+    pub fn rasterise_row(
+        &self,
+        index: u32,
+        y: u32,
+        columns: (u32, u32),
+        offset: (f32, f32),
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        let (x0, x1) = columns;
+        let yy = y as f32 + offset.1 - self.oy;
+        let xx = x0 as f32 + offset.0 - self.ox;
+        let w = self.w;
+        let slackened = |e: Affine2| {
+            (
+                e.at(xx, yy) + EDGE_SLACK * w.at(xx, yy),
+                e.dx + EDGE_SLACK * w.dx,
+            )
+        };
+        let ((g0, s0), (g1, s1), (g2, s2)) =
+            (slackened(self.e0), slackened(self.e1), slackened(self.e2));
+        let mut g = Vec4::new(g0, g1, g2, w.at(xx, yy));
+        let step = Vec4::new(s0, s1, s2, w.dx);
+        let mut t = self.t.at(xx, yy);
+        let x0 = x0 as usize;
+        let x1 = x1 as usize;
+        for (d, id) in depth[x0..=x1].iter_mut().zip(&mut ids[x0..=x1]) {
+            if g.cmpge(Vec4::ZERO).all() {
+                let z = t / g.w;
+                if z > 0.0 && z < *d {
+                    *d = z;
+                    *id = index;
+                }
+            }
+            g += step;
+            t += self.t.dx;
+        }
     }
 
     /// Coverage and depth at pixel coordinates `(x, y)`: the hit if the sample is inside and in
@@ -120,11 +210,12 @@ impl RasterTriangle {
         let e1 = self.e1.at(x, y);
         let e2 = self.e2.at(x, y);
         if w > 0.0 && e0 >= slack && e1 >= slack && e2 >= slack {
-            let t = self.t.at(x, y) / w;
+            let inv_w = 1.0 / w;
+            let t = self.t.at(x, y) * inv_w;
             if t > 0.0 {
                 return Some(Hit {
-                    u: e0 / w,
-                    v: e1 / w,
+                    u: e0 * inv_w,
+                    v: e1 * inv_w,
                     t,
                 });
             }
@@ -288,6 +379,12 @@ fn setup_triangle(
         e2: e2f,
         w: wf,
         t: tf,
+        bounds: [
+            ColumnBound::new(e0f, wf, EDGE_SLACK),
+            ColumnBound::new(e1f, wf, EDGE_SLACK),
+            ColumnBound::new(e2f, wf, EDGE_SLACK),
+            ColumnBound::new(wf, wf, 0.0),
+        ],
     })
 }
 
@@ -359,20 +456,19 @@ impl VisibilityBuffer {
             };
             let (y0, y1) = (tri.y0.max(band_y0), tri.y1.min(band_y1));
             for y in y0..=y1 {
-                let Some((x0, x1)) = tri.row_span(y, offset) else {
+                let Some(columns) = tri.row_span(y, offset) else {
                     continue;
                 };
                 let row = ((y - band_y0) * self.width) as usize;
-                let sy = y as f32 + offset.1;
-                for x in x0..=x1 {
-                    if let Some(hit) = tri.hit(x as f32 + offset.0, sy) {
-                        let k = row + x as usize;
-                        if hit.t < self.depth[k] {
-                            self.depth[k] = hit.t;
-                            self.triangle[k] = index;
-                        }
-                    }
-                }
+                let end = row + self.width as usize;
+                tri.rasterise_row(
+                    index,
+                    y,
+                    columns,
+                    offset,
+                    &mut self.depth[row..end],
+                    &mut self.triangle[row..end],
+                );
             }
         }
     }

@@ -16,6 +16,20 @@ use glam::Vec3;
 /// Shadow rays start this far (relative to the scene's size) off the surface.
 const SHADOW_OFFSET: f32 = 1e-4;
 
+/// `f(L, V)` for unit `l`, `v` with `l.z > 0` and `v.z > 0`, which the shading loop guarantees
+/// (its frame is orthonormal and it skips directions at or below the horizon): the model's
+/// `eval_local` without [`Brdf::f`]'s renormalisation, with the same guard against NaN and
+/// negative values.
+#[inline]
+fn eval_above_horizon(brdf: &dyn Brdf, l: Vec3, v: Vec3) -> Vec3 {
+    let value = brdf.eval_local(l, v);
+    if value.is_finite() {
+        value.max(Vec3::ZERO)
+    } else {
+        Vec3::ZERO
+    }
+}
+
 /// What the renderer computes at a visible sample.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ShadingMode {
@@ -181,7 +195,13 @@ impl<'a> Shader<'a> {
                         continue;
                     }
                     let dist = d2.sqrt();
-                    (d / dist, intensity / d2, shadows, dist)
+                    let inv_dist = 1.0 / dist;
+                    (
+                        d * inv_dist,
+                        intensity * (inv_dist * inv_dist),
+                        shadows,
+                        dist,
+                    )
                 }
                 PreparedLight::Directional {
                     towards,
@@ -201,7 +221,7 @@ impl<'a> Shader<'a> {
                     continue;
                 }
             }
-            let f = self.brdf.f(to_local(towards), v_local);
+            let f = eval_above_horizon(self.brdf, to_local(towards), v_local);
             radiance += f * irradiance * cos_l;
             if k == 0 && self.record_first_light {
                 first_light = Some(LitSample {
@@ -214,6 +234,30 @@ impl<'a> Shader<'a> {
         Shaded {
             radiance,
             first_light,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use brdfx_core::geometry::direction_from_spherical;
+    use brdfx_core::models::REGISTRY;
+
+    #[test]
+    fn fast_evaluation_matches_the_checked_one() {
+        for model in REGISTRY {
+            let brdf = model.default_model();
+            for i in 0..40 {
+                let l = direction_from_spherical(0.02 + 0.038 * i as f32, 0.4 * i as f32);
+                let v = direction_from_spherical(1.5 - 0.037 * i as f32, -0.3 * i as f32);
+                let (fast, checked) = (eval_above_horizon(brdf.as_ref(), l, v), brdf.f(l, v));
+                assert!(
+                    (fast - checked).abs().max_element() <= 1e-5 * checked.max_element().max(1.0),
+                    "{}: {fast} vs {checked}",
+                    model.id
+                );
+            }
         }
     }
 }

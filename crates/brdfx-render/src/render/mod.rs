@@ -196,12 +196,11 @@ pub fn render_mesh(
                                 continue;
                             }
                             let x = col as f32 + offset.0;
-                            let Some(hit) =
-                                setups[triangle as usize].as_ref().and_then(|t| t.hit(x, y))
-                            else {
+                            let Some(setup) = &setups[triangle as usize] else {
                                 continue;
                             };
-                            let shaded = shader.shade(triangle, hit.u, hit.v);
+                            let (u, v) = setup.barycentrics(x, y);
+                            let shaded = shader.shade(triangle, u, v);
                             let k = row * w + col;
                             for (sum, value) in pixels[k].iter_mut().zip(shaded.radiance.to_array())
                             {
