@@ -212,3 +212,60 @@ fn export_keeps_non_default_values_and_refuses_bad_ones() {
     assert!(export_brdf("fab", &bad).is_err());
     assert!(export_brdf("nope", &values).is_err());
 }
+
+/// The Explorer's wrapping (reference §2.5) of a file: `#version 410`, uniforms grouped
+/// floats, bools, colours, the shader block, and a `main` for `stage` calling `BRDF`.
+fn explorer_like_glsl(file: &BrdfFile, stage: &str) -> String {
+    let mut uniforms = String::new();
+    for p in file.block_order() {
+        let kind = match p {
+            BrdfParam::Float { .. } => "float",
+            BrdfParam::Bool { .. } => "bool",
+            BrdfParam::Colour { .. } => "vec3",
+        };
+        uniforms.push_str(&format!("uniform {kind} {};\n", p.name()));
+    }
+    let call = "BRDF(normalize(vec3(1.0, 0.0, 1.0)), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))";
+    let main = if stage == "frag" {
+        format!("out vec4 colour;\nvoid main() {{ colour = vec4({call}, 1.0); }}\n")
+    } else {
+        format!("void main() {{ gl_Position = vec4({call}, 1.0); }}\n")
+    };
+    format!("#version 410\n{uniforms}{}\n{main}", file.shader)
+}
+
+/// Disney's tool itself needs OpenGL; the closest check here is Khronos' reference compiler on
+/// the Explorer's GLSL 4.10 wrapping, in both stages the Explorer splices BRDFs into. Runs
+/// where `glslangValidator` is installed (Debian: glslang-tools) and says so where it is not.
+#[test]
+fn exported_files_compile_as_glsl_410_with_glslang() {
+    let available = std::process::Command::new("glslangValidator")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !available {
+        eprintln!("skipping: glslangValidator is not installed");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("brdfx-glslang-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for info in REGISTRY {
+        let text = export_brdf(info.id, &info.defaults()).unwrap();
+        let file = BrdfFile::parse(&format!("{}.brdf", info.id), &text).unwrap();
+        for stage in ["vert", "frag"] {
+            let path = dir.join(format!("{}.{stage}", info.id));
+            std::fs::write(&path, explorer_like_glsl(&file, stage)).unwrap();
+            let out = std::process::Command::new("glslangValidator")
+                .arg(&path)
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{} ({stage}): {}",
+                info.id,
+                String::from_utf8_lossy(&out.stdout)
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
