@@ -251,8 +251,8 @@ fn f416_join_matches_either_side() {
             for scale in [0.9f32, 0.99, 1.01, 1.1] {
                 let c = 1.0 - lobe.x_merge * scale / n;
                 let gamma = c.clamp(-1.0, 1.0).acos();
-                // L and V symmetric about the normal in the XZ plane: N·H = cos γ... with H = Z
-                // rotated by γ about Y, L and V mirror about H at 0.3 rad.
+                // H is the normal tilted by γ towards +X; L and V lie 0.3 rad either side of
+                // H along ±Y, so their half vector is H and N·H = cos γ.
                 let h = Vec3::new(gamma.sin(), 0.0, gamma.cos());
                 let t = Vec3::new(0.0, 1.0, 0.0);
                 let l = (h * 0.3f32.cos() + t * 0.3f32.sin()).normalize();
