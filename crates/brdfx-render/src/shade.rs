@@ -142,6 +142,29 @@ impl<'a> Shader<'a> {
         }
     }
 
+    /// Where a shadow ray leaves the flat triangle: the point lifted onto the smooth surface
+    /// the vertex normals describe (J. Hanika, "Hacking the shadow terminator", Ray Tracing
+    /// Gems II, 2021): the barycentric blend of `p` projected onto each vertex's tangent
+    /// plane, kept only where it lies on the side the geometric normal `ng` faces. Without
+    /// it, coarse facets shadow themselves in steps near the terminator.
+    fn shadow_origin(&self, triangle: u32, weights: (f32, f32, f32), p: Vec3, ng: Vec3) -> Vec3 {
+        let m = self.mesh;
+        let corners = self.mesh.triangles[triangle as usize].map(|i| i as usize);
+        let lifted = [weights.0, weights.1, weights.2]
+            .iter()
+            .zip(corners)
+            .map(|(&weight, i)| {
+                let (q, n) = (m.positions[i], m.normals[i]);
+                weight * (p - n * (p - q).dot(n))
+            })
+            .fold(Vec3::ZERO, |a, b| a + b);
+        if (lifted - p).dot(ng) > 0.0 {
+            lifted
+        } else {
+            p
+        }
+    }
+
     /// Shades triangle `triangle` at barycentrics `(u, v)` (weights `1 − u − v`, `u`, `v` of its
     /// corners).
     #[inline]
@@ -215,7 +238,8 @@ impl<'a> Shader<'a> {
             }
             if shadows && let Some(bvh) = &self.bvh {
                 let side = if ng.dot(towards) >= 0.0 { ng } else { -ng };
-                let origin = p + side * self.shadow_offset;
+                let origin =
+                    self.shadow_origin(triangle, (w, u, v), p, ng) + side * self.shadow_offset;
                 let t_max = distance - 2.0 * self.shadow_offset;
                 if bvh.occluded(origin, towards, t_max) {
                     continue;

@@ -291,3 +291,60 @@ fn refuses_bad_sizes_with_a_message() {
     let err = render(&scene, &quiet).unwrap_err().to_string();
     assert!(err.contains("at most 16384"), "{err}");
 }
+
+/// An orthographic view of the Lambert sphere under a directional light against
+/// `L = (ρ/π) · E · max(0, N·L)`, with `N` from the analytic intersection.
+#[test]
+fn orthographic_lambert_sphere_under_a_directional_light() {
+    let (w, h) = (48u32, 40u32);
+    let ortho_height = 2.4f32;
+    let irradiance = 3.0f32;
+    let travels = Vec3::new(-1.0, -1.0, -1.0).normalize();
+    let mut scene = Scene::default_teapot();
+    scene.camera = Camera {
+        position: Vec3::new(0.0, 0.0, 5.0),
+        look_at: Vec3::ZERO,
+        up: Vec3::Y,
+        projection: Projection::Orthographic {
+            height: ortho_height,
+        },
+        width: w,
+        height: h,
+    };
+    scene.lights = vec![Light::Directional {
+        direction: travels,
+        irradiance: Vec3::splat(irradiance),
+        shadows: None,
+    }];
+    scene.object.mesh = MeshSource::Sphere;
+    scene.object.tessellation = 64;
+    scene.set_model("lambert").unwrap();
+    scene.set_param("diffuse", "0.5").unwrap();
+    let frame = render(&scene, &quiet).unwrap();
+    let peak = 0.5 / std::f32::consts::PI * irradiance;
+    let mut checked = 0;
+    for j in 0..h {
+        for i in 0..w {
+            let sx = (2.0 * (i as f32 + 0.5) / w as f32 - 1.0) * 0.5 * ortho_height * w as f32
+                / h as f32;
+            let sy = (1.0 - 2.0 * (j as f32 + 0.5) / h as f32) * 0.5 * ortho_height;
+            let r2 = sx * sx + sy * sy;
+            if r2 > 0.95 {
+                if r2 > 1.02 {
+                    assert_eq!(frame.pixel(i, j), [0.0; 3], "pixel {i},{j}");
+                }
+                continue;
+            }
+            let n = Vec3::new(sx, sy, (1.0 - r2).sqrt());
+            let expected = peak * n.dot(-travels).max(0.0);
+            let got = frame.pixel(i, j)[1];
+            let tolerance = 0.005 * expected.max(0.05 * peak);
+            assert!(
+                (got - expected).abs() <= tolerance,
+                "pixel {i},{j}: {got} vs {expected}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 500, "{checked}");
+}
