@@ -8,7 +8,7 @@
 use crate::render::{PreparedScene, RenderError, RenderOptions};
 use crate::scene::Scene;
 use crate::shade::ShadingMode;
-use brdfx_core::timing::median_seconds;
+use brdfx_core::timing::median;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -34,7 +34,8 @@ pub struct FrameTiming {
     pub min_ms: f64,
     /// `median_ms` over the first model's.
     pub ratio_to_first: f64,
-    /// Median frame time with shading replaced by a constant: the visibility cost, ms.
+    /// Median frame time of the same model with shading replaced by a constant: the cost of
+    /// setup, visibility and the frame buffer, ms.
     pub visibility_ms: f64,
     /// `median_ms − visibility_ms`: what the shading costs, ms.
     pub shading_ms: f64,
@@ -46,50 +47,64 @@ pub struct FrameTiming {
     pub threads: usize,
 }
 
-/// Times `models` on the `size × size` teapot, `repeats` frames each after one warm-up frame,
-/// all in this run. The visibility-only frame is timed once and shared (it does not depend on
-/// the model).
+/// Times `models` on the `size × size` teapot, all in this run: after one warm-up frame of
+/// each, `repeats` rounds in which every model renders once with its shading and once with the
+/// shading replaced by a constant, so slow spells of a busy machine hit all of them alike.
 pub fn bench_frames(
     size: u32,
     models: &[&str],
     repeats: usize,
 ) -> Result<Vec<FrameTiming>, RenderError> {
+    if models.is_empty() {
+        return Ok(Vec::new());
+    }
     let repeats = repeats.max(1);
     let quiet = |_: f32| {};
-    let mut timings: Vec<FrameTiming> = Vec::new();
-    let mut visibility = None;
-    for &model in models {
-        let scene = bench_scene(size, model)?;
-        let prepared = PreparedScene::new(&scene)?;
-        let visibility_ms = *visibility.get_or_insert_with(|| {
-            let constant = RenderOptions {
-                shading: ShadingMode::Constant,
-                aux: false,
-            };
-            1e3 * median_seconds(1, repeats, || {
-                std::hint::black_box(prepared.render(constant, &quiet));
-            })
-        });
-        let coverage = prepared.render(
-            RenderOptions {
-                shading: ShadingMode::Constant,
-                aux: true,
-            },
-            &quiet,
-        );
-        let shaded_pixels = coverage
-            .aux
-            .as_ref()
-            .map_or(0, |a| a.coverage.iter().filter(|&&c| c > 0.0).count());
-        let mut times = Vec::with_capacity(repeats);
-        std::hint::black_box(prepared.render(RenderOptions::default(), &quiet));
-        for _ in 0..repeats {
-            let start = Instant::now();
-            std::hint::black_box(prepared.render(RenderOptions::default(), &quiet));
-            times.push(1e3 * start.elapsed().as_secs_f64());
+    let constant = RenderOptions {
+        shading: ShadingMode::Constant,
+        aux: false,
+    };
+    let scenes = models
+        .iter()
+        .map(|m| bench_scene(size, m))
+        .collect::<Result<Vec<_>, _>>()?;
+    let prepared = scenes
+        .iter()
+        .map(PreparedScene::new)
+        .collect::<Result<Vec<_>, _>>()?;
+    let time = |p: &PreparedScene, options: RenderOptions| {
+        let start = Instant::now();
+        std::hint::black_box(p.render(options, &quiet));
+        1e3 * start.elapsed().as_secs_f64()
+    };
+    for p in &prepared {
+        time(p, RenderOptions::default());
+        time(p, constant);
+    }
+    let mut full = vec![Vec::with_capacity(repeats); models.len()];
+    let mut visibility = vec![Vec::with_capacity(repeats); models.len()];
+    for _ in 0..repeats {
+        for (i, p) in prepared.iter().enumerate() {
+            visibility[i].push(time(p, constant));
+            full[i].push(time(p, RenderOptions::default()));
         }
-        let min_ms = times.iter().copied().fold(f64::INFINITY, f64::min);
-        let median_ms = brdfx_core::timing::median(&mut times);
+    }
+    let coverage = prepared[0].render(
+        RenderOptions {
+            shading: ShadingMode::Constant,
+            aux: true,
+        },
+        &quiet,
+    );
+    let shaded_pixels = coverage
+        .aux
+        .as_ref()
+        .map_or(0, |a| a.coverage.iter().filter(|&&c| c > 0.0).count());
+    let mut timings: Vec<FrameTiming> = Vec::new();
+    for (i, model) in models.iter().enumerate() {
+        let min_ms = full[i].iter().copied().fold(f64::INFINITY, f64::min);
+        let median_ms = median(&mut full[i]);
+        let visibility_ms = median(&mut visibility[i]);
         let shading_ms = median_ms - visibility_ms;
         let first = timings.first().map_or(median_ms, |t| t.median_ms);
         timings.push(FrameTiming {
@@ -147,5 +162,6 @@ mod tests {
         assert!(t.iter().all(|t| t.median_ms > 0.0 && t.shaded_pixels > 0));
         assert!(timing_table(&t).contains("f416"));
         assert!(bench_frames(32, &["nope"], 1).is_err());
+        assert!(bench_frames(32, &[], 1).unwrap().is_empty());
     }
 }

@@ -12,8 +12,8 @@
 //! background is black.
 //!
 //! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
-//! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`] (the frame
-//! loop), [`output`] (frames and image files), [`fig9`] (the paper's Fig. 9), [`bench`] (frame
+//! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`](mod@render) (the frame
+//! loop), [`output`] (frames and image files), [`fig9`](mod@fig9) (the paper's Fig. 9), [`bench`](mod@bench) (frame
 //! timings), [`bitmap_font`] (figure labels).
 //!
 //! ```no_run

@@ -698,7 +698,7 @@ impl Scene {
         }
     }
 
-    /// Checks every value (the parsers and the overrides call it; [`crate::render`] too).
+    /// Checks every value (the parsers and the overrides call it; [`crate::render()`] too).
     pub fn validate(&self) -> Result<(), SceneError> {
         let c = &self.camera;
         check_image_size(c.width, c.height)?;
