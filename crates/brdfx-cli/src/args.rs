@@ -23,6 +23,10 @@ pub enum Command {
     Eval(EvalArgs),
     /// Measure nanoseconds per evaluation of each lobe and model (medians, one run).
     Bench(BenchArgs),
+    /// Print a model as a self-contained shader function (WGSL, or GLSL/HLSL/MSL via naga).
+    Shader(ShaderArgs),
+    /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
+    ExportBrdf(ExportBrdfArgs),
 }
 
 #[derive(Args, Debug)]
@@ -67,7 +71,7 @@ impl std::str::FromStr for Angles {
 
 #[derive(Args, Debug)]
 pub struct EvalArgs {
-    /// Model id (see `brdfx models`).
+    /// Model id (see `brdfx models`) or a Disney `.brdf` file (evaluated on the GPU).
     pub model: String,
     /// Set a parameter: NAME=VALUE (colours as R,G,B). Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -91,6 +95,9 @@ pub struct EvalArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+    /// Evaluate on the GPU as well and print both (built-in models).
+    #[arg(long)]
+    pub gpu: bool,
 }
 
 #[derive(Args, Debug)]
@@ -104,6 +111,39 @@ pub struct BenchArgs {
     /// Shininess used for every lobe.
     #[arg(long, default_value_t = 120.0)]
     pub n: f32,
+    /// Measure the lobes on the GPU instead (throughput and SPIR-V instruction counts).
+    #[arg(long)]
+    pub gpu: bool,
+}
+
+/// Shader languages `brdfx shader` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShaderLang {
+    Wgsl,
+    Glsl,
+    Hlsl,
+    Msl,
+}
+
+#[derive(Args, Debug)]
+pub struct ShaderArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Target language.
+    #[arg(long, value_enum, default_value = "wgsl")]
+    pub lang: ShaderLang,
+}
+
+#[derive(Args, Debug)]
+pub struct ExportBrdfArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Set a parameter's default in the file: NAME=VALUE. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Output file (default: standard output).
+    #[arg(short, long)]
+    pub output: Option<std::path::PathBuf>,
 }
 
 #[derive(Args, Debug)]

@@ -14,6 +14,9 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             args.n
         ));
     }
+    if args.gpu {
+        return bench_gpu(args);
+    }
     let (inputs, repeats) = if args.quick { (4096, 21) } else { (4096, 201) };
     let lobes = LobeBenchmark::run(args.n, inputs, repeats);
     let pairs: Vec<_> = (0..1024)
@@ -104,6 +107,42 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     say!("{:<18} {:>8} {:>8}", "model", "scalar", "batched");
     for (id, (scalar, batched)) in &models {
         say!("{id:<18} {scalar:>8.2} {batched:>8.2}");
+    }
+    Ok(())
+}
+
+/// `brdfx bench --gpu`: lobe throughput on the adapter found, and SPIR-V instruction counts.
+fn bench_gpu(args: &BenchArgs) -> CliResult {
+    let ctx = crate::gpu::context("bench --gpu")?;
+    let count = if args.quick { 1 << 18 } else { 1 << 22 };
+    let timings = brdfx_gpu::bench::bench_lobes(&ctx, count).map_err(|e| e.to_string())?;
+    if args.json {
+        let rows: Vec<_> = timings
+            .iter()
+            .map(|t| {
+                let workloads: serde_json::Map<String, serde_json::Value> = t
+                    .lobe_evaluations_per_second
+                    .iter()
+                    .map(|(w, rate)| (w.name().to_string(), json!(rate)))
+                    .collect();
+                json!({
+                    "lobe": t.lobe, "function": t.function,
+                    "lobe_evaluations_per_second": workloads,
+                    "model_evaluations_per_second": t.model_evaluations_per_second,
+                    "spirv_arithmetic": t.spirv.arithmetic(),
+                    "spirv_opcodes": t.spirv.0,
+                    "timing": format!("{:?}", t.timing),
+                })
+            })
+            .collect();
+        let out =
+            json!({"adapter": ctx.adapter_description(), "evaluations": count, "lobes": rows});
+        say!(
+            "{}",
+            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
+        );
+    } else {
+        say!("{}", brdfx_gpu::bench::report(&ctx, &timings).trim_end());
     }
     Ok(())
 }

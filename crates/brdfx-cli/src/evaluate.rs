@@ -2,14 +2,17 @@
 
 use crate::CliResult;
 use crate::args::{Angles, EvalArgs};
+use crate::gpu::context;
 use brdfx_core::geometry::direction_from_spherical;
+use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
 use brdfx_core::{ModelInfo, ParamValues};
+use brdfx_gpu::{BrdfFile, evaluate_builtin};
 use serde_json::json;
+use std::path::Path;
 
-/// The model's defaults with every `NAME=VALUE` applied, or the first error.
-pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValues, String> {
-    let mut values = info.defaults();
+/// Applies every `NAME=VALUE` to `values`, or returns the first error.
+pub fn apply_assignments(values: &mut ParamValues, assignments: &[String]) -> Result<(), String> {
     for assignment in assignments {
         let (name, text) = assignment
             .split_once('=')
@@ -18,38 +21,106 @@ pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValue
             .set_text(name.trim(), text)
             .map_err(|e| e.to_string())?;
     }
+    Ok(())
+}
+
+/// The model's defaults with every `NAME=VALUE` applied, or the first error.
+pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValues, String> {
+    let mut values = info.defaults();
+    apply_assignments(&mut values, assignments)?;
     Ok(values)
 }
 
-fn direction(angles: Angles) -> brdfx_core::glam::Vec3 {
+/// Whether a model argument names a Disney `.brdf` file rather than a built-in model.
+pub fn is_brdf_file(model: &str) -> bool {
+    model.ends_with(".brdf") || Path::new(model).is_file()
+}
+
+/// Loads a `.brdf` file, printing its warnings, with `--set` applied to its parameters.
+pub fn load_brdf_file(
+    path: &str,
+    assignments: &[String],
+) -> Result<(BrdfFile, ParamValues), String> {
+    let file = BrdfFile::load(path).map_err(|e| e.to_string())?;
+    for warning in &file.warnings {
+        eprintln!("brdfx: warning: {warning}");
+    }
+    let mut values = file.defaults();
+    apply_assignments(&mut values, assignments)?;
+    Ok((file, values))
+}
+
+fn direction(angles: Angles) -> Vec3 {
     direction_from_spherical(
         angles.theta_degrees.to_radians(),
         angles.phi_degrees.to_radians(),
     )
 }
 
-pub fn eval(args: &EvalArgs) -> CliResult {
+/// `f(L, V)` on the CPU (built-in models) and on the GPU (`.brdf` files, or with `--gpu`).
+struct Evaluation {
+    model: String,
+    cpu: Option<Vec3>,
+    gpu: Option<Vec3>,
+}
+
+fn evaluate(args: &EvalArgs, l: Vec3, v: Vec3) -> Result<Evaluation, String> {
+    if is_brdf_file(&args.model) {
+        let (file, values) = load_brdf_file(&args.model, &args.set)?;
+        let ctx = context("evaluating a .brdf file")?;
+        let f = file
+            .evaluate(&ctx, &values, &[(l, v)])
+            .map_err(|e| e.to_string())?;
+        return Ok(Evaluation {
+            model: args.model.clone(),
+            cpu: None,
+            gpu: f.first().copied(),
+        });
+    }
     let info = lookup(&args.model).map_err(|e| e.to_string())?;
     let values = parameters(info, &args.set)?;
     let model = info.instantiate(&values).map_err(|e| e.to_string())?;
-    let (l, v) = (direction(args.light), direction(args.view));
-    let f = model.f(l, v);
-    let note = if l.z <= 0.0 || v.z <= 0.0 {
-        Some("a direction is at or below the horizon: f = 0 by convention")
+    let gpu = if args.gpu {
+        let ctx = context("--gpu")?;
+        let f = evaluate_builtin(&ctx, info.id, &values, &[(l, v)]).map_err(|e| e.to_string())?;
+        f.first().copied()
     } else {
         None
     };
+    Ok(Evaluation {
+        model: info.id.to_string(),
+        cpu: Some(model.f(l, v)),
+        gpu,
+    })
+}
+
+pub fn eval(args: &EvalArgs) -> CliResult {
+    let (l, v) = (direction(args.light), direction(args.view));
+    let result = evaluate(args, l, v)?;
+    let note = (l.z <= 0.0 || v.z <= 0.0)
+        .then_some("a direction is at or below the horizon: f = 0 by convention");
+    let rgb = |f: Option<Vec3>| f.map(|f| [f.x, f.y, f.z]);
     if args.json {
         let out = json!({
-            "model": info.id,
+            "model": result.model,
             "light_degrees": [args.light.theta_degrees, args.light.phi_degrees],
             "view_degrees": [args.view.theta_degrees, args.view.phi_degrees],
-            "f": [f.x, f.y, f.z],
+            "f": rgb(result.cpu.or(result.gpu)),
+            "f_cpu": rgb(result.cpu),
+            "f_gpu": rgb(result.gpu),
             "note": note,
         });
         say!("{out}");
     } else {
-        say!("{:.9} {:.9} {:.9}", f.x, f.y, f.z);
+        let line = |f: Vec3| format!("{:.9} {:.9} {:.9}", f.x, f.y, f.z);
+        match (result.cpu, result.gpu) {
+            (Some(cpu), Some(gpu)) => {
+                say!("cpu {}", line(cpu));
+                say!("gpu {}", line(gpu));
+            }
+            (Some(f), None) | (None, Some(f)) => say!("{}", line(f)),
+            (None, None) => return Err("no value was computed".to_string()),
+        }
         if let Some(note) = note {
             eprintln!("brdfx: note: {note}");
         }

@@ -11,8 +11,10 @@ mod args;
 mod bench;
 mod catalogue;
 mod evaluate;
+mod gpu;
 mod output;
 mod paper;
+mod shader;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -28,6 +30,8 @@ fn main() -> ExitCode {
         Command::Models(a) => catalogue::models(&a),
         Command::Eval(a) => evaluate::eval(&a),
         Command::Bench(a) => bench::bench(&a),
+        Command::Shader(a) => shader::shader(&a),
+        Command::ExportBrdf(a) => shader::export_brdf(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

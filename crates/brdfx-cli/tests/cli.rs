@@ -92,7 +92,7 @@ fn models_lists_every_model_and_json_parses() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["paper", "models", "eval", "bench"] {
+    for sub in ["paper", "models", "eval", "bench", "shader", "export-brdf"] {
         let o = brdfx(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(
@@ -124,4 +124,79 @@ fn paper_writes_the_fixed_file_names() {
     let x_star = summary["merge_x_star"].as_f64().unwrap();
     assert!((x_star - 0.330_07).abs() < 1e-4, "{x_star}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn shader_prints_code_in_each_language() {
+    for (lang, marker) in [
+        ("wgsl", "fn brdf_f416"),
+        ("glsl", "#version"),
+        ("hlsl", "brdf_f416"),
+        ("msl", "brdf_f416"),
+    ] {
+        let o = brdfx(&["shader", "f416", "--lang", lang]);
+        assert!(o.status.success(), "{lang}: {}", stderr(&o));
+        assert!(
+            String::from_utf8_lossy(&o.stdout).contains(marker),
+            "{lang}"
+        );
+    }
+    let o = brdfx(&["shader", "nope"]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown model"));
+}
+
+/// Whether GPU commands can run here; panics where CI demands a GPU and none exists.
+fn gpu_available() -> bool {
+    let available = matches!(brdfx_gpu::GpuContext::new(), Ok(Some(_)));
+    if !available && std::env::var_os("BRDFX_REQUIRE_GPU").is_some() {
+        panic!("BRDFX_REQUIRE_GPU is set but no GPU adapter was found");
+    }
+    if !available {
+        eprintln!("skipping: no GPU adapter (set BRDFX_REQUIRE_GPU=1 to make this a failure)");
+    }
+    available
+}
+
+#[test]
+fn exported_brdf_file_evaluates_like_the_builtin_model() {
+    let path = std::env::temp_dir().join(format!("brdfx-cli-{}.brdf", std::process::id()));
+    let o = brdfx(&[
+        "export-brdf",
+        "blinn",
+        "--set",
+        "n=50",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    if gpu_available() {
+        let dirs = ["--light", "30,0", "--view", "20,180"];
+        let file = brdfx(&[&["eval", path.to_str().unwrap(), "--json"][..], &dirs].concat());
+        let builtin = brdfx(&[&["eval", "blinn", "--set", "n=50", "--json"][..], &dirs].concat());
+        assert!(file.status.success(), "{}", stderr(&file));
+        let f = |o: &Output| -> f64 {
+            let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            v["f"][0].as_f64().unwrap()
+        };
+        assert!(
+            (f(&file) - f(&builtin)).abs() < 1e-4 * f(&builtin),
+            "{} vs {}",
+            f(&file),
+            f(&builtin)
+        );
+    }
+    let bad = std::env::temp_dir().join(format!("brdfx-cli-bad-{}.brdf", std::process::id()));
+    std::fs::write(
+        &bad,
+        "analytic\n::begin parameters\nfloat n 1 x\n::end parameters\n",
+    )
+    .unwrap();
+    let o = brdfx(&["eval", bad.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert!(
+        !o.status.success() && err.contains(":3:") && !err.contains("panicked"),
+        "{err}"
+    );
+    std::fs::remove_file(&path).ok();
+    std::fs::remove_file(&bad).ok();
 }
