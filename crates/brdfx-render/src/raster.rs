@@ -9,9 +9,11 @@
 //! correct by construction, with no clipping (a point behind the camera has `t ≤ 0`).
 //!
 //! The coefficients are computed in `f64` relative to each triangle's screen rectangle and
-//! stored in `f32`; coverage admits a barycentric slack of [`EDGE_SLACK`] so that triangles
-//! sharing an edge leave no pinholes (the depth test settles the overlap, the lower triangle
-//! index winning ties, so the result does not depend on scheduling).
+//! stored in `f32`. Each row's span is solved from the conditions once, then the conditions
+//! are stepped along it as one four-lane vector. Coverage admits a barycentric slack of
+//! [`EDGE_SLACK`] so that triangles sharing an edge leave no pinholes (the depth test settles
+//! the overlap, the lower triangle index winning ties, so the result does not depend on
+//! scheduling).
 
 use crate::camera::{Camera, RayGenerator};
 use crate::mesh::Mesh;

@@ -348,3 +348,33 @@ fn orthographic_lambert_sphere_under_a_directional_light() {
     }
     assert!(checked > 500, "{checked}");
 }
+
+#[test]
+fn an_obj_named_by_a_scene_file_renders_relative_to_it() {
+    let dir = std::env::temp_dir().join(format!("brdfx-render-objscene-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("meshes")).unwrap();
+    // A tetrahedron without normals: the loader computes them.
+    std::fs::write(
+        dir.join("meshes/tetra.obj"),
+        "v 1 1 1\nv -1 -1 1\nv -1 1 -1\nv 1 -1 -1\nf 1 2 4\nf 1 3 2\nf 1 4 3\nf 2 3 4\n",
+    )
+    .unwrap();
+    let path = dir.join("scene.toml");
+    std::fs::write(
+        &path,
+        "[camera]\nposition = [0.0, 0.5, 6.0]\nwidth = 32\nheight = 32\n\
+         [object]\nmesh = \"meshes/tetra.obj\"\nscale = 0.8\n\
+         [material]\nspecular_model = \"ward_aniso\"\n",
+    )
+    .unwrap();
+    let scene = Scene::from_file(&path).unwrap();
+    let prepared = PreparedScene::new(&scene).unwrap();
+    assert!(prepared.obj_report.as_ref().unwrap().normals_computed);
+    let frame = prepared.render(RenderOptions::default(), &quiet);
+    assert!(frame.pixel(16, 16)[0] > 0.0);
+    assert_eq!(frame.pixel(0, 0), [0.0; 3]);
+    let mut missing = scene.clone();
+    missing.set_mesh("does/not/exist.obj");
+    let err = render(&missing, &quiet).unwrap_err().to_string();
+    assert!(err.contains("cannot load OBJ"), "{err}");
+}
