@@ -8,8 +8,9 @@
 //! radiance is `L_o = f(L, V) · I · max(0, N·L) / d²`; for a directional light of irradiance
 //! `E` (W/m², on a surface facing it), `L_o = f(L, V) · E · max(0, N·L)`; summed over the lights,
 //! linear RGB. `f` is the model's BRDF in sr⁻¹, evaluated in the local frame built from the
-//! interpolated normal and tangent at every pixel (never interpolated from vertices). The
-//! background is black.
+//! interpolated normal and tangent at every pixel (never interpolated from vertices; isotropic
+//! models, blind to the tangent, get the cheapest frame around the normal). The background is
+//! black.
 //!
 //! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
 //! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`](mod@render) (the frame

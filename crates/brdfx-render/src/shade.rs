@@ -69,6 +69,9 @@ pub struct Shader<'a> {
     shadow_offset: f32,
     mode: ShadingMode,
     record_first_light: bool,
+    /// Whether the frame's tangent follows the mesh: for anisotropic models only (see
+    /// [`Shader::new`]).
+    follow_tangents: bool,
 }
 
 /// The result of shading one sample.
@@ -82,7 +85,10 @@ pub struct Shaded {
 impl<'a> Shader<'a> {
     /// The shading of `mesh` with `brdf` under the scene's lights, seen by its camera. Builds
     /// the shadow hierarchy only if some light casts shadows; `options.aux` fills
-    /// [`Shaded::first_light`] (it costs a normalisation).
+    /// [`Shaded::first_light`] (it costs a normalisation). The local frame's tangent follows
+    /// the mesh's interpolated tangent when the scene's model is anisotropic; an isotropic
+    /// model cannot tell one tangent from another, so it gets the cheapest frame around the
+    /// normal (Duff et al. 2017).
     pub fn new(mesh: &'a Mesh, brdf: &'a dyn Brdf, scene: &Scene, options: RenderOptions) -> Self {
         let camera = &scene.camera;
         let eye =
@@ -139,6 +145,7 @@ impl<'a> Shader<'a> {
             shadow_offset: SHADOW_OFFSET * size,
             mode,
             record_first_light,
+            follow_tangents: scene.material.model().anisotropic,
         }
     }
 
@@ -180,7 +187,6 @@ impl<'a> Shader<'a> {
         let m = self.mesh;
         let p = w * m.positions[i0] + u * m.positions[i1] + v * m.positions[i2];
         let mut n = (w * m.normals[i0] + u * m.normals[i1] + v * m.normals[i2]).normalize_or_zero();
-        let tangent = w * m.tangents[i0] + u * m.tangents[i1] + v * m.tangents[i2];
         let view = match self.eye {
             Some(eye) => (eye - p).normalize_or_zero(),
             None => self.view_direction,
@@ -196,10 +202,15 @@ impl<'a> Shader<'a> {
             n = -n;
             ng = -ng;
         }
-        let t = (tangent - n * n.dot(tangent))
-            .try_normalize()
-            .unwrap_or_else(|| orthogonal_tangent(n, Vec3::X));
-        let b = n.cross(t);
+        let (t, b) = if self.follow_tangents {
+            let tangent = w * m.tangents[i0] + u * m.tangents[i1] + v * m.tangents[i2];
+            let t = (tangent - n * n.dot(tangent))
+                .try_normalize()
+                .unwrap_or_else(|| orthogonal_tangent(n, Vec3::X));
+            (t, n.cross(t))
+        } else {
+            n.any_orthonormal_pair()
+        };
         let to_local = |d: Vec3| Vec3::new(d.dot(t), d.dot(b), d.dot(n));
         let v_local = to_local(view);
 
@@ -267,6 +278,26 @@ mod tests {
     use super::*;
     use brdfx_core::geometry::direction_from_spherical;
     use brdfx_core::models::REGISTRY;
+
+    /// The shading relies on it: an isotropic model gives the same value in any frame that
+    /// shares the normal (both directions turned together about `+Z`).
+    #[test]
+    fn isotropic_models_ignore_the_tangent() {
+        for model in REGISTRY.iter().filter(|m| !m.anisotropic) {
+            let brdf = model.default_model();
+            for i in 0..30 {
+                let l = direction_from_spherical(0.05 + 0.045 * i as f32, 0.7 * i as f32);
+                let v = direction_from_spherical(1.4 - 0.04 * i as f32, -0.5 * i as f32);
+                let turn = glam::Quat::from_rotation_z(0.3 + 0.9 * i as f32);
+                let (a, b) = (brdf.f(l, v), brdf.f(turn * l, turn * v));
+                assert!(
+                    (a - b).abs().max_element() <= 1e-4 * a.max_element().max(1.0),
+                    "{}: {a} vs {b}",
+                    model.id
+                );
+            }
+        }
+    }
 
     #[test]
     fn fast_evaluation_matches_the_checked_one() {
