@@ -45,5 +45,7 @@ pub use fig9::{Fig9Report, fig9};
 pub use mesh::{Mesh, MeshError};
 pub use output::{AuxBuffers, Frame, LitSample, OutputError};
 pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};
-pub use scene::{Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError};
+pub use scene::{
+    Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, parse_image_size,
+};
 pub use shade::ShadingMode;

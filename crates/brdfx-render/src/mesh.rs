@@ -129,6 +129,26 @@ impl Mesh {
         self.triangles.len()
     }
 
+    /// Floats per vertex in [`Mesh::interleaved_vertices`].
+    pub const INTERLEAVED_STRIDE: usize = 9;
+
+    /// The vertices as one flat array for a GPU vertex buffer: per vertex the position, the
+    /// normal and the tangent, three `f32` each ([`Mesh::INTERLEAVED_STRIDE`] in all).
+    pub fn interleaved_vertices(&self) -> Vec<f32> {
+        let mut out = Vec::with_capacity(Self::INTERLEAVED_STRIDE * self.positions.len());
+        for ((p, n), t) in self.positions.iter().zip(&self.normals).zip(&self.tangents) {
+            out.extend_from_slice(&p.to_array());
+            out.extend_from_slice(&n.to_array());
+            out.extend_from_slice(&t.to_array());
+        }
+        out
+    }
+
+    /// The triangles as one flat index array (three per triangle, counter-clockwise).
+    pub fn flat_indices(&self) -> Vec<u32> {
+        self.triangles.iter().flatten().copied().collect()
+    }
+
     /// The bounds of the positions (`None` for an empty mesh).
     pub fn bounds(&self) -> Option<Bounds> {
         let first = *self.positions.first()?;
@@ -415,6 +435,15 @@ mod tests {
             let [a, b, c] = tri.map(|i| p.positions[i as usize]);
             assert!((b - a).cross(c - a).y > 0.0);
         }
+    }
+
+    #[test]
+    fn flat_arrays_for_the_gpu() {
+        let p = Mesh::plane(1.0, 1);
+        let v = p.interleaved_vertices();
+        assert_eq!(v.len(), 4 * Mesh::INTERLEAVED_STRIDE);
+        assert_eq!(&v[..9], &[-1.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0]);
+        assert_eq!(p.flat_indices(), vec![0, 2, 1, 1, 2, 3]);
     }
 
     #[test]
