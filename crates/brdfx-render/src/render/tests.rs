@@ -378,3 +378,31 @@ fn an_obj_named_by_a_scene_file_renders_relative_to_it() {
     let err = render(&missing, &quiet).unwrap_err().to_string();
     assert!(err.contains("cannot load OBJ"), "{err}");
 }
+
+#[test]
+fn camera_inside_a_sphere_sees_its_inside_everywhere() {
+    // Triangles all around the eye, some crossing its plane: no clipping is needed, every
+    // pixel is covered, and the inside faces are shaded (two-sided).
+    let text = r#"
+[camera]
+position = [0.1, 0.05, 0.0]
+look_at = [1.0, 0.2, -0.3]
+fov_y_degrees = 120.0
+width = 40
+height = 30
+[[light]]
+position = [0.0, 0.0, 0.0]
+intensity = [1.0, 1.0, 1.0]
+[object]
+mesh = "sphere"
+scale = 2.0
+tessellation = 6
+[material]
+specular_model = "lambert"
+"#;
+    let scene = Scene::from_toml_str(text).unwrap();
+    let frame = render_with(&scene, with_aux(), &quiet).unwrap();
+    let aux = frame.aux.as_ref().unwrap();
+    assert!(aux.coverage.iter().all(|&c| c == 1.0));
+    assert!(frame.pixels.iter().all(|p| p[0] > 0.0 && p[0].is_finite()));
+}
