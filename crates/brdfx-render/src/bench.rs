@@ -5,7 +5,8 @@
 //! Used by `brdfx bench` and by the criterion bench `benches/render.rs` (through
 //! [`bench_scene`]).
 
-use crate::render::{PreparedScene, RenderError, RenderOptions};
+use crate::raster::{bin_into_bands, setup_triangles};
+use crate::render::{BAND_HEIGHT, PreparedScene, RenderError, RenderOptions};
 use crate::scene::Scene;
 use crate::shade::ShadingMode;
 use brdfx_core::timing::median;
@@ -37,6 +38,8 @@ pub struct FrameTiming {
     /// Median frame time of the same model with shading replaced by a constant: the cost of
     /// setup, visibility and the frame buffer, ms.
     pub visibility_ms: f64,
+    /// Median time of the triangle setup and binning alone (part of `visibility_ms`), ms.
+    pub setup_ms: f64,
     /// `median_ms − visibility_ms`: what the shading costs, ms.
     pub shading_ms: f64,
     /// Pixels shaded (covered by the teapot).
@@ -81,9 +84,15 @@ pub fn bench_frames(
         time(p, RenderOptions::default());
         time(p, constant);
     }
+    let mut setup = Vec::with_capacity(repeats);
     let mut full = vec![Vec::with_capacity(repeats); models.len()];
     let mut visibility = vec![Vec::with_capacity(repeats); models.len()];
+    let camera = &scenes[0].camera;
     for _ in 0..repeats {
+        let start = Instant::now();
+        let setups = setup_triangles(&prepared[0].mesh, camera);
+        std::hint::black_box(bin_into_bands(&setups, camera.height, BAND_HEIGHT));
+        setup.push(1e3 * start.elapsed().as_secs_f64());
         for (i, p) in prepared.iter().enumerate() {
             visibility[i].push(time(p, constant));
             full[i].push(time(p, RenderOptions::default()));
@@ -100,6 +109,7 @@ pub fn bench_frames(
         .aux
         .as_ref()
         .map_or(0, |a| a.coverage.iter().filter(|&&c| c > 0.0).count());
+    let setup_ms = median(&mut setup);
     let mut timings: Vec<FrameTiming> = Vec::new();
     for (i, model) in models.iter().enumerate() {
         let min_ms = full[i].iter().copied().fold(f64::INFINITY, f64::min);
@@ -115,6 +125,7 @@ pub fn bench_frames(
             min_ms,
             ratio_to_first: median_ms / first,
             visibility_ms,
+            setup_ms,
             shading_ms,
             shaded_pixels,
             shading_ns_per_pixel: 1e6 * shading_ms / shaded_pixels.max(1) as f64,
@@ -127,16 +138,17 @@ pub fn bench_frames(
 /// A plain-text table of the timings (for `brdfx bench`).
 pub fn timing_table(timings: &[FrameTiming]) -> String {
     let mut out = String::from(
-        "model        median ms   min ms   ratio   visibility ms   shading ms   shading ns/px\n",
+        "model        median ms   min ms   ratio   visibility ms   (setup ms)   shading ms   shading ns/px\n",
     );
     for t in timings {
         out.push_str(&format!(
-            "{:<12} {:>9.2} {:>8.2} {:>7.3} {:>15.2} {:>12.2} {:>15.1}\n",
+            "{:<12} {:>9.2} {:>8.2} {:>7.3} {:>15.2} {:>12.2} {:>12.2} {:>15.1}\n",
             t.model,
             t.median_ms,
             t.min_ms,
             t.ratio_to_first,
             t.visibility_ms,
+            t.setup_ms,
             t.shading_ms,
             t.shading_ns_per_pixel
         ));

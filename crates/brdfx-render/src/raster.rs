@@ -37,6 +37,7 @@ impl Affine2 {
     }
 
     /// `base·dir(x, y)` as an affine function about `(ox, oy)`, for `dir = d0 + x·dx + y·dy`.
+    #[inline(always)]
     fn dot(base: DVec3, d0: DVec3, ddx: DVec3, ddy: DVec3, ox: f64, oy: f64) -> Affine2 {
         let (c, dx, dy) = (base.dot(d0), base.dot(ddx), base.dot(ddy));
         Affine2 {
@@ -232,8 +233,9 @@ struct Projector {
     right: Vec3,
     up: Vec3,
     forward: Vec3,
-    step_x: f32,
-    step_y: f32,
+    /// Pixels per unit along `right` and `up` on the image plane.
+    per_right: f32,
+    per_up: f32,
 }
 
 impl Projector {
@@ -246,12 +248,13 @@ impl Projector {
             right: b.right,
             up: b.up,
             forward: b.forward,
-            step_x: (rays.dir_dx + rays.origin_dx).dot(b.right),
-            step_y: (rays.dir_dy + rays.origin_dy).dot(b.up),
+            per_right: 1.0 / (rays.dir_dx + rays.origin_dx).dot(b.right),
+            per_up: 1.0 / (rays.dir_dy + rays.origin_dy).dot(b.up),
         }
     }
 
     /// The screen position of `p`, `None` at or behind a pinhole's eye.
+    #[inline]
     fn project(&self, p: Vec3) -> Option<(f32, f32)> {
         let q = if self.rays.is_perspective() {
             let rel = p - self.rays.origin0;
@@ -259,13 +262,13 @@ impl Projector {
             if z <= 1e-9 {
                 return None;
             }
-            rel / z - self.rays.dir0
+            rel * (1.0 / z) - self.rays.dir0
         } else {
             p - self.rays.origin0
         };
         Some((
-            q.dot(self.right) / self.step_x,
-            q.dot(self.up) / self.step_y,
+            q.dot(self.right) * self.per_right,
+            q.dot(self.up) * self.per_up,
         ))
     }
 }
@@ -281,6 +284,7 @@ pub fn setup_triangles(mesh: &Mesh, camera: &Camera) -> Vec<Option<RasterTriangl
         .collect()
 }
 
+#[inline]
 fn setup_triangle(
     mesh: &Mesh,
     camera: &Camera,
