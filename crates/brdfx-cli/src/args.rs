@@ -23,6 +23,8 @@ pub enum Command {
     Eval(EvalArgs),
     /// Measure nanoseconds per evaluation of each lobe and model (medians, one run).
     Bench(BenchArgs),
+    /// Render a scene (TOML; without one, the paper's teapot) to .png (8-bit sRGB) or .exr/.pfm (linear).
+    Render(RenderArgs),
     /// Print a model as a self-contained shader function (WGSL, or GLSL/HLSL/MSL via naga).
     Shader(ShaderArgs),
     /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
@@ -154,4 +156,34 @@ pub struct PaperArgs {
     /// Skip the timing measurements (faster; the cost table then has no nanoseconds).
     #[arg(long)]
     pub no_timing: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// Scene file (TOML). Without one, the paper's teapot with f416, n = 120.
+    pub scene: Option<std::path::PathBuf>,
+    /// Output image: .png (8-bit sRGB after exposure), .exr or .pfm (linear radiance).
+    #[arg(short, long, default_value = "out/render.png")]
+    pub output: std::path::PathBuf,
+    /// Model id, or a Disney `.brdf` file (rendered on the GPU).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Set a material parameter: NAME=VALUE. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Mesh: teapot, sphere, plane or a path to an .obj file.
+    #[arg(long)]
+    pub mesh: Option<String>,
+    /// Image size, WIDTHxHEIGHT (e.g. 1024x1024).
+    #[arg(long)]
+    pub size: Option<String>,
+    /// Samples per pixel (1: one sample at each pixel centre).
+    #[arg(long)]
+    pub spp: Option<u32>,
+    /// Exposure in stops for the .png (overrides the scene's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub exposure: Option<f32>,
+    /// Render on the GPU (wgpu) instead of the CPU.
+    #[arg(long)]
+    pub gpu: bool,
 }

@@ -36,6 +36,9 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             )
         })
         .collect();
+    let frame_repeats = if args.quick { 5 } else { 15 };
+    let frames = brdfx_render::bench_frames(1024, &["blinn", "f16", "f416"], frame_repeats)
+        .map_err(|e| e.to_string())?;
     let ratio = |a: &str, b: &str| lobes.ratio(a, b).unwrap_or((f64::NAN, f64::NAN));
     let (f416_f16_scalar, f416_f16_batch) = ratio("f416", "f16");
     let (f16_powf_scalar, f16_powf_batch) = ratio("f16", "powf");
@@ -56,7 +59,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             .collect();
         let out = json!({
             "n": args.n, "inputs": inputs, "repeats": repeats, "statistic": "median",
-            "lobes": lobe_rows, "models": model_rows,
+            "lobes": lobe_rows, "models": model_rows, "render_frames": frames,
             "ratios": {
                 "f416_over_f16_scalar": f416_f16_scalar,
                 "f416_over_f16_scalar_coherent": f416_f16_coherent,
@@ -108,6 +111,11 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     for (id, (scalar, batched)) in &models {
         say!("{id:<18} {scalar:>8.2} {batched:>8.2}");
     }
+    say!();
+    say!(
+        "Render: 1024×1024 teapot, 1 sample per pixel, one point light, median of {frame_repeats} frames"
+    );
+    say!("{}", brdfx_render::bench::timing_table(&frames).trim_end());
     Ok(())
 }
 

@@ -14,6 +14,7 @@ mod evaluate;
 mod gpu;
 mod output;
 mod paper;
+mod render;
 mod shader;
 
 use args::{Cli, Command};
@@ -30,6 +31,7 @@ fn main() -> ExitCode {
         Command::Models(a) => catalogue::models(&a),
         Command::Eval(a) => evaluate::eval(&a),
         Command::Bench(a) => bench::bench(&a),
+        Command::Render(a) => render::render(&a),
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
     };

@@ -92,7 +92,15 @@ fn models_lists_every_model_and_json_parses() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["paper", "models", "eval", "bench", "shader", "export-brdf"] {
+    for sub in [
+        "paper",
+        "models",
+        "eval",
+        "bench",
+        "render",
+        "shader",
+        "export-brdf",
+    ] {
         let o = brdfx(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(
@@ -199,4 +207,80 @@ fn exported_brdf_file_evaluates_like_the_builtin_model() {
     );
     std::fs::remove_file(&path).ok();
     std::fs::remove_file(&bad).ok();
+}
+
+#[test]
+fn render_writes_images_and_refuses_bad_sizes() {
+    let dir = std::env::temp_dir().join(format!("brdfx-cli-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The scene of the README, written as a user would.
+    let scene = dir.join("scene.toml");
+    std::fs::write(
+        &scene,
+        r#"
+[camera]
+position = [0.0, 0.0, 5.0]
+look_at = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov_y_degrees = 30.0
+width = 64
+height = 48
+
+[[light]]
+kind = "point"
+position = [2.0, 3.0, 4.0]
+intensity = [10.0, 10.0, 10.0]
+
+[object]
+mesh = "sphere"
+
+[material]
+diffuse = [0.5, 0.5, 0.5]
+specular_model = "f416"
+specular = [1.0, 1.0, 1.0]
+params = { n = 120.0 }
+"#,
+    )
+    .unwrap();
+    let png = dir.join("sphere.png");
+    let o = brdfx(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let image = std::fs::read(&png).unwrap();
+    assert_eq!(&image[1..4], b"PNG");
+    let exr = dir.join("teapot.exr");
+    let o = brdfx(&[
+        "render",
+        "--size",
+        "40x30",
+        "--model",
+        "ggx",
+        "-o",
+        exr.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (args, expected) in [
+        (&["render", "--size", "0x10"][..], "empty"),
+        (&["render", "--size", "100000x100000"][..], "16384"),
+        (&["render", "--size", "abc"][..], "size"),
+        (&["render", "--spp", "0"][..], "samples_per_pixel"),
+        (&["render", "--model", "nope"][..], "unknown model"),
+        (&["render", "--set", "n=-1"][..], "'n'"),
+        (&["render", "/nonexistent/scene.toml"][..], "scene.toml"),
+        (
+            &["render", "--mesh", "/nonexistent/mesh.obj"][..],
+            "mesh.obj",
+        ),
+    ] {
+        let o = brdfx(args);
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(err.to_lowercase().contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -5,7 +5,8 @@
 //! `shared/paper/SPEC.md`), and extends them with a cost–accuracy study of the cosine-power
 //! family. [`reproduce`] writes into one directory:
 //!
-//! * `fig2` … `fig8` as `.svg`, `.png` and the `.csv` behind each;
+//! * `fig2` … `fig8` as `.svg`, `.png` and the `.csv` behind each, and `fig9.png`, the
+//!   teapot rendered by `brdfx-render`;
 //! * `coverage.csv` (per-`n` shares of `f_416` served by `f_4`) and `cost_table.csv`;
 //! * `summary.json` ([`summary`]) and `report.md` ([`report`]).
 //!
@@ -55,7 +56,14 @@ pub fn reproduce(opts: &PaperOptions) -> Result<PaperOutput, PaperError> {
     let study = study::Study::run(opts.timing);
     let mut files = figures::write_all(&study, dir)?;
     files.extend(tables::write_all(&study, dir)?);
-    let summary = summary::summary(&study);
+    let fig9_path = dir.join("fig9.png");
+    let fig9 = brdfx_render::fig9(dir, opts.timing).map_err(|e| PaperError::plot(&fig9_path, e))?;
+    files.push(fig9_path.clone());
+    let mut summary = summary::summary(&study);
+    summary["fig9"] = serde_json::to_value(&fig9).map_err(|source| PaperError::Json {
+        path: fig9_path,
+        source,
+    })?;
     let json_path = dir.join("summary.json");
     let json = serde_json::to_string_pretty(&summary).map_err(|source| PaperError::Json {
         path: json_path.clone(),
@@ -64,8 +72,12 @@ pub fn reproduce(opts: &PaperOptions) -> Result<PaperOutput, PaperError> {
     std::fs::write(&json_path, json + "\n").map_err(|e| PaperError::io(&json_path, e))?;
     files.push(json_path);
     let report_path = dir.join("report.md");
-    std::fs::write(&report_path, report::report(&study))
-        .map_err(|e| PaperError::io(&report_path, e))?;
+    let report = format!(
+        "{}\n## 8. The teapot (Fig. 9)\n\n{}",
+        report::report(&study),
+        fig9.markdown()
+    );
+    std::fs::write(&report_path, report).map_err(|e| PaperError::io(&report_path, e))?;
     files.push(report_path);
     Ok(PaperOutput { files, summary })
 }

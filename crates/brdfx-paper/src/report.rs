@@ -188,7 +188,7 @@ fn figures(study: &Study, out: &mut String) -> Section {
          | 6 | `fig6.png` | max relative error in `γ ∈ [0, 1/√n]`, `f_4`, `f_16`, `f_416`, n ∈ [4, 1000] | `f_4` flat near 3.3 %, `f_416` arches to 2.4 % on (150, 1000] |\n\
          | 7 | `fig7.png` | max absolute error over `γ ∈ [0, π/2]` | `f_4` ≈ 0.07, `f_416` ≈ `f_16` ≈ 0.017 |\n\
          | 8 | `fig8.png` | `|f_416 − f_B|` over n ∈ [4, 1000] × `γ ∈ [0, π/2]`, heat map (the paper shows a surface) | the error sits in a band around `x = n(1 − cos γ) ≈ 2` (`γ ≈ 2/√n`), where `f_16` departs most from `f_B`, well inside `lim(n)` (`x = 16`); the thin line below it is the step at `merge(n)`; the bright column at n = 4 is `f_16 ≠ cos^4` |\n\
-         | 9 | — | the teapot rendered in BRDF Explorer | not a figure of this crate (see `brdfx-render`) |"
+         | 9 | `fig9.png` | the teapot with `f_416` beside Blinn, `|f_416 − f_B|` and the zone map, rendered by `brdfx-render` | the paper shows only the `f_416` teapot; see the Fig. 9 section below |"
     )
 }
 

@@ -1,0 +1,127 @@
+//! `brdfx render`: a scene file (or the paper's teapot) with command-line overrides, on the CPU
+//! or the GPU, to an image file.
+
+use crate::CliResult;
+use crate::args::RenderArgs;
+use crate::evaluate::{is_brdf_file, load_brdf_file};
+use brdfx_render::{Frame, PreparedScene, RenderOptions, Scene, parse_image_size};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::time::{Duration, Instant};
+
+/// The scene with every command-line override applied.
+fn scene(args: &RenderArgs) -> Result<Scene, String> {
+    let mut scene = match &args.scene {
+        Some(path) => Scene::from_file(path).map_err(|e| e.to_string())?,
+        None => Scene::default_teapot(),
+    };
+    if let Some(model) = args.model.as_deref().filter(|m| !is_brdf_file(m)) {
+        scene.set_model(model).map_err(|e| e.to_string())?;
+    }
+    if let Some(mesh) = &args.mesh {
+        scene.set_mesh(mesh);
+    }
+    if let Some(size) = &args.size {
+        let (width, height) = parse_image_size(size).map_err(|e| e.to_string())?;
+        scene.set_size(width, height).map_err(|e| e.to_string())?;
+    }
+    if let Some(spp) = args.spp {
+        scene
+            .set_samples_per_pixel(spp)
+            .map_err(|e| e.to_string())?;
+    }
+    if let Some(exposure) = args.exposure {
+        if !exposure.is_finite() {
+            return Err(format!(
+                "--exposure must be a finite number of stops, got {exposure}"
+            ));
+        }
+        scene.output.exposure = exposure;
+    }
+    let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
+    if !brdf_file {
+        for assignment in &args.set {
+            scene
+                .set_param_assignment(assignment)
+                .map_err(|e| e.to_string())?;
+        }
+    }
+    scene.validate().map_err(|e| e.to_string())?;
+    Ok(scene)
+}
+
+/// A progress bar that appears only if the render is still running after a second.
+fn progress_bar() -> (ProgressBar, Instant) {
+    let bar = ProgressBar::hidden();
+    bar.set_length(1000);
+    bar.set_style(
+        ProgressStyle::with_template("rendering [{bar:40}] {percent:>3}% {elapsed}")
+            .expect("the template is valid")
+            .progress_chars("=> "),
+    );
+    (bar, Instant::now())
+}
+
+fn render_cpu(scene: &Scene) -> Result<Frame, String> {
+    let prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
+    if let Some(report) = &prepared.obj_report {
+        for warning in report.warnings() {
+            eprintln!("brdfx: warning: {warning}");
+        }
+    }
+    let (bar, start) = progress_bar();
+    let shown = std::sync::atomic::AtomicBool::new(false);
+    let frame = prepared.render(RenderOptions::default(), &|fraction| {
+        if start.elapsed() > Duration::from_secs(1)
+            && !shown.swap(true, std::sync::atomic::Ordering::Relaxed)
+        {
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+        bar.set_position((fraction.clamp(0.0, 1.0) * 1000.0) as u64);
+    });
+    bar.finish_and_clear();
+    Ok(frame)
+}
+
+fn render_gpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
+    let ctx = crate::gpu::context("rendering on the GPU")?;
+    match args.model.as_deref().filter(|m| is_brdf_file(m)) {
+        Some(path) => {
+            let (file, values) = load_brdf_file(path, &args.set)?;
+            let material = brdfx_gpu::RenderMaterial::File(&file, &values);
+            brdfx_gpu::render_gpu_with(&ctx, scene, &material).map_err(|e| e.to_string())
+        }
+        None => brdfx_gpu::render_gpu(&ctx, scene).map_err(|e| e.to_string()),
+    }
+}
+
+pub fn render(args: &RenderArgs) -> CliResult {
+    let scene = scene(args)?;
+    let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
+    if brdf_file && !args.gpu {
+        eprintln!("brdfx: note: a .brdf model is GLSL and renders on the GPU");
+    }
+    let start = Instant::now();
+    let frame = if args.gpu || brdf_file {
+        render_gpu(args, &scene)?
+    } else {
+        render_cpu(&scene)?
+    };
+    let elapsed = start.elapsed();
+    if let Some(dir) = args.output.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    frame
+        .save(&args.output, scene.output.exposure)
+        .map_err(|e| e.to_string())?;
+    say!(
+        "wrote {} ({}×{}, {} on the {}, {:.0} ms)",
+        args.output.display(),
+        frame.width,
+        frame.height,
+        args.model.as_deref().unwrap_or(scene.material.model().id),
+        if args.gpu || brdf_file { "GPU" } else { "CPU" },
+        elapsed.as_secs_f64() * 1e3
+    );
+    Ok(())
+}
