@@ -2,9 +2,8 @@
 
 use crate::CliResult;
 use crate::args::BenchArgs;
-use brdfx_core::albedo::{cosine_sample, fibonacci_point};
 use brdfx_core::models::REGISTRY;
-use brdfx_core::timing::{LobeBenchmark, time_brdf};
+use brdfx_core::timing::{LobeBenchmark, direction_pairs, time_brdf};
 use serde_json::json;
 
 pub fn bench(args: &BenchArgs) -> CliResult {
@@ -19,13 +18,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     }
     let (inputs, repeats) = if args.quick { (4096, 21) } else { (4096, 201) };
     let lobes = LobeBenchmark::run(args.n, inputs, repeats);
-    let pairs: Vec<_> = (0..1024)
-        .map(|k| {
-            let l = cosine_sample(fibonacci_point(k, 1024));
-            let v = cosine_sample(fibonacci_point((k * 7 + 3) % 1024, 1024));
-            (l, v)
-        })
-        .collect();
+    let pairs = direction_pairs(1024);
     let brdf_repeats = if args.quick { 11 } else { 101 };
     let models: Vec<(&str, (f64, f64))> = REGISTRY
         .iter()

@@ -53,14 +53,7 @@ fn bench_lobes(c: &mut Criterion) {
 
 /// Every registered model at its defaults, `f(L, V)` over 1024 cosine-distributed pairs.
 fn bench_models(c: &mut Criterion) {
-    use brdfx_core::albedo::{cosine_sample, fibonacci_point};
-    let pairs: Vec<_> = (0..1024)
-        .map(|k| {
-            let l = cosine_sample(fibonacci_point(k, 1024));
-            let v = cosine_sample(fibonacci_point((k * 7 + 3) % 1024, 1024));
-            (l, v)
-        })
-        .collect();
+    let pairs = brdfx_core::timing::direction_pairs(1024);
     let mut group = c.benchmark_group("brdf");
     group.throughput(Throughput::Elements(pairs.len() as u64));
     for info in brdfx_core::models::REGISTRY {

@@ -318,7 +318,10 @@ mod tests {
         // With the sign fixed: 5.567e-4 as a difference is 2^-10 − 2^-11 = 4.8828125e-4
         // (independently searched), while the unrestricted best is a sum.
         let minus = PowerOfTwoPair::best_with_sign(5.567e-4, true);
-        assert!(minus.minus && (minus.value() - 4.882_812_5e-4).abs() < 1e-15, "{minus}");
+        assert!(
+            minus.minus && (minus.value() - 4.882_812_5e-4).abs() < 1e-15,
+            "{minus}"
+        );
         assert!(!PowerOfTwoPair::best(5.567e-4).minus);
         assert_eq!(PowerOfTwoPair::best_with_sign(0.305, false), p);
     }

@@ -110,6 +110,19 @@ pub fn time_lobe(lobe: &crate::batch::Lobe, inputs: &[f32], repeats: usize) -> L
     }
 }
 
+/// `count` direction pairs `(L, V)` for timing models: both cosine-distributed over the upper
+/// hemisphere from a Fibonacci lattice, `V` in a scrambled order, the same on every run.
+pub fn direction_pairs(count: usize) -> Vec<(glam::Vec3, glam::Vec3)> {
+    use crate::albedo::{cosine_sample, fibonacci_point};
+    (0..count)
+        .map(|k| {
+            let l = cosine_sample(fibonacci_point(k, count));
+            let v = cosine_sample(fibonacci_point((k * 7 + 3) % count, count));
+            (l, v)
+        })
+        .collect()
+}
+
 /// Nanoseconds per evaluation of a model: `(scalar, batched)`, where scalar is one dynamic call
 /// of [`crate::Brdf::f`] per pair and batched is [`crate::Brdf::f_batch`] over all pairs;
 /// medians of `repeats` runs.
