@@ -8,6 +8,7 @@
 //! the cheapest exact form, and it shows why the paper's scalar saving cannot appear there.
 
 use crate::lobe::{CosinePower, TwoPieceLobe, blinn, cosine_power_of_x, gauss, lobe_x, schlick};
+use crate::real::Real;
 
 /// A lobe chosen at run time, for benchmarks and tables that iterate over lobes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -161,7 +162,15 @@ fn two_piece_kernel<const NEAR: u32, const FAR: u32>(
         } else {
             1.0 / (1u32 << FAR) as f32
         };
-        let p = square_repeatedly((1.0 - x * k).max(0.0), NEAR);
+        // Flush bases whose far power would be subnormal (see `cosine_power_of_x`); epicentre
+        // bases are near 1, far above this floor, so one floor serves both lanes.
+        let t = 1.0 - x * k;
+        let t = if t < f32::normal_power_floor(FAR) {
+            0.0
+        } else {
+            t
+        };
+        let p = square_repeatedly(t, NEAR);
         let q = square_repeatedly(p, FAR - NEAR);
         if epicentre { p } else { q }
     });

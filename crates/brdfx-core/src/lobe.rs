@@ -27,10 +27,19 @@ pub fn lobe_x<T: Real>(c: T, n: T) -> T {
 }
 
 /// `max(0, 1 − x/a)^a` with `a = 2^SQUARINGS`, by repeated squaring (no `powf`).
+///
+/// A base whose power would be subnormal (below `MIN_POSITIVE`, about 1e-38 in `f32`) is
+/// flushed to zero first: such values are invisible, and producing them costs a microcode
+/// assist of about a hundred cycles on x86, which measurably slowed `f_16` near `lim(n)`.
 #[inline(always)]
 pub fn cosine_power_of_x<const SQUARINGS: u32, T: Real>(x: T) -> T {
     let a = T::from_f64(f64::from(1u32 << SQUARINGS));
-    let mut t = (T::ONE - x / a).max(T::ZERO);
+    let t = T::ONE - x / a;
+    let mut t = if t < T::normal_power_floor(SQUARINGS) {
+        T::ZERO
+    } else {
+        t
+    };
     let mut i = 0;
     while i < SQUARINGS {
         t = t * t;
