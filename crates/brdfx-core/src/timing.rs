@@ -136,7 +136,7 @@ pub fn time_brdf(
     let scalar = median_seconds(2, repeats, || {
         let mut sum = glam::Vec3::ZERO;
         for &(l, v) in pairs {
-            sum += model.f(black_box(l), black_box(v));
+            sum += model.f(l, v);
         }
         black_box(sum);
     });
