@@ -31,9 +31,11 @@ pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValue
     Ok(values)
 }
 
-/// Whether a model argument names a Disney `.brdf` file rather than a built-in model.
+/// Whether a model argument names a Disney `.brdf` file rather than a built-in model: it ends
+/// in `.brdf`, or it is a path (has a directory part) to an existing file.
 pub fn is_brdf_file(model: &str) -> bool {
-    model.ends_with(".brdf") || Path::new(model).is_file()
+    let path = Path::new(model);
+    model.ends_with(".brdf") || (path.components().count() > 1 && path.is_file())
 }
 
 /// Loads a `.brdf` file, printing its warnings, with `--set` applied to its parameters.
