@@ -2,31 +2,45 @@
 //!
 //! Built by median splits of the triangle centroids along the widest axis; ties are broken by
 //! triangle index, so the tree, and every answer, is the same on every run.
+//!
+//! Layout (what [`Bvh::nodes`] and [`Bvh::triangles`] expose, e.g. for a GPU transcription of
+//! [`Bvh::occluded`]): node 0 is the root; an inner node's left child directly follows it and
+//! its right child is at [`BvhNode::start_or_right`]; a leaf's triangles are
+//! `triangles[start_or_right .. start_or_right + count]`, each stored as its corners
+//! `(a, b − a, c − a)`, the edges already subtracted so a transcription does the same
+//! arithmetic. Traversal keeps a stack of [`Bvh::STACK_SIZE`] node indices, pushes the right
+//! child below the left one, and skips an inner node's children when the stack is full.
 
 use crate::mesh::Mesh;
 use glam::Vec3;
 
 const LEAF_SIZE: usize = 4;
 
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    min: Vec3,
-    max: Vec3,
-    /// Leaf: first index into `order`; inner node: index of the right child (left is next).
-    start_or_right: u32,
+/// One node of the hierarchy: its bounding box and where its children or triangles are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BvhNode {
+    pub min: Vec3,
+    pub max: Vec3,
+    /// Leaf: first index into [`Bvh::triangles`]; inner node: index of the right child (the
+    /// left one is next).
+    pub start_or_right: u32,
     /// Triangles in the leaf; 0 for an inner node.
-    count: u32,
+    pub count: u32,
 }
 
 /// The hierarchy, holding its own copy of the triangle corners.
 #[derive(Clone, Debug)]
 pub struct Bvh {
-    nodes: Vec<Node>,
+    nodes: Vec<BvhNode>,
     /// Triangle corners `(a, b − a, c − a)` in leaf order.
     triangles: Vec<[Vec3; 3]>,
 }
 
 impl Bvh {
+    /// Node indices the traversal stack of [`Bvh::occluded`] holds.
+    pub const STACK_SIZE: usize = 64;
+
+    /// The hierarchy over `mesh`'s triangles.
     pub fn build(mesh: &Mesh) -> Bvh {
         let corners: Vec<[Vec3; 3]> = mesh
             .triangles
@@ -49,13 +63,24 @@ impl Bvh {
         Bvh { nodes, triangles }
     }
 
+    /// The nodes, root first (empty for a mesh without triangles); see the module
+    /// documentation for the layout.
+    pub fn nodes(&self) -> &[BvhNode] {
+        &self.nodes
+    }
+
+    /// The triangles as `(a, b − a, c − a)`, in the order the leaves index them.
+    pub fn triangles(&self) -> &[[Vec3; 3]] {
+        &self.triangles
+    }
+
     /// Whether any triangle meets the segment `origin + t·direction`, `t ∈ (0, t_max)`.
     pub fn occluded(&self, origin: Vec3, direction: Vec3, t_max: f32) -> bool {
         if self.nodes.is_empty() {
             return false;
         }
         let inv = direction.recip();
-        let mut stack = [0u32; 64];
+        let mut stack = [0u32; Self::STACK_SIZE];
         let mut top = 1;
         while top > 0 {
             top -= 1;
@@ -87,7 +112,7 @@ fn build_node(
     centroids: &[Vec3],
     order: &mut [u32],
     offset: usize,
-    nodes: &mut Vec<Node>,
+    nodes: &mut Vec<BvhNode>,
 ) -> u32 {
     let (min, max) = order.iter().fold(
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
@@ -100,7 +125,7 @@ fn build_node(
         },
     );
     let me = nodes.len() as u32;
-    nodes.push(Node {
+    nodes.push(BvhNode {
         min,
         max,
         start_or_right: offset as u32,

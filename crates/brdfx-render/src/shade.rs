@@ -16,6 +16,12 @@ use glam::Vec3;
 /// Shadow rays start this far (relative to the scene's size) off the surface.
 const SHADOW_OFFSET: f32 = 1e-4;
 
+/// How far off the surface shadow rays of `mesh` start: [`SHADOW_OFFSET`] times the diagonal
+/// of its bounding box. A shadow ray to a light at distance `d` ends `2 · offset` short of it.
+pub fn shadow_offset(mesh: &Mesh) -> f32 {
+    SHADOW_OFFSET * mesh.bounds().map_or(1.0, |b| b.size().length().max(1e-6))
+}
+
 /// `f(L, V)` for unit `l`, `v` with `l.z > 0` and `v.z > 0`, which the shading loop guarantees
 /// (its frame is orthonormal and it skips directions at or below the horizon): the model's
 /// `eval_local` without [`Brdf::f`]'s renormalisation, with the same guard against NaN and
@@ -133,7 +139,6 @@ impl<'a> Shader<'a> {
                 PreparedLight::Point { shadows, .. }
                 | PreparedLight::Directional { shadows, .. } => shadows,
             });
-        let size = mesh.bounds().map_or(1.0, |b| b.size().length().max(1e-6));
         Self {
             mesh,
             face_normals,
@@ -142,7 +147,7 @@ impl<'a> Shader<'a> {
             eye,
             view_direction: towards_camera.normalize_or_zero(),
             bvh: any_shadows.then(|| Bvh::build(mesh)),
-            shadow_offset: SHADOW_OFFSET * size,
+            shadow_offset: shadow_offset(mesh),
             mode,
             record_first_light,
             follow_tangents: scene.material.model().anisotropic,
