@@ -12,8 +12,17 @@
 //!
 //! Visibility is the GPU's rasteriser with a 32-bit depth buffer and no culling (both sides are
 //! shaded, as on the CPU); sample `s` of a pixel is placed at the CPU renderer's R2 offset by
-//! jittering the projection, and samples are averaged. Not supported: shadows (the CPU renderer
-//! traces them through a BVH) — a scene with a shadowing light is refused.
+//! jittering the projection, and samples are averaged.
+//!
+//! Shadows are the CPU renderer's: for each light that casts shadows
+//! (`Light::casts_shadows`), a shadow ray leaves the point lifted onto the smooth surface
+//! (Hanika 2021, as in `brdfx_render::shade`), pushed `shade::shadow_offset` along the
+//! geometric normal's side facing the light, and ends twice that offset short of a point
+//! light; it is traced any-hit through the CPU's own [`Bvh`] (its nodes and edge-form
+//! triangles uploaded as storage buffers) with the same slab and Möller–Trumbore tests, the
+//! same fixed-size stack and the same order of operations. The fragment learns its triangle
+//! from the vertex index (the mesh is drawn unindexed) and its barycentrics by interpolation,
+//! and reads the triangle's corners back from the vertex buffer.
 //!
 //! A `.brdf` file renders like a built-in model ([`RenderMaterial::File`]): its GLSL is
 //! compiled by naga, translated to WGSL and called in the same fragment shader.
@@ -24,7 +33,9 @@ use crate::error::{GpuError, Result};
 use crate::shaders::{function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
 use brdfx_core::{ModelInfo, ParamValues};
+use brdfx_render::bvh::Bvh;
 use brdfx_render::render::sample_offset;
+use brdfx_render::shade::shadow_offset;
 use brdfx_render::{Frame, Light, Mesh, Scene};
 use wgpu::util::DeviceExt;
 
@@ -82,7 +93,11 @@ impl RenderMaterial<'_> {
 
 /// The WGSL of the renderer for a material.
 pub fn renderer_source(material: &RenderMaterial<'_>) -> Result<String> {
-    Ok(format!("{}\n{RENDER_WGSL}", material.shading_wgsl()?))
+    Ok(format!(
+        "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n",
+        material.shading_wgsl()?,
+        Bvh::STACK_SIZE
+    ))
 }
 
 const RENDER_WGSL: &str = "
@@ -92,19 +107,40 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: unit direction towards an orthographic camera.
     towards_camera: vec4<f32>,
-    light_count: vec4<u32>,
+    // x: lights; y: BVH nodes (0 when no light casts shadows).
+    counts: vec4<u32>,
+    // x: how far off the surface shadow rays start (brdfx_render::shade::shadow_offset).
+    shadow: vec4<f32>,
 };
 
 struct GpuLight {
     // xyz: a point light's position or a directional light's unit direction towards it;
     // w: 0 for a point light, 1 for a directional one.
     where_: vec4<f32>,
-    // xyz: radiant intensity (W/sr) or irradiance (W/m^2).
+    // xyz: radiant intensity (W/sr) or irradiance (W/m^2); w: 1 if it casts shadows, else 0.
     power: vec4<f32>,
 };
 
+// brdfx_render::bvh::BvhNode.
+struct BvhNode {
+    min: vec3<f32>,
+    start_or_right: u32,
+    max: vec3<f32>,
+    count: u32,
+};
+
+// The largest f32: the shadow ray's length towards a directional light (infinite on the CPU;
+// no decision differs for a finite ray this long).
+const FAR: f32 = 3.40282347e38;
+
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(2) var<storage, read> lights: array<GpuLight>;
+// The vertex buffer: 12 floats a vertex (position, normal, tangent, face normal), three
+// vertices a triangle.
+@group(0) @binding(3) var<storage, read> mesh: array<f32>;
+@group(0) @binding(4) var<storage, read> bvh_nodes: array<BvhNode>;
+// Three a triangle: a, b - a, c - a.
+@group(0) @binding(5) var<storage, read> bvh_triangles: array<vec4<f32>>;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -119,17 +155,111 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
     @location(2) tangent: vec3<f32>,
     @location(3) @interpolate(flat) face_normal: vec3<f32>,
+    @location(4) @interpolate(flat) triangle: u32,
+    // The weights (u, v) of the triangle's second and third corners.
+    @location(5) barycentric: vec2<f32>,
 };
 
 @vertex
-fn vs_main(v: VertexIn) -> VertexOut {
+fn vs_main(v: VertexIn, @builtin(vertex_index) index: u32) -> VertexOut {
     var out: VertexOut;
     out.clip = globals.view_proj * vec4<f32>(v.position, 1.0);
     out.world = v.position;
     out.normal = v.normal;
     out.tangent = v.tangent;
     out.face_normal = v.face_normal;
+    out.triangle = index / 3u;
+    let corner = index % 3u;
+    out.barycentric = vec2<f32>(select(0.0, 1.0, corner == 1u), select(0.0, 1.0, corner == 2u));
     return out;
+}
+
+fn mesh_vec3(at: u32) -> vec3<f32> {
+    return vec3<f32>(mesh[at], mesh[at + 1u], mesh[at + 2u]);
+}
+
+// brdfx-render's `Shader::shadow_origin`: p lifted onto the smooth surface (Hanika 2021),
+// kept only on the side ng faces; `weights` are the corners' (1 - u - v, u, v).
+fn shadow_origin(triangle: u32, weights: vec3<f32>, p: vec3<f32>, ng: vec3<f32>) -> vec3<f32> {
+    var lifted = vec3<f32>(0.0);
+    for (var j = 0u; j < 3u; j++) {
+        let at = 12u * (3u * triangle + j);
+        let q = mesh_vec3(at);
+        let n = mesh_vec3(at + 3u);
+        lifted = lifted + weights[j] * (p - n * dot3(p - q, n));
+    }
+    if (dot3(lifted - p, ng) > 0.0) {
+        return lifted;
+    }
+    return p;
+}
+
+// brdfx-render's `slab_hit`.
+fn slab_hit(node: BvhNode, origin: vec3<f32>, inv: vec3<f32>, t_max: f32) -> bool {
+    let t0 = (node.min - origin) * inv;
+    let t1 = (node.max - origin) * inv;
+    let lo = min(t0, t1);
+    let hi = max(t0, t1);
+    let near = max(max(lo.x, max(lo.y, lo.z)), 0.0);
+    let far = min(min(hi.x, min(hi.y, hi.z)), t_max);
+    return near <= far;
+}
+
+// brdfx-render's `segment_hits_triangle` (Moller-Trumbore), t in (0, t_max).
+fn segment_hits_triangle(index: u32, origin: vec3<f32>, direction: vec3<f32>, t_max: f32) -> bool {
+    let a = bvh_triangles[3u * index].xyz;
+    let e1 = bvh_triangles[3u * index + 1u].xyz;
+    let e2 = bvh_triangles[3u * index + 2u].xyz;
+    let p = cross3(direction, e2);
+    let det = dot3(e1, p);
+    if (abs(det) < 1e-20) {
+        return false;
+    }
+    let inv = 1.0 / det;
+    let tvec = origin - a;
+    let u = dot3(tvec, p) * inv;
+    if (!(u >= 0.0 && u <= 1.0)) {
+        return false;
+    }
+    let q = cross3(tvec, e1);
+    let v = dot3(direction, q) * inv;
+    if (v < 0.0 || u + v > 1.0) {
+        return false;
+    }
+    let t = dot3(e2, q) * inv;
+    return t > 0.0 && t < t_max;
+}
+
+// brdfx-render's `Bvh::occluded`: whether any triangle meets origin + t direction, t in
+// (0, t_max).
+fn occluded(origin: vec3<f32>, direction: vec3<f32>, t_max: f32) -> bool {
+    if (globals.counts.y == 0u) {
+        return false;
+    }
+    let inv = 1.0 / direction;
+    var stack: array<u32, BVH_STACK_SIZE>;
+    stack[0] = 0u;
+    var top = 1u;
+    while (top > 0u) {
+        top -= 1u;
+        let index = stack[top];
+        let node = bvh_nodes[index];
+        if (!slab_hit(node, origin, inv, t_max)) {
+            continue;
+        }
+        if (node.count > 0u) {
+            for (var k = node.start_or_right; k < node.start_or_right + node.count; k++) {
+                if (segment_hits_triangle(k, origin, direction, t_max)) {
+                    return true;
+                }
+            }
+        } else if (top + 2u <= BVH_STACK_SIZE) {
+            stack[top] = node.start_or_right;
+            stack[top + 1u] = index + 1u;
+            top += 2u;
+        }
+    }
+    return false;
 }
 
 // brdfx-render's `orthogonal_tangent(n, X)`: X projected off n, else the least aligned axis.
@@ -181,23 +311,34 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let b = cross3(n, t);
     let v_local = vec3<f32>(dot3(view, t), dot3(view, b), dot3(view, n));
     var radiance = vec3<f32>(0.0);
-    for (var k = 0u; k < globals.light_count.x; k++) {
+    let offset = globals.shadow.x;
+    let weights = vec3<f32>(1.0 - in.barycentric.x - in.barycentric.y, in.barycentric);
+    for (var k = 0u; k < globals.counts.x; k++) {
         let light = lights[k];
         var towards = light.where_.xyz;
         var irradiance = light.power.xyz;
+        var distance = FAR;
         if (light.where_.w == 0.0) {
             let d = light.where_.xyz - p;
             let d2 = dot3(d, d);
             if (d2 <= 0.0) {
                 continue;
             }
-            let dist = sqrt(d2);
-            towards = d / dist;
-            irradiance = light.power.xyz / d2;
+            distance = sqrt(d2);
+            let inv_dist = 1.0 / distance;
+            towards = d * inv_dist;
+            irradiance = light.power.xyz * (inv_dist * inv_dist);
         }
         let cos_l = dot3(n, towards);
         if (cos_l <= 0.0 || v_local.z <= 0.0) {
             continue;
+        }
+        if (light.power.w != 0.0) {
+            let side = select(-ng, ng, dot3(ng, towards) >= 0.0);
+            let origin = shadow_origin(in.triangle, weights, p, ng) + side * offset;
+            if (occluded(origin, towards, distance - 2.0 * offset)) {
+                continue;
+            }
         }
         let l_local = vec3<f32>(dot3(towards, t), dot3(towards, b), dot3(towards, n));
         let f = shade_brdf(l_local, v_local);
@@ -224,15 +365,14 @@ fn vertex_data(mesh: &Mesh) -> Vec<f32> {
 }
 
 /// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`).
-fn light_data(scene: &Scene) -> Result<Vec<f32>> {
+fn light_data(scene: &Scene) -> Vec<f32> {
     let mut data = Vec::new();
     for light in &scene.lights {
-        if light.casts_shadows(scene.output.shadows) {
-            return Err(GpuError::Render(
-                "shadows are not implemented on the GPU; render this scene on the CPU or turn shadows off"
-                    .to_string(),
-            ));
-        }
+        let shadows = if light.casts_shadows(scene.output.shadows) {
+            1.0
+        } else {
+            0.0
+        };
         match *light {
             Light::Point {
                 position,
@@ -240,7 +380,7 @@ fn light_data(scene: &Scene) -> Result<Vec<f32>> {
                 ..
             } => {
                 data.extend_from_slice(&[position.x, position.y, position.z, 0.0]);
-                data.extend_from_slice(&[intensity.x, intensity.y, intensity.z, 0.0]);
+                data.extend_from_slice(&[intensity.x, intensity.y, intensity.z, shadows]);
             }
             Light::Directional {
                 direction,
@@ -249,14 +389,47 @@ fn light_data(scene: &Scene) -> Result<Vec<f32>> {
             } => {
                 let towards = -direction.normalize_or_zero();
                 data.extend_from_slice(&[towards.x, towards.y, towards.z, 1.0]);
-                data.extend_from_slice(&[irradiance.x, irradiance.y, irradiance.z, 0.0]);
+                data.extend_from_slice(&[irradiance.x, irradiance.y, irradiance.z, shadows]);
             }
         }
     }
     if data.is_empty() {
         data.resize(8, 0.0);
     }
-    Ok(data)
+    data
+}
+
+/// The storage-buffer contents of the shadow hierarchy (see the WGSL `BvhNode` and
+/// `bvh_triangles`): `(nodes, triangles, node count)`, built only if some light casts shadows,
+/// else one unused placeholder of each and a count of 0.
+fn bvh_data(scene: &Scene, mesh: &Mesh) -> (Vec<u32>, Vec<f32>, u32) {
+    let any_shadows = scene
+        .lights
+        .iter()
+        .any(|l| l.casts_shadows(scene.output.shadows));
+    let bvh = any_shadows.then(|| Bvh::build(mesh));
+    let (nodes, triangles) = bvh
+        .as_ref()
+        .map_or((&[][..], &[][..]), |b| (b.nodes(), b.triangles()));
+    let mut node_data = Vec::with_capacity(8 * nodes.len().max(1));
+    for node in nodes {
+        node_data.extend(node.min.to_array().map(f32::to_bits));
+        node_data.push(node.start_or_right);
+        node_data.extend(node.max.to_array().map(f32::to_bits));
+        node_data.push(node.count);
+    }
+    let mut triangle_data = Vec::with_capacity(12 * triangles.len().max(1));
+    for corner in triangles.iter().flatten() {
+        triangle_data.extend_from_slice(&corner.extend(0.0).to_array());
+    }
+    let count = nodes.len() as u32;
+    if node_data.is_empty() {
+        node_data.resize(8, 0);
+    }
+    if triangle_data.is_empty() {
+        triangle_data.resize(4, 0.0);
+    }
+    (node_data, triangle_data, count)
 }
 
 /// Near and far planes that enclose the mesh as seen from the camera.
@@ -297,7 +470,8 @@ pub fn render_gpu_with(
         .map_err(|e| GpuError::Render(e.to_string()))?;
     let label = material.label();
     let material_bytes = material.uniform_bytes()?;
-    let lights = light_data(scene)?;
+    let lights = light_data(scene);
+    let (bvh_nodes, bvh_triangles, bvh_node_count) = bvh_data(scene, &mesh);
     let camera = &scene.camera;
     let (width, height) = (camera.width, camera.height);
     let source = renderer_source(material)?;
@@ -310,7 +484,7 @@ pub fn render_gpu_with(
     let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("brdfx mesh"),
         contents: bytemuck::cast_slice(&vertices),
-        usage: wgpu::BufferUsages::VERTEX,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE,
     });
     let material = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("brdfx material"),
@@ -322,9 +496,19 @@ pub fn render_gpu_with(
         contents: bytemuck::cast_slice(&lights),
         usage: wgpu::BufferUsages::STORAGE,
     });
+    let node_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("brdfx bvh nodes"),
+        contents: bytemuck::cast_slice(&bvh_nodes),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let triangle_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("brdfx bvh triangles"),
+        contents: bytemuck::cast_slice(&bvh_triangles),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
     let globals = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("brdfx globals"),
-        size: 112,
+        size: 128,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
@@ -391,6 +575,18 @@ pub fn render_gpu_with(
                     binding: 2,
                     resource: light_buffer.as_entire_binding(),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: vertex_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: node_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 5,
+                    resource: triangle_buffer.as_entire_binding(),
+                },
             ],
         })
     })?;
@@ -454,7 +650,13 @@ pub fn render_gpu_with(
         ]);
         uniform.extend_from_slice(&[towards_camera.x, towards_camera.y, towards_camera.z, 0.0]);
         let mut bytes: Vec<u8> = bytemuck::cast_slice(&uniform).to_vec();
-        bytes.extend_from_slice(bytemuck::cast_slice(&[scene.lights.len() as u32, 0, 0, 0]));
+        bytes.extend_from_slice(bytemuck::cast_slice(&[
+            scene.lights.len() as u32,
+            bvh_node_count,
+            0,
+            0,
+        ]));
+        bytes.extend_from_slice(bytemuck::cast_slice(&[shadow_offset(&mesh), 0.0, 0.0, 0.0]));
         ctx.queue.write_buffer(&globals, 0, &bytes);
         let mut encoder = device.create_command_encoder(&Default::default());
         {

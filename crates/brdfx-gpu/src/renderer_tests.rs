@@ -17,6 +17,33 @@ fn image_difference(a: &Frame, b: &Frame, exposure: f32) -> (f64, u8) {
     (mean, p999)
 }
 
+/// The pixels that shadows darken: those whose 8-bit sRGB value in `shadowed` is more than
+/// 8/255 below `unshadowed` in some channel.
+fn darkened_pixels(shadowed: &Frame, unshadowed: &Frame, exposure: f32) -> Vec<usize> {
+    let (a, b) = (shadowed.to_srgb8(exposure), unshadowed.to_srgb8(exposure));
+    a.as_raw()
+        .chunks(3)
+        .zip(b.as_raw().chunks(3))
+        .enumerate()
+        .filter(|(_, (a, b))| {
+            a.iter()
+                .zip(b.iter())
+                .any(|(x, y)| y.saturating_sub(*x) > 8)
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// How many of `pixels` are within 1/255 of each other in every 8-bit channel of `a` and `b`.
+fn agreeing_pixels(a: &Frame, b: &Frame, exposure: f32, pixels: &[usize]) -> usize {
+    let (a, b) = (a.to_srgb8(exposure), b.to_srgb8(exposure));
+    let (a, b) = (a.as_raw(), b.as_raw());
+    pixels
+        .iter()
+        .filter(|&&i| (3 * i..3 * i + 3).all(|k| a[k].abs_diff(b[k]) <= 1))
+        .count()
+}
+
 #[test]
 fn teapot_matches_the_cpu_renderer_for_every_model() {
     let Some(ctx) = test_context() else {
@@ -50,6 +77,42 @@ fn teapot_matches_the_cpu_renderer_for_every_model() {
 }
 
 #[test]
+fn shadowed_teapot_matches_the_cpu_renderer() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let mut failures = Vec::new();
+    for id in ["lambert", "f416", "ggx", "ward_aniso"] {
+        let mut scene = Scene::default_teapot();
+        scene.set_model(id).unwrap();
+        scene.set_size(256, 256).unwrap();
+        let unshadowed = brdfx_render::render(&scene, &|_| {}).unwrap();
+        scene.output.shadows = true;
+        let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+        let gpu = render_gpu(ctx, &scene).unwrap_or_else(|e| panic!("{id}: {e}"));
+        let exposure = scene.output.exposure;
+        let (mean, p999) = image_difference(&cpu, &gpu, exposure);
+        // The whole-image statistics would hide a wrong shadow this small: check its pixels.
+        let darkened = darkened_pixels(&cpu, &unshadowed, exposure);
+        let agreeing = agreeing_pixels(&cpu, &gpu, exposure, &darkened);
+        eprintln!(
+            "{id} with shadows: mean {mean:.4}/255, 99.9th percentile {p999}/255; \
+             {agreeing} of {} shadowed pixels agree",
+            darkened.len()
+        );
+        if mean >= 0.5 || p999 >= 2 || darkened.len() < 100 || agreeing * 100 < darkened.len() * 99
+        {
+            failures.push(format!(
+                "{id}: mean {mean:.4}, p99.9 {p999}, {agreeing} of {} shadowed pixels agree",
+                darkened.len()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// Shadows of a point and a directional light, four samples a pixel.
+#[test]
 fn shadows_and_several_samples() {
     let Some(ctx) = test_context() else {
         return;
@@ -58,14 +121,94 @@ fn shadows_and_several_samples() {
     scene.camera.width = 96;
     scene.camera.height = 64;
     scene.output.shadows = true;
-    let err = render_gpu(ctx, &scene).unwrap_err().to_string();
-    assert!(err.contains("shadows"), "{err}");
-    scene.output.shadows = false;
+    scene.lights.push(Light::Directional {
+        direction: Vec3::new(-1.0, -0.6, -0.4),
+        irradiance: Vec3::splat(1.5),
+        shadows: None,
+    });
     scene.samples_per_pixel = 4;
     let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
     let gpu = render_gpu(ctx, &scene).unwrap();
     let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
     assert!(mean < 0.5 && p999 < 2, "mean {mean}, p99.9 {p999}");
+}
+
+/// An OBJ file of a unit sphere standing on a plane of half side 3 (the scene's one object).
+fn sphere_on_a_plane_obj() -> String {
+    let mut sphere = Mesh::sphere(1.0, 32, 16);
+    for p in &mut sphere.positions {
+        p.y += 1.5;
+    }
+    let plane = Mesh::plane(3.0, 4);
+    let mut text = String::new();
+    let mut first = 1;
+    for mesh in [&sphere, &plane] {
+        for (p, n) in mesh.positions.iter().zip(&mesh.normals) {
+            text += &format!("v {} {} {}\nvn {} {} {}\n", p.x, p.y, p.z, n.x, n.y, n.z);
+        }
+        for t in &mesh.triangles {
+            let [a, b, c] = t.map(|i| i as usize + first);
+            text += &format!("f {a}//{a} {b}//{b} {c}//{c}\n");
+        }
+        first += mesh.positions.len();
+    }
+    text
+}
+
+#[test]
+fn a_sphere_shadows_the_plane_under_it() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("brdfx-gpu-shadow-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let obj = dir.join("sphere_on_a_plane.obj");
+    std::fs::write(&obj, sphere_on_a_plane_obj()).unwrap();
+    let mut scene = Scene::default_teapot();
+    scene.set_model("lambert").unwrap();
+    scene.set_size(128, 128).unwrap();
+    scene.set_mesh(obj.to_str().unwrap());
+    scene.camera.position = Vec3::new(0.0, 6.0, 5.0);
+    scene.camera.look_at = Vec3::new(0.0, 0.5, 0.0);
+    let light = |shadows| Light::Point {
+        position: Vec3::new(2.0, 6.0, -1.0),
+        intensity: Vec3::splat(40.0),
+        shadows: Some(shadows),
+    };
+    scene.lights = vec![light(true)];
+    let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+    let gpu = render_gpu(ctx, &scene).unwrap();
+    let exposure = scene.output.exposure;
+    let (mean, p999) = image_difference(&cpu, &gpu, exposure);
+    eprintln!("sphere on a plane: mean {mean:.4}/255, 99.9th percentile {p999}/255");
+    assert!(mean < 0.5 && p999 < 2, "mean {mean}, p99.9 {p999}");
+    // The one light is hidden there, so the pixels the shadow darkens are black on both.
+    scene.lights = vec![light(false)];
+    let unshadowed = brdfx_render::render(&scene, &|_| {}).unwrap();
+    let darkened = darkened_pixels(&cpu, &unshadowed, exposure);
+    let black = |frame: &Frame| {
+        darkened
+            .iter()
+            .filter(|&&i| frame.pixels[i] == [0.0; 3])
+            .count()
+    };
+    let (black_cpu, black_gpu) = (black(&cpu), black(&gpu));
+    eprintln!(
+        "sphere on a plane: {} shadowed pixels, black: {black_cpu} on the CPU, {black_gpu} on the GPU",
+        darkened.len()
+    );
+    assert!(
+        darkened.len() > 1000,
+        "only {} shadowed pixels",
+        darkened.len()
+    );
+    assert_eq!(black_cpu, darkened.len());
+    assert!(
+        black_gpu * 100 >= darkened.len() * 99,
+        "{black_gpu} of {} shadowed pixels black on the GPU",
+        darkened.len()
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
