@@ -46,6 +46,15 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
             *o = self.f(l, v);
         }
     }
+
+    /// Values derived from the parameters once per material that a shader would otherwise
+    /// recompute per evaluation (e.g. the join `x_merge` of a two-piece lobe). A GPU parameter
+    /// block holds them after the parameter slots of [`ParamValues::to_floats`], in this order;
+    /// code that only receives the declared parameters recomputes them instead. Empty for
+    /// most models.
+    fn shader_constants(&self) -> Vec<f32> {
+        Vec::new()
+    }
 }
 
 /// What a model is, for listings, UIs and tests.
@@ -119,6 +128,11 @@ pub fn lambert_term(diffuse: Vec3) -> Vec3 {
 /// A lobe of the half-vector cosine `c = N·H`, peak 1, without normalisation.
 pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
     fn eval(&self, c: f32) -> f32;
+
+    /// The lobe's share of [`Brdf::shader_constants`]: values derived once per material.
+    fn shader_constants(&self) -> Vec<f32> {
+        Vec::new()
+    }
 }
 
 /// `f = diffuse/π + specular · lobe(N·H)`: how the paper's lobes (Blinn, the cosine-power
@@ -145,6 +159,10 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let c = (l + v).normalize().z;
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
+    }
+
+    fn shader_constants(&self) -> Vec<f32> {
+        self.lobe.shader_constants()
     }
 }
 

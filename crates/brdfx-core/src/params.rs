@@ -283,6 +283,11 @@ impl ParamValues {
         }
     }
 
+    /// The id of the model these values are for.
+    pub fn model_id(&self) -> &'static str {
+        self.model
+    }
+
     pub fn specs(&self) -> &'static [ParamSpec] {
         self.specs
     }

@@ -16,6 +16,11 @@ impl HalfVectorLobe for TwoPieceLobe {
     fn eval(&self, c: f32) -> f32 {
         TwoPieceLobe::eval(self, c)
     }
+
+    /// `[x_merge]`: the join, found once per material rather than per evaluation.
+    fn shader_constants(&self) -> Vec<f32> {
+        vec![self.x_merge]
+    }
 }
 
 /// The `join` parameter shared by the combined lobes.

@@ -153,3 +153,45 @@ fn albedo_is_at_most_one_where_normalised() {
         }
     }
 }
+
+#[test]
+fn shader_constants_are_the_two_piece_join_and_empty_elsewhere() {
+    use crate::join::JoinRule;
+    use crate::lobe::{CosinePower, TwoPieceLobe};
+    for info in REGISTRY {
+        let values = info.defaults();
+        assert_eq!(values.model_id(), info.id);
+        let constants = info.default_model().shader_constants();
+        match info.id {
+            "f416" | "fab" => assert_eq!(constants.len(), 1, "{}", info.id),
+            _ => assert!(constants.is_empty(), "{}: {constants:?}", info.id),
+        }
+    }
+    let f416 = super::lookup("f416").unwrap();
+    for (i, rule) in JoinRule::ALL.into_iter().enumerate() {
+        for n in [1.0f32, 40.0, 120.0, 900.0, 10000.0] {
+            let mut values = f416.defaults();
+            values.set("n", ParamValue::Float(n)).unwrap();
+            values.set("join", ParamValue::Choice(i)).unwrap();
+            let want = TwoPieceLobe::f416(n, rule).x_merge;
+            let got = f416.instantiate(&values).unwrap().shader_constants();
+            assert_eq!(got, vec![want], "{rule:?} n {n}");
+        }
+    }
+    let fab = super::lookup("fab").unwrap();
+    let mut values = fab.defaults();
+    values.set("n", ParamValue::Float(300.0)).unwrap();
+    values.set("a", ParamValue::Choice(0)).unwrap();
+    values.set("b", ParamValue::Choice(5)).unwrap();
+    let want = TwoPieceLobe::new(
+        CosinePower::ALL[0],
+        CosinePower::ALL[5],
+        300.0,
+        JoinRule::Exact,
+    )
+    .x_merge;
+    assert_eq!(
+        fab.instantiate(&values).unwrap().shader_constants(),
+        vec![want]
+    );
+}
