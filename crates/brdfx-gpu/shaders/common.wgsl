@@ -8,6 +8,9 @@
 // `ParamValues::to_floats()` in declaration order (float -> 1 slot, bool -> 1 slot holding 0 or 1,
 // colour -> 3 slots, choice -> 1 slot holding the option index), packed four to a vec4:
 // slot i lives in p[i / 4][i % 4]. 16 vec4s = 64 slots, more than any model needs.
+// A model may follow its parameters with derived slots (`Brdf::shader_constants`, values found
+// once per material, named after `derived` in its `// params:` line); its brdf_<id>_derive(p)
+// fills them from the parameters for code that receives only those.
 
 const PI: f32 = 3.14159265358979;
 const FRAC_1_PI: f32 = 0.318309886183791;
@@ -17,6 +20,13 @@ alias ParamBlock = array<vec4<f32>, 16>;
 // Slot `i` of the parameter block.
 fn param(p: ParamBlock, i: u32) -> f32 {
     return p[i >> 2u][i & 3u];
+}
+
+// The block with slot `i` set to `x`.
+fn with_param(p: ParamBlock, i: u32, x: f32) -> ParamBlock {
+    var q = p;
+    q[i >> 2u][i & 3u] = x;
+    return q;
 }
 
 // Slots `i`, `i + 1`, `i + 2` of the parameter block (a colour).

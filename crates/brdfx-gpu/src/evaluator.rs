@@ -10,7 +10,7 @@
 
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
-use crate::shaders::{function_name, pack_params, shader_source};
+use crate::shaders::{BlockLayout, function_name, pack_params, shader_source};
 use brdfx_core::ParamValues;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
@@ -60,11 +60,11 @@ pub struct EvalBatch {
 }
 
 impl EvalKernel {
-    /// The kernel of a built-in model.
+    /// The kernel of a built-in model; its uniform is a [`pack_params`] block.
     pub fn builtin(ctx: &GpuContext, model_id: &str) -> Result<EvalKernel> {
         let source = format!(
             "{}\n{}",
-            shader_source(model_id)?,
+            shader_source(model_id, BlockLayout::WithDerived)?,
             wgsl_eval_entry_point(model_id)
         );
         crate::shaders::parse_wgsl(model_id, &source)?;
@@ -225,8 +225,7 @@ pub fn evaluate_builtin(
     values: &ParamValues,
     pairs: &[(Vec3, Vec3)],
 ) -> Result<Vec<Vec3>> {
-    let info = lookup(model_id)?;
-    info.instantiate(values)?;
+    lookup(model_id)?.instantiate(values)?;
     let kernel = EvalKernel::builtin(ctx, model_id)?;
     let block = pack_params(values)?;
     kernel.evaluate(ctx, bytemuck::cast_slice(&block), pairs)

@@ -1,7 +1,9 @@
 //! Shader export: a built-in model's WGSL translated by naga's back ends into the shading
 //! language a user pastes into an engine.
 //!
-//! The module exported is [`crate::shaders::shader_source`] plus a trivial compute entry point
+//! The module exported is [`crate::shaders::shader_source`] for a
+//! [`crate::shaders::BlockLayout::Declared`] block (the declared parameters only; derived slots
+//! are computed per call, so the code is self-contained) plus a trivial compute entry point
 //! `brdfx_entry` (naga's GLSL back end writes a shader for one entry point; the other back
 //! ends keep the same module so that every language shows the same code). Paste the
 //! functions; drop the entry point. The parameter block is documented in [`crate::shaders`].
@@ -11,7 +13,7 @@
 //! for those only the back end's success and a non-empty result are checked.
 
 use crate::error::{GpuError, Result};
-use crate::shaders::{function_name, shader_source, validate};
+use crate::shaders::{BlockLayout, function_name, shader_source, validate};
 use std::fmt;
 use std::str::FromStr;
 
@@ -62,7 +64,7 @@ pub const EXPORT_ENTRY_POINT: &str = "brdfx_entry";
 
 /// [`shader_source`] plus the trivial entry point that calls `brdf_<id>`.
 pub fn export_module_source(model_id: &str) -> Result<String> {
-    let source = shader_source(model_id)?;
+    let source = shader_source(model_id, BlockLayout::Declared)?;
     let name = function_name(model_id);
     Ok(format!(
         "{source}\n\

@@ -3,7 +3,7 @@
 //! The GPU path of brdfx, on wgpu 30 and naga 30:
 //!
 //! * [`shaders`]: one WGSL shader library for every built-in model, with the parameter block
-//!   layout ([`shader_source`]);
+//!   layout and its derived slots ([`shader_source`], [`BlockLayout`]);
 //! * [`export`]: the library translated by naga's back ends to WGSL, GLSL, HLSL and MSL, with
 //!   round trips through naga's WGSL and GLSL front ends ([`shader_export`]);
 //! * [`context`], [`evaluator`]: a compute pass evaluating any model with any parameters over
@@ -38,4 +38,4 @@ pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use evaluator::{EvalKernel, evaluate_builtin};
 pub use export::{Lang, shader_export};
 pub use renderer::{RenderMaterial, render_gpu, render_gpu_with};
-pub use shaders::shader_source;
+pub use shaders::{BlockLayout, shader_source};

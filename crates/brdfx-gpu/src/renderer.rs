@@ -30,7 +30,7 @@
 use crate::brdf_file::BrdfFile;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
-use crate::shaders::{function_name, library_prelude, pack_params, shader_source};
+use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_render::bvh::Bvh;
@@ -62,7 +62,7 @@ impl RenderMaterial<'_> {
     fn shading_wgsl(&self) -> Result<String> {
         match self {
             RenderMaterial::Builtin(info, _) => {
-                let source = shader_source(info.id)?;
+                let source = shader_source(info.id, BlockLayout::WithDerived)?;
                 let brdf = function_name(info.id);
                 Ok(format!(
                     "{source}\n@group(0) @binding(1) var<uniform> material: ParamBlock;\n\
@@ -82,8 +82,7 @@ impl RenderMaterial<'_> {
     /// The bytes of the material uniform.
     fn uniform_bytes(&self) -> Result<Vec<u8>> {
         match self {
-            RenderMaterial::Builtin(info, values) => {
-                info.instantiate(values)?;
+            RenderMaterial::Builtin(_, values) => {
                 Ok(bytemuck::cast_slice(&pack_params(values)?).to_vec())
             }
             RenderMaterial::File(file, values) => file.uniform_bytes(values),

@@ -8,17 +8,24 @@
 //! 2. `shaders/common.wgsl` (the parameter block, guards, Lambert), `shaders/lobes.wgsl` (the
 //!    paper's lobes), `shaders/microfacet.wgsl` (D, F, G);
 //! 3. `shaders/models/<id>.wgsl`, which defines `brdf_<id>_local(L, V, p)` for unit `L`, `V`
-//!    strictly above the horizon (the Rust `Brdf::eval_local`);
+//!    strictly above the horizon (the Rust `Brdf::eval_local`) and, for a model with derived
+//!    slots, `brdf_<id>_derive(p) -> ParamBlock`, which fills them from the parameters;
 //! 4. the generated public function
 //!    `fn brdf_<id>(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32>`, which is
 //!    `Brdf::f`: directions are normalised, zero/non-finite vectors and directions at or below
-//!    the horizon give zero, non-finite values give zero, negative values are clamped.
+//!    the horizon give zero, non-finite values give zero, negative values are clamped. With
+//!    [`BlockLayout::Declared`] it first calls `brdf_<id>_derive`, if the model has one.
 //!
 //! **Parameter block.** `ParamBlock = array<vec4<f32>, 16>` holds
 //! [`brdfx_core::ParamValues::to_floats`] in declaration order (float → 1 slot, bool → 1 slot
-//! 0/1, colour → 3 slots, choice → its index), four slots per `vec4`: slot `i` is
-//! `p[i / 4][i % 4]`, zero-padded to 64 slots ([`pack_params`]). Every model file states its
-//! slots in a `// params: name@slot …` line that a test checks against the Rust declaration.
+//! 0/1, colour → 3 slots, choice → its index), then the model's derived slots
+//! ([`brdfx_core::Brdf::shader_constants`]: values found once per material, such as the join
+//! `x_merge` of `f416` and `fab`), four slots per `vec4`: slot `i` is `p[i / 4][i % 4]`,
+//! zero-padded to 64 slots ([`pack_params`]). Every model file states its slots in a
+//! `// params: name@slot … derived name@slot …` line (the `derived` part only where the model
+//! has derived slots) that a test checks against the Rust declaration and the model's
+//! constants. Exported code receives only the declared parameters
+//! ([`BlockLayout::Declared`]), so there the derived slots are computed on every call.
 
 use crate::error::{GpuError, Result};
 use brdfx_core::join::power_of_two_merge_pieces;
@@ -26,6 +33,17 @@ use brdfx_core::join::{JOIN_DELTA, PAPER_PIECES, f416_join_x, join_x, paper_merg
 use brdfx_core::lobe::CosinePower;
 use brdfx_core::models::lookup;
 use brdfx_core::{ParamSpec, ParamValues};
+
+/// Which parameter block the public `brdf_<id>` of a module receives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlockLayout {
+    /// The declared parameters only ([`ParamValues::to_floats`]): the derived slots are
+    /// computed by `brdf_<id>_derive` on every call. Self-contained: exported code.
+    Declared,
+    /// The declared parameters followed by the derived slots ([`pack_params`]): the evaluator
+    /// and the renderer.
+    WithDerived,
+}
 
 /// Number of `vec4` in the parameter block.
 pub const PARAM_VEC4S: usize = 16;
@@ -93,10 +111,11 @@ pub fn function_name(model_id: &str) -> String {
     format!("brdf_{model_id}")
 }
 
-/// The `// params: name@slot …` line that documents a model's parameter slots.
-pub fn layout_line(specs: &[ParamSpec]) -> String {
+/// The `// params: name@slot … derived name@slot …` line that documents a model's parameter
+/// slots and, after them, its derived slots named `derived` (no `derived` part when empty).
+pub fn layout_line(specs: &[ParamSpec], derived: &[&str]) -> String {
     let mut slot = 0;
-    let entries: Vec<String> = specs
+    let mut entries: Vec<String> = specs
         .iter()
         .map(|spec| {
             let entry = format!("{}@{slot}", spec.name);
@@ -104,12 +123,26 @@ pub fn layout_line(specs: &[ParamSpec]) -> String {
             entry
         })
         .collect();
+    if !derived.is_empty() {
+        entries.push("derived".to_string());
+        entries.extend(
+            derived
+                .iter()
+                .zip(slot..)
+                .map(|(name, i)| format!("{name}@{i}")),
+        );
+    }
     format!("// params: {}", entries.join(" "))
 }
 
-/// The parameter block of [`ParamValues::to_floats`], zero-padded to [`PARAM_SLOTS`].
+/// The [`BlockLayout::WithDerived`] block of a built-in model: [`ParamValues::to_floats`]
+/// followed by the model's [`brdfx_core::Brdf::shader_constants`], zero-padded to
+/// [`PARAM_SLOTS`]. Refuses values the model refuses.
 pub fn pack_params(values: &ParamValues) -> Result<[f32; PARAM_SLOTS]> {
-    pack_slots(&values.to_floats())
+    let model = lookup(values.model_id())?.instantiate(values)?;
+    let mut slots = values.to_floats();
+    slots.extend(model.shader_constants());
+    pack_slots(&slots)
 }
 
 /// Zero-pads flat slots to a parameter block; refuses more than [`PARAM_SLOTS`].
@@ -232,19 +265,37 @@ pub fn guarded_brdf(name: &str, extra_params: &str, call: &str) -> String {
     )
 }
 
-/// The public `brdf_<id>` of a model: its `brdf_<id>_local` behind [`guarded_brdf`].
-fn public_wrapper(model_id: &str) -> String {
+/// The name of the WGSL function that fills a model's derived slots, `brdf_<id>_derive`.
+fn derive_name(model_id: &str) -> String {
+    format!("{}_derive", function_name(model_id))
+}
+
+/// Whether a model's WGSL file defines `brdf_<id>_derive` (it has derived slots).
+fn has_derive(model_file: &str, model_id: &str) -> bool {
+    model_file.contains(&format!("fn {}(", derive_name(model_id)))
+}
+
+/// The public `brdf_<id>` of a model: its `brdf_<id>_local` behind [`guarded_brdf`], given a
+/// block of `layout` (a [`BlockLayout::Declared`] block goes through `brdf_<id>_derive`
+/// first, where the model has one).
+fn public_wrapper(model_id: &str, model_file: &str, layout: BlockLayout) -> String {
     let name = function_name(model_id);
+    let block = if layout == BlockLayout::Declared && has_derive(model_file, model_id) {
+        format!("{}(p)", derive_name(model_id))
+    } else {
+        "p".to_string()
+    };
     guarded_brdf(
         &name,
         ", p: ParamBlock",
-        &format!("{name}_local(l.xyz, v.xyz, p)"),
+        &format!("{name}_local(l.xyz, v.xyz, {block})"),
     )
 }
 
 /// A self-contained WGSL module (no entry point, no bindings) defining
-/// `fn brdf_<id>(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32>` and its helpers.
-pub fn shader_source(model_id: &str) -> Result<String> {
+/// `fn brdf_<id>(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32>` and its helpers, for
+/// a parameter block of `layout`.
+pub fn shader_source(model_id: &str, layout: BlockLayout) -> Result<String> {
     lookup(model_id)?;
     let model = model_file(model_id).ok_or_else(|| GpuError::Shader {
         what: model_id.to_string(),
@@ -253,7 +304,7 @@ pub fn shader_source(model_id: &str) -> Result<String> {
     Ok(format!(
         "{}\n{model}\n{}",
         library_prelude(),
-        public_wrapper(model_id)
+        public_wrapper(model_id, model, layout)
     ))
 }
 
@@ -292,16 +343,22 @@ mod tests {
     #[test]
     fn every_model_has_a_shader_that_validates() {
         for info in REGISTRY {
-            let source = shader_source(info.id).unwrap();
-            let (module, _) = parse_wgsl(info.id, &source).unwrap_or_else(|e| panic!("{e}"));
-            let name = function_name(info.id);
-            assert!(
-                module
-                    .functions
-                    .iter()
-                    .any(|(_, f)| f.name.as_deref() == Some(&name)),
-                "{name} missing"
-            );
+            for layout in [BlockLayout::Declared, BlockLayout::WithDerived] {
+                let source = shader_source(info.id, layout).unwrap();
+                let (module, _) = parse_wgsl(info.id, &source).unwrap_or_else(|e| panic!("{e}"));
+                let name = function_name(info.id);
+                assert!(
+                    module
+                        .functions
+                        .iter()
+                        .any(|(_, f)| f.name.as_deref() == Some(&name)),
+                    "{name} missing"
+                );
+                let derives = format!("{name}_local(l.xyz, v.xyz, {name}_derive(p))");
+                let file = model_file(info.id).unwrap();
+                let want = layout == BlockLayout::Declared && has_derive(file, info.id);
+                assert_eq!(source.contains(&derives), want, "{} {layout:?}", info.id);
+            }
         }
         assert_eq!(MODEL_SHADERS.len(), REGISTRY.len());
     }
@@ -310,15 +367,80 @@ mod tests {
     fn every_model_file_documents_its_parameter_slots() {
         for info in REGISTRY {
             let file = model_file(info.id).unwrap();
-            let line = layout_line(info.params);
-            assert!(file.contains(&line), "{}: expected '{line}'", info.id);
+            let written = file
+                .lines()
+                .find(|l| l.starts_with("// params: "))
+                .unwrap_or_else(|| panic!("{}: no '// params:' line", info.id));
+            let derived: Vec<&str> = written
+                .split_once(" derived ")
+                .map(|(_, tail)| {
+                    tail.split(' ')
+                        .map(|entry| entry.split('@').next().unwrap_or_default())
+                        .collect()
+                })
+                .unwrap_or_default();
+            let constants = info.default_model().shader_constants();
+            assert_eq!(derived.len(), constants.len(), "{}: derived slots", info.id);
+            let line = layout_line(info.params, &derived);
+            assert_eq!(written, line, "{}", info.id);
             assert!(file.contains(&format!("fn brdf_{}_local(", info.id)));
+            assert_eq!(
+                has_derive(file, info.id),
+                !constants.is_empty(),
+                "{}",
+                info.id
+            );
+        }
+    }
+
+    #[test]
+    fn derived_slot_is_the_cores_x_merge() {
+        use brdfx_core::ParamValue;
+        use brdfx_core::join::JoinRule;
+        use brdfx_core::lobe::TwoPieceLobe;
+        let f416 = lookup("f416").unwrap();
+        for (i, rule) in JoinRule::ALL.into_iter().enumerate() {
+            for n in [1.0f32, 16.0, 120.0, 700.0, 10000.0] {
+                let mut values = f416.defaults();
+                values.set("n", ParamValue::Float(n)).unwrap();
+                values.set("join", ParamValue::Choice(i)).unwrap();
+                let block = pack_params(&values).unwrap();
+                let slot = values.to_floats().len();
+                assert_eq!(slot, 8, "x_merge@8 in f416.wgsl");
+                assert_eq!(
+                    block[slot],
+                    TwoPieceLobe::f416(n, rule).x_merge,
+                    "{rule:?} n {n}"
+                );
+                assert!(block[slot + 1..].iter().all(|&x| x == 0.0));
+            }
+        }
+        let fab = lookup("fab").unwrap();
+        for a in 0..CosinePower::ALL.len() {
+            for b in a + 1..CosinePower::ALL.len() {
+                let mut values = fab.defaults();
+                values.set("n", ParamValue::Float(250.0)).unwrap();
+                values.set("a", ParamValue::Choice(a)).unwrap();
+                values.set("b", ParamValue::Choice(b)).unwrap();
+                let block = pack_params(&values).unwrap();
+                let lobe = TwoPieceLobe::new(
+                    CosinePower::ALL[a],
+                    CosinePower::ALL[b],
+                    250.0,
+                    JoinRule::Exact,
+                );
+                let slot = values.to_floats().len();
+                assert_eq!(slot, 9, "x_merge@9 in fab.wgsl");
+                assert_eq!(block[slot], lobe.x_merge, "a {a} b {b}");
+            }
         }
     }
 
     #[test]
     fn unknown_model_is_an_error() {
-        let err = shader_source("nope").unwrap_err().to_string();
+        let err = shader_source("nope", BlockLayout::Declared)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("unknown model 'nope'"), "{err}");
     }
 
