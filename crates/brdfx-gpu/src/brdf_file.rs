@@ -25,7 +25,7 @@ use crate::context::GpuContext;
 use crate::error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 use crate::evaluator::{EvalKernel, WORKGROUP_SIZE};
 use crate::export::{Lang, shader_export};
-use crate::shaders::function_name;
+use crate::shaders::{float_literal, function_name};
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
 use brdfx_core::{ParamKind, ParamSpec, ParamValue, ParamValues};
@@ -641,16 +641,6 @@ fn glsl_functions(model_id: &str) -> Result<String> {
     Ok(body.trim().to_string())
 }
 
-/// `float` literal for GLSL.
-fn glsl_float(x: f32) -> String {
-    let text = format!("{x:?}");
-    if text.contains('.') || text.contains('e') {
-        text
-    } else {
-        format!("{text}.0")
-    }
-}
-
 /// A built-in model as an analytic `.brdf` file with `values` as the defaults: GLSL 4.10 (the
 /// version the Explorer compiles) from naga's GLSL back end on the WGSL library, plus a
 /// `BRDF(L, V, N, X, Y)` that moves `L`, `V` into the local frame and fills the parameter block
@@ -674,9 +664,9 @@ pub fn export_brdf(model_id: &str, values: &ParamValues) -> Result<String> {
             (ParamKind::Float { min, max }, ParamValue::Float(x)) => {
                 parameters.push_str(&format!(
                     "float {name} {} {} {}\n",
-                    glsl_float(min),
-                    glsl_float(max),
-                    glsl_float(x)
+                    float_literal(min),
+                    float_literal(max),
+                    float_literal(x)
                 ));
                 slots.push(name.to_string());
             }
@@ -691,9 +681,9 @@ pub fn export_brdf(model_id: &str, values: &ParamValues) -> Result<String> {
             (ParamKind::Colour { .. }, ParamValue::Colour([r, g, b])) => {
                 parameters.push_str(&format!(
                     "color {name} {} {} {}\n",
-                    glsl_float(r),
-                    glsl_float(g),
-                    glsl_float(b)
+                    float_literal(r),
+                    float_literal(g),
+                    float_literal(b)
                 ));
                 for channel in ["r", "g", "b"] {
                     slots.push(format!("{name}.{channel}"));

@@ -158,8 +158,9 @@ pub fn pack_slots(slots: &[f32]) -> Result<[f32; PARAM_SLOTS]> {
     Ok(block)
 }
 
-/// A WGSL float literal that reads back as exactly `x`.
-fn wgsl_float(x: f32) -> String {
+/// A float literal that reads back as exactly `x`, valid in WGSL and GLSL alike (always has a
+/// `.` or an exponent, so it is never taken for an integer).
+pub(crate) fn float_literal(x: f32) -> String {
     let text = format!("{x:?}");
     if text.contains('.') || text.contains('e') {
         text
@@ -169,7 +170,7 @@ fn wgsl_float(x: f32) -> String {
 }
 
 fn wgsl_vec4(k: [f32; 4]) -> String {
-    let parts: Vec<String> = k.iter().map(|&c| wgsl_float(c)).collect();
+    let parts: Vec<String> = k.iter().map(|&c| float_literal(c)).collect();
     format!("vec4<f32>({})", parts.join(", "))
 }
 
@@ -198,7 +199,7 @@ pub fn generated_constants() -> String {
             } else {
                 0.0
             };
-            pairs.push(wgsl_float(x as f32));
+            pairs.push(float_literal(x as f32));
         }
     }
     let ranges: Vec<String> = PAPER_PIECES
@@ -206,8 +207,8 @@ pub fn generated_constants() -> String {
         .map(|(lo, hi, _)| {
             format!(
                 "vec2<f32>({}, {})",
-                wgsl_float(*lo as f32),
-                wgsl_float(*hi as f32)
+                float_literal(*lo as f32),
+                float_literal(*hi as f32)
             )
         })
         .collect();
@@ -223,7 +224,7 @@ pub fn generated_constants() -> String {
          const MERGE_CHEBYSHEV: array<vec4<f32>, 4> = {};\n\
          // The same pieces with power-of-two coefficients on the linear ones.\n\
          const MERGE_POW2: array<vec4<f32>, 4> = {};\n",
-        wgsl_float(f416_join_x() as f32),
+        float_literal(f416_join_x() as f32),
         pairs.join(", "),
         ranges.join(", "),
         wgsl_pieces(&paper_merge_pieces()),
