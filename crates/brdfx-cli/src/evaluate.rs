@@ -6,6 +6,7 @@ use crate::gpu::context;
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
+use brdfx_core::params::split_assignment;
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_gpu::{BrdfFile, evaluate_builtin};
 use serde_json::json;
@@ -14,12 +15,9 @@ use std::path::Path;
 /// Applies every `NAME=VALUE` to `values`, or returns the first error.
 pub fn apply_assignments(values: &mut ParamValues, assignments: &[String]) -> Result<(), String> {
     for assignment in assignments {
-        let (name, text) = assignment
-            .split_once('=')
+        let (name, text) = split_assignment(assignment)
             .ok_or_else(|| format!("--set expects NAME=VALUE, got '{assignment}'"))?;
-        values
-            .set_text(name.trim(), text)
-            .map_err(|e| e.to_string())?;
+        values.set_text(name, text).map_err(|e| e.to_string())?;
     }
     Ok(())
 }

@@ -265,6 +265,13 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+/// Splits a `NAME=VALUE` assignment (as `--set` and scene overrides take it) into the trimmed
+/// name and value; `None` when there is no `=`.
+pub fn split_assignment(text: &str) -> Option<(&str, &str)> {
+    text.split_once('=')
+        .map(|(name, value)| (name.trim(), value.trim()))
+}
+
 /// A full, validated set of values for one model's parameters, in declaration order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamValues {
@@ -406,6 +413,16 @@ mod tests {
         p.set_text("join", "Chebyshev").unwrap();
         assert_eq!(p.choice("join"), 1);
         assert_eq!(p.to_floats(), vec![42.0, 0.5, 0.5, 0.5, 1.0, 1.0]);
+    }
+
+    #[test]
+    fn splits_assignments() {
+        assert_eq!(split_assignment(" n = 120 "), Some(("n", "120")));
+        assert_eq!(
+            split_assignment("diffuse=0.1,0.2,0.3"),
+            Some(("diffuse", "0.1,0.2,0.3"))
+        );
+        assert_eq!(split_assignment("n"), None);
     }
 
     #[test]

@@ -48,6 +48,7 @@ use crate::mesh::{Mesh, MeshError};
 use crate::obj::{ObjError, ObjReport, load_obj};
 use crate::teapot;
 use brdfx_core::models::lookup;
+use brdfx_core::params::split_assignment;
 use brdfx_core::{Brdf, ModelInfo, ParamError, ParamValue, ParamValues};
 use glam::{Affine3A, EulerRot, Quat, Vec3};
 use serde::Deserialize;
@@ -780,10 +781,9 @@ impl Scene {
 
     /// Sets a parameter from `NAME=VALUE` text (the CLI's `--set`).
     pub fn set_param_assignment(&mut self, assignment: &str) -> Result<(), SceneError> {
-        let (name, value) = assignment
-            .split_once('=')
+        let (name, value) = split_assignment(assignment)
             .ok_or_else(|| invalid("set", format!("'{assignment}' is not NAME=VALUE")))?;
-        self.set_param(name.trim(), value.trim())
+        self.set_param(name, value)
     }
 
     /// Replaces the mesh: `teapot`, `sphere`, `plane` or an OBJ path (relative to the
