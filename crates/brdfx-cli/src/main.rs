@@ -24,8 +24,22 @@ use std::process::ExitCode;
 /// A failure reported as one line on standard error, with a non-zero exit.
 pub type CliResult = Result<(), String>;
 
+/// Exit status of every failure, bad command lines included (clap's own default is 2).
+const FAILURE: u8 = 1;
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // `--help` and `--version` arrive here too, and go to standard output.
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(FAILURE)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
     let result = match cli.command {
         Command::Paper(a) => paper::paper(&a),
         Command::Models(a) => catalogue::models(&a),
@@ -39,7 +53,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("brdfx: error: {message}");
-            ExitCode::FAILURE
+            ExitCode::from(FAILURE)
         }
     }
 }

@@ -46,13 +46,25 @@ fn bad_input_gets_a_one_line_error() {
             "must exceed",
         ),
         (&["bench", "--n", "0"], "--n"),
+        // Malformed command lines (clap's errors) exit with the same status as bad values.
+        (&["eval", "blinn", "--no-such-flag"], "unexpected argument"),
+        (&["no-such-command"], "unrecognized subcommand"),
     ];
     for (args, expected) in cases {
         let o = brdfx(args);
         let err = stderr(&o);
-        assert!(!o.status.success(), "{args:?} succeeded");
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
         assert!(err.contains(expected), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn help_and_version_succeed_on_standard_output() {
+    for args in [&["--help"][..], &["--version"], &["eval", "--help"]] {
+        let o = brdfx(args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        assert!(!o.stdout.is_empty() && o.stderr.is_empty(), "{args:?}");
     }
 }
 
@@ -160,7 +172,7 @@ fn gpu_available() -> bool {
         panic!("BRDFX_REQUIRE_GPU is set but no GPU adapter was found");
     }
     if !available {
-        eprintln!("skipping: no GPU adapter (set BRDFX_REQUIRE_GPU=1 to make this a failure)");
+        brdfx_gpu::skips::record_skipped_gpu_test();
     }
     available
 }

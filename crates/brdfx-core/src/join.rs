@@ -1,7 +1,7 @@
 //! Where the two pieces of a combined lobe meet (`merge(n)`) and where the lobe ends (`lim(n)`).
 //!
-//! Angles are radians, measured between the normal and the half vector. See the paper restated
-//! in `shared/paper/SPEC.md`: the near and far members never cross inside the lobe, so the join is
+//! Angles are radians, measured between the normal and the half vector. See `docs/paper.md` §4
+//! (our notes on the paper): the near and far members never cross inside the lobe, so the join is
 //! put where they differ by `δ = 1/128`. Both depend on `c` and `n` only through `x = n(1 − c)`,
 //! so the join is a constant `x*` and `merge(n) = acos((n − x*)/n)`.
 

@@ -218,7 +218,7 @@ pub fn schlick<T: Real>(c: T, n: T) -> T {
 }
 
 /// The Gaussian lobe `exp(−n γ² / 2)` with `γ = acos c`, which matches `c^n` near the peak since
-/// `ln cos γ ≈ −γ²/2` (the paper's Gauss form, as restated in SPEC.md).
+/// `ln cos γ ≈ −γ²/2` (the paper's Gauss form, as read in `docs/paper.md` §2).
 #[inline]
 pub fn gauss<T: Real>(c: T, n: T) -> T {
     let gamma = c.max(-T::ONE).min(T::ONE).acos();

@@ -137,7 +137,7 @@ pub(crate) fn test_context() -> Option<&'static GpuContext> {
             !gpu_required(),
             "{REQUIRE_GPU_ENV} is set but no GPU adapter was found"
         );
-        eprintln!("skipping GPU test: no adapter (set {REQUIRE_GPU_ENV}=1 to require one)");
+        crate::skips::record_skipped_gpu_test();
     }
     context
 }

@@ -30,6 +30,7 @@ pub mod evaluator;
 pub mod export;
 pub mod renderer;
 pub mod shaders;
+pub mod skips;
 pub mod spirv_cost;
 
 pub use brdf_file::{BrdfFile, export_brdf};

@@ -3,7 +3,7 @@
 //!
 //! For shininess `n` the lobe spans `γ ∈ [0, end]`, `end = min(lim(n), π/2)` (no cut on the
 //! hemisphere for `n < 16`). With the join angle `m = merge(n)` (clamped to `end`):
-//! * **arc-length share** (SPEC.md, reconstructed Fig. 5): the length of the graph
+//! * **arc-length share** (`docs/paper.md` §5, our reading of Fig. 5): the length of the graph
 //!   `(γ, f_4(γ))` over `[0, m]` divided by that length plus the length of `(γ, f_16(γ))` over
 //!   `[m, end]`, both axes in unit scale (γ in radians); the step at `m` belongs to neither;
 //! * **angle share**: `m / end`, the fraction of the angle range served by `f_4`;
@@ -108,7 +108,7 @@ mod tests {
 
     #[test]
     fn mean_gain_reproduces_the_published_27_3_percent() {
-        // SPEC.md: the reconstruction gives about 27.2 % against the published 27.3 %.
+        // docs/paper.md §5: this reading gives about 27.2 % against the published 27.3 %.
         let curve = coverage_curve(1, 1000, JoinRule::PaperChebyshev);
         let gain = mean(&curve, |c| c.arc_length_share_percent);
         assert!((gain - 27.3).abs() < 0.3, "{gain}");

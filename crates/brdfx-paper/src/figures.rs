@@ -6,7 +6,7 @@ use crate::error::PaperError;
 use crate::lobes::LobeKind;
 use crate::merge_fit::{exact_merge, refit_pieces};
 use crate::metrics::{ErrorCurve, abs_error_surface};
-use crate::plot::{Figure, HeatMap, LineChart, PALETTE, Series};
+use crate::plot::{ColourScale, Figure, HeatMap, LineChart, PALETTE, Series, StackedCharts};
 use crate::sampling::{ERROR_N_MIN, N_MAX, N_MIN, linspace};
 use crate::study::Study;
 use brdfx_core::join::{JoinRule, eval_pieces};
@@ -163,28 +163,65 @@ fn fig3(dir: &Path) -> Result<Vec<PathBuf>, PaperError> {
             .enumerate()
             .map(|(i, &n)| numbers(std::iter::once(n).chain(values.iter().map(|v| v[i])))),
     )?];
-    let series = curves
-        .iter()
-        .zip(&values)
-        .enumerate()
-        .map(|(i, ((_, label, _), v))| Series {
-            label: label.to_string(),
-            points: n.iter().copied().zip(v.iter().copied()).collect(),
-            colour: PALETTE[i],
-            dashed: i > 0,
-        })
-        .collect();
-    let chart = LineChart {
-        title: "Fig. 3: the join merge(n) of f_4 and f_16, exact and approximated".to_string(),
-        x_label: "shininess n (log scale)".to_string(),
-        y_label: "merge(n) (rad)".to_string(),
-        x_range: f64::from(N_MIN)..f64::from(N_MAX),
-        y_range: 0.0..0.9,
-        series,
-        legend_position: SeriesLabelPosition::UpperRight,
-        log_x: true,
+    let series = |i: usize, label: &str, v: Vec<f64>| Series {
+        label: label.to_string(),
+        points: n.iter().copied().zip(v).collect(),
+        colour: PALETTE[i],
+        dashed: i > 0,
     };
-    files.extend(chart.render(&dir.join("fig3"))?);
+    let exact = &values[0];
+    // The approximations lie within a few mrad of the exact join, invisible at the scale of
+    // the curves, so a second panel shows each one's difference from it.
+    let differences: Vec<Vec<f64>> = values[1..]
+        .iter()
+        .map(|v| v.iter().zip(exact).map(|(a, e)| 1e3 * (a - e)).collect())
+        .collect();
+    let spread = differences
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, d| m.max(d.abs()));
+    let charts = StackedCharts {
+        panels: vec![
+            (
+                LineChart {
+                    title: "Fig. 3: the join merge(n) of f_4 and f_16, exact and approximated"
+                        .to_string(),
+                    x_label: "shininess n (log scale)".to_string(),
+                    y_label: "merge(n) (rad)".to_string(),
+                    x_range: f64::from(N_MIN)..f64::from(N_MAX),
+                    y_range: 0.0..0.9,
+                    series: curves
+                        .iter()
+                        .zip(&values)
+                        .enumerate()
+                        .map(|(i, ((_, label, _), v))| series(i, label, v.clone()))
+                        .collect(),
+                    legend_position: SeriesLabelPosition::UpperRight,
+                    log_x: true,
+                },
+                4,
+            ),
+            (
+                LineChart {
+                    title: "difference from the exact join".to_string(),
+                    x_label: "shininess n (log scale)".to_string(),
+                    y_label: "approximation − exact (mrad)".to_string(),
+                    x_range: f64::from(N_MIN)..f64::from(N_MAX),
+                    y_range: -1.1 * spread..1.1 * spread,
+                    series: curves[1..]
+                        .iter()
+                        .zip(differences)
+                        .enumerate()
+                        .map(|(i, ((_, label, _), d))| series(i + 1, label, d))
+                        .collect(),
+                    legend_position: SeriesLabelPosition::LowerRight,
+                    log_x: true,
+                },
+                3,
+            ),
+        ],
+    };
+    files.extend(charts.render(&dir.join("fig3"))?);
     Ok(files)
 }
 
@@ -316,6 +353,9 @@ pub fn fig8_gamma() -> Vec<f64> {
     linspace(0.0, FRAC_PI_2, 201)
 }
 
+/// The bottom of Fig. 8's logarithmic colour scale.
+const FIG8_FLOOR: f64 = 1e-4;
+
 fn fig8(dir: &Path) -> Result<Vec<PathBuf>, PaperError> {
     let (n, gamma) = (fig8_shininess(), fig8_gamma());
     let values = abs_error_surface(LobeKind::F416, &n, &gamma);
@@ -333,10 +373,15 @@ fn fig8(dir: &Path) -> Result<Vec<PathBuf>, PaperError> {
         title: "Fig. 8: absolute error |f_416 − f_B| (published Chebyshev merge)".to_string(),
         x_label: "shininess n".to_string(),
         y_label: "angle γ between N and H (rad)".to_string(),
-        colour_label: "|f_416 − f_B| (lobe units)".to_string(),
+        colour_label: format!(
+            "|f_416 − f_B|, log scale (< {FIG8_FLOOR:.0e} shown as {FIG8_FLOOR:.0e})"
+        ),
         x: n.iter().map(|&n| f64::from(n)).collect(),
         y: gamma,
         values,
+        // A linear scale is dominated by the largest errors (n = 4); a log scale shows the
+        // main error band, down to a stated floor.
+        scale: ColourScale::Log10 { floor: FIG8_FLOOR },
     };
     files.extend(map.render(&dir.join("fig8"))?);
     Ok(files)

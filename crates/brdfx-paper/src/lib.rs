@@ -2,7 +2,7 @@
 //!
 //! Reproduces the figures and numbers of Romanyuk et al. (2023), "Development of combined
 //! light reflectance model based on cosine-power functions" (restated in
-//! `shared/paper/SPEC.md`), and extends them with a cost–accuracy study of the cosine-power
+//! `docs/paper.md`), and extends them with a cost–accuracy study of the cosine-power
 //! family. [`reproduce`] writes into one directory:
 //!
 //! * `fig2` … `fig8` as `.svg`, `.png` and the `.csv` behind each, and `fig9.png`, the
@@ -18,6 +18,7 @@ pub mod coverage;
 pub mod csv;
 pub mod error;
 pub mod figures;
+pub mod font;
 pub mod lobes;
 pub mod merge_fit;
 pub mod metrics;
@@ -27,6 +28,7 @@ pub mod sampling;
 pub mod study;
 pub mod summary;
 pub mod tables;
+pub mod teapot_figure;
 
 pub use error::PaperError;
 use std::path::PathBuf;
@@ -50,20 +52,50 @@ pub struct PaperOutput {
 }
 
 /// Computes the study and writes every figure, table, `summary.json` and `report.md`.
+///
+/// Everything is written first into a staging folder inside `out_dir` and moved into place
+/// only once the whole set exists, so a failure (or an interruption) leaves the previous set
+/// as it was and no half-written one; files of other names in `out_dir` are never touched.
 pub fn reproduce(opts: &PaperOptions) -> Result<PaperOutput, PaperError> {
     let dir = &opts.out_dir;
     std::fs::create_dir_all(dir).map_err(|e| PaperError::io(dir, e))?;
-    let study = study::Study::run(opts.timing);
+    let staging = dir.join(format!(".brdfx-partial-{}", std::process::id()));
+    std::fs::create_dir_all(&staging).map_err(|e| PaperError::io(&staging, e))?;
+    let written = write_set(&staging, opts.timing).and_then(|staged| {
+        staged
+            .files
+            .iter()
+            .map(|file| {
+                let target = dir.join(file.strip_prefix(&staging).unwrap_or(file));
+                std::fs::rename(file, &target).map_err(|e| PaperError::io(&target, e))?;
+                Ok(target)
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map(|files| PaperOutput {
+                files,
+                summary: staged.summary,
+            })
+    });
+    // The staging folder is empty after a success; after a failure it holds the partial set.
+    let _ = std::fs::remove_dir_all(&staging);
+    written
+}
+
+/// Writes the whole set into `dir`.
+fn write_set(dir: &std::path::Path, timing: bool) -> Result<PaperOutput, PaperError> {
+    let study = study::Study::run(timing);
     let mut files = figures::write_all(&study, dir)?;
     files.extend(tables::write_all(&study, dir)?);
     let fig9_path = dir.join("fig9.png");
-    let fig9 = brdfx_render::fig9(dir, opts.timing).map_err(|e| PaperError::plot(&fig9_path, e))?;
+    let (panels, fig9) = brdfx_render::fig9(timing).map_err(|e| PaperError::plot(&fig9_path, e))?;
+    teapot_figure::write(&fig9_path, &panels, &fig9)?;
     files.push(fig9_path.clone());
     let mut summary = summary::summary(&study);
     summary["fig9"] = serde_json::to_value(&fig9).map_err(|source| PaperError::Json {
         path: fig9_path,
         source,
     })?;
+    summary["fig9"]["image"] = "fig9.png".into();
     let json_path = dir.join("summary.json");
     let json = serde_json::to_string_pretty(&summary).map_err(|source| PaperError::Json {
         path: json_path.clone(),

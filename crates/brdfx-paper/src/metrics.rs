@@ -1,6 +1,6 @@
 //! Accuracy of a lobe against Blinn's `f_B = c^n`, per shininess, in `f64`.
 //!
-//! Definitions (SPEC.md, Figs. 6 and 7):
+//! Definitions (`docs/paper.md` §5, Figs. 6 and 7):
 //! * the maximum relative error in the glare's epicentre, `max |f − f_B| / f_B` over
 //!   `γ ∈ [0, 1/√n]`, in percent;
 //! * the maximum absolute error, `max |f − f_B|` over `γ ∈ [0, π/2]` (lobe values peak at 1).

@@ -1,16 +1,18 @@
-//! Drawing: line charts and a heat map with a colour bar, each rendered twice, to SVG and to
-//! PNG, from one description. Text uses the system's `sans-serif` font through plotters' `ttf`
-//! feature (fontconfig; on Debian the package `fonts-dejavu-core` provides one).
+//! Drawing: line charts (alone or stacked in panels) and a heat map with a colour bar, each
+//! rendered twice, to SVG and to PNG, from one description. Text uses the embedded DejaVu Sans
+//! ([`crate::font`]).
 
 use crate::error::PaperError;
+use crate::font;
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-/// Pixel size of every figure.
+/// Pixel size of a one-panel figure.
 pub const FIGURE_SIZE: (u32, u32) = (960, 640);
-const FONT: &str = "sans-serif";
+const FONT: &str = font::FAMILY;
 
 /// One curve of a line chart.
 #[derive(Clone, Debug)]
@@ -37,6 +39,23 @@ pub struct LineChart {
     pub log_x: bool,
 }
 
+/// Line charts drawn one above the other, sharing the figure's width (e.g. curves and their
+/// differences); a panel of weight `w` is `w × 160` pixels tall.
+#[derive(Clone, Debug)]
+pub struct StackedCharts {
+    pub panels: Vec<(LineChart, u32)>,
+}
+
+/// How a heat map's values map to colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ColourScale {
+    /// `0 … max` linearly.
+    Linear,
+    /// `log10(v)` from `log10(floor)` to `log10(max)`; values below `floor` (zero included) take
+    /// the bottom colour, which the colour bar's label must state.
+    Log10 { floor: f64 },
+}
+
 /// A heat map on a regular grid, with a colour bar.
 #[derive(Clone, Debug)]
 pub struct HeatMap {
@@ -48,6 +67,7 @@ pub struct HeatMap {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub values: Vec<Vec<f64>>,
+    pub scale: ColourScale,
 }
 
 /// The palette of the line charts, in series order.
@@ -64,17 +84,24 @@ pub const PALETTE: [RGBColor; 6] = [
 pub trait Figure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
 
+    /// Pixel size of the figure.
+    fn size(&self) -> (u32, u32) {
+        FIGURE_SIZE
+    }
+
     /// Writes the figure as `<stem>.svg` and `<stem>.png` and returns both paths.
     fn render(&self, stem: &Path) -> Result<Vec<PathBuf>, PaperError> {
         let svg = stem.with_extension("svg");
+        font::ensure_registered().map_err(|e| PaperError::plot(&svg, e))?;
+        let size = self.size();
         {
-            let root = SVGBackend::new(&svg, FIGURE_SIZE).into_drawing_area();
+            let root = SVGBackend::new(&svg, size).into_drawing_area();
             self.draw(&root).map_err(|e| PaperError::plot(&svg, e))?;
             root.present().map_err(|e| PaperError::plot(&svg, e))?;
         }
         let png = stem.with_extension("png");
         {
-            let root = BitMapBackend::new(&png, FIGURE_SIZE).into_drawing_area();
+            let root = BitMapBackend::new(&png, size).into_drawing_area();
             self.draw(&root).map_err(|e| PaperError::plot(&png, e))?;
             root.present().map_err(|e| PaperError::plot(&png, e))?;
         }
@@ -145,14 +172,15 @@ impl Figure for LineChart {
             let style = ShapeStyle::from(series.colour).stroke_width(2);
             let points = series.points.iter().map(|&(x, y)| (to_x(x), y));
             let drawn = if series.dashed {
-                chart.draw_series(DashedLineSeries::new(points, 10, 6, style))
+                chart.draw_series(DashedLineSeries::new(points, DASH, GAP, style))
             } else {
                 chart.draw_series(LineSeries::new(points, style))
             };
+            let dashed = series.dashed;
             drawn
                 .map_err(text)?
                 .label(&series.label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+                .legend(move |(x, y)| legend_swatch(x, y, dashed, style));
         }
         chart
             .configure_series_labels()
@@ -162,6 +190,50 @@ impl Figure for LineChart {
             .border_style(BLACK)
             .draw()
             .map_err(text)
+    }
+}
+
+/// Dash and gap lengths of dashed curves, pixels.
+const DASH: i32 = 10;
+const GAP: i32 = 6;
+/// Length of a legend swatch, pixels.
+const SWATCH: i32 = 26;
+
+/// The legend's sample of a curve: the curve's dash pattern, or a solid line (one dash as long
+/// as the swatch).
+fn legend_swatch(
+    x: i32,
+    y: i32,
+    dashed: bool,
+    style: ShapeStyle,
+) -> DashedPathElement<std::array::IntoIter<(i32, i32), 2>, i32> {
+    let (dash, gap) = if dashed { (DASH, GAP) } else { (SWATCH, 0) };
+    DashedPathElement::new([(x, y), (x + SWATCH, y)], dash, gap, style)
+}
+
+/// Height in pixels of one unit of a [`StackedCharts`] panel's weight.
+const PANEL_UNIT: u32 = 160;
+
+impl Figure for StackedCharts {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        root.fill(&WHITE).map_err(text)?;
+        let mut rest = root.clone();
+        for (i, (chart, weight)) in self.panels.iter().enumerate() {
+            let panel = if i + 1 == self.panels.len() {
+                rest.clone()
+            } else {
+                let (top, bottom) = rest.split_vertically(weight * PANEL_UNIT);
+                rest = bottom;
+                top
+            };
+            chart.draw(&panel)?;
+        }
+        Ok(())
+    }
+
+    fn size(&self) -> (u32, u32) {
+        let total: u32 = self.panels.iter().map(|(_, w)| w).sum();
+        (FIGURE_SIZE.0, PANEL_UNIT * total)
     }
 }
 
@@ -176,6 +248,34 @@ impl HeatMap {
             .flatten()
             .copied()
             .fold(f64::MIN_POSITIVE, f64::max)
+    }
+
+    /// The colour-scale position `t ∈ [0, 1]` of a value whose scale tops out at `vmax`.
+    fn scale_position(&self, v: f64, vmax: f64) -> f64 {
+        match self.scale {
+            ColourScale::Linear => v / vmax,
+            ColourScale::Log10 { floor } => {
+                let (lo, hi) = (floor.log10(), vmax.max(floor * 10.0).log10());
+                (v.max(floor).log10() - lo) / (hi - lo)
+            }
+        }
+    }
+
+    /// The colour bar's axis range, in the units its ticks are written from: the values for a
+    /// linear scale, their log10 for a logarithmic one.
+    fn bar_range(&self, vmax: f64) -> Range<f64> {
+        match self.scale {
+            ColourScale::Linear => 0.0..vmax,
+            ColourScale::Log10 { floor } => floor.log10()..vmax.max(floor * 10.0).log10(),
+        }
+    }
+
+    /// A tick label of the colour bar at axis position `v` (see [`Self::bar_range`]).
+    fn bar_label(&self, v: f64) -> String {
+        match self.scale {
+            ColourScale::Linear => format!("{v:.3}"),
+            ColourScale::Log10 { .. } => format!("{:.0e}", 10f64.powf(v)),
+        }
     }
 
     /// Half-widths of the cells around the centres `c` (uniform grids assumed).
@@ -219,7 +319,7 @@ impl Figure for HeatMap {
                 .map(move |(&y, &v)| {
                     Rectangle::new(
                         [(x - hx, y - hy), (x + hx, y + hy)],
-                        colour_map(v / vmax).filled(),
+                        colour_map(self.scale_position(v, vmax)).filled(),
                     )
                 })
         });
@@ -242,13 +342,15 @@ impl Figure for HeatMap {
             .margin_bottom(74)
             .margin_right(10)
             .y_label_area_size(90)
-            .build_cartesian_2d(0.0..1.0, 0.0..vmax)
+            .build_cartesian_2d(0.0..1.0, self.bar_range(vmax))
             .map_err(text)?;
         const STEPS: usize = 256;
+        let range = self.bar_range(vmax);
+        let at = |t: f64| range.start + t * (range.end - range.start);
         bar.draw_series((0..STEPS).map(|i| {
             let (lo, hi) = (i as f64 / STEPS as f64, (i + 1) as f64 / STEPS as f64);
             Rectangle::new(
-                [(0.0, lo * vmax), (1.0, hi * vmax)],
+                [(0.0, at(lo)), (1.0, at(hi))],
                 colour_map(0.5 * (lo + hi)).filled(),
             )
         }))
@@ -257,7 +359,7 @@ impl Figure for HeatMap {
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.colour_label)
-            .y_label_formatter(&|v| format!("{v:.3}"))
+            .y_label_formatter(&|v| self.bar_label(*v))
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 18))
             .draw()

@@ -14,8 +14,8 @@
 //!
 //! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
 //! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`](mod@render) (the frame
-//! loop), [`output`] (frames and image files), [`fig9`](mod@fig9) (the paper's Fig. 9), [`bench`](mod@bench) (frame
-//! timings), [`bitmap_font`] (figure labels).
+//! loop), [`output`] (frames and image files), [`fig9`](mod@fig9) (the data of the paper's Fig. 9),
+//! [`bench`](mod@bench) (frame timings).
 //!
 //! ```no_run
 //! use brdfx_render::{Scene, render};
@@ -26,7 +26,6 @@
 //! ```
 
 pub mod bench;
-pub mod bitmap_font;
 pub mod bvh;
 pub mod camera;
 pub mod fig9;
@@ -41,7 +40,7 @@ pub mod teapot;
 
 pub use bench::{FrameTiming, bench_frames, bench_scene};
 pub use camera::{Camera, Projection, Ray, RayGenerator};
-pub use fig9::{Fig9Report, fig9};
+pub use fig9::{Fig9Panels, Fig9Report, PixelZone, fig9};
 pub use mesh::{Mesh, MeshError};
 pub use output::{AuxBuffers, Frame, LitSample, OutputError};
 pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};

@@ -1,6 +1,6 @@
 //! The paper's combined model: `f = diffuse/π + specular · f_416(N·H)`, unnormalised, where
 //! `f_416` is `f_4` in the highlight's epicentre (`γ ≤ merge(n)`), `f_16` in the attenuation
-//! zone and zero past `lim(n)` (Romanyuk et al. 2023; see `shared/paper/SPEC.md`).
+//! zone and zero past `lim(n)` (Romanyuk et al. 2023; see `docs/paper.md` §4).
 //! The `join` parameter picks how `merge(n)` is found (exact `x*`, the published Chebyshev
 //! pieces, or their power-of-two form).
 

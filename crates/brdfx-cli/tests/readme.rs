@@ -1,0 +1,96 @@
+//! The README cannot go stale: every `brdfx …` line of its `sh` code blocks runs, as written,
+//! against the binary built for these tests, in a scratch folder holding a copy of
+//! `examples/` (so that outputs such as `out/teapot.png` land there). Lines that need a GPU
+//! (`--gpu`) run where an adapter exists and are reported as skipped elsewhere, as the GPU
+//! tests are. `cargo …` lines are the build and test commands themselves and are not re-run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const REPO: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+
+/// The `brdfx` command lines of the README's `sh` blocks, without the leading `brdfx`, with
+/// their line numbers.
+fn readme_commands(readme: &str) -> Vec<(usize, String)> {
+    let mut in_sh = false;
+    let mut commands = Vec::new();
+    for (i, line) in readme.lines().enumerate() {
+        let trimmed = line.trim();
+        if let Some(info) = trimmed.strip_prefix("```") {
+            in_sh = !in_sh && info.trim() == "sh";
+            continue;
+        }
+        if in_sh && let Some(rest) = trimmed.strip_prefix("brdfx ") {
+            let command = rest.split(" #").next().unwrap_or(rest).trim();
+            commands.push((i + 1, command.to_string()));
+        }
+    }
+    commands
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
+}
+
+fn scratch_dir() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("brdfx-readme-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    copy_dir(&Path::new(REPO).join("examples"), &dir.join("examples"));
+    dir
+}
+
+fn gpu_available() -> bool {
+    let available = matches!(brdfx_gpu::GpuContext::new(), Ok(Some(_)));
+    assert!(
+        available || !brdfx_gpu::context::gpu_required(),
+        "BRDFX_REQUIRE_GPU is set but no GPU adapter was found"
+    );
+    available
+}
+
+#[test]
+fn every_readme_command_runs_as_written() {
+    let readme = std::fs::read_to_string(Path::new(REPO).join("README.md")).unwrap();
+    let commands = readme_commands(&readme);
+    assert!(commands.len() >= 10, "too few commands found: {commands:?}");
+    let dir = scratch_dir();
+    let gpu = gpu_available();
+    for (line, command) in &commands {
+        let args: Vec<&str> = command.split_whitespace().collect();
+        if args.contains(&"--gpu") && !gpu {
+            brdfx_gpu::skips::record_skipped_gpu_test();
+            continue;
+        }
+        let output = Command::new(env!("CARGO_BIN_EXE_brdfx"))
+            .args(&args)
+            .current_dir(&dir)
+            .output()
+            .expect("the brdfx binary runs");
+        assert!(
+            output.status.success(),
+            "README.md:{line}: `brdfx {command}` failed: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        assert!(
+            !output.stdout.is_empty() || args.iter().any(|a| *a == "-o" || *a == "--out"),
+            "README.md:{line}: `brdfx {command}` printed nothing and wrote no file"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn readme_blocks_are_found() {
+    let text =
+        "a\n```sh\nbrdfx eval f416   # a comment\ncargo test\n```\n```text\nbrdfx nope\n```\n";
+    assert_eq!(readme_commands(text), vec![(3, "eval f416".to_string())]);
+}
