@@ -1,8 +1,8 @@
 //! The README cannot go stale: every `brdfx …` line of its `sh` code blocks runs, as written,
 //! against the binary built for these tests, in a scratch folder holding a copy of
 //! `examples/` (so that outputs such as `out/teapot.png` land there). Lines that need a GPU
-//! (`--gpu`) run where an adapter exists and are reported as skipped elsewhere, as the GPU
-//! tests are. `cargo …` lines are the build and test commands themselves and are not re-run.
+//! ([`needs_gpu`]) run where an adapter exists and are reported as skipped elsewhere, as the
+//! GPU tests are. `cargo …` lines are the build and test commands themselves and are not re-run.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -48,6 +48,13 @@ fn scratch_dir() -> PathBuf {
     dir
 }
 
+/// Whether a command runs on the GPU: `--gpu`, or a `.brdf` file evaluated or rendered (its
+/// GLSL runs only there); writing one (`export-brdf`) does not.
+fn needs_gpu(args: &[&str]) -> bool {
+    let runs_models = matches!(args.first(), Some(&"eval") | Some(&"render"));
+    args.contains(&"--gpu") || (runs_models && args.iter().any(|a| a.ends_with(".brdf")))
+}
+
 fn gpu_available() -> bool {
     let available = matches!(brdfx_gpu::GpuContext::new(), Ok(Some(_)));
     assert!(
@@ -66,7 +73,7 @@ fn every_readme_command_runs_as_written() {
     let gpu = gpu_available();
     for (line, command) in &commands {
         let args: Vec<&str> = command.split_whitespace().collect();
-        if args.contains(&"--gpu") && !gpu {
+        if needs_gpu(&args) && !gpu {
             brdfx_gpu::skips::record_skipped_gpu_test();
             continue;
         }
@@ -89,8 +96,49 @@ fn every_readme_command_runs_as_written() {
 }
 
 #[test]
+fn gpu_commands_are_recognised() {
+    assert!(needs_gpu(&["eval", "ggx", "--gpu"]));
+    assert!(needs_gpu(&["eval", "examples/glossy.brdf"]));
+    assert!(needs_gpu(&["render", "--model", "x.brdf", "-o", "a.png"]));
+    assert!(!needs_gpu(&["export-brdf", "ggx", "-o", "out/ggx.brdf"]));
+    assert!(!needs_gpu(&["eval", "f416"]));
+}
+
+#[test]
 fn readme_blocks_are_found() {
     let text =
         "a\n```sh\nbrdfx eval f416   # a comment\ncargo test\n```\n```text\nbrdfx nope\n```\n";
     assert_eq!(readme_commands(text), vec![(3, "eval f416".to_string())]);
+}
+
+/// The Debian packages `.ci/run` installs (the words of its `apt-get install` command).
+fn ci_packages(script: &str) -> Vec<String> {
+    let Some(start) = script.find("apt-get install") else {
+        return Vec::new();
+    };
+    let command = &script[start + "apt-get install".len()..];
+    let end = command.find(">/dev/null").unwrap_or(command.len());
+    command[..end]
+        .split_whitespace()
+        .filter(|w| !w.starts_with('-') && *w != "\\")
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn readme_names_every_package_ci_installs() {
+    let script = std::fs::read_to_string(Path::new(REPO).join(".ci/run")).unwrap();
+    let readme = std::fs::read_to_string(Path::new(REPO).join("README.md")).unwrap();
+    let packages = ci_packages(&script);
+    assert!(!packages.is_empty(), ".ci/run installs no package?");
+    for package in packages {
+        assert!(
+            readme.contains(&package),
+            "README.md does not mention the package {package} that .ci/run installs"
+        );
+    }
+    assert_eq!(
+        ci_packages("apt-get install -y -qq \\\n    a b-c >/dev/null\n"),
+        ["a", "b-c"]
+    );
 }
