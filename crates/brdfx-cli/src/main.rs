@@ -25,6 +25,9 @@ use std::process::ExitCode;
 pub type CliResult = Result<(), String>;
 
 fn main() -> ExitCode {
+    // Before any thread starts: no window-system probe on a headless machine (no stray
+    // "error: XDG_RUNTIME_DIR" lines from libwayland on a successful run).
+    brdfx_gpu::context::quiet_headless_window_probe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Paper(a) => paper::paper(&a),

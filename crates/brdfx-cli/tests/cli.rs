@@ -284,3 +284,23 @@ params = { n = 120.0 }
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A successful GPU command on a headless machine prints no `error:` line (libwayland's
+/// "XDG_RUNTIME_DIR is invalid or not set", reached through Mesa's device-selection layer).
+#[test]
+fn gpu_commands_on_a_headless_machine_print_no_error_line() {
+    if !gpu_available() {
+        return;
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_brdfx"))
+        .args(["eval", "ggx", "--gpu"])
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(!err.lines().any(|l| l.contains("error:")), "{err}");
+}

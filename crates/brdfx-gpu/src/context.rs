@@ -1,6 +1,28 @@
-//! The wgpu device every GPU operation of this crate runs on.
+//! The wgpu device every GPU operation of this crate runs on, and the one place where its
+//! limits are checked.
+//!
+//! **Limits.** The adapter's limits are read once, when the device is created (the device asks
+//! for all of them), and every buffer, texture and binding of this crate is made through
+//! [`GpuContext::buffer`], [`GpuContext::buffer_init`] or checked with
+//! [`GpuContext::check_buffer`] / [`GpuContext::check_texture`] first: a request beyond a limit
+//! is refused with one line that names the limit, the value asked for and the adapter's
+//! maximum, before anything is created, instead of reaching wgpu.
+//!
+//! **Errors.** wgpu's default handler of errors raised outside an error scope panics. This
+//! context installs its own ([`GpuContext::new`]): such errors are kept, and the next
+//! [`GpuContext::wait`] (every read-back goes through it) reports them as a
+//! [`GpuError::Device`]; work that creates objects runs in [`GpuContext::validated`], which
+//! captures validation, out-of-memory and internal errors. Every wgpu message is folded onto
+//! one line.
+//!
+//! **Headless machines.** Mesa's Vulkan device-selection layer connects to a Wayland
+//! compositor whenever an instance enables `VK_KHR_wayland_surface`, and libwayland prints
+//! `error: XDG_RUNTIME_DIR is invalid or not set` where there is none. brdfx never presents
+//! to a window, so where no Wayland connection is possible (see
+//! [`quiet_headless_window_probe`]) the layer is skipped before the first instance is made.
 
 use crate::error::{GpuError, Result};
+use std::sync::{Arc, Mutex};
 
 /// Environment variable that turns a missing adapter into a test failure (set by CI, which
 /// installs Mesa's lavapipe).
@@ -14,15 +36,74 @@ pub struct GpuContext {
     pub adapter_info: wgpu::AdapterInfo,
     /// Whether the device was created with [`wgpu::Features::TIMESTAMP_QUERY`].
     pub timestamps: bool,
+    /// The device's limits (the adapter's: the device requests all of them).
+    pub limits: wgpu::Limits,
     /// Serialises [`GpuContext::validated`]: wgpu's error scopes must be popped in the reverse
-    /// order they were pushed, across threads.
-    error_scope: std::sync::Mutex<()>,
+    /// order they were pushed.
+    error_scope: Mutex<()>,
+    /// The first error wgpu raised outside an error scope since the last [`GpuContext::wait`].
+    uncaptured: Arc<Mutex<Option<String>>>,
+}
+
+/// A wgpu error on one line: its description and every source, joined with `: `.
+pub fn one_line(error: &(dyn std::error::Error + 'static)) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut next: Option<&(dyn std::error::Error + 'static)> = Some(error);
+    while let Some(e) = next {
+        let text = e
+            .to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        if !text.is_empty() && !parts.iter().any(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+        next = e.source();
+    }
+    parts.join(": ")
+}
+
+/// Whether a Wayland connection is impossible in this process's environment: no
+/// `WAYLAND_SOCKET`, and `WAYLAND_DISPLAY` is not an absolute path while `XDG_RUNTIME_DIR` is
+/// unset or not a directory (libwayland then fails, after printing an `error:` line).
+fn wayland_unreachable() -> bool {
+    let set = |name: &str| std::env::var_os(name).is_some_and(|v| !v.is_empty());
+    if set("WAYLAND_SOCKET") {
+        return false;
+    }
+    if std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| std::path::Path::new(&d).is_absolute()) {
+        return false;
+    }
+    !std::env::var_os("XDG_RUNTIME_DIR")
+        .is_some_and(|d| !d.is_empty() && std::path::Path::new(&d).is_dir())
+}
+
+/// Keeps Mesa's device-selection layer (`VK_LAYER_MESA_device_select`) from probing for a
+/// Wayland display where none can be reached, by setting its documented off switch
+/// `NODEVICE_SELECT=1` — unless the user set it, or asked that layer for a device
+/// (`MESA_VK_DEVICE_SELECT`, `DRI_PRIME`). The layer only reorders adapters, which brdfx picks
+/// by power preference anyway. Runs once per process; call it before other threads read the
+/// environment (the CLI calls it first thing; [`GpuContext::new`] calls it too).
+pub fn quiet_headless_window_probe() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let wanted = ["NODEVICE_SELECT", "MESA_VK_DEVICE_SELECT", "DRI_PRIME"]
+            .iter()
+            .any(|name| std::env::var_os(name).is_some());
+        if !wanted && wayland_unreachable() {
+            // SAFETY: called once, from `main` before any thread is started in the CLI; the
+            // only other readers are the Vulkan loader and Mesa, which read the environment
+            // when the instance is created, after this returns.
+            unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+        }
+    });
 }
 
 impl GpuContext {
     /// The first adapter wgpu offers (high-performance preference), or `None` when there is
     /// none. Timestamp queries are enabled when the adapter has them.
     pub fn new() -> Result<Option<GpuContext>> {
+        quiet_headless_window_probe();
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
         let options = wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
@@ -47,13 +128,111 @@ impl GpuContext {
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&descriptor))
             .map_err(|e| GpuError::Device(format!("cannot create a device: {e}")))?;
+        let uncaptured: Arc<Mutex<Option<String>>> = Arc::default();
+        let sink = Arc::clone(&uncaptured);
+        device.on_uncaptured_error(Arc::new(move |error: wgpu::Error| {
+            let mut first = sink
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            first.get_or_insert_with(|| one_line(&error));
+        }));
         Ok(Some(GpuContext {
+            limits: device.limits(),
             device,
             queue,
             adapter_info: adapter.get_info(),
             timestamps,
-            error_scope: std::sync::Mutex::new(()),
+            error_scope: Mutex::new(()),
+            uncaptured,
         }))
+    }
+
+    /// The error wgpu raised outside a scope since the last call, as a [`GpuError`].
+    fn take_uncaptured(&self) -> Result<()> {
+        let taken = self
+            .uncaptured
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .take();
+        match taken {
+            None => Ok(()),
+            Some(message) => Err(GpuError::Device(message)),
+        }
+    }
+
+    /// Refuses a buffer of `size` bytes for `what` that this device cannot hold or bind with
+    /// `usage` (`max_buffer_size`, `max_storage_buffer_binding_size`,
+    /// `max_uniform_buffer_binding_size`), with one line naming the limit.
+    pub fn check_buffer(&self, what: &str, size: u64, usage: wgpu::BufferUsages) -> Result<()> {
+        let limits = &self.limits;
+        let mut checks = vec![("max_buffer_size", limits.max_buffer_size)];
+        if usage.contains(wgpu::BufferUsages::STORAGE) {
+            checks.push((
+                "max_storage_buffer_binding_size",
+                limits.max_storage_buffer_binding_size,
+            ));
+        }
+        if usage.contains(wgpu::BufferUsages::UNIFORM) {
+            checks.push((
+                "max_uniform_buffer_binding_size",
+                limits.max_uniform_buffer_binding_size,
+            ));
+        }
+        for (name, limit) in checks {
+            check_limit(what, "bytes", size, name, limit)?;
+        }
+        Ok(())
+    }
+
+    /// Refuses a 2-D texture of `width` × `height` beyond `max_texture_dimension_2d`.
+    pub fn check_texture(&self, what: &str, width: u32, height: u32) -> Result<()> {
+        let limit = u64::from(self.limits.max_texture_dimension_2d);
+        check_limit(
+            what,
+            "texels wide",
+            u64::from(width),
+            "max_texture_dimension_2d",
+            limit,
+        )?;
+        check_limit(
+            what,
+            "texels high",
+            u64::from(height),
+            "max_texture_dimension_2d",
+            limit,
+        )
+    }
+
+    /// A buffer of `size` bytes, checked against the limits first.
+    pub fn buffer(&self, what: &str, size: u64, usage: wgpu::BufferUsages) -> Result<wgpu::Buffer> {
+        self.check_buffer(what, size, usage)?;
+        self.validated(what, || {
+            self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(what),
+                size,
+                usage,
+                mapped_at_creation: false,
+            })
+        })
+    }
+
+    /// A buffer holding `contents`, checked against the limits first.
+    pub fn buffer_init(
+        &self,
+        what: &str,
+        contents: &[u8],
+        usage: wgpu::BufferUsages,
+    ) -> Result<wgpu::Buffer> {
+        use wgpu::util::DeviceExt;
+        self.check_buffer(what, contents.len() as u64, usage)?;
+        self.validated(what, || {
+            self.device
+                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(what),
+                    contents,
+                    usage,
+                })
+        })
     }
 
     /// `"name (backend, driver)"`, for reports.
@@ -65,36 +244,44 @@ impl GpuContext {
         )
     }
 
-    /// Waits until the queue has finished all submitted work.
+    /// Waits until the queue has finished all submitted work, and reports any error wgpu
+    /// raised outside an error scope meanwhile.
     pub fn wait(&self) -> Result<()> {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map(|_| ())
-            .map_err(|e| GpuError::Device(format!("poll failed: {e}")))
+            .map_err(|e| GpuError::Device(format!("poll failed: {}", one_line(&e))))?;
+        self.take_uncaptured()
     }
 
-    /// Runs `create` inside a validation error scope and reports what wgpu refused.
+    /// Runs `create` inside validation, out-of-memory and internal error scopes and reports
+    /// what wgpu refused, on one line.
     pub fn validated<T>(&self, what: &str, create: impl FnOnce() -> T) -> Result<T> {
         let _serial = self
             .error_scope
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let internal = self.device.push_error_scope(wgpu::ErrorFilter::Internal);
+        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let value = create();
-        match pollster::block_on(scope.pop()) {
+        let errors = [validation, memory, internal].map(|scope| pollster::block_on(scope.pop()));
+        match errors.into_iter().flatten().next() {
             None => Ok(value),
-            Some(e) => Err(GpuError::Device(format!("{what}: {e}"))),
+            Some(wgpu::Error::OutOfMemory { .. }) => Err(GpuError::Device(format!(
+                "{what}: the GPU is out of memory"
+            ))),
+            Some(e) => Err(GpuError::Device(format!("{what}: {}", one_line(&e)))),
         }
     }
 
     /// Copies a GPU buffer into host memory (through a staging buffer).
     pub fn read_buffer(&self, buffer: &wgpu::Buffer, size: u64) -> Result<Vec<u8>> {
-        let staging = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("brdfx readback"),
+        let staging = self.buffer(
+            "read-back buffer",
             size,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+            wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        )?;
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
@@ -108,7 +295,7 @@ impl GpuContext {
         receiver
             .recv()
             .map_err(|e| GpuError::Device(format!("buffer mapping was dropped: {e}")))?
-            .map_err(|e| GpuError::Device(format!("cannot map the buffer: {e}")))?;
+            .map_err(|e| GpuError::Device(format!("cannot map the buffer: {}", one_line(&e))))?;
         let bytes = staging
             .get_mapped_range(..)
             .map_err(|e| GpuError::Device(format!("cannot read the mapped buffer: {e}")))?
@@ -116,6 +303,16 @@ impl GpuContext {
         staging.unmap();
         Ok(bytes)
     }
+}
+
+/// Refuses `value` (`unit`, e.g. bytes) for `what` above the device limit `name` = `limit`.
+pub fn check_limit(what: &str, unit: &str, value: u64, name: &str, limit: u64) -> Result<()> {
+    if value <= limit {
+        return Ok(());
+    }
+    Err(GpuError::Limit(format!(
+        "the {what} needs {value} {unit}, more than this GPU's {name} of {limit}"
+    )))
 }
 
 /// Whether the environment demands an adapter ([`REQUIRE_GPU_ENV`] set and not `0`).

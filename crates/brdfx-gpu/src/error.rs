@@ -17,8 +17,12 @@ pub enum GpuError {
     Shader { what: String, message: String },
     /// A `.brdf` file could not be read, parsed or compiled.
     BrdfFile(BrdfFileError),
-    /// wgpu refused a request (device creation, buffer mapping, polling).
+    /// wgpu refused a request (device creation, buffer mapping, polling, an error raised
+    /// outside an error scope), on one line.
     Device(String),
+    /// The work needs more than a limit of the device allows (see [`crate::context`]): one
+    /// line naming the limit, the value asked for and the device's maximum.
+    Limit(String),
     /// Reading or writing a file failed.
     Io { path: String, message: String },
     /// The scene cannot be rendered (invalid, or asks for what the GPU renderer lacks).
@@ -65,7 +69,7 @@ impl fmt::Display for GpuError {
             GpuError::Param(e) => e.fmt(f),
             GpuError::Shader { what, message } => write!(f, "shader {what}: {message}"),
             GpuError::BrdfFile(e) => e.fmt(f),
-            GpuError::Device(message) => write!(f, "GPU: {message}"),
+            GpuError::Device(message) | GpuError::Limit(message) => write!(f, "GPU: {message}"),
             GpuError::Io { path, message } => write!(f, "{path}: {message}"),
             GpuError::Render(message) => write!(f, "GPU render: {message}"),
         }

@@ -7,6 +7,12 @@
 //! array of `vec4<f32>` receiving `f(L, V)` in `.xyz`. Workgroups of [`WORKGROUP_SIZE`]
 //! invocations are dispatched on a 2-D grid (`i = gid.x + gid.y · groups.x · 64`) so that
 //! batches beyond 65 535 workgroups fit.
+//!
+//! The pipelines have an explicit layout with these three bindings, so that a kernel whose
+//! shader leaves one unused (a `.brdf` file that reads no parameter) still binds the same
+//! group. Buffers are checked against the device's limits before they are made
+//! ([`crate::context`]); [`EvalKernel::evaluate`] splits batches that a storage binding cannot
+//! hold.
 
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
@@ -14,7 +20,6 @@ use crate::shaders::{BlockLayout, function_name, pack_params, shader_source};
 use brdfx_core::ParamValues;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
-use wgpu::util::DeviceExt;
 
 /// Invocations per workgroup of the evaluation kernels.
 pub const WORKGROUP_SIZE: u32 = 64;
@@ -48,7 +53,52 @@ pub fn wgsl_eval_entry_point(model_id: &str) -> String {
 pub struct EvalKernel {
     pub label: String,
     pipeline: wgpu::ComputePipeline,
+    layout: wgpu::BindGroupLayout,
 }
+
+/// One buffer entry of an explicit bind-group layout.
+pub(crate) fn buffer_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    ty: wgpu::BufferBindingType,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// The evaluation kernels' group 0: the parameter uniform, the pairs, the values.
+fn eval_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    let compute = wgpu::ShaderStages::COMPUTE;
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("brdfx evaluation"),
+        entries: &[
+            buffer_entry(0, compute, wgpu::BufferBindingType::Uniform),
+            buffer_entry(
+                1,
+                compute,
+                wgpu::BufferBindingType::Storage { read_only: true },
+            ),
+            buffer_entry(
+                2,
+                compute,
+                wgpu::BufferBindingType::Storage { read_only: false },
+            ),
+        ],
+    })
+}
+
+/// Bytes of the direction buffer per pair (two `vec4<f32>`).
+const DIRECTION_BYTES: u64 = 32;
+/// Bytes of the value buffer per pair (one `vec4<f32>`).
+const VALUE_BYTES: u64 = 16;
 
 /// The buffers and bind group of one batch, ready to dispatch repeatedly.
 #[derive(Debug)]
@@ -85,27 +135,53 @@ impl EvalKernel {
         entry_point: &str,
         source: wgpu::ShaderSource<'_>,
     ) -> Result<EvalKernel> {
-        let pipeline = ctx.validated(label, || {
+        let (pipeline, layout) = ctx.validated(label, || {
             let module = ctx
                 .device
                 .create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(label),
                     source,
                 });
-            ctx.device
+            let layout = eval_layout(&ctx.device);
+            let pipeline_layout =
+                ctx.device
+                    .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                        label: Some(label),
+                        bind_group_layouts: &[Some(&layout)],
+                        immediate_size: 0,
+                    });
+            let pipeline = ctx
+                .device
                 .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                     label: Some(label),
-                    layout: None,
+                    layout: Some(&pipeline_layout),
                     module: &module,
                     entry_point: Some(entry_point),
                     compilation_options: Default::default(),
                     cache: None,
-                })
+                });
+            (pipeline, layout)
         })?;
         Ok(EvalKernel {
             label: label.to_string(),
             pipeline,
+            layout,
         })
+    }
+
+    /// The most pairs one batch may hold on this device (its storage buffers and dispatch
+    /// grid).
+    pub fn max_batch(ctx: &GpuContext) -> usize {
+        let limits = &ctx.limits;
+        let bytes = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
+        let grid = u64::from(limits.max_compute_workgroups_per_dimension).pow(2)
+            * u64::from(WORKGROUP_SIZE);
+        (bytes / DIRECTION_BYTES)
+            .min(grid)
+            .min(u64::from(u32::MAX))
+            .max(1) as usize
     }
 
     /// Uploads the parameters (`uniform`, the bytes of binding 0) and the pairs.
@@ -125,26 +201,42 @@ impl EvalKernel {
             directions.resize(8, 0.0);
         }
         let device = &ctx.device;
-        let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("brdfx params"),
-            contents: uniform,
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let directions = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("brdfx directions"),
-            contents: bytemuck::cast_slice(&directions),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let values = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("brdfx values"),
-            size: 16 * u64::from(count.max(1)),
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
+        let workgroups = count.max(1).div_ceil(WORKGROUP_SIZE);
+        let max_groups = ctx.limits.max_compute_workgroups_per_dimension.max(1);
+        let x = workgroups.min(max_groups);
+        let y = workgroups.div_ceil(x);
+        crate::context::check_limit(
+            "evaluation batch",
+            "rows of workgroups",
+            u64::from(y),
+            "max_compute_workgroups_per_dimension",
+            u64::from(max_groups),
+        )?;
+        ctx.check_buffer(
+            "direction buffer",
+            DIRECTION_BYTES * u64::from(count.max(1)),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        ctx.check_buffer(
+            "value buffer",
+            VALUE_BYTES * u64::from(count.max(1)),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        let params = ctx.buffer_init("parameter block", uniform, wgpu::BufferUsages::UNIFORM)?;
+        let directions = ctx.buffer_init(
+            "direction buffer",
+            bytemuck::cast_slice(&directions),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        let values = ctx.buffer(
+            "value buffer",
+            VALUE_BYTES * u64::from(count.max(1)),
+            wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        )?;
         let bind_group = ctx.validated(&self.label, || {
             device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("brdfx evaluation"),
-                layout: &self.pipeline.get_bind_group_layout(0),
+                layout: &self.layout,
                 entries: &[
                     wgpu::BindGroupEntry {
                         binding: 0,
@@ -161,13 +253,11 @@ impl EvalKernel {
                 ],
             })
         })?;
-        let workgroups = count.max(1).div_ceil(WORKGROUP_SIZE);
-        let x = workgroups.min(65_535);
         Ok(EvalBatch {
             count,
             bind_group,
             values,
-            groups: (x, workgroups.div_ceil(x)),
+            groups: (x, y),
         })
     }
 
@@ -192,7 +282,7 @@ impl EvalKernel {
         if batch.count == 0 {
             return Ok(Vec::new());
         }
-        let bytes = ctx.read_buffer(&batch.values, 16 * u64::from(batch.count))?;
+        let bytes = ctx.read_buffer(&batch.values, VALUE_BYTES * u64::from(batch.count))?;
         let floats: &[f32] = bytemuck::cast_slice(&bytes);
         Ok(floats
             .chunks_exact(4)
@@ -200,20 +290,41 @@ impl EvalKernel {
             .collect())
     }
 
-    /// `f(L, V)` for every pair: upload, one dispatch, read back.
+    /// `f(L, V)` for every pair: upload, one dispatch, read back, in as many batches of at
+    /// most [`EvalKernel::max_batch`] pairs as needed.
     pub fn evaluate(
         &self,
         ctx: &GpuContext,
         uniform: &[u8],
         pairs: &[(Vec3, Vec3)],
     ) -> Result<Vec<Vec3>> {
-        let batch = self.batch(ctx, uniform, pairs)?;
-        let mut encoder = ctx
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.encode(&mut encoder, &batch, None);
-        ctx.queue.submit([encoder.finish()]);
-        self.read(ctx, &batch)
+        self.evaluate_in_batches(ctx, uniform, pairs, Self::max_batch(ctx))
+    }
+
+    /// [`EvalKernel::evaluate`] with batches of at most `max_batch` pairs.
+    pub(crate) fn evaluate_in_batches(
+        &self,
+        ctx: &GpuContext,
+        uniform: &[u8],
+        pairs: &[(Vec3, Vec3)],
+        max_batch: usize,
+    ) -> Result<Vec<Vec3>> {
+        ctx.check_buffer(
+            "parameter block",
+            uniform.len() as u64,
+            wgpu::BufferUsages::UNIFORM,
+        )?;
+        let mut values = Vec::with_capacity(pairs.len());
+        for chunk in pairs.chunks(max_batch.max(1)) {
+            let batch = self.batch(ctx, uniform, chunk)?;
+            let mut encoder = ctx
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+            self.encode(&mut encoder, &batch, None);
+            ctx.queue.submit([encoder.finish()]);
+            values.extend(self.read(ctx, &batch)?);
+        }
+        Ok(values)
     }
 }
 

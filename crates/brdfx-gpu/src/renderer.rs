@@ -26,6 +26,18 @@
 //!
 //! A `.brdf` file renders like a built-in model ([`RenderMaterial::File`]): its GLSL is
 //! compiled by naga, translated to WGSL and called in the same fragment shader.
+//!
+//! **Within the device's limits, any size.** Everything is checked against the device's limits
+//! ([`crate::context`]) before anything is created, and the work is split so that no resource
+//! outgrows them ([`Chunking`]): the image is drawn in tiles of at most [`MAX_TILE`]² pixels
+//! (each tile's projection is the full image's, scaled and shifted onto the tile); the mesh is
+//! drawn in chunks whose vertex data fits one storage binding; and the lights are shaded
+//! [`LIGHTS_PER_PASS`] at a time, one render pass each, summed on the host like the samples —
+//! drivers stop long shader loops early (lavapipe after 65 535 iterations of a loop with
+//! three back edges, i.e. 21 845 lights), so a single loop over every light would silently
+//! drop some. The shadow hierarchy must fit one storage binding each (nodes, triangles), else
+//! the render is refused with one line that names the limit. The pipeline has an explicit
+//! layout, so a material that leaves a binding unused still binds.
 
 use crate::brdf_file::BrdfFile;
 use crate::context::GpuContext;
@@ -37,10 +49,52 @@ use brdfx_render::bvh::Bvh;
 use brdfx_render::render::sample_offset;
 use brdfx_render::shade::shadow_offset;
 use brdfx_render::{Frame, Light, Mesh, Scene};
-use wgpu::util::DeviceExt;
 
 const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The largest side of a tile, in pixels (a 2048² tile's colour target, depth buffer and
+/// read-back buffer take 64, 16 and 32 MiB).
+pub const MAX_TILE: u32 = 2048;
+/// Lights shaded by one render pass (far below the loop caps of drivers; see the module
+/// documentation).
+pub const LIGHTS_PER_PASS: usize = 4096;
+/// Bytes of vertex data per triangle (three vertices of 12 floats).
+const TRIANGLE_BYTES: u64 = 3 * 12 * 4;
+/// Bytes per light in the light buffer (two `vec4<f32>`).
+const LIGHT_BYTES: u64 = 32;
+/// Bytes per texel of the colour target.
+const TEXEL_BYTES: u32 = 16;
+
+/// How a render is split: tile side, lights per pass, triangles per mesh chunk.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Chunking {
+    pub tile: u32,
+    pub lights: usize,
+    pub triangles: usize,
+}
+
+impl Chunking {
+    /// The largest pieces this device holds: tiles of at most [`MAX_TILE`] (and the texture
+    /// and buffer limits), [`LIGHTS_PER_PASS`] lights, and as many triangles as one storage
+    /// binding of vertex data holds.
+    pub fn for_device(ctx: &GpuContext) -> Chunking {
+        let limits = &ctx.limits;
+        let buffer = limits.max_buffer_size;
+        let storage = limits.max_storage_buffer_binding_size.min(buffer);
+        // A square tile's read-back buffer: 16 B a texel, rows padded to 256 B.
+        let by_buffer = ((buffer / u64::from(TEXEL_BYTES)) as f64).sqrt() as u32;
+        let tile = MAX_TILE
+            .min(limits.max_texture_dimension_2d)
+            .min(by_buffer.saturating_sub(16))
+            .max(1);
+        Chunking {
+            tile,
+            lights: LIGHTS_PER_PASS.min((storage / LIGHT_BYTES) as usize).max(1),
+            triangles: ((storage / TRIANGLE_BYTES) as usize).max(1),
+        }
+    }
+}
 
 /// What the renderer shades with: a built-in model or a `.brdf` file, with its values.
 #[derive(Clone, Copy, Debug)]
@@ -106,7 +160,7 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: unit direction towards an orthographic camera.
     towards_camera: vec4<f32>,
-    // x: lights; y: BVH nodes (0 when no light casts shadows).
+    // x: lights in this pass's light buffer; y: BVH nodes (0 when no light casts shadows).
     counts: vec4<u32>,
     // x: how far off the surface shadow rays start (brdfx_render::shade::shadow_offset).
     shadow: vec4<f32>,
@@ -134,8 +188,8 @@ const FAR: f32 = 3.40282347e38;
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(2) var<storage, read> lights: array<GpuLight>;
-// The vertex buffer: 12 floats a vertex (position, normal, tangent, face normal), three
-// vertices a triangle.
+// The vertex buffer of the mesh chunk being drawn: 12 floats a vertex (position, normal,
+// tangent, face normal), three vertices a triangle.
 @group(0) @binding(3) var<storage, read> mesh: array<f32>;
 @group(0) @binding(4) var<storage, read> bvh_nodes: array<BvhNode>;
 // Three a triangle: a, b - a, c - a.
@@ -363,7 +417,7 @@ fn vertex_data(mesh: &Mesh) -> Vec<f32> {
     data
 }
 
-/// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`).
+/// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`), 8 floats a light.
 fn light_data(scene: &Scene) -> Vec<f32> {
     let mut data = Vec::new();
     for light in &scene.lights {
@@ -391,9 +445,6 @@ fn light_data(scene: &Scene) -> Vec<f32> {
                 data.extend_from_slice(&[irradiance.x, irradiance.y, irradiance.z, shadows]);
             }
         }
-    }
-    if data.is_empty() {
-        data.resize(8, 0.0);
     }
     data
 }
@@ -460,67 +511,154 @@ pub fn render_gpu_with(
     scene: &Scene,
     material: &RenderMaterial<'_>,
 ) -> Result<Frame> {
+    render_chunked(ctx, scene, material, Chunking::for_device(ctx))
+}
+
+/// The bind-group layout of the render pipeline (see the WGSL bindings).
+fn render_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    use crate::evaluator::buffer_entry;
+    use wgpu::{BufferBindingType as Ty, ShaderStages as St};
+    let storage = Ty::Storage { read_only: true };
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("brdfx render"),
+        entries: &[
+            buffer_entry(0, St::VERTEX_FRAGMENT, Ty::Uniform),
+            buffer_entry(1, St::FRAGMENT, Ty::Uniform),
+            buffer_entry(2, St::FRAGMENT, storage),
+            buffer_entry(3, St::FRAGMENT, storage),
+            buffer_entry(4, St::FRAGMENT, storage),
+            buffer_entry(5, St::FRAGMENT, storage),
+        ],
+    })
+}
+
+/// The matrix that maps the full image's clip space onto the tile `(x0, y0, w, h)` of a
+/// `width` × `height` image (pixel rows from the top, NDC `y` up).
+fn tile_matrix(width: u32, height: u32, tile: (u32, u32, u32, u32)) -> Mat4 {
+    let (x0, y0, w, h) = tile;
+    let (fw, fh) = (width as f32, height as f32);
+    let (w, h) = (w as f32, h as f32);
+    let sx = fw / w;
+    let sy = fh / h;
+    let tx = (fw - 2.0 * x0 as f32) / w - 1.0;
+    let ty = 1.0 - (fh - 2.0 * y0 as f32) / h;
+    Mat4::from_cols_array(&[
+        sx, 0.0, 0.0, 0.0, //
+        0.0, sy, 0.0, 0.0, //
+        0.0, 0.0, 1.0, 0.0, //
+        tx, ty, 0.0, 1.0,
+    ])
+}
+
+/// [`render_gpu_with`] split as `chunking` says (tests use small pieces).
+pub(crate) fn render_chunked(
+    ctx: &GpuContext,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+    chunking: Chunking,
+) -> Result<Frame> {
     scene
         .validate()
         .map_err(|e| GpuError::Render(e.to_string()))?;
+    let camera = &scene.camera;
+    let (width, height) = (camera.width, camera.height);
+    let tile_side = chunking.tile.max(1);
+    // Check what depends only on the scene before building anything.
+    ctx.check_texture("colour target", tile_side.min(width), tile_side.min(height))?;
+    let label = material.label();
+    let material_bytes = material.uniform_bytes()?;
+    ctx.check_buffer(
+        "material parameter block",
+        material_bytes.len() as u64,
+        wgpu::BufferUsages::UNIFORM,
+    )?;
     let (mesh, _) = scene
         .object
         .build_mesh()
         .map_err(|e| GpuError::Render(e.to_string()))?;
-    let label = material.label();
-    let material_bytes = material.uniform_bytes()?;
-    let lights = light_data(scene);
     let (bvh_nodes, bvh_triangles, bvh_node_count) = bvh_data(scene, &mesh);
-    let camera = &scene.camera;
-    let (width, height) = (camera.width, camera.height);
+    let storage = wgpu::BufferUsages::STORAGE;
+    let shadows_hint = "(set shadows = false in [output] or render on the CPU)";
+    let node_bytes = 4 * bvh_nodes.len() as u64;
+    let bvh_triangle_bytes = 4 * bvh_triangles.len() as u64;
+    for (what, bytes) in [
+        ("shadow hierarchy's node buffer", node_bytes),
+        ("shadow hierarchy's triangle buffer", bvh_triangle_bytes),
+    ] {
+        ctx.check_buffer(what, bytes, storage).map_err(|e| {
+            GpuError::Limit(format!(
+                "{} {shadows_hint}",
+                e.to_string().trim_start_matches("GPU: ")
+            ))
+        })?;
+    }
     let source = renderer_source(material)?;
     crate::shaders::parse_wgsl(label, &source)?;
     let device = &ctx.device;
 
+    // Mesh chunks: each its own vertex buffer, bound as vertices and as storage.
     let vertices = vertex_data(&mesh);
-    let vertex_count = u32::try_from(vertices.len() / 12)
-        .map_err(|_| GpuError::Render("the mesh is too large".to_string()))?;
-    let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("brdfx mesh"),
-        contents: bytemuck::cast_slice(&vertices),
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE,
-    });
-    let material = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("brdfx material"),
-        contents: &material_bytes,
-        usage: wgpu::BufferUsages::UNIFORM,
-    });
-    let light_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("brdfx lights"),
-        contents: bytemuck::cast_slice(&lights),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let node_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("brdfx bvh nodes"),
-        contents: bytemuck::cast_slice(&bvh_nodes),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let triangle_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("brdfx bvh triangles"),
-        contents: bytemuck::cast_slice(&bvh_triangles),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let globals = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("brdfx globals"),
-        size: 128,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
+    let triangles_per_chunk = chunking.triangles.max(1);
+    let floats_per_chunk = triangles_per_chunk * 36;
+    let mut mesh_chunks = Vec::new();
+    for chunk in vertices.chunks(floats_per_chunk) {
+        let count = u32::try_from(chunk.len() / 12)
+            .map_err(|_| GpuError::Render("a mesh chunk has too many vertices".to_string()))?;
+        let buffer = ctx.buffer_init(
+            "mesh chunk",
+            bytemuck::cast_slice(chunk),
+            wgpu::BufferUsages::VERTEX | storage,
+        )?;
+        mesh_chunks.push((buffer, count));
+    }
+    drop(vertices);
+    // Light chunks: each its own storage buffer (a placeholder light where there is none).
+    let lights = light_data(scene);
+    let mut light_chunks = Vec::new();
+    for chunk in lights.chunks(8 * chunking.lights.max(1)) {
+        let buffer = ctx.buffer_init("light buffer", bytemuck::cast_slice(chunk), storage)?;
+        light_chunks.push((buffer, (chunk.len() / 8) as u32));
+    }
+    if light_chunks.is_empty() {
+        let buffer = ctx.buffer_init("light buffer", &[0u8; LIGHT_BYTES as usize], storage)?;
+        light_chunks.push((buffer, 0));
+    }
+    let material = ctx.buffer_init(
+        "material parameter block",
+        &material_bytes,
+        wgpu::BufferUsages::UNIFORM,
+    )?;
+    let node_buffer = ctx.buffer_init(
+        "shadow hierarchy's node buffer",
+        bytemuck::cast_slice(&bvh_nodes),
+        storage,
+    )?;
+    let triangle_buffer = ctx.buffer_init(
+        "shadow hierarchy's triangle buffer",
+        bytemuck::cast_slice(&bvh_triangles),
+        storage,
+    )?;
+    let globals = ctx.buffer(
+        "render globals",
+        128,
+        wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+    )?;
 
-    let pipeline = ctx.validated("render pipeline", || {
+    let (pipeline, layout) = ctx.validated("render pipeline", || {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(label),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
-        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3];
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        let layout = render_layout(device);
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("brdfx render"),
-            layout: None,
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3];
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("brdfx render"),
+            layout: Some(&pipeline_layout),
             vertex: wgpu::VertexState {
                 module: &module,
                 entry_point: Some("vs_main"),
@@ -555,165 +693,205 @@ pub fn render_gpu_with(
             }),
             multiview_mask: None,
             cache: None,
-        })
+        });
+        (pipeline, layout)
     })?;
-    let bind_group = ctx.validated("render bind group", || {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("brdfx render"),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: globals.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: material.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: light_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 3,
-                    resource: vertex_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 4,
-                    resource: node_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 5,
-                    resource: triangle_buffer.as_entire_binding(),
-                },
-            ],
-        })
-    })?;
+    // One bind group per light chunk and mesh chunk.
+    let mut bind_groups = Vec::with_capacity(light_chunks.len());
+    for (light_buffer, _) in &light_chunks {
+        let mut row = Vec::with_capacity(mesh_chunks.len());
+        for (vertex_buffer, _) in &mesh_chunks {
+            row.push(ctx.validated("render bind group", || {
+                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("brdfx render"),
+                    layout: &layout,
+                    entries: &[
+                        wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: globals.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 1,
+                            resource: material.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 2,
+                            resource: light_buffer.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 3,
+                            resource: vertex_buffer.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 4,
+                            resource: node_buffer.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 5,
+                            resource: triangle_buffer.as_entire_binding(),
+                        },
+                    ],
+                })
+            })?);
+        }
+        bind_groups.push(row);
+    }
+    // Tile targets, sized for the largest tile and reused.
+    let (tile_w, tile_h) = (tile_side.min(width), tile_side.min(height));
     let size = wgpu::Extent3d {
-        width,
-        height,
+        width: tile_w,
+        height: tile_h,
         depth_or_array_layers: 1,
     };
-    let target = |format, usage, label| {
-        device.create_texture(&wgpu::TextureDescriptor {
-            label: Some(label),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage,
-            view_formats: &[],
+    let target = |format, usage, what: &str| {
+        ctx.validated(what, || {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(what),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
         })
     };
     let colour = target(
         COLOUR_FORMAT,
         wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        "brdfx colour",
-    );
+        "colour target",
+    )?;
     let depth = target(
         DEPTH_FORMAT,
         wgpu::TextureUsages::RENDER_ATTACHMENT,
-        "brdfx depth",
-    );
+        "depth buffer",
+    )?;
     let colour_view = colour.create_view(&Default::default());
     let depth_view = depth.create_view(&Default::default());
-    let row_bytes = (16 * width).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("brdfx colour readback"),
-        size: u64::from(row_bytes) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
+    let row_bytes = (TEXEL_BYTES * tile_w).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let readback = ctx.buffer(
+        "colour read-back buffer",
+        u64::from(row_bytes) * u64::from(tile_h),
+        wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
+    )?;
 
     let (near, far) = depth_range(scene, &mesh);
     let view_proj = camera.projection_matrix(near, far) * camera.view_matrix();
     let perspective = camera.ray_generator().is_perspective();
     let towards_camera = -camera.basis().forward;
+    let offset = shadow_offset(&mesh);
     let spp = scene.samples_per_pixel.max(1);
     let mut frame = Frame::black(width, height);
-    for sample in 0..spp {
-        // Move the sample point (i + ox, j + oy) onto the pixel centre the rasteriser samples.
-        let (ox, oy) = sample_offset(sample);
-        let jitter = Mat4::from_translation(Vec3::new(
-            (0.5 - ox) * 2.0 / width as f32,
-            -(0.5 - oy) * 2.0 / height as f32,
-            0.0,
-        ));
-        let mut uniform: Vec<f32> = (jitter * view_proj).to_cols_array().to_vec();
-        uniform.extend_from_slice(&[
-            camera.position.x,
-            camera.position.y,
-            camera.position.z,
-            if perspective { 1.0 } else { 0.0 },
-        ]);
-        uniform.extend_from_slice(&[towards_camera.x, towards_camera.y, towards_camera.z, 0.0]);
-        let mut bytes: Vec<u8> = bytemuck::cast_slice(&uniform).to_vec();
-        bytes.extend_from_slice(bytemuck::cast_slice(&[
-            scene.lights.len() as u32,
-            bvh_node_count,
-            0,
-            0,
-        ]));
-        bytes.extend_from_slice(bytemuck::cast_slice(&[shadow_offset(&mesh), 0.0, 0.0, 0.0]));
-        ctx.queue.write_buffer(&globals, 0, &bytes);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("brdfx render"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &colour_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Store,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(&pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.set_vertex_buffer(0, vertex_buffer.slice(..));
-            pass.draw(0..vertex_count, 0..1);
-        }
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &colour,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row_bytes),
-                    rows_per_image: Some(height),
-                },
-            },
-            size,
-        );
-        ctx.queue.submit([encoder.finish()]);
-        let data = ctx.read_buffer(&readback, u64::from(row_bytes) * u64::from(height))?;
-        for y in 0..height as usize {
-            let row: &[f32] = bytemuck::cast_slice(
-                &data[y * row_bytes as usize..y * row_bytes as usize + 16 * width as usize],
-            );
-            for x in 0..width as usize {
-                let pixel = &mut frame.pixels[y * width as usize + x];
-                for c in 0..3 {
-                    pixel[c] += row[4 * x + c] / spp as f32;
+    for y0 in (0..height).step_by(tile_side as usize) {
+        for x0 in (0..width).step_by(tile_side as usize) {
+            let (w, h) = (tile_w.min(width - x0), tile_h.min(height - y0));
+            let to_tile = tile_matrix(width, height, (x0, y0, w, h));
+            for sample in 0..spp {
+                // Move the sample point (i + ox, j + oy) onto the pixel centre the rasteriser
+                // samples.
+                let (ox, oy) = sample_offset(sample);
+                let jitter = Mat4::from_translation(Vec3::new(
+                    (0.5 - ox) * 2.0 / width as f32,
+                    -(0.5 - oy) * 2.0 / height as f32,
+                    0.0,
+                ));
+                let matrix = to_tile * jitter * view_proj;
+                for ((_, light_count), groups) in light_chunks.iter().zip(&bind_groups) {
+                    let mut uniform: Vec<f32> = matrix.to_cols_array().to_vec();
+                    uniform.extend_from_slice(&[
+                        camera.position.x,
+                        camera.position.y,
+                        camera.position.z,
+                        if perspective { 1.0 } else { 0.0 },
+                    ]);
+                    uniform.extend_from_slice(&[
+                        towards_camera.x,
+                        towards_camera.y,
+                        towards_camera.z,
+                        0.0,
+                    ]);
+                    let mut bytes: Vec<u8> = bytemuck::cast_slice(&uniform).to_vec();
+                    bytes.extend_from_slice(bytemuck::cast_slice(&[
+                        *light_count,
+                        bvh_node_count,
+                        0,
+                        0,
+                    ]));
+                    bytes.extend_from_slice(bytemuck::cast_slice(&[offset, 0.0, 0.0, 0.0]));
+                    ctx.queue.write_buffer(&globals, 0, &bytes);
+                    let mut encoder = device.create_command_encoder(&Default::default());
+                    {
+                        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                            label: Some("brdfx render"),
+                            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                                view: &colour_view,
+                                depth_slice: None,
+                                resolve_target: None,
+                                ops: wgpu::Operations {
+                                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                                    store: wgpu::StoreOp::Store,
+                                },
+                            })],
+                            depth_stencil_attachment: Some(
+                                wgpu::RenderPassDepthStencilAttachment {
+                                    view: &depth_view,
+                                    depth_ops: Some(wgpu::Operations {
+                                        load: wgpu::LoadOp::Clear(1.0),
+                                        store: wgpu::StoreOp::Store,
+                                    }),
+                                    stencil_ops: None,
+                                },
+                            ),
+                            timestamp_writes: None,
+                            occlusion_query_set: None,
+                            multiview_mask: None,
+                        });
+                        pass.set_pipeline(&pipeline);
+                        pass.set_viewport(0.0, 0.0, w as f32, h as f32, 0.0, 1.0);
+                        pass.set_scissor_rect(0, 0, w, h);
+                        for ((vertex_buffer, count), group) in mesh_chunks.iter().zip(groups) {
+                            pass.set_bind_group(0, group, &[]);
+                            pass.set_vertex_buffer(0, vertex_buffer.slice(..));
+                            pass.draw(0..*count, 0..1);
+                        }
+                    }
+                    encoder.copy_texture_to_buffer(
+                        wgpu::TexelCopyTextureInfo {
+                            texture: &colour,
+                            mip_level: 0,
+                            origin: wgpu::Origin3d::ZERO,
+                            aspect: wgpu::TextureAspect::All,
+                        },
+                        wgpu::TexelCopyBufferInfo {
+                            buffer: &readback,
+                            layout: wgpu::TexelCopyBufferLayout {
+                                offset: 0,
+                                bytes_per_row: Some(row_bytes),
+                                rows_per_image: Some(tile_h),
+                            },
+                        },
+                        wgpu::Extent3d {
+                            width: w,
+                            height: h,
+                            depth_or_array_layers: 1,
+                        },
+                    );
+                    ctx.queue.submit([encoder.finish()]);
+                    let data = ctx.read_buffer(&readback, u64::from(row_bytes) * u64::from(h))?;
+                    let stride = row_bytes as usize;
+                    for y in 0..h as usize {
+                        let row: &[f32] = bytemuck::cast_slice(
+                            &data[y * stride..y * stride + (TEXEL_BYTES * w) as usize],
+                        );
+                        let start = (y0 as usize + y) * width as usize + x0 as usize;
+                        let pixels = &mut frame.pixels[start..start + w as usize];
+                        for (x, pixel) in pixels.iter_mut().enumerate() {
+                            for c in 0..3 {
+                                pixel[c] += row[4 * x + c] / spp as f32;
+                            }
+                        }
+                    }
                 }
             }
         }

@@ -252,3 +252,134 @@ fn brdf_files_render_like_built_in_models() {
         "ward_aniso.brdf: mean {mean}, p99.9 {p999}"
     );
 }
+
+/// The largest absolute difference of two frames, relative to the largest value of `a`.
+fn relative_difference(a: &Frame, b: &Frame) -> f32 {
+    let peak = a
+        .pixels
+        .iter()
+        .flatten()
+        .fold(0.0f32, |m, &x| m.max(x.abs()));
+    let worst = a
+        .pixels
+        .iter()
+        .flatten()
+        .zip(b.pixels.iter().flatten())
+        .fold(0.0f32, |m, (x, y)| m.max((x - y).abs()));
+    worst / peak.max(f32::MIN_POSITIVE)
+}
+
+/// Tiles, mesh chunks and light passes change nothing: the shadowed teapot with three lights
+/// and two samples, drawn whole and in pieces of 37 pixels, 2 lights and 500 triangles.
+#[test]
+fn tiles_mesh_chunks_and_light_passes_give_the_same_image() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let mut scene = Scene::default_teapot();
+    scene.set_size(100, 70).unwrap();
+    scene.output.shadows = true;
+    scene.samples_per_pixel = 2;
+    for k in 0..2 {
+        scene.lights.push(Light::Point {
+            position: Vec3::new(-3.0 + 6.0 * k as f32, 4.0, 3.0),
+            intensity: Vec3::splat(8.0),
+            shadows: None,
+        });
+    }
+    let material = RenderMaterial::Builtin(scene.material.model(), scene.material.values());
+    let whole = render_gpu_with(ctx, &scene, &material).unwrap();
+    let pieces = Chunking {
+        tile: 37,
+        lights: 2,
+        triangles: 500,
+    };
+    let split = render_chunked(ctx, &scene, &material, pieces).unwrap();
+    let difference = relative_difference(&whole, &split);
+    let (mean, p999) = image_difference(&whole, &split, scene.output.exposure);
+    eprintln!("split render: {difference:e} relative, mean {mean:.4}/255, p99.9 {p999}/255");
+    assert!(mean < 0.05 && p999 <= 1, "mean {mean}, p99.9 {p999}");
+    assert!(Chunking::for_device(ctx).tile <= MAX_TILE);
+}
+
+/// 30 000 lights (beyond lavapipe's loop cap of 21 845 in one pass) are as bright as on the
+/// CPU.
+#[test]
+fn thirty_thousand_lights_match_the_cpu() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let mut scene = Scene::default_teapot();
+    scene.set_model("lambert").unwrap();
+    scene.set_size(24, 24).unwrap();
+    let light = scene.lights[0];
+    scene.lights = vec![light; 30_000];
+    let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+    let gpu = render_gpu(ctx, &scene).unwrap();
+    let sum = |f: &Frame| {
+        f.pixels
+            .iter()
+            .flatten()
+            .map(|&x| f64::from(x))
+            .sum::<f64>()
+    };
+    let ratio = sum(&gpu) / sum(&cpu);
+    eprintln!("30 000 lights: GPU/CPU brightness {ratio}");
+    assert!((ratio - 1.0).abs() < 1e-3, "GPU/CPU brightness {ratio}");
+}
+
+/// A narrow field of view: the CPU and the GPU agree down to 1e-3 degrees.
+#[test]
+fn narrow_fields_of_view_agree_with_the_cpu() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    for fov in [1.0f32, 1e-2, 1e-3] {
+        let mut scene = Scene::default_teapot();
+        scene.set_size(48, 48).unwrap();
+        scene.camera.projection =
+            brdfx_render::camera::Projection::Perspective { fov_y_degrees: fov };
+        let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+        let gpu = render_gpu(ctx, &scene).unwrap();
+        let lit = |f: &Frame| f.pixels.iter().filter(|p| p[0] > 0.0).count();
+        let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
+        eprintln!(
+            "fov {fov}°: {} lit on the CPU, {} on the GPU; mean {mean:.4}/255, p99.9 {p999}/255",
+            lit(&cpu),
+            lit(&gpu)
+        );
+        assert!(lit(&gpu) * 100 >= lit(&cpu) * 99, "fov {fov}");
+        assert!(mean < 1.0, "fov {fov}: mean {mean}");
+    }
+}
+
+/// Requests beyond a device limit are refused with one line naming the limit.
+#[test]
+fn limits_are_checked_before_anything_is_made() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let side = ctx.limits.max_texture_dimension_2d + 1;
+    let err = ctx.check_texture("colour target", side, 1).unwrap_err();
+    let message = err.to_string();
+    assert!(message.contains("max_texture_dimension_2d") && message.contains(&side.to_string()));
+    let bytes = ctx.limits.max_storage_buffer_binding_size + 4;
+    let err = ctx
+        .buffer("mesh chunk", bytes, wgpu::BufferUsages::STORAGE)
+        .unwrap_err();
+    assert!(matches!(err, GpuError::Limit(_)), "{err}");
+    assert!(
+        err.to_string().contains("max_storage_buffer_binding_size"),
+        "{err}"
+    );
+    assert!(!err.to_string().contains('\n'));
+    // A wgpu error outside a scope (a copy past a buffer's end) is an error, not a panic.
+    let small = ctx
+        .buffer("small", 16, wgpu::BufferUsages::COPY_SRC)
+        .unwrap();
+    let err = ctx.read_buffer(&small, 64).unwrap_err();
+    eprintln!("{err}");
+    assert!(!err.to_string().contains('\n'), "{err}");
+    // The context still works afterwards.
+    assert!(ctx.read_buffer(&small, 16).is_ok());
+}
