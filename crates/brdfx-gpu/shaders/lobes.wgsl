@@ -101,10 +101,23 @@ fn lobe_schlick(c: f32, n: f32) -> f32 {
     return cc / (n - n * cc + cc);
 }
 
+// acos(c)^2 to f32 precision. GPU acos loses relative precision as c nears 1 (lavapipe's
+// computes 1 - c^2), which exp(-n gamma^2 / 2) amplifies by n gamma^2 (0.23 % at n = 10000);
+// there x = 1 - c is exact and acos(1 - x)^2 = 2 sum_k (2x)^k / (k^2 C(2k, k)), six terms of
+// which are within 3e-9 relative for x <= 1/8 (gamma <= 0.5).
+fn acos_squared(c: f32) -> f32 {
+    let cc = clamp(c, -1.0, 1.0);
+    let x = 1.0 - cc;
+    if (x <= 0.125) {
+        return x * (2.0 + x * (1.0 / 3.0 + x * (4.0 / 45.0 + x * (1.0 / 35.0 + x * (16.0 / 1575.0 + x * (8.0 / 2079.0))))));
+    }
+    let gamma = acos(cc);
+    return gamma * gamma;
+}
+
 // The Gaussian lobe exp(-n gamma^2 / 2), gamma = acos c.
 fn lobe_gauss(c: f32, n: f32) -> f32 {
-    let gamma = acos(clamp(c, -1.0, 1.0));
-    return exp(-(n * gamma * gamma) / 2.0);
+    return exp(-(n * acos_squared(c)) / 2.0);
 }
 
 // x_merge = n (1 - cos merge) for a join angle in radians, written as 2 n sin^2(merge/2) so

@@ -16,9 +16,7 @@ fn beckmann(h: vec3<f32>, alpha_x: f32, alpha_y: f32) -> f32 {
 
 // Gaussian in the angle, exp(-(theta_h/m)^2) / (pi m^2) (Cook & Torrance 1982).
 fn gaussian_angle(h: vec3<f32>, m: f32) -> f32 {
-    let theta = acos(clamp(h.z, -1.0, 1.0));
-    let t = theta / m;
-    return exp(-(t * t)) / (PI * m * m);
+    return exp(-acos_squared(h.z) / (m * m)) / (PI * m * m);
 }
 
 // GGX / Trowbridge-Reitz (Walter et al. 2007).

@@ -286,3 +286,63 @@ fn empty_batches_and_bad_values_are_handled() {
     assert!(err.to_string().contains("must exceed"), "{err}");
     assert!(evaluate_builtin(ctx, "nope", &values, &[]).is_err());
 }
+
+/// `gauss` at `n = 10000` keeps the fixed 1e-4 (plus the CPU's own conditioning spread)
+/// across its peak, where GPU `acos` lost relative precision (0.23 % before `acos_squared`).
+#[test]
+fn gauss_at_n_10000_agrees_to_1e_4_across_the_peak() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let info = brdfx_core::models::lookup("gauss").unwrap();
+    let mut values = info.defaults();
+    values.set("n", ParamValue::Float(10_000.0)).unwrap();
+    values.set("diffuse", ParamValue::Colour([0.0; 3])).unwrap();
+    let model = info.instantiate(&values).unwrap();
+    let l = Vec3::new(0.5, 0.0, 0.75f32.sqrt());
+    let pairs: Vec<(Vec3, Vec3)> = (0..4000)
+        .map(|k| {
+            let theta = (26.0 + 8.0 * k as f32 / 4000.0).to_radians();
+            let phi = (180.0 + 0.5 * (k % 7) as f32).to_radians();
+            let v = Vec3::new(
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            );
+            (l, v)
+        })
+        .collect();
+    let gpu = evaluate_builtin(ctx, "gauss", &values, &pairs).unwrap();
+    let mut worst = 0.0f32;
+    for (&(l, v), g) in pairs.iter().zip(gpu) {
+        let c = model.f(l, v);
+        if c.x <= FLOOR {
+            continue;
+        }
+        let spread = conditioning_spread(model.as_ref(), l, v, c).x;
+        let excess = ((g.x - c.x).abs() - 2.0 * spread).max(0.0) / c.x;
+        worst = worst.max(excess);
+    }
+    eprintln!("gauss n = 10000: worst relative difference beyond the spread {worst:e}");
+    assert!(worst <= RELATIVE, "{worst:e}");
+}
+
+/// Batches split to fit the storage bindings give the values of one batch.
+#[test]
+fn split_batches_give_the_values_of_one() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let kernel = EvalKernel::builtin(ctx, "ggx").unwrap();
+    let values = brdfx_core::models::lookup("ggx").unwrap().defaults();
+    let block = pack_params(&values).unwrap();
+    let pairs = random_pairs(1000, 3);
+    let whole = kernel
+        .evaluate(ctx, bytemuck::cast_slice(&block), &pairs)
+        .unwrap();
+    let split = kernel
+        .evaluate_in_batches(ctx, bytemuck::cast_slice(&block), &pairs, 77)
+        .unwrap();
+    assert_eq!(whole, split);
+    assert!(EvalKernel::max_batch(ctx) >= 1 << 20);
+}
