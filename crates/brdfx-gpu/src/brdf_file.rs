@@ -20,6 +20,23 @@
 //! `BRDF(L, V, N = (0,0,1), X = (1,0,0), Y = (0,1,0))` and zeroes non-finite results (the
 //! guards of `Brdf::f`). Errors name the file, the line of the `.brdf` file (naga's span mapped
 //! back through the dropped lines) and naga's message.
+//!
+//! **Hostile input.** A file is read through [`Read::take`] up to [`MAX_FILE_BYTES`]; a
+//! leading UTF-8 byte-order mark is skipped. Every pass of ours is linear in the file (the
+//! duplicate check is a hash set, the shader lines are mapped back by one index). Before naga
+//! sees the shader, brdfx checks in the user's terms, with the file's line: the parameters
+//! fit one uniform block of [`MAX_UNIFORM_BYTES`] (the size every WebGPU device binds); every
+//! default lies in its declared range exactly as `--set` requires; brackets nest at most
+//! [`MAX_NESTING`] deep (naga's front end recurses once per level); `BRDF` is defined with the
+//! Explorer's signature `vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)`; and no
+//! fragment-shader-only built-in (`dFdx`, `fwidth`, `texture`, …) is used, since brdfx runs
+//! BRDFs in compute and render pipelines without derivatives or textures. naga itself runs on
+//! a thread with a [`NAGA_STACK_BYTES`] stack.
+//!
+//! **Loops.** A loop in the user's shader cannot be bounded in general. Drivers cut long loops
+//! short (lavapipe after 65 535 iterations) and return whatever the shader computed by then,
+//! so a loop whose condition is constant (`while (true)`, `for (;;)`, `do … while (true)`) is
+//! reported as a warning; results of files with such loops are not trustworthy.
 
 use crate::context::GpuContext;
 use crate::error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
@@ -29,6 +46,43 @@ use crate::shaders::{float_literal, function_name};
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
 use brdfx_core::{ParamKind, ParamSpec, ParamValue, ParamValues};
+use std::collections::HashSet;
+use std::io::Read;
+
+/// The largest `.brdf` file read (Disney's files are a few KiB; 50 000 shader lines fit).
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+/// The largest parameter block: `max_uniform_buffer_binding_size` of WebGPU's default limits,
+/// which every device brdfx asks for provides.
+pub const MAX_UNIFORM_BYTES: usize = 64 << 10;
+/// The deepest nesting of `(`, `[` and `{` a shader may have.
+pub const MAX_NESTING: usize = 64;
+/// The most tokens one function body may have: naga's GLSL front end takes time quadratic in
+/// a function's expression count (its typifier re-walks the expression arena), about 1.5 s
+/// at this bound and 138 s at ten times it; longer code must be split into functions.
+pub const MAX_FUNCTION_TOKENS: usize = 50_000;
+/// The stack of the thread naga's GLSL front end and validator run on.
+pub const NAGA_STACK_BYTES: usize = 256 << 20;
+
+/// Fragment-shader-only and texture built-ins of GLSL, which a BRDF run in a compute or
+/// vertex-independent context cannot use, with what they are.
+const UNSUPPORTED_BUILTINS: &[(&str, &str)] = &[
+    ("dFdx", "a screen-space derivative"),
+    ("dFdy", "a screen-space derivative"),
+    ("dFdxFine", "a screen-space derivative"),
+    ("dFdyFine", "a screen-space derivative"),
+    ("dFdxCoarse", "a screen-space derivative"),
+    ("dFdyCoarse", "a screen-space derivative"),
+    ("fwidth", "a screen-space derivative"),
+    ("fwidthFine", "a screen-space derivative"),
+    ("fwidthCoarse", "a screen-space derivative"),
+    ("texture", "a texture lookup"),
+    ("texture2D", "a texture lookup"),
+    ("textureLod", "a texture lookup"),
+    ("texelFetch", "a texture lookup"),
+    ("gl_FragCoord", "a fragment-shader input"),
+    ("gl_FrontFacing", "a fragment-shader input"),
+    ("discard", "a fragment-shader statement"),
+];
 
 /// One parameter line of a `.brdf` file.
 #[derive(Clone, Debug, PartialEq)]
@@ -108,13 +162,33 @@ fn is_identifier(name: &str) -> bool {
 
 impl BrdfFile {
     /// Reads and parses a file.
+    /// Reads and parses a file of at most [`MAX_FILE_BYTES`] (read through [`Read::take`], so
+    /// a device or a huge file is refused after that many bytes).
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<BrdfFile> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| GpuError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
+        let name = path.display().to_string();
+        let io = |message: String| GpuError::Io {
+            path: name.clone(),
+            message,
+        };
+        let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+        let mut bytes = Vec::new();
+        file.take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| io(e.to_string()))?;
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(io(format!(
+                "larger than {} MiB, the most a .brdf file may have",
+                MAX_FILE_BYTES >> 20
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            io(format!(
+                "not UTF-8 text (invalid byte at offset {at}); is it a .brdf file?"
+            ))
         })?;
-        Ok(Self::parse(&path.display().to_string(), &text)?)
+        Ok(Self::parse(&name, &text)?)
     }
 
     /// Parses the text of a file; `path` is used in messages and for the model's id.
@@ -125,6 +199,7 @@ impl BrdfFile {
             kind,
             message,
         };
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
         let header = lines.next().map(|(_, l)| l.trim()).unwrap_or("");
         if header.split_whitespace().next() != Some("analytic") {
@@ -135,6 +210,9 @@ impl BrdfFile {
             ));
         }
         let mut params = Vec::new();
+        let mut param_lines = Vec::new();
+        let mut block_bytes = 0usize;
+        let mut names = HashSet::new();
         let mut shader: Option<(Vec<String>, Vec<usize>)> = None;
         let mut is_func: Option<Vec<String>> = None;
         let mut warnings = Vec::new();
@@ -197,10 +275,42 @@ impl BrdfFile {
                 continue;
             }
             match open.as_ref().map(|(s, _, _)| *s) {
-                Some(Section::Parameters) => params.push(
-                    parse_parameter(trimmed)
-                        .map_err(|m| error(number, BrdfErrorKind::Parameter, m))?,
-                ),
+                Some(Section::Parameters) => {
+                    let param = parse_parameter(trimmed)
+                        .map_err(|m| error(number, BrdfErrorKind::Parameter, m))?;
+                    if !names.insert(param.name().to_string()) {
+                        let first = params
+                            .iter()
+                            .position(|p: &BrdfParam| p.name() == param.name())
+                            .map_or(0, |i| param_lines[i]);
+                        return Err(error(
+                            number,
+                            BrdfErrorKind::Parameter,
+                            format!(
+                                "parameter '{}' is declared twice (first at line {first})",
+                                param.name()
+                            ),
+                        ));
+                    }
+                    // A colour takes a 16-byte slot of the std140 block, a float or bool 4.
+                    block_bytes += if matches!(param, BrdfParam::Colour { .. }) {
+                        16
+                    } else {
+                        4
+                    };
+                    if block_bytes > MAX_UNIFORM_BYTES {
+                        return Err(error(
+                            number,
+                            BrdfErrorKind::Parameter,
+                            format!(
+                                "too many parameters: they no longer fit the {} KiB uniform block a GPU binds (max_uniform_buffer_binding_size)",
+                                MAX_UNIFORM_BYTES >> 10
+                            ),
+                        ));
+                    }
+                    params.push(param);
+                    param_lines.push(number);
+                }
                 Some(Section::Shader) => {
                     if let Some((text, numbers)) = shader.as_mut() {
                         text.push(raw.to_string());
@@ -222,15 +332,15 @@ impl BrdfFile {
                 format!("section '{name}' is never closed with '::end {name}'"),
             ));
         }
-        for (i, p) in params.iter().enumerate() {
-            if params[..i].iter().any(|q| q.name() == p.name()) {
-                return Err(BrdfFileError {
-                    path: path.to_string(),
-                    line: None,
-                    kind: BrdfErrorKind::Parameter,
-                    message: format!("parameter '{}' is declared twice", p.name()),
-                });
-            }
+        let specs = leak_specs(&params);
+        for (spec, &line) in specs.iter().zip(&param_lines) {
+            spec.validate(spec.default).map_err(|e| {
+                error(
+                    line,
+                    BrdfErrorKind::Parameter,
+                    format!("the default is refused, as --set would refuse it: {e}"),
+                )
+            })?;
         }
         let Some((shader_text, shader_lines)) = shader else {
             return Err(BrdfFileError {
@@ -240,15 +350,18 @@ impl BrdfFile {
                 message: "the file has no '::begin shader' block".to_string(),
             });
         };
+        let shader_text = shader_text.join("\n");
+        check_shader(path, &shader_text, &shader_lines, &mut warnings)
+            .map_err(|(line, message)| error(line, BrdfErrorKind::Glsl, message))?;
         let stem = std::path::Path::new(path)
             .file_stem()
             .map_or("brdf".to_string(), |s| s.to_string_lossy().into_owned());
         Ok(BrdfFile {
             path: path.to_string(),
-            specs: leak_specs(&params),
+            specs,
             id: Box::leak(stem.into_boxed_str()),
             params,
-            shader: shader_text.join("\n"),
+            shader: shader_text,
             shader_lines,
             is_func: is_func.map(|l| l.join("\n")),
             warnings,
@@ -272,8 +385,16 @@ impl BrdfFile {
 
     /// The parameters in uniform-block order (floats, bools, colours; file order within).
     fn block_order(&self) -> Vec<&BrdfParam> {
-        let mut ordered: Vec<&BrdfParam> = self.params.iter().collect();
-        ordered.sort_by_key(|p| p.group());
+        self.block_indices()
+            .into_iter()
+            .map(|i| &self.params[i])
+            .collect()
+    }
+
+    /// The indices into [`Self::params`] in uniform-block order.
+    fn block_indices(&self) -> Vec<usize> {
+        let mut ordered: Vec<usize> = (0..self.params.len()).collect();
+        ordered.sort_by_key(|&i| self.params[i].group());
         ordered
     }
 
@@ -298,8 +419,16 @@ impl BrdfFile {
     pub fn uniform_bytes(&self, values: &ParamValues) -> Result<Vec<u8>> {
         let (offsets, size) = self.block_layout();
         let mut bytes = vec![0u8; size];
-        for (p, offset) in self.block_order().into_iter().zip(offsets) {
-            let value = values.get(p.name()).ok_or_else(|| BrdfFileError {
+        // Values are in file order when they are this file's (linear); otherwise by name.
+        let own = std::ptr::eq(values.specs(), self.specs);
+        for (i, offset) in self.block_indices().into_iter().zip(offsets) {
+            let p = &self.params[i];
+            let value = if own {
+                values.values().get(i).copied()
+            } else {
+                values.get(p.name())
+            };
+            let value = value.ok_or_else(|| BrdfFileError {
                 path: self.path.clone(),
                 line: None,
                 kind: BrdfErrorKind::Value,
@@ -316,17 +445,18 @@ impl BrdfFile {
 
     /// The lines the wrapper puts before the shader block.
     fn wrapper_head(&self) -> String {
+        use std::fmt::Write as _;
         let mut members = String::new();
         let mut defines = String::new();
         for p in self.block_order() {
-            match p {
-                BrdfParam::Float { name, .. } => members.push_str(&format!("    float {name};\n")),
+            let _ = match p {
+                BrdfParam::Float { name, .. } => writeln!(members, "    float {name};"),
                 BrdfParam::Bool { name, .. } => {
-                    members.push_str(&format!("    int brdfx_bool_{name};\n"));
-                    defines.push_str(&format!("#define {name} (brdfx_bool_{name} != 0)\n"));
+                    let _ = writeln!(members, "    int brdfx_bool_{name};");
+                    writeln!(defines, "#define {name} (brdfx_bool_{name} != 0)")
                 }
-                BrdfParam::Colour { name, .. } => members.push_str(&format!("    vec3 {name};\n")),
-            }
+                BrdfParam::Colour { name, .. } => writeln!(members, "    vec3 {name};"),
+            };
         }
         if self.params.is_empty() {
             members.push_str("    float brdfx_unused;\n");
@@ -384,6 +514,18 @@ impl BrdfFile {
     /// Compiles the wrapped GLSL with naga (GLSL front end, then validation), mapping errors to
     /// the file's lines.
     pub fn compile(&self) -> Result<naga::Module, BrdfFileError> {
+        on_big_stack(|| self.compile_here()).unwrap_or_else(|message| {
+            Err(BrdfFileError {
+                path: self.path.clone(),
+                line: None,
+                kind: BrdfErrorKind::Glsl,
+                message,
+            })
+        })
+    }
+
+    /// [`Self::compile`] on the calling thread.
+    fn compile_here(&self) -> Result<naga::Module, BrdfFileError> {
         let source = self.wrapped_glsl();
         let module =
             crate::export::parse_glsl(naga::ShaderStage::Compute, &source).map_err(|e| {
@@ -465,19 +607,23 @@ impl BrdfFile {
     }
 
     /// The evaluation kernel of this file.
+    /// (wgpu compiles the GLSL again: that too runs on a thread with a large stack.)
     pub fn kernel(&self, ctx: &GpuContext) -> Result<EvalKernel> {
         self.compile()?;
         let source = self.wrapped_glsl();
-        EvalKernel::from_source(
-            ctx,
-            self.id,
-            "main",
-            wgpu::ShaderSource::Glsl {
-                shader: source.into(),
-                stage: naga::ShaderStage::Compute,
-                defines: &[],
-            },
-        )
+        on_big_stack(|| {
+            EvalKernel::from_source(
+                ctx,
+                self.id,
+                "main",
+                wgpu::ShaderSource::Glsl {
+                    shader: source.into(),
+                    stage: naga::ShaderStage::Compute,
+                    defines: &[],
+                },
+            )
+        })
+        .unwrap_or_else(|message| Err(GpuError::Device(format!("{}: {message}", self.path))))
     }
 
     /// `f(L, V)` of this file's BRDF with `values` for every pair.
@@ -490,6 +636,305 @@ impl BrdfFile {
         let bytes = self.uniform_bytes(values)?;
         self.kernel(ctx)?.evaluate(ctx, &bytes, pairs)
     }
+}
+
+/// Runs `work` on a scoped thread with a [`NAGA_STACK_BYTES`] stack (naga's GLSL front end
+/// recurses per nesting level); `Err` if the thread could not start or panicked.
+fn on_big_stack<T: Send>(work: impl FnOnce() -> T + Send) -> std::result::Result<T, String> {
+    std::thread::scope(|scope| {
+        let handle = std::thread::Builder::new()
+            .name("brdfx-naga".to_string())
+            .stack_size(NAGA_STACK_BYTES)
+            .spawn_scoped(scope, work)
+            .map_err(|e| format!("cannot start the shader compiler's thread: {e}"))?;
+        handle.join().map_err(|panic| {
+            let what = panic
+                .downcast_ref::<String>()
+                .map(String::as_str)
+                .or_else(|| panic.downcast_ref::<&str>().copied())
+                .unwrap_or("no message");
+            format!("the shader compiler failed: {what}")
+        })
+    })
+}
+
+/// The shader text with comments replaced by spaces (newlines kept), for the checks below.
+fn strip_comments(shader: &str) -> String {
+    let bytes = shader.as_bytes();
+    let mut out = String::with_capacity(shader.len());
+    let mut i = 0;
+    let mut start = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            out.push_str(&shader[start..i]);
+            while i < bytes.len() && bytes[i] != b'\n' {
+                i += 1;
+            }
+            start = i;
+        } else if bytes[i] == b'/' && bytes.get(i + 1) == Some(&b'*') {
+            out.push_str(&shader[start..i]);
+            i += 2;
+            while i < bytes.len() && !(bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/')) {
+                out.push(if bytes[i] == b'\n' { '\n' } else { ' ' });
+                i += 1;
+            }
+            i = (i + 2).min(bytes.len());
+            out.push_str("  ");
+            start = i;
+        } else {
+            i += 1;
+        }
+    }
+    out.push_str(&shader[start.min(shader.len())..]);
+    out
+}
+
+/// The identifiers of `code` with their byte offsets.
+fn identifiers(code: &str) -> impl Iterator<Item = (usize, &str)> {
+    let bytes = code.as_bytes();
+    let mut i = 0;
+    std::iter::from_fn(move || {
+        while i < bytes.len() {
+            let c = bytes[i];
+            if c.is_ascii_alphabetic() || c == b'_' {
+                let start = i;
+                while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                    i += 1;
+                }
+                return Some((start, &code[start..i]));
+            }
+            if c.is_ascii_digit() {
+                // Skip a number with its suffix (1.0f, 0x7fu) so that no identifier starts in it.
+                while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'.') {
+                    i += 1;
+                }
+                continue;
+            }
+            i += 1;
+        }
+        None
+    })
+}
+
+/// The checks made in the user's terms before naga sees the shader (see the module
+/// documentation): nesting depth, unsupported built-ins, the `BRDF` signature; unbounded loops
+/// are pushed to `warnings`. Errors carry the `.brdf` line.
+fn check_shader(
+    path: &str,
+    shader: &str,
+    shader_lines: &[usize],
+    warnings: &mut Vec<String>,
+) -> std::result::Result<(), (usize, String)> {
+    let code = strip_comments(shader);
+    // Line starts of the shader text, to map a byte offset to a `.brdf` line in O(log n).
+    let mut starts = vec![0usize];
+    starts.extend(code.match_indices('\n').map(|(i, _)| i + 1));
+    let line_of = |offset: usize| {
+        let index = starts.partition_point(|&s| s <= offset).saturating_sub(1);
+        shader_lines.get(index).copied().unwrap_or(0)
+    };
+    let mut depth = 0usize;
+    // Braces only: the body of the function being read, its first line and its tokens.
+    let mut braces = 0usize;
+    let (mut body_start, mut tokens) = (0usize, 0usize);
+    let bytes = code.as_bytes();
+    for (offset, &c) in bytes.iter().enumerate() {
+        let word = c.is_ascii_alphanumeric() || c == b'_' || c == b'.';
+        let starts_token = if word {
+            offset == 0
+                || !(bytes[offset - 1].is_ascii_alphanumeric()
+                    || bytes[offset - 1] == b'_'
+                    || bytes[offset - 1] == b'.')
+        } else {
+            c.is_ascii_punctuation()
+        };
+        if braces > 0 && starts_token {
+            tokens += 1;
+            if tokens > MAX_FUNCTION_TOKENS {
+                return Err((
+                    line_of(body_start),
+                    format!(
+                        "this function has more than {MAX_FUNCTION_TOKENS} tokens; naga's GLSL compiler slows down quadratically with a function's length, so split it into smaller functions"
+                    ),
+                ));
+            }
+        }
+        if c == b'{' {
+            if braces == 0 {
+                body_start = offset;
+                tokens = 0;
+            }
+            braces += 1;
+        } else if c == b'}' {
+            braces = braces.saturating_sub(1);
+        }
+        match c {
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Err((
+                        line_of(offset),
+                        format!(
+                            "brackets nest more than {MAX_NESTING} deep; simplify the expression"
+                        ),
+                    ));
+                }
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    let words: Vec<(usize, &str)> = identifiers(&code).collect();
+    for &(offset, word) in &words {
+        let called = code[offset + word.len()..].trim_start().starts_with('(');
+        let used = |name: &str| name.starts_with("gl_") || name == "discard" || called;
+        if let Some((_, what)) = UNSUPPORTED_BUILTINS
+            .iter()
+            .find(|(name, _)| *name == word && used(name))
+        {
+            return Err((
+                line_of(offset),
+                format!(
+                    "'{word}' ({what}) is not available: brdfx evaluates BRDF(L, V, N, X, Y) in compute and render pipelines without derivatives, textures or fragment inputs"
+                ),
+            ));
+        }
+    }
+    let signature = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
+    let rest_of = |offset: usize| code[offset..].trim_start();
+    let mut defined = false;
+    for (k, &(offset, word)) in words.iter().enumerate() {
+        if word != "BRDF" || k == 0 {
+            continue;
+        }
+        let after = rest_of(offset + word.len());
+        let (_, before) = words[k - 1];
+        let declares = after.starts_with('(')
+            && code[..offset].trim_end().ends_with(before)
+            && !matches!(before, "return" | "else");
+        if !declares {
+            continue;
+        }
+        let close = after.find(')').unwrap_or(after.len());
+        let arguments: Vec<Vec<&str>> = after[1..close]
+            .split(',')
+            .map(|a| a.split_whitespace().collect())
+            .filter(|a: &Vec<&str>| !a.is_empty())
+            .collect();
+        let body = after[close.min(after.len())..]
+            .trim_start_matches(')')
+            .trim_start();
+        let all_vec3 = arguments.len() == 5
+            && arguments.iter().all(|a| {
+                let qualifiers = ["in", "const", "highp", "mediump", "lowp"];
+                let a: Vec<&str> = a
+                    .iter()
+                    .copied()
+                    .filter(|t| !qualifiers.contains(t))
+                    .collect();
+                a.first() == Some(&"vec3")
+            });
+        if before != "vec3" {
+            return Err((
+                line_of(offset),
+                format!(
+                    "BRDF returns '{before}'; it must return vec3 (the Explorer's {signature})"
+                ),
+            ));
+        }
+        if !all_vec3 {
+            return Err((
+                line_of(offset),
+                format!("BRDF must take five vec3 arguments, as in the Explorer's {signature}"),
+            ));
+        }
+        defined |= body.starts_with('{');
+    }
+    if !defined {
+        return Err((
+            shader_lines.first().copied().unwrap_or(0),
+            format!("the shader block defines no {signature}"),
+        ));
+    }
+    for offset in unbounded_loops(&code, &words) {
+        warnings.push(format!(
+            "{path}:{}: this loop has a constant condition and no break or return; GPUs stop long loops early (lavapipe after 65 535 iterations) and return what was computed by then, so the values may be wrong",
+            line_of(offset)
+        ));
+    }
+    Ok(())
+}
+
+/// The text from `text`'s first character up to the bracket that closes it (`open`/`close`),
+/// without either; `None` if `text` does not start with `open` or never closes.
+fn bracketed(text: &str, open: char, close: char) -> Option<&str> {
+    let inner = text.strip_prefix(open)?;
+    let mut depth = 1usize;
+    for (i, c) in inner.char_indices() {
+        if c == open {
+            depth += 1;
+        } else if c == close {
+            depth -= 1;
+            if depth == 0 {
+                return Some(&inner[..i]);
+            }
+        }
+    }
+    None
+}
+
+/// The offsets of the loops of `code` (comment-free; `words` its identifiers) that cannot end
+/// by themselves: a constant condition (`true`, a non-zero number, an empty `for` condition)
+/// and no `break` or `return` in the body. naga's own output (`while(true)` with a `break`)
+/// is not reported.
+fn unbounded_loops(code: &str, words: &[(usize, &str)]) -> Vec<usize> {
+    let constant = |condition: &str| {
+        let c = condition.trim();
+        c.is_empty() || c == "true" || c.parse::<f64>().is_ok_and(|x| x != 0.0)
+    };
+    let after = |offset: usize, word: &str| code[offset + word.len()..].trim_start();
+    // A statement's text: a `{ … }` block, else up to its `;`.
+    let statement = |text: &str| -> String {
+        bracketed(text, '{', '}')
+            .map(str::to_string)
+            .unwrap_or_else(|| text.split(';').next().unwrap_or("").to_string())
+    };
+    let exits = |body: &str| identifiers(body).any(|(_, w)| w == "break" || w == "return");
+    let mut found = Vec::new();
+    let mut do_tails = HashSet::new();
+    for (k, &(offset, word)) in words.iter().enumerate() {
+        let rest = after(offset, word);
+        let unbounded = match word {
+            "do" => {
+                let body = statement(rest);
+                // The `while` that ends this `do`: the first one after the body.
+                let tail = words[k + 1..]
+                    .iter()
+                    .find(|(o, w)| *w == "while" && *o >= offset + word.len() + body.len())
+                    .copied();
+                tail.is_some_and(|(o, w)| {
+                    do_tails.insert(o);
+                    bracketed(after(o, w), '(', ')').is_some_and(constant) && !exits(&body)
+                })
+            }
+            "while" if !do_tails.contains(&offset) => {
+                bracketed(rest, '(', ')').is_some_and(|condition| {
+                    let body = statement(rest[condition.len() + 2..].trim_start());
+                    constant(condition) && !exits(&body)
+                })
+            }
+            "for" => bracketed(rest, '(', ')').is_some_and(|header| {
+                let parts: Vec<&str> = header.split(';').collect();
+                let body = statement(rest[header.len() + 2..].trim_start());
+                parts.len() == 3 && constant(parts[1]) && !exits(&body)
+            }),
+            _ => false,
+        };
+        if unbounded {
+            found.push(offset);
+        }
+    }
+    found
 }
 
 /// The generated entry point of a wrapped `.brdf` shader (same bindings and indexing as the

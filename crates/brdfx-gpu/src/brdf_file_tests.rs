@@ -269,3 +269,205 @@ fn exported_files_compile_as_glsl_410_with_glslang() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A file with `params` as its parameter lines and `body` as the body of `BRDF`.
+fn brdf_text(params: &str, body: &str) -> String {
+    format!(
+        "analytic\n::begin parameters\n{params}::end parameters\n::begin shader\n\
+         vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{{\n{body}\n}}\n::end shader\n"
+    )
+}
+
+/// The error of a text that must be refused before or by naga, and the time it took.
+fn refused(text: &str) -> (BrdfFileError, std::time::Duration) {
+    let start = std::time::Instant::now();
+    let err = BrdfFile::parse("hostile.brdf", text)
+        .and_then(|file| file.compile().map(|_| ()))
+        .expect_err("should be refused");
+    (err, start.elapsed())
+}
+
+#[test]
+fn files_that_read_no_parameter_or_leave_one_unused_run() {
+    let constant = brdf_text("", "    return vec3(0.25);");
+    let unused = brdf_text(
+        "float unused 0 1 0.5\ncolor albedo 0.5 0.5 0.5\n",
+        "    return vec3(0.25);",
+    );
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let pairs = [(Vec3::new(0.3, 0.0, 0.9), Vec3::new(-0.2, 0.1, 0.9))];
+    for text in [constant, unused] {
+        let file = BrdfFile::parse("constant.brdf", &text).unwrap();
+        let values = file
+            .evaluate(ctx, &file.defaults(), &pairs)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(values, [Vec3::splat(0.25)]);
+        let mut scene = brdfx_render::Scene::default_teapot();
+        scene.set_size(32, 32).unwrap();
+        let material = crate::RenderMaterial::File(&file, &file.defaults());
+        let frame =
+            crate::render_gpu_with(ctx, &scene, &material).unwrap_or_else(|e| panic!("{e}"));
+        assert!(frame.pixels.iter().any(|p| p[0] > 0.0));
+    }
+}
+
+#[test]
+fn hostile_files_are_refused_quickly_on_one_line() {
+    // 10 000 nested parentheses: refused before naga (whose front end recursed off the stack).
+    let deep = format!(
+        "    return vec3({}0.5{});",
+        "(".repeat(10_000),
+        ")".repeat(10_000)
+    );
+    let (err, took) = refused(&brdf_text("", &deep));
+    assert!(err.message.contains("nest more than"), "{err}");
+    assert_eq!(err.line, Some(7), "{err}");
+    // 100 000 parameters: the uniform block is full long before, at the line that overflows.
+    let many: String = (0..100_000)
+        .map(|i| format!("float p{i} 0 1 0.5\n"))
+        .collect();
+    let (err, took_many) = refused(&brdf_text(&many, "    return vec3(p0);"));
+    assert!(err.message.contains("uniform block"), "{err}");
+    assert_eq!(err.line, Some(3 + 16_384), "{err}");
+    // A duplicate after 16 000 parameters (the check is a hash set).
+    let mut dup: String = (0..16_000)
+        .map(|i| format!("float p{i} 0 1 0.5\n"))
+        .collect();
+    dup.push_str("float p7 0 1 0.5\n");
+    let (err, took_dup) = refused(&brdf_text(&dup, "    return vec3(p0);"));
+    assert!(
+        err.message
+            .contains("'p7' is declared twice (first at line 10)"),
+        "{err}"
+    );
+    for (what, t) in [
+        ("nesting", took),
+        ("parameters", took_many),
+        ("duplicate", took_dup),
+    ] {
+        assert!(t.as_secs_f64() < 5.0, "{what}: {t:?}");
+    }
+    assert!(!err.to_string().contains('\n'), "{err}");
+}
+
+/// 50 000 lines in one function (138 s in naga, which is quadratic per function) are refused
+/// at once with the function's line; the same lines in 500 functions compile in linear time.
+#[test]
+fn long_shaders_are_bounded_per_function_and_compile_in_linear_time() {
+    let line = |i: usize| format!("    x = x * 0.999 + {i}.0 * 1e-9;\n");
+    let body: String = (0..50_000).map(line).collect();
+    let text = brdf_text(
+        "",
+        &format!("    float x = 0.0;\n{body}    return vec3(x);"),
+    );
+    let (err, took) = refused(&text);
+    assert_eq!(err.line, Some(6), "{err}");
+    assert!(
+        err.message.contains("split it into smaller functions"),
+        "{err}"
+    );
+    assert!(took.as_secs_f64() < 5.0, "{took:?}");
+
+    let mut functions = String::new();
+    for f in 0..500 {
+        let body: String = (0..100).map(|i| line(100 * f + i)).collect();
+        functions.push_str(&format!(
+            "float step{f}(float x)\n{{\n{body}    return x;\n}}\n"
+        ));
+    }
+    let calls: String = (0..500).map(|f| format!("    x = step{f}(x);\n")).collect();
+    let text = format!(
+        "analytic\n::begin shader\n{functions}vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{{\n    float x = 0.0;\n{calls}    return vec3(x);\n}}\n::end shader\n"
+    );
+    let start = std::time::Instant::now();
+    let file = BrdfFile::parse("long.brdf", &text).unwrap();
+    file.compile().unwrap_or_else(|e| panic!("{e}"));
+    let took = start.elapsed();
+    eprintln!("51 000 shader lines in 501 functions parsed and compiled in {took:?}");
+    assert!(took.as_secs_f64() < 20.0, "{took:?}");
+}
+
+#[cfg(unix)]
+#[test]
+fn reading_a_device_stops_at_the_cap() {
+    let start = std::time::Instant::now();
+    let err = BrdfFile::load("/dev/zero").expect_err("/dev/zero is no .brdf file");
+    let message = err.to_string();
+    assert!(message.contains("larger than 16 MiB"), "{message}");
+    assert!(!message.contains('\n') && start.elapsed().as_secs_f64() < 10.0);
+}
+
+#[test]
+fn messages_name_the_users_problem_with_the_line() {
+    let bom = format!("\u{feff}{}", brdf_text("", "    return vec3(0.1);"));
+    assert!(BrdfFile::parse("bom.brdf", &bom).is_ok());
+
+    let (err, _) = refused(&brdf_text("float k 0 1 5\n", "    return vec3(k);"));
+    assert_eq!(
+        (err.kind, err.line),
+        (BrdfErrorKind::Parameter, Some(3)),
+        "{err}"
+    );
+    assert!(err.message.contains("5 is outside [0, 1]"), "{err}");
+    let (err, _) = refused(&brdf_text("color c 0.5 -1 0.5\n", "    return c;"));
+    assert_eq!(err.line, Some(3), "{err}");
+
+    let float = "analytic\n::begin shader\nfloat BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{\n    return 1.0;\n}\n::end shader\n";
+    let (err, _) = refused(float);
+    assert_eq!(
+        (err.kind, err.line),
+        (BrdfErrorKind::Glsl, Some(3)),
+        "{err}"
+    );
+    assert!(err.message.contains("BRDF returns 'float'"), "{err}");
+
+    let (err, _) = refused(&brdf_text(
+        "",
+        "    float d = dFdx(L.x);\n    return vec3(d);",
+    ));
+    assert_eq!(err.line, Some(7), "{err}");
+    assert!(err.message.contains("'dFdx'"), "{err}");
+
+    let (err, _) =
+        refused("analytic\n::begin shader\nvec3 helper() { return vec3(0.0); }\n::end shader\n");
+    assert!(err.message.contains("defines no vec3 BRDF("), "{err}");
+
+    // A comment does not count, nor does a user variable of that name.
+    let commented = brdf_text(
+        "",
+        "    // dFdx(L.x) would need a fragment shader\n    return vec3(0.1);",
+    );
+    assert!(
+        BrdfFile::parse("ok.brdf", &commented)
+            .unwrap()
+            .compile()
+            .is_ok()
+    );
+}
+
+#[test]
+fn unbounded_loops_are_reported() {
+    for (body, line) in [
+        ("    while (true) {}\n    return vec3(0.0);", 7),
+        ("    for (;;) {}\n    return vec3(0.0);", 7),
+        (
+            "    float x = 0.0;\n    do { x += 1.0; } while (1);\n    return vec3(x);",
+            8,
+        ),
+    ] {
+        let file = BrdfFile::parse("loop.brdf", &brdf_text("", body)).unwrap();
+        assert_eq!(file.warnings.len(), 1, "{body}: {:?}", file.warnings);
+        let at = format!("loop.brdf:{line}:");
+        assert!(file.warnings[0].starts_with(&at), "{:?}", file.warnings);
+    }
+    for body in [
+        "    float x = 0.0;\n    for (int i = 0; i < 4; i++) { x += 1.0; }\n    return vec3(x);",
+        "    float x = 0.0;\n    while (true) { x += 1.0; if (x > 3.0) { break; } }\n    return vec3(x);",
+        "    float x = 0.0;\n    do { x += 1.0; } while (x < 3.0);\n    return vec3(x);",
+    ] {
+        let file = BrdfFile::parse("loop.brdf", &brdf_text("", body)).unwrap();
+        assert!(file.warnings.is_empty(), "{body}: {:?}", file.warnings);
+    }
+}
