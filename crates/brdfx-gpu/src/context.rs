@@ -275,8 +275,22 @@ impl GpuContext {
         }
     }
 
+    /// Finishes and submits `encoder` inside an error scope, so that what wgpu refuses in it
+    /// is reported for this work, as a [`GpuError`].
+    pub fn submit(&self, what: &str, encoder: wgpu::CommandEncoder) -> Result<()> {
+        self.validated(what, || {
+            self.queue.submit([encoder.finish()]);
+        })
+    }
+
     /// Copies a GPU buffer into host memory (through a staging buffer).
     pub fn read_buffer(&self, buffer: &wgpu::Buffer, size: u64) -> Result<Vec<u8>> {
+        if size > buffer.size() {
+            return Err(GpuError::Device(format!(
+                "cannot read {size} bytes from a buffer of {} bytes",
+                buffer.size()
+            )));
+        }
         let staging = self.buffer(
             "read-back buffer",
             size,
@@ -286,7 +300,7 @@ impl GpuContext {
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, size);
-        self.queue.submit([encoder.finish()]);
+        self.submit("read-back copy", encoder)?;
         let (sender, receiver) = std::sync::mpsc::channel();
         staging.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);

@@ -321,7 +321,7 @@ impl EvalKernel {
                 .device
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
             self.encode(&mut encoder, &batch, None);
-            ctx.queue.submit([encoder.finish()]);
+            ctx.submit("evaluation", encoder)?;
             values.extend(self.read(ctx, &batch)?);
         }
         Ok(values)

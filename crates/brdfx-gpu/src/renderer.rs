@@ -59,6 +59,11 @@ pub const MAX_TILE: u32 = 2048;
 /// Lights shaded by one render pass (far below the loop caps of drivers; see the module
 /// documentation).
 pub const LIGHTS_PER_PASS: usize = 4096;
+/// The narrowest vertical field of view the GPU renders, degrees: below about 1e-7° the
+/// clip-space coordinates (focal length ~1e9) exceed what the rasteriser resolves and part of
+/// the image stays black (lavapipe: a quarter lit at 1e-12°); agreement with the CPU is tested
+/// down to 1e-3°, and measured down to 1e-6°.
+pub const MIN_FOV_DEGREES: f32 = 1e-4;
 /// Bytes of vertex data per triangle (three vertices of 12 floats).
 const TRIANGLE_BYTES: u64 = 3 * 12 * 4;
 /// Bytes per light in the light buffer (two `vec4<f32>`).
@@ -561,6 +566,13 @@ pub(crate) fn render_chunked(
         .validate()
         .map_err(|e| GpuError::Render(e.to_string()))?;
     let camera = &scene.camera;
+    if let brdfx_render::Projection::Perspective { fov_y_degrees } = camera.projection
+        && fov_y_degrees.is_nan() | (fov_y_degrees < MIN_FOV_DEGREES)
+    {
+        return Err(GpuError::Render(format!(
+            "camera.fov_y_degrees = {fov_y_degrees} is narrower than {MIN_FOV_DEGREES}°, the narrowest the GPU rasteriser resolves (render it on the CPU)"
+        )));
+    }
     let (width, height) = (camera.width, camera.height);
     let tile_side = chunking.tile.max(1);
     // Check what depends only on the scene before building anything.
@@ -877,7 +889,7 @@ pub(crate) fn render_chunked(
                             depth_or_array_layers: 1,
                         },
                     );
-                    ctx.queue.submit([encoder.finish()]);
+                    ctx.submit("render pass", encoder)?;
                     let data = ctx.read_buffer(&readback, u64::from(row_bytes) * u64::from(h))?;
                     let stride = row_bytes as usize;
                     for y in 0..h as usize {

@@ -351,6 +351,16 @@ fn narrow_fields_of_view_agree_with_the_cpu() {
         assert!(lit(&gpu) * 100 >= lit(&cpu) * 99, "fov {fov}");
         assert!(mean < 1.0, "fov {fov}: mean {mean}");
     }
+    // Narrower than the rasteriser resolves (a quarter of the image lit at 1e-30°): refused.
+    let mut scene = Scene::default_teapot();
+    scene.camera.projection = brdfx_render::camera::Projection::Perspective {
+        fov_y_degrees: 1e-30,
+    };
+    let err = render_gpu(ctx, &scene).unwrap_err().to_string();
+    assert!(
+        err.contains("fov_y_degrees") && !err.contains('\n'),
+        "{err}"
+    );
 }
 
 /// Requests beyond a device limit are refused with one line naming the limit.
@@ -373,13 +383,20 @@ fn limits_are_checked_before_anything_is_made() {
         "{err}"
     );
     assert!(!err.to_string().contains('\n'));
-    // A wgpu error outside a scope (a copy past a buffer's end) is an error, not a panic.
+    // A copy past a buffer's end is refused, as is an invalid command, never a panic.
     let small = ctx
         .buffer("small", 16, wgpu::BufferUsages::COPY_SRC)
         .unwrap();
     let err = ctx.read_buffer(&small, 64).unwrap_err();
-    eprintln!("{err}");
     assert!(!err.to_string().contains('\n'), "{err}");
+    let target = ctx
+        .buffer("target", 16, wgpu::BufferUsages::COPY_DST)
+        .unwrap();
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(&small, 0, &target, 0, 64);
+    let err = ctx.submit("an invalid copy", encoder).unwrap_err();
+    eprintln!("{err}");
+    assert!(err.to_string().contains("an invalid copy") && !err.to_string().contains('\n'));
     // The context still works afterwards.
     assert!(ctx.read_buffer(&small, 16).is_ok());
 }
