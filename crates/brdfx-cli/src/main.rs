@@ -28,6 +28,9 @@ pub type CliResult = Result<(), String>;
 const FAILURE: u8 = 1;
 
 fn main() -> ExitCode {
+    // Before any thread starts: no window-system probe on a headless machine (no stray
+    // "error: XDG_RUNTIME_DIR" lines from libwayland on a successful run).
+    brdfx_gpu::context::quiet_headless_window_probe();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
