@@ -154,9 +154,3 @@ fn lobe_two_piece(near: u32, far: u32, c: f32, n: f32, x_merge: f32) -> f32 {
     }
     return cosine_power_member_of_x(far, x);
 }
-
-// diffuse/pi + specular * lobe for the models with parameters [n, diffuse, specular]
-// (slots 0, 1..3, 4..6).
-fn shininess_lobe_model(p: ParamBlock, lobe: f32) -> vec3<f32> {
-    return lambert_term(param_rgb(p, 1u)) + param_rgb(p, 4u) * lobe;
-}

@@ -1,6 +1,6 @@
 //! Disney BRDF Explorer `.brdf` files (the analytic format, `shared/reference/brdf-explorer.md`
-//! §2): reading them, running their GLSL in the [`crate::evaluator`] like a built-in model, and
-//! writing built-in models as `.brdf` files ([`export_brdf`]).
+//! §2): reading them and running their GLSL in the [`crate::evaluator`] like a built-in model
+//! (writing built-in models as `.brdf` files is [`crate::brdf_export`]).
 //!
 //! **Reading** follows the Explorer's `BRDFBase::loadBRDF`: line 1 must start with the word
 //! `analytic`; on every later line blank lines and lines whose first non-space character is
@@ -24,11 +24,11 @@
 use crate::context::GpuContext;
 use crate::error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 use crate::evaluator::{EvalKernel, WORKGROUP_SIZE};
-use crate::export::{Lang, shader_export};
-use crate::shaders::{float_literal, function_name};
 use brdfx_core::glam::Vec3;
-use brdfx_core::models::lookup;
 use brdfx_core::{ParamKind, ParamSpec, ParamValue, ParamValues};
+
+/// The writer moved to [`crate::brdf_export`]; re-exported for existing callers.
+pub use crate::brdf_export::export_brdf;
 
 /// One parameter line of a `.brdf` file.
 #[derive(Clone, Debug, PartialEq)]
@@ -616,124 +616,6 @@ fn leak_specs(params: &[BrdfParam]) -> &'static [ParamSpec] {
         })
         .collect();
     Box::leak(specs.into_boxed_slice())
-}
-
-/// The name naga's GLSL back end gives a WGSL function (it appends `_` to names ending in a
-/// digit or clashing with GLSL keywords).
-fn glsl_function_name(glsl: &str, name: &str) -> Option<String> {
-    [name.to_string(), format!("{name}_")]
-        .into_iter()
-        .find(|candidate| glsl.contains(&format!(" {candidate}(")))
-}
-
-/// The functions of naga's GLSL translation of a model, without the version line, extensions,
-/// workgroup layout and the trivial entry point.
-fn glsl_functions(model_id: &str) -> Result<String> {
-    let glsl = shader_export(model_id, Lang::Glsl)?;
-    let body = glsl
-        .split("\nvoid main()")
-        .next()
-        .unwrap_or_default()
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("layout(local_size"))
-        .collect::<Vec<_>>()
-        .join("\n");
-    Ok(body.trim().to_string())
-}
-
-/// A built-in model as an analytic `.brdf` file with `values` as the defaults: GLSL 4.10 (the
-/// version the Explorer compiles) from naga's GLSL back end on the WGSL library, plus a
-/// `BRDF(L, V, N, X, Y)` that moves `L`, `V` into the local frame and fills the parameter block
-/// from the uniforms. Float parameters become `float`, choices `float NAME 0 COUNT-1 INDEX`
-/// (rounded to the nearest option), bools `bool`, colours `color`.
-pub fn export_brdf(model_id: &str, values: &ParamValues) -> Result<String> {
-    let info = lookup(model_id)?;
-    info.instantiate(values)?;
-    let functions = glsl_functions(model_id)?;
-    let function = glsl_function_name(&functions, &function_name(model_id)).ok_or_else(|| {
-        GpuError::Shader {
-            what: model_id.to_string(),
-            message: "naga's GLSL output lacks the model's function".to_string(),
-        }
-    })?;
-    let mut parameters = String::new();
-    let mut slots: Vec<String> = Vec::new();
-    for (spec, value) in info.params.iter().zip(values.values()) {
-        let name = spec.name;
-        match (spec.kind, *value) {
-            (ParamKind::Float { min, max }, ParamValue::Float(x)) => {
-                parameters.push_str(&format!(
-                    "float {name} {} {} {}\n",
-                    float_literal(min),
-                    float_literal(max),
-                    float_literal(x)
-                ));
-                slots.push(name.to_string());
-            }
-            (ParamKind::Choice { options }, ParamValue::Choice(i)) => {
-                parameters.push_str(&format!("float {name} 0 {} {i}\n", options.len() - 1));
-                slots.push(format!("floor({name} + 0.5)"));
-            }
-            (ParamKind::Bool, ParamValue::Bool(b)) => {
-                parameters.push_str(&format!("bool {name} {}\n", u8::from(b)));
-                slots.push(format!("({name} ? 1.0 : 0.0)"));
-            }
-            (ParamKind::Colour { .. }, ParamValue::Colour([r, g, b])) => {
-                parameters.push_str(&format!(
-                    "color {name} {} {} {}\n",
-                    float_literal(r),
-                    float_literal(g),
-                    float_literal(b)
-                ));
-                for channel in ["r", "g", "b"] {
-                    slots.push(format!("{name}.{channel}"));
-                }
-            }
-            _ => {
-                return Err(GpuError::Shader {
-                    what: model_id.to_string(),
-                    message: format!("parameter '{name}' has a value of the wrong kind"),
-                });
-            }
-        }
-    }
-    let mut fill = String::new();
-    for (i, chunk) in slots.chunks(4).enumerate() {
-        let mut parts: Vec<String> = chunk.to_vec();
-        parts.resize(4, "0.0".to_string());
-        fill.push_str(&format!("    brdfx_p[{i}] = vec4({});\n", parts.join(", ")));
-    }
-    let source = info.source.replace('\n', " ");
-    Ok(format!(
-        "analytic\n\
-         \n\
-         # {name} ({model_id}), exported by brdfx.\n\
-         # {source}\n\
-         # The GLSL below is naga's translation of brdfx's WGSL shader library; BRDF() moves L and V\n\
-         # into the local frame (N, X, Y) and returns f(L, V) in 1/sr without the cosine factor.\n\
-         \n\
-         ::begin parameters\n\
-         {parameters}\
-         ::end parameters\n\
-         \n\
-         ::begin shader\n\
-         {functions}\n\
-         \n\
-         vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n\
-         {{\n\
-         \x20   vec4 brdfx_p[16];\n\
-         \x20   for (int i = 0; i < 16; i++) {{\n\
-         \x20       brdfx_p[i] = vec4(0.0);\n\
-         \x20   }}\n\
-         {fill}\
-         \x20   vec3 l = vec3(dot(L, X), dot(L, Y), dot(L, N));\n\
-         \x20   vec3 v = vec3(dot(V, X), dot(V, Y), dot(V, N));\n\
-         \x20   return {function}(l, v, brdfx_p);\n\
-         }}\n\
-         \n\
-         ::end shader\n",
-        name = info.name,
-    ))
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@ use super::*;
 use crate::context::test_context;
 use crate::direction_pairs::random_pairs;
 use crate::evaluator::tests::mismatches;
-use brdfx_core::models::REGISTRY;
+use brdfx_core::models::lookup;
 
 fn testdata(name: &str) -> String {
     format!("{}/testdata/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -159,113 +159,4 @@ fn files_run_on_the_gpu_like_built_in_models() {
         ((scaled - want) / want).abs().max_element() < 1e-5,
         "{scaled} vs {want}"
     );
-}
-
-#[test]
-fn exported_files_read_back_and_evaluate_as_the_built_in_model() {
-    let ctx = test_context();
-    let pairs = random_pairs(20_000, 11);
-    for info in REGISTRY {
-        let mut values = info.defaults();
-        for spec in info.params {
-            if let ParamKind::Colour { .. } = spec.kind {
-                values.set_text(spec.name, "0.25,0.5,0.75").unwrap();
-            }
-        }
-        let text = export_brdf(info.id, &values).unwrap();
-        let file =
-            BrdfFile::parse(&format!("{}.brdf", info.id), &text).unwrap_or_else(|e| panic!("{e}"));
-        assert!(file.warnings.is_empty());
-        assert!(
-            !text
-                .lines()
-                .skip(1)
-                .any(|l| l.trim_start().starts_with('#') && l.contains("version")),
-            "no preprocessor lines in the shader"
-        );
-        let names: Vec<&str> = file.params.iter().map(|p| p.name()).collect();
-        let want: Vec<&str> = info.params.iter().map(|s| s.name).collect();
-        assert_eq!(names, want);
-        file.compile()
-            .unwrap_or_else(|e| panic!("{e}\n{}", file.wrapped_glsl()));
-        let Some(ctx) = ctx else {
-            continue;
-        };
-        let gpu = file.evaluate(ctx, &file.defaults(), &pairs).unwrap();
-        let bad = mismatches(info, &values, &pairs, &gpu);
-        assert!(bad.is_empty(), "{}: {bad:?}", info.id);
-    }
-}
-
-#[test]
-fn export_keeps_non_default_values_and_refuses_bad_ones() {
-    let info = lookup("f416").unwrap();
-    let mut values = info.defaults();
-    values.set_text("n", "50").unwrap();
-    values.set_text("join", "chebyshev").unwrap();
-    let text = export_brdf("f416", &values).unwrap();
-    assert!(text.contains("float n 1.0 10000.0 50.0\n"), "{text}");
-    assert!(text.contains("float join 0 2 1\n"));
-    let fab = lookup("fab").unwrap();
-    let mut bad = fab.defaults();
-    bad.set_text("a", "64").unwrap();
-    assert!(export_brdf("fab", &bad).is_err());
-    assert!(export_brdf("nope", &values).is_err());
-}
-
-/// The Explorer's wrapping (reference §2.5) of a file: `#version 410`, uniforms grouped
-/// floats, bools, colours, the shader block, and a `main` for `stage` calling `BRDF`.
-fn explorer_like_glsl(file: &BrdfFile, stage: &str) -> String {
-    let mut uniforms = String::new();
-    for p in file.block_order() {
-        let kind = match p {
-            BrdfParam::Float { .. } => "float",
-            BrdfParam::Bool { .. } => "bool",
-            BrdfParam::Colour { .. } => "vec3",
-        };
-        uniforms.push_str(&format!("uniform {kind} {};\n", p.name()));
-    }
-    let call = "BRDF(normalize(vec3(1.0, 0.0, 1.0)), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0))";
-    let main = if stage == "frag" {
-        format!("out vec4 colour;\nvoid main() {{ colour = vec4({call}, 1.0); }}\n")
-    } else {
-        format!("void main() {{ gl_Position = vec4({call}, 1.0); }}\n")
-    };
-    format!("#version 410\n{uniforms}{}\n{main}", file.shader)
-}
-
-/// Disney's tool itself needs OpenGL; the closest check here is Khronos' reference compiler on
-/// the Explorer's GLSL 4.10 wrapping, in both stages the Explorer splices BRDFs into. Runs
-/// where `glslangValidator` is installed (Debian: glslang-tools) and says so where it is not.
-#[test]
-fn exported_files_compile_as_glsl_410_with_glslang() {
-    let available = std::process::Command::new("glslangValidator")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !available {
-        eprintln!("skipping: glslangValidator is not installed");
-        return;
-    }
-    let dir = std::env::temp_dir().join(format!("brdfx-glslang-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    for info in REGISTRY {
-        let text = export_brdf(info.id, &info.defaults()).unwrap();
-        let file = BrdfFile::parse(&format!("{}.brdf", info.id), &text).unwrap();
-        for stage in ["vert", "frag"] {
-            let path = dir.join(format!("{}.{stage}", info.id));
-            std::fs::write(&path, explorer_like_glsl(&file, stage)).unwrap();
-            let out = std::process::Command::new("glslangValidator")
-                .arg(&path)
-                .output()
-                .unwrap();
-            assert!(
-                out.status.success(),
-                "{} ({stage}): {}",
-                info.id,
-                String::from_utf8_lossy(&out.stdout)
-            );
-        }
-    }
-    std::fs::remove_dir_all(&dir).ok();
 }

@@ -1,31 +1,37 @@
-//! Shader export: a built-in model's WGSL translated by naga's back ends into the shading
-//! language a user pastes into an engine.
+//! Shader export: a built-in model as code a user pastes into an engine, in WGSL, GLSL, HLSL
+//! or MSL ([`shader_export`]).
 //!
-//! The module exported is [`crate::shaders::shader_source`] for a
-//! [`crate::shaders::BlockLayout::Declared`] block (the declared parameters only; derived slots
-//! are computed per call, so the code is self-contained) plus a trivial compute entry point
-//! `brdfx_entry` (naga's GLSL back end writes a shader for one entry point; the other back
-//! ends keep the same module so that every language shows the same code). Paste the
-//! functions; drop the entry point. The parameter block is documented in [`crate::shaders`].
+//! **Function style** (the default): the WGSL of [`crate::model_function`] — a comment header,
+//! the `<Model>Params` struct, the helpers the model uses and
+//! `brdf_<id>(L, V, N, X, Y, p)` — translated line by line by [`crate::wgsl_subset`]. No
+//! entry point, no bindings, no version line: it compiles in vertex, fragment and compute
+//! shaders alike. **Module style** adds what a whole shader of one stage needs (a version
+//! line, an entry point calling `brdf_<id>` with the exported values), as the tests compile it.
 //!
-//! Round trips ([`reparse`]): WGSL output is parsed again by naga's WGSL front end and GLSL
-//! output by naga's GLSL front end, each then validated. naga has no HLSL or MSL front end, so
-//! for those only the back end's success and a non-empty result are checked.
+//! **Checked** (tests): WGSL by naga's validator in all three stages; GLSL by naga's GLSL front
+//! end and validator and by glslang (`glslangValidator`) as GLSL 4.50 core (vertex, fragment,
+//! compute), 4.10 core and ES 3.00 (vertex, fragment: compute shaders need GLSL 4.30 / ES 3.10).
+//! naga has no HLSL or MSL front end and this project's machines have neither `dxc` nor
+//! Apple's `metal` compiler, so HLSL and MSL are checked only for the translator's rules.
 
 use crate::error::{GpuError, Result};
-use crate::shaders::{BlockLayout, function_name, shader_source, validate};
+use crate::model_function::{model_function_wgsl, params_struct_name};
+use crate::shaders::{function_name, validate};
+use crate::wgsl_subset::{LocalTypes, Target, translate, translate_expression};
+use brdfx_core::models::lookup;
+use brdfx_core::{ParamKind, ParamValue, ParamValues};
 use std::fmt;
 use std::str::FromStr;
 
-/// A shading language naga can write.
+/// A shading language brdfx writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Lang {
     Wgsl,
-    /// GLSL 4.50 core (desktop).
+    /// GLSL: the function compiles as 4.10 core, 4.50 core and ES 3.00.
     Glsl,
-    /// HLSL shader model 5.1.
+    /// HLSL (shader model 5 and later).
     Hlsl,
-    /// Metal Shading Language 1.0 (naga's default).
+    /// Metal Shading Language.
     Msl,
 }
 
@@ -38,6 +44,25 @@ impl Lang {
             Lang::Glsl => "glsl",
             Lang::Hlsl => "hlsl",
             Lang::Msl => "msl",
+        }
+    }
+
+    /// The usual file extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Lang::Wgsl => "wgsl",
+            Lang::Glsl => "glsl",
+            Lang::Hlsl => "hlsl",
+            Lang::Msl => "metal",
+        }
+    }
+
+    fn target(self) -> Option<Target> {
+        match self {
+            Lang::Wgsl => None,
+            Lang::Glsl => Some(Target::Glsl),
+            Lang::Hlsl => Some(Target::Hlsl),
+            Lang::Msl => Some(Target::Msl),
         }
     }
 }
@@ -59,86 +84,268 @@ impl FromStr for Lang {
     }
 }
 
-/// Name of the trivial entry point added for the back ends.
-pub const EXPORT_ENTRY_POINT: &str = "brdfx_entry";
+/// A shader stage of a module-style export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Stage {
+    Vertex,
+    Fragment,
+    Compute,
+}
 
-/// [`shader_source`] plus the trivial entry point that calls `brdf_<id>`.
-pub fn export_module_source(model_id: &str) -> Result<String> {
-    let source = shader_source(model_id, BlockLayout::Declared)?;
+impl Stage {
+    pub const ALL: [Stage; 3] = [Stage::Vertex, Stage::Fragment, Stage::Compute];
+
+    /// glslang's file extension for the stage.
+    pub fn glslang_extension(self) -> &'static str {
+        match self {
+            Stage::Vertex => "vert",
+            Stage::Fragment => "frag",
+            Stage::Compute => "comp",
+        }
+    }
+
+    fn naga(self) -> naga::ShaderStage {
+        match self {
+            Stage::Vertex => naga::ShaderStage::Vertex,
+            Stage::Fragment => naga::ShaderStage::Fragment,
+            Stage::Compute => naga::ShaderStage::Compute,
+        }
+    }
+}
+
+/// The GLSL dialect of a module-style GLSL export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum GlslVersion {
+    /// `#version 410 core` (OpenGL 4.1, macOS; Disney's BRDF Explorer): no compute stage.
+    Core410,
+    /// `#version 450 core`.
+    Core450,
+    /// `#version 300 es` (OpenGL ES 3.0, WebGL 2): no compute stage.
+    Es300,
+}
+
+impl GlslVersion {
+    pub const ALL: [GlslVersion; 3] = [
+        GlslVersion::Core410,
+        GlslVersion::Core450,
+        GlslVersion::Es300,
+    ];
+
+    /// Whether the version has the stage (compute shaders came with GLSL 4.30 and ES 3.10).
+    pub fn has(self, stage: Stage) -> bool {
+        self == GlslVersion::Core450 || stage != Stage::Compute
+    }
+
+    fn head(self, stage: Stage) -> &'static str {
+        match (self, stage) {
+            (GlslVersion::Core410, _) => "#version 410 core\n",
+            (GlslVersion::Core450, _) => "#version 450 core\n",
+            (GlslVersion::Es300, _) => "#version 300 es\nprecision highp float;\n",
+        }
+    }
+}
+
+/// How `brdfx shader` writes a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ExportOptions {
+    pub lang: Lang,
+    /// Inline the parameter values as literals (no struct).
+    pub bake: bool,
+    /// `None`: the function alone (any stage); `Some(stage)`: a whole shader of that stage.
+    pub module: Option<Stage>,
+    /// The dialect of a GLSL module.
+    pub glsl_version: GlslVersion,
+}
+
+impl ExportOptions {
+    /// The function alone, not baked.
+    pub fn function(lang: Lang) -> Self {
+        Self {
+            lang,
+            bake: false,
+            module: None,
+            glsl_version: GlslVersion::Core450,
+        }
+    }
+}
+
+/// The exported function of a model in `lang` (choices fixed by `values`; with `bake`, the
+/// other parameters inlined too).
+pub fn model_function(
+    model_id: &str,
+    values: &ParamValues,
+    bake: bool,
+    lang: Lang,
+) -> Result<String> {
+    let wgsl = model_function_wgsl(model_id, values, bake)?;
+    let Some(target) = lang.target() else {
+        return Ok(wgsl);
+    };
+    let (module, info) = crate::shaders::parse_wgsl(model_id, &wgsl)?;
+    translate(&wgsl, &LocalTypes::of_module(&module, &info)?, target)
+}
+
+/// The call of `brdf_<id>` that a module's entry point makes, and the statement declaring the
+/// material `p` it passes (empty when baked), in `lang`.
+fn entry_call(
+    model_id: &str,
+    values: &ParamValues,
+    bake: bool,
+    lang: Lang,
+) -> Result<(String, String)> {
+    let info = lookup(model_id)?;
+    let target = lang.target();
+    let spell = |wgsl: &str| match target {
+        Some(t) => translate_expression(wgsl, t),
+        None => wgsl.to_string(),
+    };
+    let vector = |x: f32, y: f32, z: f32| {
+        spell(&format!(
+            "vec3<f32>({}, {}, {})",
+            crate::shaders::float_literal(x),
+            crate::shaders::float_literal(y),
+            crate::shaders::float_literal(z)
+        ))
+    };
+    let frame = format!(
+        "{}, {}, {}, {}, {}",
+        vector(0.6, 0.0, 0.8),
+        vector(-0.6, 0.0, 0.8),
+        vector(0.0, 0.0, 1.0),
+        vector(1.0, 0.0, 0.0),
+        vector(0.0, 1.0, 0.0)
+    );
     let name = function_name(model_id);
-    Ok(format!(
-        "{source}\n\
-         // A trivial entry point: naga's back ends translate a module for an entry point.\n\
-         @compute @workgroup_size(1)\n\
-         fn {EXPORT_ENTRY_POINT}() {{\n\
-         \x20   var p: ParamBlock;\n\
-         \x20   let value = {name}(vec3<f32>(0.0, 0.0, 1.0), vec3<f32>(0.0, 0.0, 1.0), p);\n\
-         }}\n"
+    if bake {
+        return Ok((String::new(), format!("{name}({frame})")));
+    }
+    let fields: Vec<String> = info
+        .params
+        .iter()
+        .zip(values.values())
+        .filter(|(spec, _)| !matches!(spec.kind, ParamKind::Choice { .. }))
+        .map(|(_, value)| match *value {
+            ParamValue::Colour([r, g, b]) => vector(r, g, b),
+            ParamValue::Float(x) => crate::shaders::float_literal(x),
+            ParamValue::Bool(b) => b.to_string(),
+            ParamValue::Choice(i) => i.to_string(),
+        })
+        .collect();
+    let ty = params_struct_name(model_id);
+    let fields = fields.join(", ");
+    let declaration = match lang {
+        Lang::Wgsl => format!("let p = {ty}({fields});"),
+        Lang::Glsl => format!("{ty} p = {ty}({fields});"),
+        Lang::Hlsl | Lang::Msl => format!("{ty} p = {{ {fields} }};"),
+    };
+    Ok((declaration, format!("{name}({frame}, p)")))
+}
+
+/// A whole shader of one stage around the exported function.
+fn module_source(
+    function: &str,
+    declaration: &str,
+    call: &str,
+    lang: Lang,
+    stage: Stage,
+    version: GlslVersion,
+) -> String {
+    let body = |assign: &str| {
+        if declaration.is_empty() {
+            format!("    {assign};\n")
+        } else {
+            format!("    {declaration}\n    {assign};\n")
+        }
+    };
+    let main = match (lang, stage) {
+        (Lang::Wgsl, Stage::Vertex) => format!(
+            "@vertex\nfn brdfx_main() -> @builtin(position) vec4<f32> {{\n{}}}\n",
+            body(&format!("return vec4<f32>({call}, 1.0)"))
+        ),
+        (Lang::Wgsl, Stage::Fragment) => format!(
+            "@fragment\nfn brdfx_main() -> @location(0) vec4<f32> {{\n{}}}\n",
+            body(&format!("return vec4<f32>({call}, 1.0)"))
+        ),
+        (Lang::Wgsl, Stage::Compute) => format!(
+            "@group(0) @binding(0) var<storage, read_write> brdfx_values: array<vec4<f32>>;\n\n\
+             @compute @workgroup_size(1)\nfn brdfx_main() {{\n{}}}\n",
+            body(&format!("brdfx_values[0] = vec4<f32>({call}, 1.0)"))
+        ),
+        (Lang::Glsl, Stage::Vertex) => format!(
+            "void main() {{\n{}}}\n",
+            body(&format!("gl_Position = vec4({call}, 1.0)"))
+        ),
+        (Lang::Glsl, Stage::Fragment) => format!(
+            "layout(location = 0) out vec4 brdfx_colour;\n\nvoid main() {{\n{}}}\n",
+            body(&format!("brdfx_colour = vec4({call}, 1.0)"))
+        ),
+        (Lang::Glsl, Stage::Compute) => format!(
+            "layout(local_size_x = 1) in;\nshared vec4 brdfx_value;\n\nvoid main() {{\n{}}}\n",
+            body(&format!("brdfx_value = vec4({call}, 1.0)"))
+        ),
+        (Lang::Hlsl, Stage::Vertex) => format!(
+            "float4 brdfx_main() : SV_Position {{\n{}}}\n",
+            body(&format!("return float4({call}, 1.0)"))
+        ),
+        (Lang::Hlsl, Stage::Fragment) => format!(
+            "float4 brdfx_main() : SV_Target {{\n{}}}\n",
+            body(&format!("return float4({call}, 1.0)"))
+        ),
+        (Lang::Hlsl, Stage::Compute) => format!(
+            "RWStructuredBuffer<float4> brdfx_values : register(u0);\n\n\
+             [numthreads(1, 1, 1)]\nvoid brdfx_main() {{\n{}}}\n",
+            body(&format!("brdfx_values[0] = float4({call}, 1.0)"))
+        ),
+        (Lang::Msl, Stage::Vertex) => format!(
+            "struct BrdfxVertex {{\n    float4 position [[position]];\n}};\n\n\
+             vertex BrdfxVertex brdfx_main() {{\n{}}}\n",
+            body(&format!("return BrdfxVertex {{ float4({call}, 1.0) }}"))
+        ),
+        (Lang::Msl, Stage::Fragment) => format!(
+            "fragment float4 brdfx_main() {{\n{}}}\n",
+            body(&format!("return float4({call}, 1.0)"))
+        ),
+        (Lang::Msl, Stage::Compute) => format!(
+            "kernel void brdfx_main(device float4 *brdfx_values [[buffer(0)]]) {{\n{}}}\n",
+            body(&format!("brdfx_values[0] = float4({call}, 1.0)"))
+        ),
+    };
+    let head = match lang {
+        Lang::Glsl => version.head(stage),
+        Lang::Msl => "#include <metal_stdlib>\nusing namespace metal;\n",
+        Lang::Wgsl | Lang::Hlsl => "",
+    };
+    let separator = if head.is_empty() { "" } else { "\n" };
+    format!("{head}{separator}{function}\n{main}")
+}
+
+/// A built-in model as shader code: the function (or, with [`ExportOptions::module`], a whole
+/// shader of that stage) in the chosen language.
+pub fn shader_export(
+    model_id: &str,
+    values: &ParamValues,
+    options: &ExportOptions,
+) -> Result<String> {
+    let function = model_function(model_id, values, options.bake, options.lang)?;
+    let Some(stage) = options.module else {
+        return Ok(function);
+    };
+    if options.lang == Lang::Glsl && !options.glsl_version.has(stage) {
+        return Err(GpuError::Shader {
+            what: model_id.to_string(),
+            message: "GLSL 4.10 and ES 3.00 have no compute stage (use --glsl-version 450)"
+                .to_string(),
+        });
+    }
+    let (declaration, call) = entry_call(model_id, values, options.bake, options.lang)?;
+    Ok(module_source(
+        &function,
+        &declaration,
+        &call,
+        options.lang,
+        stage,
+        options.glsl_version,
     ))
-}
-
-fn back_end_error(model_id: &str, lang: Lang, e: impl fmt::Display) -> GpuError {
-    GpuError::Shader {
-        what: format!("{model_id} ({lang} back end)"),
-        message: e.to_string(),
-    }
-}
-
-/// The model's shader code in `lang`, translated from the WGSL library by naga.
-pub fn shader_export(model_id: &str, lang: Lang) -> Result<String> {
-    let source = export_module_source(model_id)?;
-    let (module, info) = crate::shaders::parse_wgsl(model_id, &source)?;
-    let fail = |e: &dyn fmt::Display| back_end_error(model_id, lang, e);
-    match lang {
-        Lang::Wgsl => naga::back::wgsl::write_string(
-            &module,
-            &info,
-            naga::back::wgsl::WriterFlags::EXPLICIT_TYPES,
-        )
-        .map_err(|e| fail(&e)),
-        Lang::Glsl => {
-            let mut out = String::new();
-            let options = naga::back::glsl::Options {
-                version: naga::back::glsl::Version::Desktop(450),
-                writer_flags: naga::back::glsl::WriterFlags::INCLUDE_UNUSED_ITEMS,
-                binding_map: Default::default(),
-                zero_initialize_workgroup_memory: false,
-            };
-            let pipeline = naga::back::glsl::PipelineOptions {
-                shader_stage: naga::ShaderStage::Compute,
-                entry_point: EXPORT_ENTRY_POINT.to_string(),
-                multiview: None,
-            };
-            let mut writer = naga::back::glsl::Writer::new(
-                &mut out,
-                &module,
-                &info,
-                &options,
-                &pipeline,
-                naga::proc::BoundsCheckPolicies::default(),
-            )
-            .map_err(|e| fail(&e))?;
-            writer.write().map_err(|e| fail(&e))?;
-            Ok(out)
-        }
-        Lang::Hlsl => {
-            let mut out = String::new();
-            let options = naga::back::hlsl::Options::default();
-            let pipeline = naga::back::hlsl::PipelineOptions::default();
-            naga::back::hlsl::Writer::new(&mut out, &options, &pipeline)
-                .write(&module, &info, None)
-                .map_err(|e| fail(&e))?;
-            Ok(out)
-        }
-        Lang::Msl => naga::back::msl::write_string(
-            &module,
-            &info,
-            &naga::back::msl::Options::default(),
-            &naga::back::msl::PipelineOptions::default(),
-        )
-        .map(|(text, _)| text)
-        .map_err(|e| fail(&e)),
-    }
 }
 
 /// Parses GLSL with naga's GLSL front end (not yet validated).
@@ -149,53 +356,24 @@ pub fn parse_glsl(
     naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(stage), source)
 }
 
-/// Whether exported code reads back: WGSL and GLSL through naga's front ends and validator;
-/// HLSL and MSL (no naga front end) only non-empty and naming the model's function.
-pub fn reparse(model_id: &str, lang: Lang, code: &str) -> Result<()> {
-    let what = format!("{model_id} exported as {lang}");
+/// Whether a WGSL or GLSL module of `stage` compiles with naga (front end and validator).
+pub fn naga_check(what: &str, lang: Lang, stage: Stage, code: &str) -> Result<()> {
     match lang {
-        Lang::Wgsl => crate::shaders::parse_wgsl(&what, code).map(|_| ()),
+        Lang::Wgsl => crate::shaders::parse_wgsl(what, code).map(|_| ()),
         Lang::Glsl => {
-            let module =
-                parse_glsl(naga::ShaderStage::Compute, code).map_err(|e| GpuError::Shader {
-                    what: what.clone(),
-                    message: e.emit_to_string(code),
-                })?;
-            validate(&what, &module, code).map(|_| ())
+            let module = parse_glsl(stage.naga(), code).map_err(|e| GpuError::Shader {
+                what: what.to_string(),
+                message: e.emit_to_string(code),
+            })?;
+            validate(what, &module, code).map(|_| ())
         }
-        Lang::Hlsl | Lang::Msl => {
-            if code.contains(&function_name(model_id)) {
-                Ok(())
-            } else {
-                Err(GpuError::Shader {
-                    what,
-                    message: "the output does not define the model's function".to_string(),
-                })
-            }
-        }
+        Lang::Hlsl | Lang::Msl => Err(GpuError::Shader {
+            what: what.to_string(),
+            message: format!("naga has no {lang} front end"),
+        }),
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use brdfx_core::models::REGISTRY;
-
-    #[test]
-    fn every_model_exports_to_every_language_and_reads_back() {
-        for info in REGISTRY {
-            for lang in Lang::ALL {
-                let code = shader_export(info.id, lang).unwrap_or_else(|e| panic!("{e}"));
-                assert!(!code.trim().is_empty());
-                reparse(info.id, lang, &code).unwrap_or_else(|e| panic!("{e}\n{code}"));
-            }
-        }
-    }
-
-    #[test]
-    fn languages_parse_by_name() {
-        assert_eq!("GLSL".parse::<Lang>(), Ok(Lang::Glsl));
-        assert!("cuda".parse::<Lang>().is_err());
-        assert!(shader_export("nope", Lang::Wgsl).is_err());
-    }
-}
+#[path = "export_tests.rs"]
+pub(crate) mod tests;

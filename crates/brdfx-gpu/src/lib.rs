@@ -4,12 +4,13 @@
 //!
 //! * [`shaders`]: one WGSL shader library for every built-in model, with the parameter block
 //!   layout and its derived slots ([`shader_source`], [`BlockLayout`]);
-//! * [`export`]: the library translated by naga's back ends to WGSL, GLSL, HLSL and MSL, with
-//!   round trips through naga's WGSL and GLSL front ends ([`shader_export`]);
+//! * [`model_function`], [`wgsl_subset`], [`export`]: each model as one paste-ready function
+//!   with a named parameter struct, derived from the library's WGSL and translated to GLSL,
+//!   HLSL and MSL ([`shader_export`]); [`shader_docs`]: the generated `docs/shaders/` folder;
 //! * [`context`], [`evaluator`]: a compute pass evaluating any model with any parameters over
 //!   a batch of `(L, V)` pairs, tested against the CPU models ([`evaluate_builtin`]);
 //! * [`brdf_file`]: Disney BRDF Explorer `.brdf` files read, compiled by naga and run like a
-//!   built-in model, and built-in models written as `.brdf` files ([`export_brdf`]);
+//!   built-in model; [`brdf_export`]: built-in models written as `.brdf` files ([`export_brdf`]);
 //! * [`spirv_cost`], [`bench`](mod@bench): the lobes' instruction counts in SPIR-V and their throughput on
 //!   the adapter found ([`bench::bench_lobes`]);
 //! * [`renderer`]: the CPU renderer's scenes drawn with a render pipeline ([`render_gpu`]).
@@ -22,20 +23,25 @@
 //! failure.
 
 pub mod bench;
+pub mod brdf_export;
 pub mod brdf_file;
 pub mod context;
 pub mod direction_pairs;
 pub mod error;
 pub mod evaluator;
 pub mod export;
+pub mod model_function;
 pub mod renderer;
+pub mod shader_docs;
 pub mod shaders;
 pub mod spirv_cost;
+pub mod wgsl_subset;
 
-pub use brdf_file::{BrdfFile, export_brdf};
+pub use brdf_export::export_brdf;
+pub use brdf_file::BrdfFile;
 pub use context::GpuContext;
 pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use evaluator::{EvalKernel, evaluate_builtin};
-pub use export::{Lang, shader_export};
+pub use export::{ExportOptions, GlslVersion, Lang, Stage, model_function, shader_export};
 pub use renderer::{RenderMaterial, render_gpu, render_gpu_with};
 pub use shaders::{BlockLayout, shader_source};

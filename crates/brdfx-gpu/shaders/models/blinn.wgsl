@@ -1,5 +1,5 @@
 // Blinn-Phong: diffuse/pi + specular * (N.H)^n, unnormalised (Blinn 1977).
 // params: n@0 diffuse@1 specular@4
 fn brdf_blinn_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32> {
-    return shininess_lobe_model(p, lobe_blinn(half_cosine(L, V), param(p, 0u)));
+    return lambert_term(param_rgb(p, 1u)) + param_rgb(p, 4u) * lobe_blinn(half_cosine(L, V), param(p, 0u));
 }

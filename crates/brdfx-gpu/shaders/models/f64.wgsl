@@ -2,5 +2,5 @@
 // params: n@0 diffuse@1 specular@4
 fn brdf_f64_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32> {
     let x = lobe_x(half_cosine(L, V), param(p, 0u));
-    return shininess_lobe_model(p, cosine_power_64_of_x(x));
+    return lambert_term(param_rgb(p, 1u)) + param_rgb(p, 4u) * cosine_power_64_of_x(x);
 }

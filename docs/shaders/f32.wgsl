@@ -1,0 +1,48 @@
+// Cosine-power f_32: diffuse/pi + specular * max(0, 1 - n (1 - N.H)/32)^32 (Lyon 1993).
+// brdfx model `f32` (`brdfx shader f32`). f(L, V) in 1/sr, linear RGB, no N.L.
+
+struct F32Params {
+    n: f32, // shininess exponent (dimensionless) [1, 10000]
+    diffuse: vec3<f32>, // Lambert albedo of the diffuse term (linear RGB) [0, 1]
+    specular: vec3<f32>, // colour the specular lobe is multiplied by (linear RGB) [0, 1]
+}
+
+// x = n (1 - c), the variable every cosine-power lobe depends on.
+fn lobe_x(c: f32, n: f32) -> f32 {
+    return n * (1.0 - min(c, 1.0));
+}
+
+// v / |v| as glam writes it: v times the reciprocal of the length.
+fn unit(v: vec3<f32>) -> vec3<f32> {
+    return v * (1.0 / length(v));
+}
+
+// The cosine N.H of the normalised half vector.
+fn half_cosine(L: vec3<f32>, V: vec3<f32>) -> f32 {
+    return unit(L + V).z;
+}
+
+const FRAC_1_PI: f32 = 0.318309886183791;
+
+// The Lambert term diffuse/pi.
+fn lambert_term(diffuse: vec3<f32>) -> vec3<f32> {
+    return diffuse * FRAC_1_PI;
+}
+
+fn cosine_power_32_of_x(x: f32) -> f32 {
+    let t = max(1.0 - x / 32.0, 0.0);
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let t8 = t4 * t4;
+    let t16 = t8 * t8;
+    return t16 * t16;
+}
+
+// L to the light, V to the viewer; N normal, X tangent, Y bitangent (unit); 0 below the horizon.
+fn brdf_f32(L: vec3<f32>, V: vec3<f32>, N: vec3<f32>, X: vec3<f32>, Y: vec3<f32>, p: F32Params) -> vec3<f32> {
+    let l = vec3<f32>(dot(L, X), dot(L, Y), dot(L, N));
+    let v = vec3<f32>(dot(V, X), dot(V, Y), dot(V, N));
+    if (l.z <= 0.0 || v.z <= 0.0) { return vec3<f32>(0.0); }
+    let x = lobe_x(half_cosine(l, v), p.n);
+    return lambert_term(p.diffuse) + p.specular * cosine_power_32_of_x(x);
+}

@@ -1,0 +1,39 @@
+// Schlick's rational lobe: diffuse/pi + specular * c/(n - n c + c), c = N.H (Schlick 1994).
+// brdfx model `schlick` (`brdfx shader schlick`). f(L, V) in 1/sr, linear RGB, no N.L.
+
+struct SchlickParams {
+    n: f32, // shininess exponent (dimensionless) [1, 10000]
+    diffuse: vec3<f32>, // Lambert albedo of the diffuse term (linear RGB) [0, 1]
+    specular: vec3<f32>, // colour the specular lobe is multiplied by (linear RGB) [0, 1]
+}
+
+const FRAC_1_PI: f32 = 0.318309886183791;
+
+// The Lambert term diffuse/pi.
+fn lambert_term(diffuse: vec3<f32>) -> vec3<f32> {
+    return diffuse * FRAC_1_PI;
+}
+
+// Schlick's rational lobe c / (n - n c + c) (Schlick 1994).
+fn lobe_schlick(c: f32, n: f32) -> f32 {
+    let cc = clamp(c, 0.0, 1.0);
+    return cc / (n - n * cc + cc);
+}
+
+// v / |v| as glam writes it: v times the reciprocal of the length.
+fn unit(v: vec3<f32>) -> vec3<f32> {
+    return v * (1.0 / length(v));
+}
+
+// The cosine N.H of the normalised half vector.
+fn half_cosine(L: vec3<f32>, V: vec3<f32>) -> f32 {
+    return unit(L + V).z;
+}
+
+// L to the light, V to the viewer; N normal, X tangent, Y bitangent (unit); 0 below the horizon.
+fn brdf_schlick(L: vec3<f32>, V: vec3<f32>, N: vec3<f32>, X: vec3<f32>, Y: vec3<f32>, p: SchlickParams) -> vec3<f32> {
+    let l = vec3<f32>(dot(L, X), dot(L, Y), dot(L, N));
+    let v = vec3<f32>(dot(V, X), dot(V, Y), dot(V, N));
+    if (l.z <= 0.0 || v.z <= 0.0) { return vec3<f32>(0.0); }
+    return lambert_term(p.diffuse) + p.specular * lobe_schlick(half_cosine(l, v), p.n);
+}
