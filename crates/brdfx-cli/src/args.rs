@@ -25,7 +25,7 @@ pub enum Command {
     Bench(BenchArgs),
     /// Render a scene (TOML; without one, the paper's teapot) to .png (8-bit sRGB) or .exr/.pfm (linear).
     Render(RenderArgs),
-    /// Print a model as a self-contained shader function (WGSL, or GLSL/HLSL/MSL via naga).
+    /// Print a model as one paste-ready shader function (WGSL, GLSL, HLSL or MSL).
     Shader(ShaderArgs),
     /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
     ExportBrdf(ExportBrdfArgs),
@@ -127,13 +127,66 @@ pub enum ShaderLang {
     Msl,
 }
 
+/// Where `brdfx shader` code may run: `any` prints the function alone (it compiles in every
+/// stage); a stage prints a whole shader of that stage around it (`--style module`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShaderStage {
+    Any,
+    Vertex,
+    Fragment,
+    Compute,
+}
+
+/// What `brdfx shader` prints: the function to paste, or a whole compilable shader.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShaderStyle {
+    Function,
+    Module,
+}
+
+/// GLSL dialects of `brdfx shader --style module --lang glsl`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum GlslDialect {
+    #[value(name = "410")]
+    Core410,
+    #[value(name = "450")]
+    Core450,
+    #[value(name = "300es")]
+    Es300,
+}
+
 #[derive(Args, Debug)]
 pub struct ShaderArgs {
-    /// Model id (see `brdfx models`).
-    pub model: String,
+    /// Model id (see `brdfx models`); not with --all.
+    #[arg(required_unless_present = "all")]
+    pub model: Option<String>,
+    /// Set a parameter: NAME=VALUE. Choices (e.g. join=chebyshev) pick the code; other values
+    /// are used with --bake and in --style module. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Inline the parameter values as literals (no parameter struct).
+    #[arg(long)]
+    pub bake: bool,
     /// Target language.
     #[arg(long, value_enum, default_value = "wgsl")]
     pub lang: ShaderLang,
+    /// `function` (default): the function alone, for any stage; `module`: a whole shader.
+    #[arg(long, value_enum, default_value = "function")]
+    pub style: ShaderStyle,
+    /// `any` (default): the function alone, which compiles in every stage; a stage: a whole
+    /// shader of that stage around it (implies --style module; module alone means fragment).
+    #[arg(long, value_enum, default_value = "any")]
+    pub stage: ShaderStage,
+    /// GLSL version of a module.
+    #[arg(long, value_enum, default_value = "450")]
+    pub glsl_version: GlslDialect,
+    /// Write every model in every language and as .brdf into the folder given by -o (the
+    /// generated docs/shaders/).
+    #[arg(long, requires = "output", conflicts_with = "model")]
+    pub all: bool,
+    /// Output file (a folder with --all; default: standard output).
+    #[arg(short, long)]
+    pub output: Option<std::path::PathBuf>,
 }
 
 #[derive(Args, Debug)]

@@ -137,20 +137,53 @@ fn paper_writes_the_fixed_file_names() {
 #[test]
 fn shader_prints_code_in_each_language() {
     for (lang, marker) in [
-        ("wgsl", "fn brdf_f416"),
-        ("glsl", "#version"),
-        ("hlsl", "brdf_f416"),
-        ("msl", "brdf_f416"),
+        ("wgsl", "fn brdf_f416(L: vec3<f32>"),
+        (
+            "glsl",
+            "vec3 brdf_f416(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y, F416Params p)",
+        ),
+        ("hlsl", "float3 brdf_f416(float3 L"),
+        ("msl", "float3 brdf_f416(float3 L"),
     ] {
         let o = brdfx(&["shader", "f416", "--lang", lang]);
         assert!(o.status.success(), "{lang}: {}", stderr(&o));
-        assert!(
-            String::from_utf8_lossy(&o.stdout).contains(marker),
-            "{lang}"
-        );
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(text.contains(marker), "{lang}: {text}");
+        assert!(!text.contains("main"), "{lang}: no entry point");
     }
+    let o = brdfx(&[
+        "shader", "f416", "--lang", "glsl", "--set", "n=80", "--bake",
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success()
+            && text.contains("vec3 brdf_f416(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {"),
+        "{text}"
+    );
+    assert!(
+        text.contains("80.0") && !text.contains("F416Params"),
+        "{text}"
+    );
+    let o = brdfx(&[
+        "shader",
+        "ggx",
+        "--lang",
+        "glsl",
+        "--stage",
+        "vertex",
+        "--glsl-version",
+        "300es",
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success() && text.starts_with("#version 300 es"),
+        "{text}"
+    );
+    assert!(text.contains("gl_Position = vec4(brdf_ggx("), "{text}");
     let o = brdfx(&["shader", "nope"]);
     assert!(!o.status.success() && stderr(&o).contains("unknown model"));
+    let o = brdfx(&["shader", "f416", "--set", "join=nope"]);
+    assert!(!o.status.success() && !stderr(&o).is_empty());
 }
 
 /// Whether GPU commands can run here; panics where CI demands a GPU and none exists.
