@@ -14,10 +14,19 @@ float3 lambert_term(float3 diffuse) {
     return diffuse * FRAC_1_PI;
 }
 
+float acos_squared(float c) {
+    float cc = clamp(c, -1.0, 1.0);
+    float x = 1.0 - cc;
+    if (x <= 0.125) {
+        return x * (2.0 + x * (1.0 / 3.0 + x * (4.0 / 45.0 + x * (1.0 / 35.0 + x * (16.0 / 1575.0 + x * (8.0 / 2079.0))))));
+    }
+    float gamma = acos(cc);
+    return gamma * gamma;
+}
+
 // The Gaussian lobe exp(-n gamma^2 / 2), gamma = acos c.
 float lobe_gauss(float c, float n) {
-    float gamma = acos(clamp(c, -1.0, 1.0));
-    return exp(-(n * gamma * gamma) / 2.0);
+    return exp(-(n * acos_squared(c)) / 2.0);
 }
 
 // v / |v| as glam writes it: v times the reciprocal of the length.
