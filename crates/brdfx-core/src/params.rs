@@ -103,11 +103,18 @@ impl ParamSpec {
                 }
             }
             (ParamKind::Colour { max }, ParamValue::Colour(rgb)) => {
-                if let Some(c) = rgb
-                    .iter()
-                    .find(|c| !c.is_finite() || **c < 0.0 || **c > max)
-                {
-                    Err(bad(format!("channel {c} is outside [0, {max}]")))
+                let outside = |c: f32| !c.is_finite() || c < 0.0 || c > max;
+                if rgb.iter().all(|&c| c == rgb[0]) && outside(rgb[0]) {
+                    Err(bad(format!(
+                        "grey value {} is outside [0, {max}] (a colour is R,G,B or one grey value, each in [0, {max}])",
+                        rgb[0]
+                    )))
+                } else if let Some(k) = (0..3).find(|&k| outside(rgb[k])) {
+                    let channel = ["red", "green", "blue"][k];
+                    Err(bad(format!(
+                        "the {channel} channel, {}, is outside [0, {max}]",
+                        rgb[k]
+                    )))
                 } else {
                     Ok(value)
                 }
@@ -438,5 +445,18 @@ mod tests {
         let unknown = p.set_text("m", "1").unwrap_err().to_string();
         assert!(unknown.contains("has no parameter 'm'") && unknown.contains("n, diffuse"));
         assert_eq!(p.float("n"), 120.0, "a refused value leaves the old one");
+    }
+
+    #[test]
+    fn colour_errors_say_which_value() {
+        let mut p = ParamValues::defaults("m", SPECS);
+        let grey = p.set_text("diffuse", "2").unwrap_err().to_string();
+        assert!(grey.contains("grey value 2 is outside [0, 1]"), "{grey}");
+        let green = p.set_text("diffuse", "0.5,2,0.5").unwrap_err().to_string();
+        assert!(
+            green.contains("the green channel, 2, is outside [0, 1]"),
+            "{green}"
+        );
+        assert!(!green.contains("channel 2"), "{green}");
     }
 }
