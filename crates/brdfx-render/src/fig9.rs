@@ -197,14 +197,7 @@ pub fn fig9(out_dir: &Path, timing: bool) -> Result<Fig9Report, RenderError> {
     std::fs::create_dir_all(out_dir)
         .map_err(|e| RenderError::Io(format!("cannot create {}", out_dir.display()), e))?;
     let image = out_dir.join("fig9.png");
-    canvas
-        .save_with_format(&image, image::ImageFormat::Png)
-        .map_err(|e| {
-            RenderError::Output(crate::output::OutputError::Encode(
-                image.display().to_string(),
-                e,
-            ))
-        })?;
+    crate::output::save_png(&canvas, &image).map_err(RenderError::Output)?;
 
     let timing = if timing {
         Some(bench_frames(

@@ -12,7 +12,8 @@
 //! models, blind to the tangent, get the cheapest frame around the normal). The background is
 //! black.
 //!
-//! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`camera`],
+//! Modules: [`mesh`] (the mesh type and built-in shapes), [`teapot`], [`obj`], [`polygon`]
+//! (ear-clipping triangulation of OBJ faces), [`camera`],
 //! [`scene`], [`raster`] (visibility), [`bvh`] (shadow rays), [`shade`], [`render`](mod@render) (the frame
 //! loop), [`output`] (frames and image files), [`fig9`](mod@fig9) (the paper's Fig. 9), [`bench`](mod@bench) (frame
 //! timings), [`bitmap_font`] (figure labels).
@@ -33,6 +34,7 @@ pub mod fig9;
 pub mod mesh;
 pub mod obj;
 pub mod output;
+pub mod polygon;
 pub mod raster;
 pub mod render;
 pub mod scene;
@@ -43,7 +45,7 @@ pub use bench::{FrameTiming, bench_frames, bench_scene};
 pub use camera::{Camera, Projection, Ray, RayGenerator};
 pub use fig9::{Fig9Report, fig9};
 pub use mesh::{Mesh, MeshError};
-pub use output::{AuxBuffers, Frame, LitSample, OutputError};
+pub use output::{AuxBuffers, Frame, ImageFormat, LitSample, OutputError, check_output_path};
 pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};
 pub use scene::{
     Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, parse_image_size,

@@ -120,6 +120,21 @@ pub fn orthogonal_tangent(n: Vec3, preferred: Vec3) -> Vec3 {
     project(axis).unwrap_or(Vec3::X)
 }
 
+/// The unit normal of triangle `(a, b, c)` (right-hand rule), or `None` when its corners are
+/// collinear to `f32` precision: `|e₁ × e₂| ≤ ε·|e₁|·|e₂|` with `ε` = `f32::EPSILON`, the sine of
+/// its angle at `a` below what `f32` coordinates resolve. Computed in `f64` relative to `a`, so
+/// the test and the normal are the same for a triangle 1e-12 or 5e9 units across.
+pub fn triangle_normal(a: Vec3, b: Vec3, c: Vec3) -> Option<Vec3> {
+    let (e1, e2) = ((b - a).as_dvec3(), (c - a).as_dvec3());
+    let cross = e1.cross(e2);
+    let area = cross.length();
+    let scale = e1.length() * e2.length();
+    if !(area.is_finite() && area > f64::from(f32::EPSILON) * scale) {
+        return None;
+    }
+    Some((cross / area).as_vec3())
+}
+
 impl Mesh {
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
@@ -244,16 +259,16 @@ impl Mesh {
         let mut sums = vec![Vec3::ZERO; self.positions.len()];
         for tri in &self.triangles {
             let [a, b, c] = tri.map(|i| self.positions[i as usize]);
-            let face = (b - a).cross(c - a);
+            let face = triangle_normal(a, b, c).unwrap_or(Vec3::ZERO);
             for (k, &i) in tri.iter().enumerate() {
                 let (p, q, r) = match k {
                     0 => (a, b, c),
                     1 => (b, c, a),
                     _ => (c, a, b),
                 };
-                let angle = (q - p).angle_between(r - p);
+                let angle = (q - p).as_dvec3().angle_between((r - p).as_dvec3()) as f32;
                 if angle.is_finite() {
-                    sums[i as usize] += face.normalize_or_zero() * angle;
+                    sums[i as usize] += face * angle;
                 }
             }
         }
@@ -306,7 +321,7 @@ impl Mesh {
             .collect();
     }
 
-    /// Removes triangles with a repeated index or a zero (or non-finite) area.
+    /// Removes triangles with a repeated index or no area (see [`triangle_normal`]).
     /// Returns how many were removed.
     pub fn remove_degenerate_triangles(&mut self) -> usize {
         let before = self.triangles.len();
@@ -316,8 +331,7 @@ impl Mesh {
                 return false;
             }
             let [p, q, r] = [a, b, c].map(|i| positions[i as usize]);
-            let area2 = (q - p).cross(r - p).length_squared();
-            area2.is_finite() && area2 > 0.0
+            triangle_normal(p, q, r).is_some()
         });
         before - self.triangles.len()
     }

@@ -1,29 +1,42 @@
 //! Wavefront OBJ loading (through `tobj`) with a defined repair of bad data.
 //!
-//! Every object and group of the file is merged into one [`Mesh`]; polygons are triangulated;
-//! materials (`mtllib`) are ignored. The repair, reported in [`ObjReport`]:
+//! Every object and group of the file is merged into one [`Mesh`]; materials (`mtllib`) are
+//! ignored. Polygons are cut into triangles by ear clipping on their best-fit plane
+//! ([`crate::polygon`]), so a concave face covers its own outline, not its convex hull. The
+//! repair, reported in [`ObjReport`]:
 //!
+//! * elements with fewer than 3 vertices (lines `l`, faces `f` of 1 or 2 vertices) are
+//!   skipped and counted: the renderer draws surfaces (`tobj` itself ignores points `p`);
 //! * triangles touching a vertex with a NaN or infinite coordinate are dropped;
-//! * triangles with a repeated vertex or zero area are dropped;
+//! * triangles with a repeated vertex or no area (their corners collinear to `f32` precision,
+//!   whatever the mesh's scale) are dropped;
 //! * vertices left unused are removed;
 //! * when the file has no normals for every vertex, or any normal is zero or non-finite,
 //!   smooth normals are computed from the triangles for the whole mesh;
 //! * tangents follow the texture coordinates' `+u` where the file has them, else the
 //!   projection of world `+x` (see [`Mesh::compute_default_tangents`]).
 //!
-//! Errors (never a panic): a file that cannot be read, a face that refers to a vertex, normal
-//! or texture coordinate that does not exist, unparsable numbers, or no usable triangle.
+//! Errors (never a panic), each one line: a file that cannot be read (missing, larger than
+//! [`MAX_OBJ_BYTES`], a device, binary data such as an image), a line `tobj` cannot parse or a
+//! face that refers to a vertex, normal or texture coordinate that does not exist (with the
+//! line's number and text), or no usable triangle.
 
 use crate::mesh::{Mesh, MeshError, remap_vertices};
+use crate::polygon::triangulate;
 use glam::Vec3;
 use std::fmt;
-use std::io::BufRead;
 use std::path::Path;
+
+/// The largest OBJ file read, bytes (about 30 million triangles).
+pub const MAX_OBJ_BYTES: u64 = 2 << 30;
 
 /// What the loader had to repair.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ObjReport {
+    /// Triangles after triangulating every polygon, before the repairs.
     pub triangles_read: usize,
+    /// Points, lines and faces of fewer than 3 vertices, skipped.
+    pub skipped_points_and_lines: usize,
     pub dropped_non_finite: usize,
     pub dropped_degenerate: usize,
     pub unused_vertices_removed: usize,
@@ -34,6 +47,12 @@ impl ObjReport {
     /// One line per repair made (empty when the file was clean).
     pub fn warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
+        if self.skipped_points_and_lines > 0 {
+            out.push(format!(
+                "skipped {} point(s), line(s) or face(s) with fewer than 3 vertices",
+                self.skipped_points_and_lines
+            ));
+        }
         if self.dropped_non_finite > 0 {
             out.push(format!(
                 "dropped {} triangle(s) with NaN or infinite coordinates",
@@ -53,13 +72,28 @@ impl ObjReport {
     }
 }
 
+/// Where a parse error is: the 1-based line and its text (cut to [`QUOTED_CHARS`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ObjLine {
+    pub number: usize,
+    pub text: String,
+}
+
+/// How much of a bad line an error quotes, characters.
+const QUOTED_CHARS: usize = 60;
+
 /// Why an OBJ file could not be turned into a mesh.
 #[derive(Debug)]
 pub enum ObjError {
-    /// The file could not be read or parsed; `reason` is tobj's or the system's message.
-    Load { path: String, reason: String },
-    /// A face index points past the data it indexes.
-    BadIndex { path: String, reason: String },
+    /// The file could not be read (missing, too large, not a file, not text).
+    Read(brdfx_io::ReadError),
+    /// The text could not be parsed, or a face index points past the data it indexes;
+    /// `line` is the first line at which the parser fails, when it could be found.
+    Parse {
+        path: String,
+        line: Option<ObjLine>,
+        reason: String,
+    },
     /// The repaired mesh is still unusable (e.g. no triangle left).
     Mesh { path: String, error: MeshError },
 }
@@ -67,8 +101,17 @@ pub enum ObjError {
 impl fmt::Display for ObjError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ObjError::Load { path, reason } => write!(f, "cannot load OBJ '{path}': {reason}"),
-            ObjError::BadIndex { path, reason } => write!(f, "OBJ '{path}': {reason}"),
+            ObjError::Read(e) => write!(f, "{e}"),
+            ObjError::Parse {
+                path,
+                line: Some(line),
+                reason,
+            } => write!(f, "OBJ {path}:{}: {reason}: `{}`", line.number, line.text),
+            ObjError::Parse {
+                path,
+                line: None,
+                reason,
+            } => write!(f, "OBJ '{path}': {reason}"),
             ObjError::Mesh { path, error } => write!(f, "OBJ '{path}': {error}"),
         }
     }
@@ -76,46 +119,94 @@ impl fmt::Display for ObjError {
 
 impl std::error::Error for ObjError {}
 
-/// Loads and repairs an OBJ file (see the module documentation).
-pub fn load_obj(path: &Path) -> Result<(Mesh, ObjReport), ObjError> {
-    let name = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| ObjError::Load {
-        path: name.clone(),
-        reason: e.to_string(),
-    })?;
-    read_obj(&mut std::io::BufReader::new(file), &name)
+/// tobj's error in the terms of the file format.
+fn describe(error: &tobj::LoadError) -> String {
+    use tobj::LoadError as E;
+    match error {
+        E::PositionParseError => "a vertex position `v` needs 3 (or 4) numbers".to_string(),
+        E::NormalParseError => "a normal `vn` needs 3 numbers".to_string(),
+        E::TexcoordParseError => "a texture coordinate `vt` needs 1 to 3 numbers".to_string(),
+        E::FaceParseError => "a face `f` index is not a number (or is 0)".to_string(),
+        E::FaceVertexOutOfBounds => "a face refers to a vertex `v` that does not exist".to_string(),
+        E::FaceTexCoordOutOfBounds => {
+            "a face refers to a texture coordinate `vt` that does not exist".to_string()
+        }
+        E::FaceNormalOutOfBounds => {
+            "a face refers to a normal `vn` that does not exist".to_string()
+        }
+        other => other.to_string(),
+    }
 }
 
-/// Reads and repairs OBJ text from `reader`; `name` labels the errors.
-pub fn read_obj(reader: &mut impl BufRead, name: &str) -> Result<(Mesh, ObjReport), ObjError> {
-    let options = tobj::LoadOptions {
-        single_index: true,
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    let (models, _materials) =
-        tobj::load_obj_buf(reader, &options, |_| Err(tobj::LoadError::OpenFileFailed)).map_err(
-            |e| match e {
-                tobj::LoadError::FaceVertexOutOfBounds
-                | tobj::LoadError::FaceTexCoordOutOfBounds
-                | tobj::LoadError::FaceNormalOutOfBounds
-                | tobj::LoadError::FaceColorOutOfBounds => ObjError::BadIndex {
-                    path: name.to_string(),
-                    reason: e.to_string(),
-                },
-                _ => ObjError::Load {
-                    path: name.to_string(),
-                    reason: e.to_string(),
-                },
-            },
-        )?;
+/// tobj's options: polygons kept whole (triangulated here), points and lines kept (counted
+/// and skipped here), one index per vertex.
+const LOAD_OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
+    single_index: true,
+    triangulate: false,
+    ignore_points: false,
+    ignore_lines: false,
+};
+
+fn parse(text: &str) -> Result<Vec<tobj::Model>, tobj::LoadError> {
+    let (models, _materials) = tobj::load_obj_buf(&mut text.as_bytes(), &LOAD_OPTIONS, |_| {
+        Err(tobj::LoadError::OpenFileFailed)
+    })?;
+    Ok(models)
+}
+
+/// The first line of `text` whose prefix up to it `fails`, by bisection over line ends
+/// (`fails` must hold for the whole text and, once it holds for a prefix, for every longer
+/// one: true of a parser that fails at a bad line, since OBJ refers only backwards).
+fn first_failing_line(text: &str, fails: impl Fn(&str) -> bool) -> Option<ObjLine> {
+    let ends: Vec<usize> = text
+        .match_indices('\n')
+        .map(|(i, _)| i + 1)
+        .chain((!text.ends_with('\n')).then_some(text.len()))
+        .collect();
+    let (mut lo, mut hi) = (0, ends.len().checked_sub(1)?);
+    if !fails(&text[..ends[hi]]) {
+        return None;
+    }
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if fails(&text[..ends[mid]]) {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    let start = if lo == 0 { 0 } else { ends[lo - 1] };
+    let line = text[start..ends[lo]].trim_end();
+    let mut quoted: String = line.chars().take(QUOTED_CHARS).collect();
+    if line.chars().count() > QUOTED_CHARS {
+        quoted.push('…');
+    }
+    Some(ObjLine {
+        number: lo + 1,
+        text: quoted,
+    })
+}
+
+/// Loads and repairs an OBJ file (see the module documentation).
+pub fn load_obj(path: &Path) -> Result<(Mesh, ObjReport), ObjError> {
+    let text = brdfx_io::read_text_capped(path, MAX_OBJ_BYTES, "OBJ").map_err(ObjError::Read)?;
+    read_obj(&text, &path.display().to_string())
+}
+
+/// Parses and repairs OBJ `text`; `name` labels the errors.
+pub fn read_obj(text: &str, name: &str) -> Result<(Mesh, ObjReport), ObjError> {
+    let models = parse(text).map_err(|e| ObjError::Parse {
+        path: name.to_string(),
+        line: first_failing_line(text, |prefix| parse(prefix).is_err()),
+        reason: describe(&e),
+    })?;
 
     let mut mesh = Mesh::default();
     let mut normals = Vec::new();
     let mut uvs = Vec::new();
     let mut all_have_normals = true;
     let mut all_have_uvs = true;
+    let mut report = ObjReport::default();
     for model in &models {
         let m = &model.mesh;
         let base = mesh.positions.len();
@@ -141,22 +232,48 @@ pub fn read_obj(reader: &mut impl BufRead, name: &str) -> Result<(Mesh, ObjRepor
             all_have_uvs = false;
             uvs.resize(base + count, [0.0; 2]);
         }
-        for tri in m.indices.chunks_exact(3) {
-            if let Some(&bad) = tri.iter().find(|&&i| i as usize >= count) {
-                return Err(ObjError::BadIndex {
+        if let Some(&bad) = m.indices.iter().find(|&&i| i as usize >= count) {
+            return Err(ObjError::Parse {
+                path: name.to_string(),
+                line: None,
+                reason: format!("a face refers to vertex {bad} of {count}"),
+            });
+        }
+        let positions = &mesh.positions[base..];
+        let mut next = 0;
+        let arities = face_arities(m);
+        for arity in arities {
+            let Some(face) = m.indices.get(next..next + arity) else {
+                return Err(ObjError::Parse {
                     path: name.to_string(),
-                    reason: format!("face refers to vertex {bad} of {count}"),
+                    line: None,
+                    reason: "the faces' vertex counts exceed the indices read".to_string(),
                 });
+            };
+            next += arity;
+            if arity < 3 {
+                report.skipped_points_and_lines += 1;
+                continue;
             }
-            mesh.triangles
-                .push([0, 1, 2].map(|k| (base + tri[k] as usize) as u32));
+            let corners: Vec<Vec3> = face.iter().map(|&i| positions[i as usize]).collect();
+            let mut triangles = if corners.iter().all(|p| p.is_finite()) {
+                triangulate(&corners)
+            } else {
+                Vec::new()
+            };
+            if triangles.is_empty() {
+                // Non-finite or without area: a fan, which the repairs below drop and count.
+                triangles = (1..arity - 1).map(|k| [0, k, k + 1]).collect();
+            }
+            mesh.triangles.extend(
+                triangles
+                    .iter()
+                    .map(|t| t.map(|k| (base + face[k] as usize) as u32)),
+            );
         }
     }
 
-    let mut report = ObjReport {
-        triangles_read: mesh.triangles.len(),
-        ..Default::default()
-    };
+    report.triangles_read = mesh.triangles.len();
     report.dropped_non_finite = mesh.remove_non_finite_triangles();
     report.dropped_degenerate = mesh.remove_degenerate_triangles();
     let old_to_new = mesh.remove_unreferenced_vertices();
@@ -187,6 +304,16 @@ pub fn read_obj(reader: &mut impl BufRead, name: &str) -> Result<(Mesh, ObjRepor
         error,
     })?;
     Ok((mesh, report))
+}
+
+/// The vertex count of each face of `mesh`, in order (tobj leaves `face_arities` empty when
+/// every face is a triangle).
+fn face_arities(mesh: &tobj::Mesh) -> Vec<usize> {
+    if mesh.face_arities.is_empty() {
+        vec![3; mesh.indices.len() / 3]
+    } else {
+        mesh.face_arities.iter().map(|&a| a as usize).collect()
+    }
 }
 
 #[cfg(test)]
@@ -253,7 +380,7 @@ mod tests {
     #[test]
     fn unusable_files_are_errors() {
         let missing = load_obj(Path::new("/nonexistent/file.obj")).unwrap_err();
-        assert!(missing.to_string().contains("cannot load"));
+        assert!(missing.to_string().contains("cannot read OBJ"), "{missing}");
         let empty = load_obj(&write_temp("empty.obj", "v 0 0 0\n")).unwrap_err();
         assert!(empty.to_string().contains("no triangle"), "{empty}");
         let all_bad = load_obj(&write_temp(
@@ -263,5 +390,84 @@ mod tests {
         assert!(all_bad.is_err());
         let garbage = load_obj(&write_temp("garbage.obj", "v a b c\nf 1 2 3\n"));
         assert!(garbage.is_err());
+    }
+
+    /// Twice the area of the mesh's triangles, projected on `axis`.
+    fn projected_area(mesh: &Mesh, axis: Vec3) -> f32 {
+        mesh.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+                (b - a).cross(c - a).dot(axis)
+            })
+            .sum()
+    }
+
+    #[test]
+    fn a_concave_face_covers_its_outline_not_its_hull() {
+        // An L-shaped hexagon, listed from a reflex-adjacent corner so that a fan overlaps.
+        let text = "v 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4 5 6\n";
+        let (mesh, report) = read_obj(text, "l.obj").unwrap();
+        assert_eq!(mesh.triangle_count(), 4);
+        assert_eq!(report.triangles_read, 4);
+        let area = projected_area(&mesh, Vec3::Z);
+        assert!(
+            (area - 6.0).abs() < 1e-5,
+            "twice the L's area is 6, got {area}"
+        );
+    }
+
+    #[test]
+    fn points_lines_and_short_faces_are_counted() {
+        let text = format!("{QUAD}f 1 2 3 4\nf 1 2\nf 3\nl 1 2\np 4\n");
+        let (mesh, report) = read_obj(&text, "short.obj").unwrap();
+        assert_eq!(mesh.triangle_count(), 2);
+        assert_eq!(report.skipped_points_and_lines, 3, "f 1 2, f 3 and l 1 2");
+        assert!(
+            report.warnings()[0].contains("skipped 3"),
+            "{:?}",
+            report.warnings()
+        );
+    }
+
+    #[test]
+    fn parse_errors_name_the_line() {
+        let text = format!("# a comment\n{QUAD}v 1 two 3\nf 1 2 3\n");
+        let err = read_obj(&text, "bad.obj").unwrap_err().to_string();
+        assert_eq!(
+            err,
+            "OBJ bad.obj:6: a vertex position `v` needs 3 (or 4) numbers: `v 1 two 3`"
+        );
+        let err = read_obj(&format!("{QUAD}f 1 2 3\nf 1 2 x\n"), "f.obj").unwrap_err();
+        assert!(err.to_string().starts_with("OBJ f.obj:6: "), "{err}");
+        let err = read_obj(&format!("{QUAD}f 1 2 3\nf 1 2 17\n"), "i.obj").unwrap_err();
+        assert!(err.to_string().starts_with("OBJ i.obj:6: "), "{err}");
+    }
+
+    #[test]
+    fn binary_files_and_devices_are_refused_in_one_line() {
+        let path = write_temp("image.obj", "");
+        std::fs::write(&path, b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR").unwrap();
+        let err = load_obj(&path).unwrap_err().to_string();
+        assert!(err.contains("looks like a PNG image"), "{err}");
+        #[cfg(unix)]
+        {
+            let err = load_obj(Path::new("/dev/zero")).unwrap_err().to_string();
+            assert!(err.contains("a device, not a file"), "{err}");
+        }
+    }
+
+    #[test]
+    fn huge_and_tiny_meshes_load() {
+        for scale in ["5e9", "1e-12"] {
+            let text =
+                format!("v 0 0 0\nv {scale} 0 0\nv {scale} {scale} 0\nv 0 {scale} 0\nf 1 2 3 4\n");
+            let (mesh, report) = read_obj(&text, "scaled.obj").unwrap();
+            assert_eq!(mesh.triangle_count(), 2, "scale {scale}");
+            assert_eq!(report.dropped_degenerate, 0, "scale {scale}");
+            for n in &mesh.normals {
+                assert!((*n - Vec3::Z).length() < 1e-5, "scale {scale}: normal {n}");
+            }
+        }
     }
 }

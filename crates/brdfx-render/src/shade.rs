@@ -6,7 +6,7 @@
 
 use crate::bvh::Bvh;
 use crate::camera::Projection;
-use crate::mesh::{Mesh, orthogonal_tangent};
+use crate::mesh::{Mesh, orthogonal_tangent, triangle_normal};
 use crate::output::LitSample;
 use crate::render::RenderOptions;
 use crate::scene::{Light, Scene};
@@ -107,7 +107,7 @@ impl<'a> Shader<'a> {
             .iter()
             .map(|t| {
                 let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-                (b - a).cross(c - a).normalize_or_zero()
+                triangle_normal(a, b, c).unwrap_or(Vec3::ZERO)
             })
             .collect();
         let lights: Vec<PreparedLight> = scene

@@ -376,7 +376,7 @@ fn an_obj_named_by_a_scene_file_renders_relative_to_it() {
     let mut missing = scene.clone();
     missing.set_mesh("does/not/exist.obj");
     let err = render(&missing, &quiet).unwrap_err().to_string();
-    assert!(err.contains("cannot load OBJ"), "{err}");
+    assert!(err.contains("cannot read OBJ"), "{err}");
 }
 
 #[test]
