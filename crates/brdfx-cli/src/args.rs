@@ -38,7 +38,8 @@ pub struct ModelsArgs {
     pub json: bool,
 }
 
-/// A direction given as `THETA,PHI` in degrees.
+/// A direction given as `THETA,PHI` in degrees: `θ` from the normal in `[0, 180]` (beyond 90 is
+/// below the horizon), `φ` from the tangent in `[-360, 360]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Angles {
     pub theta_degrees: f32,
@@ -64,9 +65,20 @@ impl std::str::FromStr for Angles {
                 Err(format!("'{s}' is not a finite angle"))
             }
         };
+        let (theta_degrees, phi_degrees) = (number(theta)?, number(phi)?);
+        if !(0.0..=180.0).contains(&theta_degrees) {
+            return Err(format!(
+                "θ = {theta_degrees}° is outside [0, 180] (degrees from the normal; beyond 90 is below the horizon)"
+            ));
+        }
+        if !(-360.0..=360.0).contains(&phi_degrees) {
+            return Err(format!(
+                "φ = {phi_degrees}° is outside [-360, 360] (degrees from the tangent)"
+            ));
+        }
         Ok(Self {
-            theta_degrees: number(theta)?,
-            phi_degrees: number(phi)?,
+            theta_degrees,
+            phi_degrees,
         })
     }
 }
@@ -186,4 +198,24 @@ pub struct RenderArgs {
     /// Render on the GPU (wgpu) instead of the CPU.
     #[arg(long)]
     pub gpu: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_are_bounded() {
+        let ok: Angles = "30,-180".parse().unwrap();
+        assert_eq!((ok.theta_degrees, ok.phi_degrees), (30.0, -180.0));
+        assert!(
+            "120,0".parse::<Angles>().is_ok(),
+            "below the horizon is defined"
+        );
+        for bad in ["1e9,0", "-1,0", "181,0", "30,1e9", "30,-361", "nan,0", "30"] {
+            assert!(bad.parse::<Angles>().is_err(), "{bad}");
+        }
+        let err = "1e9,0".parse::<Angles>().unwrap_err();
+        assert!(err.contains("outside [0, 180]"), "{err}");
+    }
 }

@@ -4,6 +4,7 @@
 use crate::CliResult;
 use crate::args::RenderArgs;
 use crate::evaluate::{is_brdf_file, load_brdf_file};
+use brdfx_render::output::check_output_path;
 use brdfx_render::{Frame, PreparedScene, RenderOptions, Scene, parse_image_size};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::{Duration, Instant};
@@ -95,6 +96,8 @@ fn render_gpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
 }
 
 pub fn render(args: &RenderArgs) -> CliResult {
+    // The destination is checked before any work: a render is not lost to `-o x.jpg`.
+    check_output_path(&args.output).map_err(|e| e.to_string())?;
     let scene = scene(args)?;
     let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
     if brdf_file && !args.gpu {
@@ -107,6 +110,7 @@ pub fn render(args: &RenderArgs) -> CliResult {
         render_cpu(&scene)?
     };
     let elapsed = start.elapsed();
+    frame.check_finite().map_err(|e| e.to_string())?;
     if let Some(dir) = args.output.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

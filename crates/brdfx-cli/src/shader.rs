@@ -25,8 +25,7 @@ pub fn export_brdf(args: &ExportBrdfArgs) -> CliResult {
     let text = write_brdf(info.id, &values).map_err(|e| e.to_string())?;
     match &args.output {
         Some(path) => {
-            std::fs::write(path, &text)
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            brdfx_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
             say!("wrote {}", path.display());
         }
         None => say!("{}", text.trim_end()),

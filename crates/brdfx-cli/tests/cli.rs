@@ -284,3 +284,131 @@ params = { n = 120.0 }
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A scene file with `body` in a fresh folder, and the folder.
+fn scene_file(name: &str, body: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("brdfx-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.toml"));
+    std::fs::write(&path, body).unwrap();
+    (dir, path)
+}
+
+/// Runs brdfx, expects failure with one line on stderr that contains `expected`.
+fn refused(args: &[&str], expected: &str) {
+    let o = brdfx(args);
+    let err = stderr(&o);
+    assert!(!o.status.success(), "{args:?} succeeded");
+    assert!(err.contains(expected), "{args:?}: {err}");
+    // One line of ours (clap adds its pointer to --help after its own errors).
+    let lines = err
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with("For more information"))
+        .count();
+    assert_eq!(lines, 1, "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+}
+
+#[test]
+fn hostile_scenes_are_refused_in_user_terms() {
+    let cases = [
+        (
+            "power",
+            "[[light]]\nintensity = [3e38, 3e38, 3e38]\n",
+            "light[0].intensity",
+        ),
+        (
+            "fov",
+            "[camera]\nfov_y_degrees = 1e-30\n",
+            "camera.fov_y_degrees",
+        ),
+        ("far", "[camera]\nposition = [1e30, 0.0, 0.0]\n", "beyond"),
+        (
+            "four",
+            "[camera]\nposition = [0.0, 1.0, 5.0, 7.0]\n",
+            "four.toml:2:",
+        ),
+        ("bom", "\u{feff}[camera]\nwidth = 0\n", "at least 1"),
+    ];
+    for (name, body, expected) in cases {
+        let (dir, path) = scene_file(name, body);
+        let out = dir.join("x.png");
+        refused(
+            &[
+                "render",
+                path.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+            ],
+            expected,
+        );
+        assert!(!out.exists(), "{name}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+    refused(&["render", "/dev/zero"], "a device, not a file");
+    refused(&["eval", "blinn", "--light", "1e9,0"], "outside [0, 180]");
+    refused(
+        &["eval", "ggx", "--set", "diffuse=2"],
+        "grey value 2 is outside",
+    );
+}
+
+#[test]
+fn outputs_are_checked_before_rendering_and_never_truncated() {
+    let (dir, _) = scene_file("output", "");
+    let missing = dir.join("not-yet");
+    let jpg = missing.join("x.jpg");
+    refused(&["render", "-o", jpg.to_str().unwrap()], ".png");
+    assert!(
+        !missing.exists(),
+        "no folder is created for a refused output"
+    );
+    // An existing image survives a render that fails before writing.
+    let png = dir.join("keep.png");
+    std::fs::write(&png, b"old").unwrap();
+    refused(
+        &["render", "--spp", "0", "-o", png.to_str().unwrap()],
+        "samples_per_pixel",
+    );
+    assert_eq!(std::fs::read(&png).unwrap(), b"old");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn meshes_of_any_scale_and_shape_render() {
+    let (dir, _) = scene_file("meshes", "");
+    let image = dir.join("picture.obj");
+    std::fs::write(&image, b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR").unwrap();
+    refused(
+        &["render", "--mesh", image.to_str().unwrap()],
+        "looks like a PNG image",
+    );
+    for (name, scale) in [("huge", "5e9"), ("tiny", "1e-12")] {
+        let obj = dir.join(format!("{name}.obj"));
+        std::fs::write(
+            &obj,
+            format!(
+                "v 0 0 0\nv {scale} 0 0\nv {scale} {scale} 0\nv 0 {scale} 0\nf 1 2 3 4\nf 1 2\n"
+            ),
+        )
+        .unwrap();
+        let out = dir.join(format!("{name}.pfm"));
+        let o = brdfx(&[
+            "render",
+            "--mesh",
+            obj.to_str().unwrap(),
+            "--size",
+            "16x16",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        let err = stderr(&o);
+        assert!(o.status.success(), "{name}: {err}");
+        assert!(
+            err.contains("skipped 1 point(s), line(s) or face(s)"),
+            "{name}: {err}"
+        );
+        assert!(out.exists(), "{name}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

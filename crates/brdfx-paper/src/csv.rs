@@ -27,7 +27,7 @@ pub fn write_csv<R: AsRef<[Cell]>>(
         }
         out.push('\n');
     }
-    std::fs::write(path, out).map_err(|e| PaperError::io(path, e))?;
+    crate::error::write_file(path, out.as_bytes())?;
     Ok(path.to_path_buf())
 }
 

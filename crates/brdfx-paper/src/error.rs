@@ -38,6 +38,12 @@ impl PaperError {
     }
 }
 
+/// Writes `bytes` to `path` atomically ([`brdfx_io::write_atomic`]): a failed write leaves an
+/// existing file as it was.
+pub fn write_file(path: &std::path::Path, bytes: &[u8]) -> Result<(), PaperError> {
+    brdfx_io::write_atomic(path, bytes).map_err(|e| PaperError::io(path, e.source))
+}
+
 impl fmt::Display for PaperError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -69,7 +69,7 @@ pub fn reproduce(opts: &PaperOptions) -> Result<PaperOutput, PaperError> {
         path: json_path.clone(),
         source,
     })?;
-    std::fs::write(&json_path, json + "\n").map_err(|e| PaperError::io(&json_path, e))?;
+    error::write_file(&json_path, (json + "\n").as_bytes())?;
     files.push(json_path);
     let report_path = dir.join("report.md");
     let report = format!(
@@ -77,7 +77,7 @@ pub fn reproduce(opts: &PaperOptions) -> Result<PaperOutput, PaperError> {
         report::report(&study),
         fig9.markdown()
     );
-    std::fs::write(&report_path, report).map_err(|e| PaperError::io(&report_path, e))?;
+    error::write_file(&report_path, report.as_bytes())?;
     files.push(report_path);
     Ok(PaperOutput { files, summary })
 }

@@ -2,7 +2,7 @@
 //! PNG, from one description. Text uses the system's `sans-serif` font through plotters' `ttf`
 //! feature (fontconfig; on Debian the package `fonts-dejavu-core` provides one).
 
-use crate::error::PaperError;
+use crate::error::{PaperError, write_file};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
@@ -67,17 +67,24 @@ pub trait Figure {
     /// Writes the figure as `<stem>.svg` and `<stem>.png` and returns both paths.
     fn render(&self, stem: &Path) -> Result<Vec<PathBuf>, PaperError> {
         let svg = stem.with_extension("svg");
+        let mut svg_text = String::new();
         {
-            let root = SVGBackend::new(&svg, FIGURE_SIZE).into_drawing_area();
+            let root = SVGBackend::with_string(&mut svg_text, FIGURE_SIZE).into_drawing_area();
             self.draw(&root).map_err(|e| PaperError::plot(&svg, e))?;
             root.present().map_err(|e| PaperError::plot(&svg, e))?;
         }
+        write_file(&svg, svg_text.as_bytes())?;
         let png = stem.with_extension("png");
+        let (width, height) = FIGURE_SIZE;
+        let mut pixels = vec![0u8; 3 * width as usize * height as usize];
         {
-            let root = BitMapBackend::new(&png, FIGURE_SIZE).into_drawing_area();
+            let root = BitMapBackend::with_buffer(&mut pixels, FIGURE_SIZE).into_drawing_area();
             self.draw(&root).map_err(|e| PaperError::plot(&png, e))?;
             root.present().map_err(|e| PaperError::plot(&png, e))?;
         }
+        let image = image::RgbImage::from_raw(width, height, pixels)
+            .expect("the buffer holds width × height RGB pixels");
+        brdfx_render::output::save_png(&image, &png).map_err(|e| PaperError::plot(&png, e))?;
         Ok(vec![svg, png])
     }
 }

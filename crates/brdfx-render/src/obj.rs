@@ -187,6 +187,57 @@ fn first_failing_line(text: &str, fails: impl Fn(&str) -> bool) -> Option<ObjLin
     })
 }
 
+/// Checks every index of every face (`f`) and line (`l`) against the elements it refers to
+/// (`v`, `vt`, `vn`): a positive index at most their number in the file, a negative
+/// (relative) one at most their number so far. `tobj` would overflow on an index near the
+/// range of `usize` (a panic, or in a release build a wrapped, wrong index).
+fn check_face_indices(text: &str, name: &str) -> Result<(), ObjError> {
+    let kinds = ["v", "vt", "vn"];
+    let mut total = [0i64; 3];
+    for line in text.lines() {
+        if let Some(k) = kinds
+            .iter()
+            .position(|&k| line.split_whitespace().next() == Some(k))
+        {
+            total[k] += 1;
+        }
+    }
+    let mut so_far = [0i64; 3];
+    for (number, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        let keyword = words.next();
+        if let Some(k) = kinds.iter().position(|&k| keyword == Some(k)) {
+            so_far[k] += 1;
+            continue;
+        }
+        if !matches!(keyword, Some("f" | "l")) {
+            continue;
+        }
+        for word in words {
+            for (k, part) in word.split('/').enumerate().take(3) {
+                let Ok(index) = part.parse::<i64>() else {
+                    continue;
+                };
+                if index > total[k] || index < -so_far[k] {
+                    let text: String = line.trim().chars().take(QUOTED_CHARS).collect();
+                    return Err(ObjError::Parse {
+                        path: name.to_string(),
+                        line: Some(ObjLine {
+                            number: number + 1,
+                            text,
+                        }),
+                        reason: format!(
+                            "index {index} refers to a `{}` that does not exist",
+                            kinds[k]
+                        ),
+                    });
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Loads and repairs an OBJ file (see the module documentation).
 pub fn load_obj(path: &Path) -> Result<(Mesh, ObjReport), ObjError> {
     let text = brdfx_io::read_text_capped(path, MAX_OBJ_BYTES, "OBJ").map_err(ObjError::Read)?;
@@ -195,6 +246,7 @@ pub fn load_obj(path: &Path) -> Result<(Mesh, ObjReport), ObjError> {
 
 /// Parses and repairs OBJ `text`; `name` labels the errors.
 pub fn read_obj(text: &str, name: &str) -> Result<(Mesh, ObjReport), ObjError> {
+    check_face_indices(text, name)?;
     let models = parse(text).map_err(|e| ObjError::Parse {
         path: name.to_string(),
         line: first_failing_line(text, |prefix| parse(prefix).is_err()),
@@ -468,6 +520,22 @@ mod tests {
             for n in &mesh.normals {
                 assert!((*n - Vec3::Z).length() < 1e-5, "scale {scale}: normal {n}");
             }
+        }
+    }
+
+    /// Found by the fuzz harness: tobj multiplied a huge normal or texture index and
+    /// overflowed (a panic in a debug build).
+    #[test]
+    fn huge_and_relative_indices_are_errors_not_overflows() {
+        for face in [
+            "f 1//-9 2//1 3//1",
+            "f 1/18446744073709551 2 3",
+            "f -5 -1 -2",
+            "l 1 -9",
+        ] {
+            let text = format!("{QUAD}vn 0 0 1\n{face}\n");
+            let err = read_obj(&text, "i.obj").unwrap_err().to_string();
+            assert!(err.starts_with("OBJ i.obj:6: index "), "{face}: {err}");
         }
     }
 }

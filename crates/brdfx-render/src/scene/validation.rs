@@ -82,10 +82,14 @@ fn check_light(index: usize, light: &Light) -> Result<(), SceneError> {
             irradiance,
             ..
         } => {
-            if !(direction.is_finite() && (direction.length() - 1.0).abs() < 1e-3) {
+            check_coordinates(&field("direction"), direction)?;
+            if direction.try_normalize().is_none() {
                 return Err(invalid(
                     &field("direction"),
-                    format!("{} is not a unit vector", show(direction)),
+                    format!(
+                        "{} is zero or too short to give a direction",
+                        show(direction)
+                    ),
                 ));
             }
             check_power(&field("irradiance"), irradiance, "W/m²")
