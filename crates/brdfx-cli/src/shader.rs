@@ -41,8 +41,7 @@ fn export_options(args: &ShaderArgs) -> ExportOptions {
 fn emit(text: &str, output: Option<&std::path::Path>) -> CliResult {
     match output {
         Some(path) => {
-            std::fs::write(path, text)
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            brdfx_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
             say!("wrote {}", path.display());
         }
         None => say!("{}", text.trim_end()),

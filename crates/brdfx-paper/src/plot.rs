@@ -2,7 +2,7 @@
 //! rendered twice, to SVG and to PNG, from one description. Text uses the embedded DejaVu Sans
 //! ([`crate::font`]).
 
-use crate::error::PaperError;
+use crate::error::{PaperError, write_file};
 use crate::font;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -94,19 +94,36 @@ pub trait Figure {
         let svg = stem.with_extension("svg");
         font::ensure_registered().map_err(|e| PaperError::plot(&svg, e))?;
         let size = self.size();
+        let mut svg_text = String::new();
         {
-            let root = SVGBackend::new(&svg, size).into_drawing_area();
+            let root = SVGBackend::with_string(&mut svg_text, size).into_drawing_area();
             self.draw(&root).map_err(|e| PaperError::plot(&svg, e))?;
             root.present().map_err(|e| PaperError::plot(&svg, e))?;
         }
+        write_file(&svg, svg_text.as_bytes())?;
         let png = stem.with_extension("png");
-        {
-            let root = BitMapBackend::new(&png, size).into_drawing_area();
-            self.draw(&root).map_err(|e| PaperError::plot(&png, e))?;
-            root.present().map_err(|e| PaperError::plot(&png, e))?;
-        }
+        write_png(&png, size, |root| self.draw(root))?;
         Ok(vec![svg, png])
     }
+}
+
+/// Draws a `size` picture in memory with `draw` and writes it to `png` atomically.
+pub fn write_png(
+    png: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+) -> Result<(), PaperError> {
+    font::ensure_registered().map_err(|e| PaperError::plot(png, e))?;
+    let (width, height) = size;
+    let mut pixels = vec![0u8; 3 * width as usize * height as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
+        draw(&root).map_err(|e| PaperError::plot(png, e))?;
+        root.present().map_err(|e| PaperError::plot(png, e))?;
+    }
+    let image = image::RgbImage::from_raw(width, height, pixels)
+        .expect("the buffer holds width × height RGB pixels");
+    brdfx_render::output::save_png(&image, png).map_err(|e| PaperError::plot(png, e))
 }
 
 /// Plotters' errors as text (their types differ per backend).

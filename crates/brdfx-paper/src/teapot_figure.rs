@@ -4,7 +4,7 @@
 
 use crate::error::PaperError;
 use crate::font;
-use crate::plot::colour_map;
+use crate::plot::{colour_map, write_png};
 use brdfx_core::lobe::LobeZone;
 use brdfx_render::fig9::PANEL;
 use brdfx_render::{Fig9Panels, Fig9Report, PixelZone};
@@ -35,12 +35,9 @@ pub const SIZE: (u32, u32) = (
     (3 * PAD + 2 * (TITLE + PANEL_PX) + PAD + 4 * LEGEND_ROW) as u32,
 );
 
-/// Writes Fig. 9 as a PNG.
+/// Writes Fig. 9 as a PNG (atomically).
 pub fn write(path: &Path, panels: &Fig9Panels, report: &Fig9Report) -> Result<(), PaperError> {
-    font::ensure_registered().map_err(|e| PaperError::plot(path, e))?;
-    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
-    draw(&root, panels, report).map_err(|e| PaperError::plot(path, e))?;
-    root.present().map_err(|e| PaperError::plot(path, e))
+    write_png(path, SIZE, |root| draw(root, panels, report))
 }
 
 fn zone_colour(zone: PixelZone) -> RGBColor {
