@@ -200,10 +200,7 @@ fn shader_prints_code_in_each_language() {
 
 /// Whether GPU commands can run here; panics where CI demands a GPU and none exists.
 fn gpu_available() -> bool {
-    let available = matches!(brdfx_gpu::GpuContext::new(), Ok(Some(_)));
-    if !available && std::env::var_os("BRDFX_REQUIRE_GPU").is_some() {
-        panic!("BRDFX_REQUIRE_GPU is set but no GPU adapter was found");
-    }
+    let available = brdfx_gpu::skips::adapter_available();
     if !available {
         brdfx_gpu::skips::record_skipped_gpu_test();
     }

@@ -55,22 +55,13 @@ fn needs_gpu(args: &[&str]) -> bool {
     args.contains(&"--gpu") || (runs_models && args.iter().any(|a| a.ends_with(".brdf")))
 }
 
-fn gpu_available() -> bool {
-    let available = matches!(brdfx_gpu::GpuContext::new(), Ok(Some(_)));
-    assert!(
-        available || !brdfx_gpu::context::gpu_required(),
-        "BRDFX_REQUIRE_GPU is set but no GPU adapter was found"
-    );
-    available
-}
-
 #[test]
 fn every_readme_command_runs_as_written() {
     let readme = std::fs::read_to_string(Path::new(REPO).join("README.md")).unwrap();
     let commands = readme_commands(&readme);
     assert!(commands.len() >= 10, "too few commands found: {commands:?}");
     let dir = scratch_dir();
-    let gpu = gpu_available();
+    let gpu = brdfx_gpu::skips::adapter_available();
     for (line, command) in &commands {
         let args: Vec<&str> = command.split_whitespace().collect();
         if needs_gpu(&args) && !gpu {

@@ -37,3 +37,16 @@ pub fn record_skipped_gpu_test() {
     });
     SKIPPED.fetch_add(1, Ordering::SeqCst);
 }
+
+/// Whether a GPU adapter exists, for a test outside this crate that needs one; a missing
+/// adapter panics where [`crate::context::REQUIRE_GPU_ENV`] demands one (as
+/// [`crate::context::gpu_required`] reads it). The caller records its skips.
+pub fn adapter_available() -> bool {
+    let available = matches!(crate::GpuContext::new(), Ok(Some(_)));
+    assert!(
+        available || !crate::context::gpu_required(),
+        "{} is set but no GPU adapter was found",
+        crate::context::REQUIRE_GPU_ENV
+    );
+    available
+}
