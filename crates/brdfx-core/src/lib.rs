@@ -10,6 +10,8 @@
 //! * [`chebyshev`]: Chebyshev fitting and conversion to ordinary polynomials;
 //! * [`model`], [`models`]: the [`Brdf`] trait, model metadata and every built-in model;
 //! * [`batch`]: lobes over slices, written to vectorise;
+//! * [`sampling`]: importance sampling (the [`Sample`] a model's sampler returns, hemisphere
+//!   warps, MIS heuristics, piecewise-constant distributions, counter-based random numbers);
 //! * [`albedo`]: directional albedo by quasi-Monte Carlo;
 //! * [`timing`]: a small harness for medians of repeated timings.
 //!
@@ -27,8 +29,10 @@ pub mod model;
 pub mod models;
 pub mod params;
 pub mod real;
+pub mod sampling;
 pub mod timing;
 
 pub use glam;
 pub use model::{Brdf, ModelInfo};
 pub use params::{ParamError, ParamKind, ParamSpec, ParamValue, ParamValues};
+pub use sampling::Sample;

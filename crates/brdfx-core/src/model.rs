@@ -6,6 +6,7 @@
 //! cosine factor `N·L`.
 
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::{self, Sample};
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
 
@@ -47,6 +48,48 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         }
     }
 
+    /// Draws a direction `L` for `V` from this model's sampling distribution, for unit `v`
+    /// strictly above the horizon and `u ∈ [0, 1]²`; `None` when the draw falls below the horizon
+    /// or carries no weight. Implementations may rely on the preconditions; callers should use
+    /// [`Brdf::sample`]. The default is cosine-weighted hemisphere sampling; each model
+    /// overrides it with its best known strategy and names the source in its doc comment.
+    /// The returned pdf must equal [`Brdf::pdf_local`] at the returned `L`.
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        let l = sampling::cosine_hemisphere(u);
+        Sample::new(l, sampling::cosine_hemisphere_pdf(l.z), self.f(l, v))
+    }
+
+    /// The density per unit solid angle (sr⁻¹) with which [`Brdf::sample_local`] draws `l` for
+    /// `v`, both unit and above the horizon. Must integrate over the hemisphere to the
+    /// probability that `sample_local` returns `Some` (1 unless a model documents otherwise).
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        let _ = v;
+        sampling::cosine_hemisphere_pdf(l.z)
+    }
+
+    /// A sample of `L` for any `v` and `u`: `v` is normalised, `u` clamped to `[0, 1]`; a zero,
+    /// non-finite or below-horizon `v` gives `None`, as does a draw that carries no weight.
+    /// Never returns a NaN pdf or weight.
+    fn sample(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        let v = v.try_normalize().filter(|v| v.z > 0.0)?;
+        let u = [clamp_unit(u[0]), clamp_unit(u[1])];
+        self.sample_local(v, u)
+            .filter(|s| s.l.is_finite() && s.pdf.is_finite() && s.weight.is_finite())
+    }
+
+    /// The density (sr⁻¹) with which [`Brdf::sample`] draws `l` for `v`; zero for a zero,
+    /// non-finite or below-horizon vector. Never NaN or negative.
+    fn pdf(&self, v: Vec3, l: Vec3) -> f32 {
+        let (Some(l), Some(v)) = (l.try_normalize(), v.try_normalize()) else {
+            return 0.0;
+        };
+        if l.z <= 0.0 || v.z <= 0.0 {
+            return 0.0;
+        }
+        let p = self.pdf_local(v, l);
+        if p.is_finite() && p > 0.0 { p } else { 0.0 }
+    }
+
     /// Values derived from the parameters once per material that a shader would otherwise
     /// recompute per evaluation (e.g. the join `x_merge` of a two-piece lobe). A GPU parameter
     /// block holds them after the parameter slots of [`ParamValues::to_floats`], in this order;
@@ -55,6 +98,11 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     fn shader_constants(&self) -> Vec<f32> {
         Vec::new()
     }
+}
+
+/// `x` in `[0, 1]`, with NaN read as 0.
+fn clamp_unit(x: f32) -> f32 {
+    if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) }
 }
 
 /// What a model is, for listings, UIs and tests.

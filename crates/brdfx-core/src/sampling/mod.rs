@@ -1,0 +1,162 @@
+//! Importance sampling: what a model's sampler returns ([`Sample`]), the standard warps from
+//! `[0, 1)²` to the hemisphere, the multiple-importance-sampling heuristics, piecewise-constant
+//! distributions ([`distribution`]) and the counter-based random numbers that make every
+//! renderer deterministic for a seed whatever the thread count ([`random`]).
+//!
+//! Conventions: directions are in the local frame (normal `+Z`); a pdf is a density **per unit
+//! solid angle** (sr⁻¹); a sample's `weight` is `f(L, V) · cos θ_L / pdf`, so an estimator of
+//! `∫ f cos θ_L g dω_L` is the mean of `weight · g(L)`.
+
+pub mod distribution;
+pub mod random;
+
+use glam::{Vec2, Vec3};
+use std::f32::consts::{FRAC_1_PI, PI};
+
+pub use distribution::{Distribution1D, Distribution2D};
+
+/// A direction `L` drawn for a given `V`, with its density and estimator weight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// The sampled direction, unit length, above the horizon (`z > 0`).
+    pub l: Vec3,
+    /// Its density per unit solid angle (sr⁻¹), `> 0`, equal to `Brdf::pdf(V, L)`.
+    pub pdf: f32,
+    /// `f(L, V) · cos θ_L / pdf`, finite and non-negative.
+    pub weight: Vec3,
+}
+
+impl Sample {
+    /// The sample for direction `l` with density `pdf` and BRDF value `f` (no cosine), or `None`
+    /// when `l` is at or below the horizon, the density is not positive or the weight would not
+    /// be finite.
+    pub fn new(l: Vec3, pdf: f32, f: Vec3) -> Option<Self> {
+        if l.z.is_nan() || l.z <= 0.0 || pdf.is_nan() || pdf <= 0.0 || !pdf.is_finite() {
+            return None;
+        }
+        let weight = f * (l.z / pdf);
+        (weight.is_finite() && weight.min_element() >= 0.0).then_some(Self { l, pdf, weight })
+    }
+}
+
+/// Cosine-weighted direction on the upper hemisphere (Malley's method: a uniform point on the
+/// unit disc, concentric mapping of Shirley & Chiu 1997, lifted to the hemisphere). Density
+/// `cos θ / π` ([`cosine_hemisphere_pdf`]).
+pub fn cosine_hemisphere(u: [f32; 2]) -> Vec3 {
+    let d = concentric_disc(u);
+    Vec3::new(d.x, d.y, (1.0 - d.length_squared()).max(0.0).sqrt())
+}
+
+/// The density of [`cosine_hemisphere`] at a direction with `cos θ = z` (sr⁻¹); zero below the
+/// horizon.
+pub fn cosine_hemisphere_pdf(z: f32) -> f32 {
+    z.max(0.0) * FRAC_1_PI
+}
+
+/// Uniform direction on the upper hemisphere; density `1/(2π)`.
+pub fn uniform_hemisphere(u: [f32; 2]) -> Vec3 {
+    let z = 1.0 - u[0].clamp(0.0, 1.0);
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    let phi = 2.0 * PI * u[1];
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+/// The density of [`uniform_hemisphere`] (sr⁻¹) for a direction with `cos θ = z`.
+pub fn uniform_hemisphere_pdf(z: f32) -> f32 {
+    if z > 0.0 { 0.5 * FRAC_1_PI } else { 0.0 }
+}
+
+/// Uniform direction on the whole sphere; density `1/(4π)`.
+pub fn uniform_sphere(u: [f32; 2]) -> Vec3 {
+    let z = 1.0 - 2.0 * u[0].clamp(0.0, 1.0);
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    let phi = 2.0 * PI * u[1];
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+/// A uniform point on the unit disc by Shirley & Chiu's concentric mapping (1997), which keeps
+/// strata compact.
+pub fn concentric_disc(u: [f32; 2]) -> Vec2 {
+    let p = Vec2::new(2.0 * u[0] - 1.0, 2.0 * u[1] - 1.0);
+    if p == Vec2::ZERO {
+        return Vec2::ZERO;
+    }
+    let (r, theta) = if p.x.abs() > p.y.abs() {
+        (p.x, std::f32::consts::FRAC_PI_4 * (p.y / p.x))
+    } else {
+        (
+            p.y,
+            std::f32::consts::FRAC_PI_2 - std::f32::consts::FRAC_PI_4 * (p.x / p.y),
+        )
+    };
+    r * Vec2::new(theta.cos(), theta.sin())
+}
+
+/// Veach's power heuristic (β = 2) for one sample of strategy `f` against one of `g`
+/// (Veach 1997, §9.2.4): `pf² / (pf² + pg²)`, with 0 when both densities are zero.
+pub fn power_heuristic(pdf_f: f32, pdf_g: f32) -> f32 {
+    let (a, b) = (pdf_f * pdf_f, pdf_g * pdf_g);
+    if a.is_infinite() {
+        return 1.0;
+    }
+    if a + b > 0.0 { a / (a + b) } else { 0.0 }
+}
+
+/// Veach's balance heuristic for one sample of each strategy: `pf / (pf + pg)`.
+pub fn balance_heuristic(pdf_f: f32, pdf_g: f32) -> f32 {
+    if pdf_f + pdf_g > 0.0 {
+        pdf_f / (pdf_f + pdf_g)
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn warps_stay_on_the_hemisphere_at_the_corners_of_the_square() {
+        for u in [[0.0, 0.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.5, 0.5]] {
+            for d in [cosine_hemisphere(u), uniform_hemisphere(u)] {
+                assert!(d.is_finite() && d.z >= 0.0, "{u:?} -> {d}");
+                assert!((d.length() - 1.0).abs() < 1e-5, "{u:?} -> {d}");
+            }
+            let s = uniform_sphere(u);
+            assert!((s.length() - 1.0).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn cosine_warp_has_the_mean_cosine_of_its_density() {
+        // E[cos θ] under cos θ/π is ∫cos²θ/π dω = 2/3.
+        let n = 256;
+        let mut sum = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                let u = [(i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32];
+                sum += cosine_hemisphere(u).z as f64;
+            }
+        }
+        let mean = sum / (n * n) as f64;
+        assert!((mean - 2.0 / 3.0).abs() < 1e-3, "{mean}");
+    }
+
+    #[test]
+    fn heuristics_sum_to_one_and_handle_zero_densities() {
+        assert!((power_heuristic(1.0, 3.0) + power_heuristic(3.0, 1.0) - 1.0).abs() < 1e-6);
+        assert!((balance_heuristic(2.0, 5.0) + balance_heuristic(5.0, 2.0) - 1.0).abs() < 1e-6);
+        assert_eq!(power_heuristic(0.0, 0.0), 0.0);
+        assert_eq!(power_heuristic(f32::INFINITY, 1.0), 1.0);
+    }
+
+    #[test]
+    fn a_sample_refuses_what_an_estimator_cannot_use() {
+        let up = Vec3::Z;
+        assert!(Sample::new(up, 1.0, Vec3::ONE).is_some());
+        assert!(Sample::new(-up, 1.0, Vec3::ONE).is_none());
+        assert!(Sample::new(up, 0.0, Vec3::ONE).is_none());
+        assert!(Sample::new(up, f32::NAN, Vec3::ONE).is_none());
+        assert!(Sample::new(up, 1e-40, Vec3::splat(1e30)).is_none());
+    }
+}
