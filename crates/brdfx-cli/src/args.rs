@@ -29,6 +29,8 @@ pub enum Command {
     Shader(ShaderArgs),
     /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
     ExportBrdf(ExportBrdfArgs),
+    /// Directional albedo ∫ f cos θ_L dω_L over incident angles, by Monte Carlo (CSV with errors).
+    Albedo(AlbedoArgs),
 }
 
 #[derive(Args, Debug)]
@@ -253,6 +255,82 @@ pub struct RenderArgs {
     pub gpu: bool,
 }
 
+/// Polar angles `START:END:STEP` in degrees, within `[0, 90]`, e.g. `0:90:5` (both ends
+/// included when the step reaches them); a single number is one angle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DegreeRange(pub Vec<f32>);
+
+impl std::str::FromStr for DegreeRange {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let number = |s: &str| -> Result<f32, String> {
+            s.trim()
+                .parse::<f32>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("'{s}' is not a finite number of degrees"))
+        };
+        let parts: Vec<&str> = text.split(':').collect();
+        let (start, end, step) = match parts.as_slice() {
+            [one] => (number(one)?, number(one)?, 1.0),
+            [start, end, step] => (number(start)?, number(end)?, number(step)?),
+            _ => return Err(format!("expected START:END:STEP in degrees, got '{text}'")),
+        };
+        for angle in [start, end] {
+            if !(0.0..=90.0).contains(&angle) {
+                return Err(format!("θ = {angle}° is outside [0, 90]"));
+            }
+        }
+        if end < start {
+            return Err(format!("the range {text} ends before it starts"));
+        }
+        if step <= 0.0 || (end - start) / step > 100_000.0 {
+            return Err(format!(
+                "the step {step}° must be positive and give at most 100000 angles"
+            ));
+        }
+        let count = ((end - start) / step + 1e-4).floor() as usize + 1;
+        Ok(Self((0..count).map(|k| start + k as f32 * step).collect()))
+    }
+}
+
+/// `brdfx albedo --strategy`: how directions are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum AlbedoStrategyArg {
+    Uniform,
+    Cosine,
+    Brdf,
+    Mis,
+}
+
+#[derive(Args, Debug)]
+pub struct AlbedoArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Set a parameter: NAME=VALUE (colours as R,G,B). Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Incident polar angles θ_V in degrees, START:END:STEP (90 is the horizon: 0 by convention).
+    #[arg(long, default_value = "0:90:5")]
+    pub theta: DegreeRange,
+    /// Incident azimuth φ_V in degrees (matters for anisotropic models).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub phi: f32,
+    /// Directions drawn per angle (MIS: half from each strategy).
+    #[arg(long, default_value_t = 65_536, value_parser = clap::value_parser!(u32).range(2..=100_000_000))]
+    pub samples: u32,
+    /// uniform, cosine, brdf (the model's sampler) or mis (cosine + brdf, power heuristic).
+    #[arg(long, value_enum, default_value = "mis")]
+    pub strategy: AlbedoStrategyArg,
+    /// Seed of the random numbers (the output is a function of the arguments).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u32,
+    /// Write the CSV here instead of standard output.
+    #[arg(short, long)]
+    pub output: Option<std::path::PathBuf>,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -270,5 +348,29 @@ mod tests {
         }
         let err = "1e9,0".parse::<Angles>().unwrap_err();
         assert!(err.contains("outside [0, 180]"), "{err}");
+    }
+
+    #[test]
+    fn degree_ranges_include_both_ends_and_refuse_nonsense() {
+        let r: DegreeRange = "0:90:5".parse().unwrap();
+        assert_eq!(r.0.len(), 19);
+        assert_eq!((r.0[0], r.0[18]), (0.0, 90.0));
+        assert_eq!("30".parse::<DegreeRange>().unwrap().0, vec![30.0]);
+        assert_eq!(
+            "0:10:4".parse::<DegreeRange>().unwrap().0,
+            vec![0.0, 4.0, 8.0]
+        );
+        for bad in [
+            "0:90:0",
+            "0:90:-5",
+            "0:91:5",
+            "50:10:5",
+            "0:90",
+            "a:b:c",
+            "nan",
+            "0:90:1e-9",
+        ] {
+            assert!(bad.parse::<DegreeRange>().is_err(), "{bad}");
+        }
     }
 }

@@ -7,6 +7,7 @@ macro_rules! say {
     ($($arg:tt)*) => { $crate::output::line(format_args!($($arg)*)) };
 }
 
+mod albedo;
 mod args;
 mod bench;
 mod catalogue;
@@ -51,6 +52,7 @@ fn main() -> ExitCode {
         Command::Render(a) => render::render(&a),
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
+        Command::Albedo(a) => albedo::albedo(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

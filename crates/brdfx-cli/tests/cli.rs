@@ -30,6 +30,39 @@ fn eval_prints_the_lobe_value() {
 }
 
 #[test]
+fn albedo_prints_csv_whose_lambert_values_match_the_reflectance() {
+    let o = brdfx(&[
+        "albedo",
+        "lambert",
+        "--set",
+        "diffuse=0.2,0.4,0.8",
+        "--theta",
+        "0:80:40",
+        "--strategy",
+        "uniform",
+        "--samples",
+        "40000",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("theta_deg,albedo_r,albedo_g,albedo_b,stderr_r,stderr_g,stderr_b")
+    );
+    let rows: Vec<Vec<f32>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    for row in rows {
+        for (channel, rho) in [0.2f32, 0.4, 0.8].into_iter().enumerate() {
+            let (mean, error) = (row[1 + channel], row[4 + channel]);
+            assert!(error > 0.0 && (mean - rho).abs() < 4.0 * error, "{row:?}");
+        }
+    }
+}
+
+#[test]
 fn bad_input_gets_a_one_line_error() {
     let cases: &[(&[&str], &str)] = &[
         (&["eval", "nope"], "unknown model 'nope'"),
@@ -46,6 +79,10 @@ fn bad_input_gets_a_one_line_error() {
             "must exceed",
         ),
         (&["bench", "--n", "0"], "--n"),
+        (&["albedo", "ggx", "--theta", "0:95:5"], "outside [0, 90]"),
+        (&["albedo", "ggx", "--theta", "0:90:0"], "must be positive"),
+        (&["albedo", "ggx", "--samples", "1"], "--samples"),
+        (&["albedo", "ggx", "--phi", "1e9"], "outside [-360, 360]"),
         // Malformed command lines (clap's errors) exit with the same status as bad values.
         (&["eval", "blinn", "--no-such-flag"], "unexpected argument"),
         (&["no-such-command"], "unrecognized subcommand"),

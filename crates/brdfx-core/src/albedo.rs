@@ -1,9 +1,21 @@
-//! Directional albedo `ρ(V) = ∫ f(L, V) cos θ_L dω_L` by quasi-Monte Carlo, for energy checks
-//! and plots. Samples are cosine-weighted (Malley's method) over a rank-1 (Fibonacci) lattice,
-//! so the estimate is `π/N Σ f(L_k, V)` and needs no random-number generator.
+//! Directional albedo `ρ(V) = ∫ f(L, V) cos θ_L dω_L`: the share of light arriving from `V`
+//! that the surface reflects (≤ 1 for an energy-conserving model; by reciprocity also the
+//! share reflected towards `V` under uniform white light, the "white furnace").
+//!
+//! Two estimators:
+//! * [`estimate_albedo`]: Monte Carlo with a chosen [`AlbedoStrategy`] (uniform, cosine, the
+//!   model's own sampler, or multiple importance sampling of cosine and model sampling with
+//!   Veach's power heuristic), with the standard error of the mean per channel. Random numbers
+//!   come from [`crate::sampling::random::uniform_pair`], so a seed fixes the result.
+//! * [`directional_albedo`]: deterministic quasi-Monte Carlo, cosine-weighted (Malley's method)
+//!   over a rank-1 (Fibonacci) lattice, for invariant tests and plots.
 
 use crate::model::Brdf;
-use glam::{Vec2, Vec3};
+use crate::sampling::{
+    cosine_hemisphere_pdf, power_heuristic, random::uniform_pair, uniform_hemisphere,
+    uniform_hemisphere_pdf,
+};
+use glam::{DVec3, Vec2, Vec3};
 use std::f32::consts::PI;
 
 /// The k-th of `count` points of a Fibonacci lattice in `[0, 1)²`.
@@ -21,7 +33,7 @@ pub fn cosine_sample(p: Vec2) -> Vec3 {
     Vec3::new(r * phi.cos(), r * phi.sin(), (1.0 - p.x).max(0.0).sqrt())
 }
 
-/// `∫ f(L, V) cos θ_L dω_L` with `samples` cosine-weighted directions `L`.
+/// `∫ f(L, V) cos θ_L dω_L` with `samples` cosine-weighted lattice directions `L`.
 pub fn directional_albedo(model: &dyn Brdf, v: Vec3, samples: usize) -> Vec3 {
     let sum: Vec3 = (0..samples)
         .map(|k| model.f(cosine_sample(fibonacci_point(k, samples)), v))
@@ -29,9 +41,121 @@ pub fn directional_albedo(model: &dyn Brdf, v: Vec3, samples: usize) -> Vec3 {
     sum * (PI / samples as f32)
 }
 
+/// How [`estimate_albedo`] draws its directions `L`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AlbedoStrategy {
+    /// Uniform over the hemisphere (density `1/2π`).
+    Uniform,
+    /// Cosine-weighted (density `cos θ/π`).
+    Cosine,
+    /// The model's own sampler, [`Brdf::sample`].
+    Brdf,
+    /// Half the samples cosine-weighted and half from [`Brdf::sample`], each weighted by Veach's
+    /// power heuristic against the other's density (Veach 1997, §9.2): robust where one of the
+    /// two is poor (a diffuse base under a sharp lobe, or a sampler that misses grazing light).
+    Mis,
+}
+
+impl AlbedoStrategy {
+    /// Every strategy, in the order of the command line's list.
+    pub const ALL: [AlbedoStrategy; 4] = [Self::Uniform, Self::Cosine, Self::Brdf, Self::Mis];
+
+    /// The name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Uniform => "uniform",
+            Self::Cosine => "cosine",
+            Self::Brdf => "brdf",
+            Self::Mis => "mis",
+        }
+    }
+}
+
+/// A Monte Carlo estimate of the directional albedo, per RGB channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlbedoEstimate {
+    /// The estimate of `∫ f cos θ_L dω_L` (dimensionless).
+    pub mean: Vec3,
+    /// The standard error of `mean` (sample standard deviation / √N), from the same samples.
+    pub standard_error: Vec3,
+    /// The number of independent estimates averaged (for `Mis`, pairs of one sample of each
+    /// strategy).
+    pub count: usize,
+}
+
+/// Estimates `ρ(V)` with `samples` directions drawn by `strategy` (at least 2 are used; for
+/// [`AlbedoStrategy::Mis`] `samples/2` of each kind). `v` below the horizon or zero gives 0.
+/// The result is a function of `(model, v, samples, strategy, seed)` only.
+pub fn estimate_albedo(
+    model: &dyn Brdf,
+    v: Vec3,
+    samples: usize,
+    strategy: AlbedoStrategy,
+    seed: u32,
+) -> AlbedoEstimate {
+    let count = match strategy {
+        AlbedoStrategy::Mis => (samples / 2).max(2),
+        _ => samples.max(2),
+    };
+    let (mut sum, mut sum_sq) = (DVec3::ZERO, DVec3::ZERO);
+    for k in 0..count {
+        let u = |dimension| uniform_pair(seed, 0, k as u32, dimension);
+        let x = one_estimate(model, v, strategy, u).as_dvec3();
+        sum += x;
+        sum_sq += x * x;
+    }
+    let n = count as f64;
+    let mean = sum / n;
+    let variance = ((sum_sq - sum * mean) / (n - 1.0)).max(DVec3::ZERO);
+    AlbedoEstimate {
+        mean: mean.as_vec3(),
+        standard_error: (variance / n).map(f64::sqrt).as_vec3(),
+        count,
+    }
+}
+
+/// One independent estimate of `ρ(V)` from the uniform pairs `u(0)`, `u(1)`.
+fn one_estimate(
+    model: &dyn Brdf,
+    v: Vec3,
+    strategy: AlbedoStrategy,
+    u: impl Fn(u32) -> [f32; 2],
+) -> Vec3 {
+    let cosine_draw = |u: [f32; 2]| {
+        let l = crate::sampling::cosine_hemisphere(u);
+        (l, cosine_hemisphere_pdf(l.z))
+    };
+    match strategy {
+        AlbedoStrategy::Uniform => {
+            let l = uniform_hemisphere(u(0));
+            model.f(l, v) * (l.z / uniform_hemisphere_pdf(l.z))
+        }
+        AlbedoStrategy::Cosine => {
+            let (l, pdf) = cosine_draw(u(0));
+            divide(model.f(l, v) * l.z, pdf)
+        }
+        AlbedoStrategy::Brdf => model.sample(v, u(0)).map_or(Vec3::ZERO, |s| s.weight),
+        AlbedoStrategy::Mis => {
+            let from_brdf = model.sample(v, u(0)).map_or(Vec3::ZERO, |s| {
+                s.weight * power_heuristic(s.pdf, cosine_hemisphere_pdf(s.l.z))
+            });
+            let (l, pdf) = cosine_draw(u(1));
+            let from_cosine =
+                divide(model.f(l, v) * l.z, pdf) * power_heuristic(pdf, model.pdf(v, l));
+            from_brdf + from_cosine
+        }
+    }
+}
+
+/// `x / pdf`, or zero where the density is zero (a direction that cannot be drawn).
+fn divide(x: Vec3, pdf: f32) -> Vec3 {
+    if pdf > 0.0 { x / pdf } else { Vec3::ZERO }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::models::REGISTRY;
     use crate::models::lambert::Lambert;
 
     #[test]
@@ -44,5 +168,106 @@ mod tests {
             (a - Vec3::new(0.2, 0.5, 1.0)).abs().max_element() < 1e-3,
             "{a}"
         );
+    }
+
+    #[test]
+    fn every_strategy_finds_lamberts_albedo_and_cosine_sampling_has_no_variance() {
+        let m = Lambert {
+            diffuse: Vec3::new(0.25, 0.5, 1.0),
+        };
+        let v = Vec3::new(0.5, 0.0, 0.8).normalize();
+        for strategy in AlbedoStrategy::ALL {
+            let e = estimate_albedo(&m, v, 20_000, strategy, 3);
+            let error = (e.mean - m.diffuse).abs();
+            assert!(
+                error.cmple(4.0 * e.standard_error + 1e-5).all(),
+                "{strategy:?}: {e:?}"
+            );
+        }
+        // f·cos/pdf is constant for cosine sampling of a Lambert surface.
+        let e = estimate_albedo(&m, v, 1000, AlbedoStrategy::Cosine, 3);
+        assert!(e.standard_error.max_element() < 1e-5, "{e:?}");
+    }
+
+    #[test]
+    fn a_seed_fixes_the_estimate_and_another_seed_changes_it() {
+        let m = crate::models::find("ggx").unwrap().default_model();
+        let v = Vec3::new(0.6, 0.0, 0.8);
+        let a = estimate_albedo(m.as_ref(), v, 512, AlbedoStrategy::Mis, 1);
+        assert_eq!(
+            a,
+            estimate_albedo(m.as_ref(), v, 512, AlbedoStrategy::Mis, 1)
+        );
+        assert_ne!(
+            a,
+            estimate_albedo(m.as_ref(), v, 512, AlbedoStrategy::Mis, 2)
+        );
+    }
+
+    #[test]
+    fn strategies_agree_within_their_errors_for_every_model() {
+        // Independent estimators of the same integral: every pair must agree within ~5σ
+        // of their combined error, at normal and grazing incidence.
+        for info in REGISTRY {
+            let model = info.default_model();
+            for theta in [0.2f32, 1.2, 1.5] {
+                let v = Vec3::new(theta.sin(), 0.0, theta.cos());
+                let e: Vec<AlbedoEstimate> = AlbedoStrategy::ALL
+                    .iter()
+                    .map(|&s| estimate_albedo(model.as_ref(), v, 40_000, s, 11))
+                    .collect();
+                for a in &e {
+                    for b in &e {
+                        let sigma = (a.standard_error * a.standard_error
+                            + b.standard_error * b.standard_error)
+                            .map(f32::sqrt);
+                        let gap = (a.mean - b.mean).abs();
+                        assert!(
+                            gap.cmple(5.0 * sigma + 2e-3).all(),
+                            "{} at θ={theta}: {a:?} vs {b:?}",
+                            info.id
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn white_furnace_every_energy_normalised_model_reflects_at_most_what_arrives() {
+        // Pure white specular (diffuse 0, specular 1) and pure white diffuse: ρ ≤ 1 within
+        // 4σ at every incidence, for every model that claims energy normalisation.
+        for info in REGISTRY.iter().filter(|m| m.energy_normalised) {
+            let mut values = info.defaults();
+            if values.set_text("diffuse", "0,0,0").is_ok() {
+                values.set_text("specular", "1,1,1").ok();
+            }
+            let model = info.instantiate(&values).unwrap();
+            for theta_deg in [0.0f32, 30.0, 60.0, 80.0, 89.0] {
+                let theta = theta_deg.to_radians();
+                let v = Vec3::new(theta.sin(), 0.0, theta.cos());
+                let e = estimate_albedo(model.as_ref(), v, 40_000, AlbedoStrategy::Mis, 5);
+                assert!(
+                    (e.mean - 4.0 * e.standard_error).max_element() <= 1.0,
+                    "{} at {theta_deg}°: {e:?}",
+                    info.id
+                );
+            }
+        }
+        let white = Lambert { diffuse: Vec3::ONE };
+        let e = estimate_albedo(&white, Vec3::Z, 1000, AlbedoStrategy::Cosine, 0);
+        assert!((e.mean - Vec3::ONE).abs().max_element() < 1e-5);
+    }
+
+    #[test]
+    fn bad_view_directions_give_zero_not_nan() {
+        let m = crate::models::find("f416").unwrap().default_model();
+        for v in [Vec3::ZERO, -Vec3::Z, Vec3::splat(f32::NAN), Vec3::X] {
+            for strategy in AlbedoStrategy::ALL {
+                let e = estimate_albedo(m.as_ref(), v, 64, strategy, 0);
+                assert_eq!(e.mean, Vec3::ZERO, "{v} {strategy:?}");
+                assert!(e.standard_error.is_finite());
+            }
+        }
     }
 }

@@ -7,6 +7,7 @@
 //!
 //! * `fig2` … `fig8` as `.svg`, `.png` and the `.csv` behind each, and `fig9.png`, the
 //!   teapot rendered by `brdfx-render`;
+//! * `energy.csv`, `.svg`, `.png`: the directional albedo of `f_416` beside Blinn's ([`energy`]);
 //! * `coverage.csv` (per-`n` shares of `f_416` served by `f_4`) and `cost_table.csv`;
 //! * `summary.json` ([`summary`]) and `report.md` ([`report`]).
 //!
@@ -16,6 +17,7 @@
 pub mod cost;
 pub mod coverage;
 pub mod csv;
+pub mod energy;
 pub mod error;
 pub mod figures;
 pub mod font;
@@ -86,6 +88,8 @@ fn write_set(dir: &std::path::Path, timing: bool) -> Result<PaperOutput, PaperEr
     let study = study::Study::run(timing);
     let mut files = figures::write_all(&study, dir)?;
     files.extend(tables::write_all(&study, dir)?);
+    let energy = energy::Energy::run();
+    files.extend(energy.write(dir)?);
     let fig9_path = dir.join("fig9.png");
     let (panels, fig9) = brdfx_render::fig9(timing).map_err(|e| PaperError::plot(&fig9_path, e))?;
     teapot_figure::write(&fig9_path, &panels, &fig9)?;
@@ -105,9 +109,10 @@ fn write_set(dir: &std::path::Path, timing: bool) -> Result<PaperOutput, PaperEr
     files.push(json_path);
     let report_path = dir.join("report.md");
     let report = format!(
-        "{}\n## 8. The teapot (Fig. 9)\n\n{}",
+        "{}\n## 8. The teapot (Fig. 9)\n\n{}\n## 9. Energy (ours)\n\n{}",
         report::report(&study),
-        fig9.markdown()
+        fig9.markdown(),
+        energy.markdown()
     );
     error::write_file(&report_path, report.as_bytes())?;
     files.push(report_path);
@@ -142,9 +147,12 @@ mod tests {
         })
         .unwrap();
         let mut expected = vec!["summary.json".to_string(), "report.md".to_string()];
-        for fig in 2..=8 {
+        for stem in (2..=8)
+            .map(|fig| format!("fig{fig}"))
+            .chain(["energy".into()])
+        {
             for ext in ["png", "svg", "csv"] {
-                expected.push(format!("fig{fig}.{ext}"));
+                expected.push(format!("{stem}.{ext}"));
             }
         }
         for name in &expected {
