@@ -32,6 +32,7 @@ pub mod evaluator;
 pub mod export;
 pub mod model_function;
 pub mod renderer;
+pub mod sampling;
 pub mod shader_docs;
 pub mod shaders;
 pub mod skips;

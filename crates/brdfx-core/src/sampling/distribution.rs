@@ -67,6 +67,12 @@ impl Distribution1D {
         false
     }
 
+    /// The normalised CDF at the cell edges: `len() + 1` values from 0 to 1 (for shaders that
+    /// sample the same distribution).
+    pub fn cdf(&self) -> &[f64] {
+        &self.cdf
+    }
+
     /// `∫₀¹ values(x) dx` of the input (zero for an all-zero input).
     pub fn integral(&self) -> f64 {
         self.integral
@@ -151,6 +157,16 @@ impl Distribution2D {
     /// `(width, height)` of the grid.
     pub fn size(&self) -> (usize, usize) {
         (self.width, self.height)
+    }
+
+    /// The distribution of the row coordinate `y`.
+    pub fn marginal(&self) -> &Distribution1D {
+        &self.marginal
+    }
+
+    /// The distribution of `x` within each row, row `y` at index `y`.
+    pub fn rows(&self) -> &[Distribution1D] {
+        &self.rows
     }
 
     /// `∫∫ values` over the unit square.
