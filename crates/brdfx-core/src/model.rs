@@ -6,6 +6,8 @@
 //! cosine factor `N·L`.
 
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::half_vector::HalfVectorDensity;
+use crate::sampling::mixture::{LobeMixture, mean};
 use crate::sampling::{self, Sample};
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
@@ -100,6 +102,16 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     }
 }
 
+/// The [`Sample`] of a model's strategy that drew direction `l` (any length) for `v`: `l` is
+/// normalised, its density is [`Brdf::pdf_local`] at `l` normalised once more, exactly as
+/// [`Brdf::pdf`] will see the returned direction (so `sample` and `pdf` agree bit for bit), and
+/// its weight comes from [`Brdf::f`]; `None` for a zero or below-horizon `l`.
+pub fn sample_towards<B: Brdf + ?Sized>(model: &B, v: Vec3, l: Option<Vec3>) -> Option<Sample> {
+    let l = l?.try_normalize().filter(|l| l.z > 0.0)?;
+    let seen_by_pdf = l.try_normalize().filter(|l| l.z > 0.0)?;
+    Sample::new(l, model.pdf_local(v, seen_by_pdf), model.f(l, v))
+}
+
 /// `x` in `[0, 1]`, with NaN read as 0.
 fn clamp_unit(x: f32) -> f32 {
     if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) }
@@ -177,6 +189,9 @@ pub fn lambert_term(diffuse: Vec3) -> Vec3 {
 pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
     fn eval(&self, c: f32) -> f32;
 
+    /// The density of `c` its sampler draws from (see [`HalfVectorDensity`]).
+    fn density(&self) -> HalfVectorDensity;
+
     /// The lobe's share of [`Brdf::shader_constants`]: values derived once per material.
     fn shader_constants(&self) -> Vec<f32> {
         Vec::new()
@@ -185,20 +200,36 @@ pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
 
 /// `f = diffuse/π + specular · lobe(N·H)`: how the paper's lobes (Blinn, the cosine-power
 /// family, `f_416`, Schlick, Gauss) combine with a diffuse and a specular colour.
+///
+/// Sampling: a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the lobe's
+/// half-vector density ([`HalfVectorLobe::density`]), `L = reflect(V, H)`. The albedo estimates
+/// are `A_d = mean(diffuse)` and `A_s = mean(specular) · min(8π ∫₀¹ lobe(c) dc, π)`: at normal
+/// incidence `∫ lobe cos θ_L dω_L = 8π ∫ lobe(c) c (2c² − 1) dc ≈ 8π ∫ lobe dc` for a narrow
+/// lobe, and no lobe of peak 1 exceeds `π`. The density integrates to the probability that a
+/// specular draw stays above the horizon (below 1 at grazing `V`).
 #[derive(Clone, Copy, Debug)]
 pub struct DiffusePlusLobe<L> {
     pub diffuse: Vec3,
     pub specular: Vec3,
     pub lobe: L,
+    density: HalfVectorDensity,
+    mixture: LobeMixture,
 }
 
 impl<L: HalfVectorLobe> DiffusePlusLobe<L> {
     /// Reads `diffuse` and `specular` from `values` and wraps `lobe`.
     pub fn from_values(values: &ParamValues, lobe: L) -> Self {
+        let diffuse = values.colour(DIFFUSE.name);
+        let specular = values.colour(SPECULAR.name);
+        let density = lobe.density();
+        let specular_albedo = mean(specular)
+            * (8.0 * std::f32::consts::PI * density.lobe_integral()).min(std::f32::consts::PI);
         Self {
-            diffuse: values.colour(DIFFUSE.name),
-            specular: values.colour(SPECULAR.name),
+            diffuse,
+            specular,
             lobe,
+            density,
+            mixture: LobeMixture::from_albedos(mean(diffuse), specular_albedo),
         }
     }
 }
@@ -207,6 +238,17 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let c = (l + v).normalize().z;
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
+    }
+
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        let l = self
+            .mixture
+            .sample_reflected(v, u, |u| self.density.sample(u));
+        sample_towards(self, v, l)
+    }
+
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        self.mixture.pdf_reflected(v, l, |h| self.density.pdf_h(h))
     }
 
     fn shader_constants(&self) -> Vec<f32> {
@@ -220,6 +262,8 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
 pub struct ShininessLobe<F> {
     pub n: f32,
     pub function: F,
+    /// The half-vector density its sampler uses.
+    pub density: HalfVectorDensity,
 }
 
 impl<F> std::fmt::Debug for ShininessLobe<F> {
@@ -236,22 +280,30 @@ impl<F: Fn(f32, f32) -> f32 + Send + Sync> HalfVectorLobe for ShininessLobe<F> {
     fn eval(&self, c: f32) -> f32 {
         (self.function)(c, self.n)
     }
+
+    fn density(&self) -> HalfVectorDensity {
+        self.density
+    }
 }
 
 /// The parameters of a model built by [`build_shininess_lobe`].
 pub const SHININESS_LOBE_PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
 
-/// `diffuse/π + specular · function(N·H, n)` from `values` (see [`SHININESS_LOBE_PARAMS`]).
+/// `diffuse/π + specular · function(N·H, n)` from `values` (see [`SHININESS_LOBE_PARAMS`]),
+/// sampled through the half-vector density `density(n)`.
 pub fn build_shininess_lobe<F>(
     values: &ParamValues,
     function: F,
+    density: fn(f32) -> HalfVectorDensity,
 ) -> Result<Box<dyn Brdf>, ParamError>
 where
     F: Fn(f32, f32) -> f32 + Send + Sync + 'static,
 {
+    let n = values.float(SHININESS.name);
     let lobe = ShininessLobe {
-        n: values.float(SHININESS.name),
+        n,
         function,
+        density: density(n),
     };
     Ok(Box::new(DiffusePlusLobe::from_values(values, lobe)))
 }

@@ -148,6 +148,82 @@ pub fn time_brdf(
     (scalar * 1e9 / count, batched * 1e9 / count)
 }
 
+/// Nanoseconds per call of [`crate::Brdf::sample`] (scalar, one dynamic call per draw) over
+/// `views × draws` pairs of view and uniform numbers (the counter-based PCG pairs); median of
+/// `repeats` runs.
+pub fn time_sampler(
+    model: &dyn crate::Brdf,
+    views: &[glam::Vec3],
+    draws: u32,
+    repeats: usize,
+) -> f64 {
+    use crate::sampling::random::uniform_pair;
+    use std::hint::black_box;
+    let us: Vec<[f32; 2]> = (0..draws).map(|i| uniform_pair(1, 0, i, 0)).collect();
+    let count = (views.len() * us.len()).max(1) as f64;
+    median_seconds(2, repeats, || {
+        let mut sum = 0.0f32;
+        for &v in views {
+            for &u in &us {
+                if let Some(s) = model.sample(black_box(v), black_box(u)) {
+                    sum += s.pdf;
+                }
+            }
+        }
+        black_box(sum);
+    }) * 1e9
+        / count
+}
+
+/// Nanoseconds per half vector drawn by each density of [`crate::sampling::half_vector`] at
+/// shininess `n`: `powf`-Blinn's `c = u^(1/(n+1))` beside the exact cosine-power samplers
+/// (`f_4`, `f_16`, `f_416`), Schlick's and the Rayleigh one; `(label, ns)`, medians of `repeats`.
+pub fn time_half_vector_samplers(n: f32, draws: u32, repeats: usize) -> Vec<(String, f64)> {
+    use crate::join::JoinRule;
+    use crate::lobe::{CosinePower, TwoPieceLobe};
+    use crate::sampling::cosine_power::CosinePowerSampler;
+    use crate::sampling::half_vector::HalfVectorDensity;
+    use crate::sampling::random::uniform_pair;
+    use std::hint::black_box;
+    let f416 = TwoPieceLobe::f416(n, JoinRule::Exact);
+    let densities = [
+        ("powf-Blinn", HalfVectorDensity::Power { n }),
+        (
+            "f4 exact",
+            HalfVectorDensity::CosinePower(CosinePowerSampler::single(CosinePower::A4, n)),
+        ),
+        (
+            "f16 exact",
+            HalfVectorDensity::CosinePower(CosinePowerSampler::single(CosinePower::A16, n)),
+        ),
+        (
+            "f416 exact",
+            HalfVectorDensity::CosinePower(CosinePowerSampler::two_piece(
+                f416.near,
+                f416.far,
+                n,
+                f416.x_merge,
+            )),
+        ),
+        ("schlick", HalfVectorDensity::Schlick { n }),
+        ("gauss (Rayleigh)", HalfVectorDensity::Rayleigh { n }),
+    ];
+    let us: Vec<[f32; 2]> = (0..draws).map(|i| uniform_pair(2, 0, i, 0)).collect();
+    densities
+        .iter()
+        .map(|(label, density)| {
+            let seconds = median_seconds(2, repeats, || {
+                let mut sum = glam::Vec3::ZERO;
+                for &u in &us {
+                    sum += black_box(density).sample(black_box(u));
+                }
+                black_box(sum);
+            });
+            (label.to_string(), seconds * 1e9 / us.len().max(1) as f64)
+        })
+        .collect()
+}
+
 /// The lobe table of `brdfx bench`: every lobe timed in one run, with the ratios the paper's
 /// claim and this project's aims are about.
 #[derive(Clone, Debug, PartialEq)]

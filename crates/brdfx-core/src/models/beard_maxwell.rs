@@ -12,14 +12,22 @@
 //!   SCATMECH implements it (`Maxwell_Beard_Shadow_Function`); `τ` and `Ω` are in **radians**
 //!   here (SCATMECH's code; its HTML docs say degrees);
 //! * `ρD = diffuse/π` (Lambertian volume term) and `ρV` the directional-diffuse volume term, sr⁻¹.
+//!
+//! No analytic inverse exists for the whole model, so it is sampled by a table
+//! ([`TabulatedSampler`], 16 view bins × 64 × 64 cells of `mean(f) cos θ`, see its module),
+//! built on first use and shared by clones of the material.
 
 use crate::geometry::angle_between;
 use crate::microfacet::fresnel_conductor;
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::Sample;
+use crate::sampling::mixture::mean;
+use crate::sampling::tabulated::{TableResolution, TabulatedSampler};
 use glam::Vec3;
+use std::sync::{Arc, OnceLock};
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct BeardMaxwell {
     pub n: f32,
     pub k: f32,
@@ -30,6 +38,8 @@ pub struct BeardMaxwell {
     pub diffuse: Vec3,
     pub specular: Vec3,
     pub volume: Vec3,
+    /// The tabulated sampler, built on the first `sample` or `pdf`.
+    pub table: Arc<OnceLock<TabulatedSampler>>,
 }
 
 /// The shadowing/obscuration function `SO(θN, β; τ, Ω)`, all angles in radians.
@@ -55,6 +65,23 @@ impl Brdf for BeardMaxwell {
         self.specular * first_surface
             + lambert_term(self.diffuse)
             + self.volume * (2.0 / (l.z + v.z))
+    }
+
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        sample_towards(self, v, self.table().sample(v, u))
+    }
+
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        self.table().pdf(v, l)
+    }
+}
+
+impl BeardMaxwell {
+    /// The tabulated sampler (built on first use).
+    pub fn table(&self) -> &TabulatedSampler {
+        self.table.get_or_init(|| {
+            TabulatedSampler::build(TableResolution::DEFAULT, |l, v| mean(self.f(l, v)))
+        })
     }
 }
 
@@ -115,6 +142,7 @@ fn build(values: &ParamValues) -> Result<Box<dyn Brdf>, ParamError> {
         diffuse: values.colour("diffuse"),
         specular: values.colour("specular"),
         volume: values.colour("volume"),
+        table: Arc::default(),
     }))
 }
 

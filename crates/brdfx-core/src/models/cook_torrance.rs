@@ -4,12 +4,22 @@
 //! `f = diffuse/π + specular · D(H) F(V·H) G(L, V) / (4 (N·L)(N·V))`,
 //! with `D` Beckmann or a Gaussian in the angle, `F` Schlick's or the exact dielectric Fresnel
 //! from `ior`, and the V-groove `G`.
+//!
+//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the facet
+//! distribution: Beckmann by `D·cos θh` (Walter et al. 2007, eq. 28; not Beckmann's visible
+//! normals, whose inversion is iterative, Jakob 2014), the Gaussian by a truncated Rayleigh
+//! density in `θh` ([`HalfVectorDensity::Rayleigh`] with `n = 2/m²`). Albedo estimates:
+//! `A_d = mean(diffuse)`, `A_s = mean(specular) · F(N·V)`.
 
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
 };
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::Sample;
+use crate::sampling::half_vector::HalfVectorDensity;
+use crate::sampling::microfacet::{beckmann_half_vector, beckmann_half_vector_pdf};
+use crate::sampling::mixture::{LobeMixture, mean};
 use glam::Vec3;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,13 +51,49 @@ impl Brdf for CookTorrance {
             Distribution::Beckmann => beckmann(h, self.roughness, self.roughness),
             Distribution::Gaussian => gaussian_angle(h, self.roughness),
         };
-        let cos_d = v.dot(h);
-        let f = match self.fresnel {
-            Fresnel::Schlick => fresnel_schlick(Vec3::splat(f0_from_ior(self.ior)), cos_d).x,
-            Fresnel::Dielectric => fresnel_dielectric(cos_d, self.ior),
-        };
+        let f = self.fresnel(v.dot(h));
         let g = v_groove_g(l, v, h);
         lambert_term(self.diffuse) + self.specular * (d * f * g / (4.0 * l.z * v.z))
+    }
+
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        let m = self.roughness;
+        let l = self
+            .mixture(v)
+            .sample_reflected(v, u, |u| match self.distribution {
+                Distribution::Beckmann => beckmann_half_vector(m, m, u),
+                Distribution::Gaussian => self.gaussian_density().sample(u),
+            });
+        sample_towards(self, v, l)
+    }
+
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        let m = self.roughness;
+        self.mixture(v)
+            .pdf_reflected(v, l, |h| match self.distribution {
+                Distribution::Beckmann => beckmann_half_vector_pdf(h, m, m),
+                Distribution::Gaussian => self.gaussian_density().pdf_h(h),
+            })
+    }
+}
+
+impl CookTorrance {
+    fn fresnel(&self, cos: f32) -> f32 {
+        match self.fresnel {
+            Fresnel::Schlick => fresnel_schlick(Vec3::splat(f0_from_ior(self.ior)), cos).x,
+            Fresnel::Dielectric => fresnel_dielectric(cos, self.ior),
+        }
+    }
+
+    /// `exp(−(θ/m)²) = exp(−nθ²/2)` with `n = 2/m²`.
+    fn gaussian_density(&self) -> HalfVectorDensity {
+        HalfVectorDensity::Rayleigh {
+            n: 2.0 / (self.roughness * self.roughness),
+        }
+    }
+
+    fn mixture(&self, v: Vec3) -> LobeMixture {
+        LobeMixture::from_albedos(mean(self.diffuse), mean(self.specular) * self.fresnel(v.z))
     }
 }
 

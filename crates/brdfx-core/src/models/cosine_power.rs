@@ -1,9 +1,13 @@
 //! The cosine-power family as BRDFs: `f = diffuse/π + specular · f_a(N·H)` with
 //! `f_a = max(0, (n/a)(N·H − 1) + 1)^a`, `a = 2, 4, …, 64`, unnormalised (Lyon 1993, Apple TR #43;
 //! the paper's reference [8]). `f_16` is the paper's accurate stand-in for Blinn, `f_4` its cheap one.
+//! Sampled through the half vector with density exactly proportional to `f_a(c)`, inverted in
+//! closed form ([`crate::sampling::cosine_power`], which states the derivation).
 
-use crate::lobe::cosine_power;
+use crate::lobe::{CosinePower, cosine_power};
 use crate::model::{ModelInfo, SHININESS_LOBE_PARAMS, build_shininess_lobe};
+use crate::sampling::cosine_power::CosinePowerSampler;
+use crate::sampling::half_vector::HalfVectorDensity;
 
 macro_rules! cosine_power_model {
     ($info:ident, $squarings:literal, $id:literal, $name:literal) => {
@@ -15,7 +19,14 @@ macro_rules! cosine_power_model {
             energy_normalised: false,
             anisotropic: false,
             params: SHININESS_LOBE_PARAMS,
-            build: |values| build_shininess_lobe(values, cosine_power::<$squarings, f32>),
+            build: |values| {
+                build_shininess_lobe(values, cosine_power::<$squarings, f32>, |n| {
+                    HalfVectorDensity::CosinePower(CosinePowerSampler::single(
+                        CosinePower::ALL[$squarings - 1],
+                        n,
+                    ))
+                })
+            },
         };
     };
 }

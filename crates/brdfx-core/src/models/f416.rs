@@ -2,7 +2,9 @@
 //! `f_416` is `f_4` in the highlight's epicentre (`γ ≤ merge(n)`), `f_16` in the attenuation
 //! zone and zero past `lim(n)` (Romanyuk et al. 2023; see `docs/paper.md` §4).
 //! The `join` parameter picks how `merge(n)` is found (exact `x*`, the published Chebyshev
-//! pieces, or their power-of-two form).
+//! pieces, or their power-of-two form). Sampled through the half vector with density exactly
+//! proportional to the lobe, each piece inverted in closed form and the piece picked by the
+//! pieces' integrals ([`crate::sampling::cosine_power`], which states the derivation).
 
 use crate::join::JoinRule;
 use crate::lobe::TwoPieceLobe;
@@ -10,6 +12,8 @@ use crate::model::{
     Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, ModelInfo, SHININESS, SPECULAR,
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::cosine_power::CosinePowerSampler;
+use crate::sampling::half_vector::HalfVectorDensity;
 
 impl HalfVectorLobe for TwoPieceLobe {
     #[inline]
@@ -20,6 +24,16 @@ impl HalfVectorLobe for TwoPieceLobe {
     /// `[x_merge]`: the join, found once per material rather than per evaluation.
     fn shader_constants(&self) -> Vec<f32> {
         vec![self.x_merge]
+    }
+
+    /// Exactly proportional to the lobe: [`CosinePowerSampler::two_piece`].
+    fn density(&self) -> HalfVectorDensity {
+        HalfVectorDensity::CosinePower(CosinePowerSampler::two_piece(
+            self.near,
+            self.far,
+            self.n,
+            self.x_merge,
+        ))
     }
 }
 

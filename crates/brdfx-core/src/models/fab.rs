@@ -1,6 +1,7 @@
 //! The generalisation `f_ab` of `f_416`: any two members `f_a` (epicentre) and `f_b`
 //! (attenuation zone), `a < b`, joined where `f_b − f_a = δ = 1/128` (brdfx's own extension;
-//! it answers whether 4 and 16 are the best pair). Unnormalised, diffuse/π added.
+//! it answers whether 4 and 16 are the best pair). Unnormalised, diffuse/π added. Sampled as
+//! `f416` is, exactly ([`crate::sampling::cosine_power`]).
 
 use crate::join::JoinRule;
 use crate::lobe::{CosinePower, TwoPieceLobe};

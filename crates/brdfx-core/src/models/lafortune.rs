@@ -1,10 +1,13 @@
 //! The energy-normalised Phong of Lewis (1994) and Lafortune & Willems (1994):
 //! `f = diffuse/π + specular · (n + 2)/(2π) · max(0, R·V)^n`. Energy-conserving when
-//! `diffuse + specular ≤ 1` (Lafortune & Willems, KU Leuven CW197).
+//! `diffuse + specular ≤ 1` (Lafortune & Willems, KU Leuven CW197). Sampled as Phong is, around
+//! the mirror direction (Lafortune & Willems 1994), with the specular albedo estimate scaled by
+//! the normalisation `(n+2)/(2π)`.
 
 use super::phong::{PARAMS, Phong, mirror_lobe, read};
-use crate::model::{Brdf, ModelInfo, lambert_term};
+use crate::model::{Brdf, ModelInfo, lambert_term, sample_towards};
 use crate::params::{ParamError, ParamValues};
+use crate::sampling::Sample;
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -14,8 +17,23 @@ pub struct Lafortune(pub Phong);
 impl Brdf for Lafortune {
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let p = &self.0;
-        let norm = (p.n + 2.0) / (2.0 * PI);
+        let norm = self.scale();
         lambert_term(p.diffuse) + p.specular * (norm * mirror_lobe(l, v, p.n))
+    }
+
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        sample_towards(self, v, self.0.sample_direction(v, u, self.scale()))
+    }
+
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        self.0.direction_pdf(v, l, self.scale())
+    }
+}
+
+impl Lafortune {
+    /// The lobe's normalisation `(n+2)/(2π)`.
+    fn scale(&self) -> f32 {
+        (self.0.n + 2.0) / (2.0 * PI)
     }
 }
 

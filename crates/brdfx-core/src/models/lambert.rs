@@ -1,5 +1,7 @@
 //! Lambert's diffuse BRDF, `f = diffuse/π` (J. H. Lambert, *Photometria*, 1760).
-//! Energy-normalised: the directional albedo equals `diffuse`.
+//! Energy-normalised: the directional albedo equals `diffuse`. Sampled by the trait's default,
+//! cosine-weighted hemisphere sampling (Malley's method), which is exactly proportional to
+//! `f cos θ`: every weight equals `diffuse`.
 
 use crate::model::{Brdf, DIFFUSE, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};

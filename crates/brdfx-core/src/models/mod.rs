@@ -71,3 +71,6 @@ impl std::error::Error for UnknownModel {}
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod sampling_tests;

@@ -4,7 +4,9 @@
 //! `B = 0.45σ²/(σ² + 0.09)`, `α = max(θi, θo)`, `β = min(θi, θo)`; `σ` in radians.
 //! Not declared energy-normalised: with `diffuse = 1` its albedo exceeds 1 by about 1 % at
 //! grazing view for small `σ` (found by this crate's albedo test; the qualitative form's
-//! approximation, not a bug).
+//! approximation, not a bug). Sampled by the trait's default, cosine-weighted hemisphere sampling
+//! (as pbrt-v3's `OrenNayar` does): `f/(diffuse/π)` lies in `[A, A + B · tan]`, bounded away from
+//! grazing, so the weights stay near `diffuse`.
 
 use crate::model::{Brdf, DIFFUSE, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValue, ParamValues};

@@ -1,14 +1,24 @@
 //! Importance sampling: what a model's sampler returns ([`Sample`]), the standard warps from
 //! `[0, 1)²` to the hemisphere, the multiple-importance-sampling heuristics, piecewise-constant
 //! distributions ([`distribution`]) and the counter-based random numbers that make every
-//! renderer deterministic for a seed whatever the thread count ([`random`]).
+//! renderer deterministic for a seed whatever the thread count ([`random`]); the models'
+//! strategies: half-vector sampling ([`half_vector`]) with the exact cosine-power inversion
+//! ([`cosine_power`]), microfacet and mirror-lobe samplers ([`microfacet`]), the diffuse/specular
+//! mixture ([`mixture`]) and tabulated sampling ([`tabulated`]); and the χ² goodness-of-fit test
+//! that checks them ([`chi2`]).
 //!
 //! Conventions: directions are in the local frame (normal `+Z`); a pdf is a density **per unit
 //! solid angle** (sr⁻¹); a sample's `weight` is `f(L, V) · cos θ_L / pdf`, so an estimator of
 //! `∫ f cos θ_L g dω_L` is the mean of `weight · g(L)`.
 
+pub mod chi2;
+pub mod cosine_power;
 pub mod distribution;
+pub mod half_vector;
+pub mod microfacet;
+pub mod mixture;
 pub mod random;
+pub mod tabulated;
 
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, PI};

@@ -1,0 +1,315 @@
+//! Every registered model's sampler, checked by the χ² test ([`crate::sampling::chi2`]) for
+//! several parameter sets and views, plus the properties `sample` and `pdf` must have.
+
+use super::{REGISTRY, lookup};
+use crate::geometry::direction_from_spherical;
+use crate::model::Brdf;
+use crate::sampling::Sample;
+use crate::sampling::chi2::{Chi2Config, chi2_test_brdf, sidak_significance};
+use glam::Vec3;
+use proptest::prelude::*;
+
+/// Parameter sets per model: rough, shiny and (where it applies) anisotropic, some with a
+/// diffuse term so that the mixture is exercised. Every registered model must appear.
+/// Parameter assignments `(name, text)` as `--set` takes them.
+type Assignments = &'static [(&'static str, &'static str)];
+
+const CASES: &[(&str, &[Assignments])] = &[
+    (
+        "f416",
+        &[
+            &[("n", "8"), ("diffuse", "0.3")],
+            &[("n", "1000")],
+            &[("join", "chebyshev")],
+        ],
+    ),
+    (
+        "fab",
+        &[
+            &[("n", "50"), ("a", "2"), ("b", "8"), ("diffuse", "0.2")],
+            &[("n", "1000")],
+        ],
+    ),
+    (
+        "blinn",
+        &[&[("n", "5"), ("diffuse", "0.3")], &[("n", "1000")]],
+    ),
+    (
+        "f2",
+        &[&[("n", "1.5")], &[("n", "500"), ("diffuse", "0.3")]],
+    ),
+    ("f4", &[&[("n", "3")], &[("n", "500")]]),
+    ("f8", &[&[("n", "3")], &[("n", "500")]]),
+    (
+        "f16",
+        &[&[("n", "10"), ("diffuse", "0.3")], &[("n", "1000")]],
+    ),
+    ("f32", &[&[("n", "3")], &[("n", "500")]]),
+    ("f64", &[&[("n", "40")], &[("n", "800")]]),
+    (
+        "schlick",
+        &[&[("n", "4"), ("diffuse", "0.3")], &[("n", "1000")]],
+    ),
+    (
+        "gauss",
+        &[&[("n", "2")], &[("n", "1000"), ("diffuse", "0.2")]],
+    ),
+    (
+        "phong",
+        &[&[("n", "3"), ("diffuse", "0.3")], &[("n", "1000")]],
+    ),
+    (
+        "lafortune",
+        &[&[("n", "3"), ("diffuse", "0.3")], &[("n", "1000")]],
+    ),
+    ("lambert", &[&[]]),
+    ("oren_nayar", &[&[("sigma", "0.3")], &[("sigma", "1.2")]]),
+    (
+        "ward",
+        &[
+            &[("alpha", "0.5"), ("diffuse", "0.3")],
+            &[("alpha", "0.05")],
+        ],
+    ),
+    (
+        "ward_aniso",
+        &[
+            &[("alpha_x", "0.05"), ("alpha_y", "0.4")],
+            &[("alpha_x", "0.5"), ("alpha_y", "0.1"), ("diffuse", "0.3")],
+        ],
+    ),
+    (
+        "cook_torrance",
+        &[
+            &[("roughness", "0.5"), ("diffuse", "0.3")],
+            &[("roughness", "0.05")],
+            &[
+                ("roughness", "0.3"),
+                ("distribution", "gaussian"),
+                ("fresnel", "dielectric"),
+            ],
+            &[("roughness", "0.05"), ("distribution", "gaussian")],
+        ],
+    ),
+    (
+        "ggx",
+        &[
+            &[("alpha", "0.5"), ("diffuse", "0.3")],
+            &[("alpha", "0.03")],
+        ],
+    ),
+    (
+        "ashikhmin_shirley",
+        &[
+            &[],
+            &[("nu", "100"), ("nv", "100")],
+            &[("nu", "1000"), ("nv", "10"), ("diffuse", "0")],
+        ],
+    ),
+    (
+        "beard_maxwell",
+        &[&[], &[("s", "0.05"), ("b", "10"), ("volume", "0.1")]],
+    ),
+];
+
+/// View directions: normal, oblique and grazing (85°), off the tangent's azimuth.
+const VIEW_THETA_DEGREES: [f32; 4] = [0.0, 30.0, 60.0, 85.0];
+
+fn view(theta_degrees: f32) -> Vec3 {
+    direction_from_spherical(theta_degrees.to_radians(), 0.4)
+}
+
+fn model(id: &str, set: &[(&str, &str)]) -> Box<dyn Brdf> {
+    let info = lookup(id).unwrap();
+    let mut values = info.defaults();
+    for (name, text) in set {
+        values
+            .set_text(name, text)
+            .unwrap_or_else(|e| panic!("{id}: {e}"));
+    }
+    info.instantiate(&values).unwrap()
+}
+
+fn all_models() -> Vec<(String, Box<dyn Brdf>)> {
+    CASES
+        .iter()
+        .flat_map(|(id, sets)| {
+            sets.iter()
+                .map(move |set| (format!("{id} {set:?}"), model(id, set)))
+        })
+        .collect()
+}
+
+/// The χ² configuration for a model: the tabulated sampler's piecewise-constant density needs
+/// the fine plain quadrature.
+fn config_for(label: &str) -> Chi2Config {
+    if label.starts_with("beard_maxwell") {
+        Chi2Config::TABULATED
+    } else {
+        Chi2Config::DEFAULT
+    }
+}
+
+#[test]
+fn every_registered_model_has_sampling_cases() {
+    for info in REGISTRY {
+        assert!(
+            CASES.iter().any(|(id, _)| *id == info.id),
+            "{} has no χ² case",
+            info.id
+        );
+    }
+}
+
+/// The χ² test for every model × parameter set × view, Šidák-corrected at α = 1 %; the
+/// density's integral must match the fraction of draws that return a direction.
+#[test]
+fn every_sampler_passes_the_chi2_test() {
+    let models = all_models();
+    let tests = models.len() * VIEW_THETA_DEGREES.len();
+    let significance = sidak_significance(0.01, tests);
+    let mut failures = Vec::new();
+    for (label, model) in &models {
+        let cfg = config_for(label);
+        for theta in VIEW_THETA_DEGREES {
+            let outcome = chi2_test_brdf(&cfg, model.as_ref(), view(theta));
+            let f = outcome.sampled_fraction;
+            // Quadrature error: the plain rule on a tabulated density's steps is less exact.
+            let quadrature_error = if cfg == Chi2Config::TABULATED {
+                6e-3
+            } else {
+                3e-3
+            };
+            let mass_tolerance =
+                5.0 * (f * (1.0 - f) / f64::from(cfg.samples)).sqrt() + quadrature_error;
+            if !outcome.passes(significance)
+                || (outcome.integrated_pdf - f).abs() > mass_tolerance
+                || outcome.integrated_pdf > 1.0 + quadrature_error
+            {
+                failures.push(format!("{label} θv={theta}: {outcome:?}"));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {tests} failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// A sampler that draws with `u₀²` instead of `u₀` but claims the model's density: the test
+/// harness must catch it.
+#[derive(Debug)]
+struct Skewed(Box<dyn Brdf>);
+
+impl Brdf for Skewed {
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self.0.eval_local(l, v)
+    }
+
+    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+        self.0.sample_local(v, [u[0] * u[0], u[1]])
+    }
+
+    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
+        self.0.pdf_local(v, l)
+    }
+}
+
+#[test]
+fn a_skewed_sampler_fails_the_chi2_test() {
+    let cases: [(&str, &[(&str, &str)]); 5] = [
+        ("lambert", &[]),
+        ("f416", &[("n", "8")]),
+        ("ggx", &[("alpha", "0.5")]),
+        ("ward_aniso", &[]),
+        ("beard_maxwell", &[]),
+    ];
+    let significance = sidak_significance(0.01, cases.len() * 2);
+    for (id, set) in cases {
+        let skewed = Skewed(model(id, set));
+        for theta in [0.0, 60.0] {
+            let outcome = chi2_test_brdf(&config_for(id), &skewed, view(theta));
+            assert!(
+                !outcome.passes(significance),
+                "{id} θv={theta}: the skewed sampler passed: {outcome:?}"
+            );
+        }
+    }
+}
+
+/// Views at and near the edges of the hemisphere, and unnormalised ones.
+fn edge_views() -> [Vec3; 5] {
+    [
+        Vec3::Z,
+        direction_from_spherical(89.99f32.to_radians(), 1.0),
+        direction_from_spherical(1e-4, 2.0),
+        Vec3::new(3.0, -4.0, 0.001),
+        Vec3::new(0.0, 0.0, 1e-30),
+    ]
+}
+
+#[test]
+fn corners_of_the_unit_square_and_edge_views_give_no_nan() {
+    let nan_free = |s: &Sample| {
+        s.l.is_finite()
+            && s.pdf.is_finite()
+            && s.pdf > 0.0
+            && s.weight.is_finite()
+            && s.weight.min_element() >= 0.0
+    };
+    for (label, model) in all_models() {
+        for v in edge_views() {
+            for u in [
+                [0.0, 0.0],
+                [1.0, 1.0],
+                [0.0, 1.0],
+                [1.0, 0.0],
+                [0.5, 0.5],
+                [1.0, 0.5],
+                [f32::NAN, 2.0],
+            ] {
+                if let Some(s) = model.sample(v, u) {
+                    assert!(nan_free(&s), "{label} v={v} u={u:?}: {s:?}");
+                    assert!(s.l.z > 0.0, "{label}: below the horizon");
+                }
+            }
+            for l in [
+                Vec3::Z,
+                Vec3::new(1.0, 0.0, 1e-6),
+                -Vec3::Z,
+                Vec3::ZERO,
+                Vec3::splat(f32::NAN),
+            ] {
+                let p = model.pdf(v, l);
+                assert!(p.is_finite() && p >= 0.0, "{label} pdf({v}, {l}) = {p}");
+            }
+        }
+        assert!(model.sample(Vec3::ZERO, [0.5, 0.5]).is_none());
+        assert!(model.sample(-Vec3::Z, [0.5, 0.5]).is_none());
+        assert!(model.sample(Vec3::splat(f32::NAN), [0.5, 0.5]).is_none());
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// `sample`'s pdf equals `pdf(v, l)`, and weights are finite and non-negative, for every
+    /// model, random views and random `u`.
+    #[test]
+    fn sample_pdf_equals_pdf_and_weights_are_finite(
+        theta in 0.0f32..1.57, phi in -3.2f32..3.2, u0 in 0.0f32..=1.0, u1 in 0.0f32..=1.0,
+    ) {
+        let v = direction_from_spherical(theta, phi);
+        for (label, model) in all_models() {
+            if let Some(s) = model.sample(v, [u0, u1]) {
+                let p = model.pdf(v, s.l);
+                prop_assert!((s.pdf - p).abs() <= 1e-5 * p.max(s.pdf), "{label}: {} vs {p}", s.pdf);
+                prop_assert!(s.weight.is_finite() && s.weight.min_element() >= 0.0, "{label}: {s:?}");
+                let want = model.f(s.l, v) * s.l.z / s.pdf;
+                prop_assert!((s.weight - want).abs().max_element() <= 1e-3 * want.max_element().max(1e-6), "{label}");
+            }
+        }
+    }
+}

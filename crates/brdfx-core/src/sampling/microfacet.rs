@@ -1,0 +1,167 @@
+//! Half-vector samplers of the microfacet and anisotropic-Phong models, and the mirror-lobe
+//! sampler of Phong. Each returns a unit half vector (or, for the mirror lobe, `L` itself) and has
+//! a matching density per unit solid angle; combine with [`super::half_vector::light_pdf`].
+
+use crate::microfacet::{beckmann, ggx, ggx_lambda};
+use glam::Vec3;
+use std::f32::consts::{FRAC_PI_2, PI};
+
+/// A visible normal of the GGX distribution for the view `v` (Heitz, "Sampling the GGX
+/// Distribution of Visible Normals", JCGT 7(4), 2018, listing 1), anisotropic roughness.
+pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
+    let vh = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
+    let lensq = vh.x * vh.x + vh.y * vh.y;
+    let t1 = if lensq > 0.0 {
+        Vec3::new(-vh.y, vh.x, 0.0) / lensq.sqrt()
+    } else {
+        Vec3::X
+    };
+    let t2 = vh.cross(t1);
+    let r = u[0].sqrt();
+    let phi = 2.0 * PI * u[1];
+    let p1 = r * phi.cos();
+    let s = 0.5 * (1.0 + vh.z);
+    let p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * r * phi.sin();
+    let nh = p1 * t1 + p2 * t2 + (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt() * vh;
+    Vec3::new(alpha_x * nh.x, alpha_y * nh.y, nh.z.max(0.0)).normalize_or(Vec3::Z)
+}
+
+/// The density per unit solid angle of the GGX visible normals of `v` (isotropic `α`):
+/// `D_V(H) = G1(V) max(0, V·H) D(H)/(N·V)`, `G1 = 1/(1 + Λ(V))` (Heitz 2018, eq. 3); reflected,
+/// `L`'s density is `G1(V) D(H)/(4 N·V)`.
+pub fn ggx_visible_normal_pdf(v: Vec3, h: Vec3, alpha: f32) -> f32 {
+    let vh = v.dot(h);
+    if vh <= 0.0 || h.z <= 0.0 {
+        return 0.0;
+    }
+    let g1 = 1.0 / (1.0 + ggx_lambda(v.z, alpha));
+    g1 * vh * ggx(h.z, alpha) / v.z
+}
+
+/// A half vector with density `D_Beckmann(H) · (N·H)` for anisotropic slopes `αx`, `αy`:
+/// `φ = atan2(αy sin 2πu₁, αx cos 2πu₁)`, `tan²θ = −ln(1 − u₀)/(cos²φ/αx² + sin²φ/αy²)`
+/// (Walter, "Notes on the Ward BRDF", 2005, eqs. 6–7; Walter et al. 2007, eq. 28 isotropic).
+/// We use `D·cos` sampling rather than Beckmann's visible normals, whose inversion needs an
+/// iterative `erf⁻¹` (Jakob 2014); the weight stays bounded by the shadowing term.
+pub fn beckmann_half_vector(alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
+    let angle = 2.0 * PI * u[1];
+    let phi = (alpha_y * angle.sin()).atan2(alpha_x * angle.cos());
+    let (sp, cp) = phi.sin_cos();
+    let denom = cp * cp / (alpha_x * alpha_x) + sp * sp / (alpha_y * alpha_y);
+    let tan2 = -(-u[0]).ln_1p() / denom;
+    if !tan2.is_finite() {
+        return Vec3::new(cp, sp, 0.0);
+    }
+    let cos = 1.0 / (1.0 + tan2).sqrt();
+    let sin = (tan2 / (1.0 + tan2)).sqrt();
+    Vec3::new(sin * cp, sin * sp, cos)
+}
+
+/// The density per unit solid angle of [`beckmann_half_vector`]: `D(H) (N·H)`.
+pub fn beckmann_half_vector_pdf(h: Vec3, alpha_x: f32, alpha_y: f32) -> f32 {
+    if h.z <= 0.0 {
+        return 0.0;
+    }
+    beckmann(h, alpha_x, alpha_y) * h.z
+}
+
+/// The Ashikhmin-Shirley half vector (Ashikhmin & Shirley, "An Anisotropic Phong BRDF Model",
+/// JGT 5(2), 2000, eq. 9): `φ = atan(√((nu+1)/(nv+1)) tan(πu₁/2))` in each quadrant,
+/// `cos θ = (1 − u₀)^(1/(nu cos²φ + nv sin²φ + 1))`.
+pub fn ashikhmin_shirley_half_vector(nu: f32, nv: f32, u: [f32; 2]) -> Vec3 {
+    let quarter = (u[1] * 4.0).min(3.999_999);
+    let quadrant = quarter as u32;
+    let t = quarter - quadrant as f32;
+    let base = (((nu + 1.0) / (nv + 1.0)).sqrt() * (FRAC_PI_2 * t).tan()).atan();
+    let phi = match quadrant {
+        0 => base,
+        1 => PI - base,
+        2 => PI + base,
+        _ => 2.0 * PI - base,
+    };
+    let (sp, cp) = phi.sin_cos();
+    let exponent = nu * cp * cp + nv * sp * sp;
+    let cos = (1.0 - u[0]).max(0.0).powf(1.0 / (exponent + 1.0));
+    let sin = (1.0 - cos * cos).max(0.0).sqrt();
+    Vec3::new(sin * cp, sin * sp, cos)
+}
+
+/// The density per unit solid angle of [`ashikhmin_shirley_half_vector`]:
+/// `√((nu+1)(nv+1))/(2π) · (N·H)^(nu cos²φ + nv sin²φ)` (Ashikhmin & Shirley 2000, eq. 9).
+pub fn ashikhmin_shirley_half_vector_pdf(h: Vec3, nu: f32, nv: f32) -> f32 {
+    if h.z <= 0.0 {
+        return 0.0;
+    }
+    let sin2 = h.x * h.x + h.y * h.y;
+    let exponent = if sin2 > 1e-12 {
+        (nu * h.x * h.x + nv * h.y * h.y) / sin2
+    } else {
+        0.5 * (nu + nv)
+    };
+    ((nu + 1.0) * (nv + 1.0)).sqrt() / (2.0 * PI) * h.z.min(1.0).powf(exponent)
+}
+
+/// A unit vector `t, b` pair completing `axis` (unit) to an orthonormal frame (Duff et al.,
+/// "Building an Orthonormal Basis, Revisited", JCGT 6(1), 2017).
+pub fn frame_around(axis: Vec3) -> (Vec3, Vec3) {
+    let sign = 1.0f32.copysign(axis.z);
+    let a = -1.0 / (sign + axis.z);
+    let b = axis.x * axis.y * a;
+    (
+        Vec3::new(1.0 + sign * axis.x * axis.x * a, sign * b, -sign * axis.x),
+        Vec3::new(b, sign + axis.y * axis.y * a, -axis.y),
+    )
+}
+
+/// A direction around `axis` with density `(n + 1)/(2π) · cos^n α`, `α` the angle to `axis`
+/// (Lafortune & Willems 1994, the Phong lobe around the mirror direction; `cos α = u₀^(1/(n+1))`).
+pub fn cosine_lobe_around(axis: Vec3, n: f32, u: [f32; 2]) -> Vec3 {
+    let cos = u[0].powf(1.0 / (n + 1.0));
+    let sin = (1.0 - cos * cos).max(0.0).sqrt();
+    let phi = 2.0 * PI * u[1];
+    let (t, b) = frame_around(axis);
+    (cos * axis + sin * (phi.cos() * t + phi.sin() * b)).normalize()
+}
+
+/// The density of [`cosine_lobe_around`] at `l` (sr⁻¹); zero behind the axis.
+pub fn cosine_lobe_around_pdf(axis: Vec3, n: f32, l: Vec3) -> f32 {
+    let cos = axis.dot(l);
+    if cos <= 0.0 {
+        return 0.0;
+    }
+    (n + 1.0) / (2.0 * PI) * cos.min(1.0).powf(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frames_are_orthonormal() {
+        for axis in [Vec3::Z, -Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::X] {
+            let (t, b) = frame_around(axis);
+            for (p, q) in [(t, b), (t, axis), (b, axis)] {
+                assert!(p.dot(q).abs() < 1e-6);
+            }
+            assert!((t.length() - 1.0).abs() < 1e-6 && (b.length() - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn corner_draws_are_finite() {
+        let v = Vec3::new(0.996, 0.0, 0.087);
+        for u in [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]] {
+            for h in [
+                ggx_visible_normal(v, 0.01, 0.01, u),
+                beckmann_half_vector(0.02, 0.7, u),
+                ashikhmin_shirley_half_vector(1.0, 10_000.0, u),
+                cosine_lobe_around(Vec3::Z, 10_000.0, u),
+            ] {
+                assert!(
+                    h.is_finite() && (h.length() - 1.0).abs() < 1e-4,
+                    "{u:?}: {h}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,109 @@
+//! One-sample mixture of a diffuse (cosine-weighted) and a specular strategy, for models that
+//! are a diffuse term plus a specular lobe (Veach 1997, §9.2.2's one-sample model with fixed
+//! selection probabilities). The specular strategy is chosen with probability
+//! `q = A_s/(A_s + A_d)` from estimates of the two terms' directional albedos (each model
+//! documents its estimates); the density is the mixture `q p_s + (1 − q) cos θ/π`, so `pdf(V, L)`
+//! is the density of `sample` whichever strategy drew `L`.
+
+use super::half_vector::{half_vector_of, light_pdf, reflect};
+use super::{cosine_hemisphere, cosine_hemisphere_pdf};
+use glam::Vec3;
+
+/// The selection probability of the specular strategy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LobeMixture {
+    pub specular_probability: f32,
+}
+
+impl LobeMixture {
+    /// `q = A_s/(A_s + A_d)` from albedo estimates (negative or non-finite ones read as 0); with
+    /// both zero the model reflects nothing and `q = 1/2`.
+    pub fn from_albedos(diffuse: f32, specular: f32) -> Self {
+        let clean = |x: f32| if x.is_finite() && x > 0.0 { x } else { 0.0 };
+        let (d, s) = (clean(diffuse), clean(specular));
+        let q = if d + s > 0.0 { s / (d + s) } else { 0.5 };
+        Self {
+            specular_probability: q,
+        }
+    }
+
+    /// `L` for `u`: `u[0]` picks the strategy and is rescaled to `[0, 1]` for it.
+    pub fn sample(
+        &self,
+        u: [f32; 2],
+        specular: impl FnOnce([f32; 2]) -> Option<Vec3>,
+    ) -> Option<Vec3> {
+        let q = self.specular_probability;
+        if q > 0.0 && (u[0] < q || q >= 1.0) {
+            specular([(u[0] / q).min(1.0), u[1]])
+        } else {
+            let u0 = ((u[0] - q) / (1.0 - q)).clamp(0.0, 1.0);
+            Some(cosine_hemisphere([u0, u[1]]))
+        }
+    }
+
+    /// `q p_s + (1 − q) cos θ/π` at `l`; `specular` gives `p_s` and is called only when `q > 0`.
+    pub fn pdf(&self, l: Vec3, specular: impl FnOnce() -> f32) -> f32 {
+        let q = self.specular_probability;
+        let ps = if q > 0.0 { q * specular() } else { 0.0 };
+        ps + (1.0 - q) * cosine_hemisphere_pdf(l.z)
+    }
+}
+
+impl LobeMixture {
+    /// [`Self::sample`] with a specular strategy that draws a half vector `H` and reflects `v`.
+    pub fn sample_reflected(
+        &self,
+        v: Vec3,
+        u: [f32; 2],
+        half_vector: impl FnOnce([f32; 2]) -> Vec3,
+    ) -> Option<Vec3> {
+        self.sample(u, |u| Some(reflect(v, half_vector(u))))
+    }
+
+    /// [`Self::pdf`] for [`Self::sample_reflected`], given the half vector's density `pdf_h`.
+    pub fn pdf_reflected(&self, v: Vec3, l: Vec3, pdf_h: impl FnOnce(Vec3) -> f32) -> f32 {
+        self.pdf(l, || {
+            half_vector_of(l, v).map_or(0.0, |h| light_pdf(pdf_h(h), v, h))
+        })
+    }
+}
+
+/// The mean of an RGB colour's channels, the scalar the albedo estimates use.
+pub fn mean(c: Vec3) -> f32 {
+    (c.x + c.y + c.z) / 3.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn selection_follows_the_albedos() {
+        assert_eq!(
+            LobeMixture::from_albedos(0.0, 1.0).specular_probability,
+            1.0
+        );
+        assert_eq!(
+            LobeMixture::from_albedos(1.0, 0.0).specular_probability,
+            0.0
+        );
+        assert_eq!(
+            LobeMixture::from_albedos(0.0, 0.0).specular_probability,
+            0.5
+        );
+        assert_eq!(
+            LobeMixture::from_albedos(f32::NAN, 3.0).specular_probability,
+            1.0
+        );
+        let m = LobeMixture::from_albedos(0.75, 0.25);
+        let mut specular = 0;
+        for i in 0..1000 {
+            m.sample([(i as f32 + 0.5) / 1000.0, 0.3], |_| {
+                specular += 1;
+                None
+            });
+        }
+        assert_eq!(specular, 250);
+    }
+}
