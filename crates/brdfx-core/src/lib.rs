@@ -12,6 +12,8 @@
 //! * [`batch`]: lobes over slices, written to vectorise;
 //! * [`sampling`]: importance sampling (the [`Sample`] a model's sampler returns, hemisphere
 //!   warps, MIS heuristics, piecewise-constant distributions, counter-based random numbers);
+//! * [`measured`]: MERL measured BRDFs (the `.binary` format, tabulation of any model, a
+//!   table as a [`Brdf`]);
 //! * [`albedo`]: directional albedo by quasi-Monte Carlo;
 //! * [`timing`]: a small harness for medians of repeated timings.
 //!
@@ -24,6 +26,7 @@ pub mod chebyshev;
 pub mod geometry;
 pub mod join;
 pub mod lobe;
+pub mod measured;
 pub mod microfacet;
 pub mod model;
 pub mod models;
