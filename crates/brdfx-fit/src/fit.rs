@@ -1,0 +1,247 @@
+//! One model fitted to one reference: Levenberg–Marquardt (the `levenberg-marquardt` crate, a
+//! port of MINPACK's `lmder`; J. J. Moré, "The Levenberg–Marquardt algorithm: implementation and
+//! theory", 1978) on the residuals of [`crate::metric`], in the bounded coordinates of
+//! [`crate::space`], from several starts run in parallel; the best start wins.
+//!
+//! The Jacobian is taken by central differences (step [`STEP`] in the unbounded coordinates).
+//! The models evaluate in `f32`, so the tolerances are set at `f32` resolution.
+
+use crate::grid::Reference;
+use crate::metric::{Errors, Metric};
+use crate::space::ParameterSpace;
+use brdfx_core::{ModelInfo, ParamValues};
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
+use nalgebra::{DMatrix, DVector, Dyn, Owned};
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// Central-difference step in the unbounded coordinates.
+pub const STEP: f64 = 1e-4;
+
+/// How a fit is run.
+#[derive(Clone, Debug)]
+pub struct FitOptions {
+    /// The metric minimised.
+    pub metric: Metric,
+    /// Parameters kept at their value in the base set (`--set NAME=…` on the command line).
+    pub fixed: Vec<String>,
+    /// Fractions of each float parameter's range for the starts after the first (which is the
+    /// model's defaults with any `--init` applied).
+    pub start_fractions: Vec<f64>,
+    /// LM's limit on evaluations is `patience · (free parameters + 1)`.
+    pub patience: usize,
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        Self {
+            metric: Metric::Ngan,
+            fixed: Vec::new(),
+            start_fractions: vec![0.2, 0.5, 0.8],
+            patience: 40,
+        }
+    }
+}
+
+/// What a fit found.
+#[derive(Clone, Debug)]
+pub struct Fit {
+    pub model: &'static ModelInfo,
+    pub metric: Metric,
+    /// The best values found.
+    pub values: ParamValues,
+    /// The minimised metric's `E` at [`Self::values`], on the fitting grid.
+    pub error: f64,
+    /// Residual evaluations over all starts (each Jacobian counts as `2 ·` free parameters).
+    pub evaluations: usize,
+    /// LM iterations (Jacobians) of the winning start.
+    pub iterations: usize,
+    /// Starts run, and the index of the one that won.
+    pub starts: usize,
+    pub best_start: usize,
+    /// Why LM stopped on the winning start.
+    pub termination: String,
+    /// Wall-clock seconds of the whole fit.
+    pub seconds: f64,
+}
+
+impl Fit {
+    /// The error under every metric, on `reference` (e.g. a finer grid than the fit's).
+    pub fn errors(&self, reference: &Reference) -> Errors {
+        let model = self
+            .model
+            .instantiate(&self.values)
+            .expect("fitted values are validated");
+        reference.errors(model.as_ref())
+    }
+}
+
+/// The least-squares problem LM sees: coordinates in, residuals out.
+struct Problem<'a> {
+    space: &'a ParameterSpace,
+    reference: &'a Reference,
+    metric: Metric,
+    x: DVector<f64>,
+    residuals: Option<DVector<f64>>,
+    evaluations: usize,
+    jacobians: AtomicUsize,
+}
+
+/// The outcome of one start.
+struct Run {
+    x: Vec<f64>,
+    error: f64,
+    evaluations: usize,
+    iterations: usize,
+    termination: String,
+}
+
+/// Why LM stopped, in words.
+fn termination_text(reason: &TerminationReason) -> String {
+    match reason {
+        TerminationReason::Converged { .. } => "converged".to_string(),
+        TerminationReason::Orthogonal => "converged (gradient)".to_string(),
+        TerminationReason::ResidualsZero => "exact".to_string(),
+        TerminationReason::LostPatience => "stopped at the evaluation limit".to_string(),
+        TerminationReason::NoImprovementPossible(_) => {
+            "no further improvement at f32 resolution".to_string()
+        }
+        other => format!("{other:?}"),
+    }
+}
+
+impl Problem<'_> {
+    fn residuals_at(&self, x: &[f64]) -> Option<DVector<f64>> {
+        let values = self.space.values(x).ok()?;
+        let model = self.space.info().instantiate(&values).ok()?;
+        let mut out = DVector::zeros(3 * self.reference.len());
+        self.reference
+            .residuals(model.as_ref(), self.metric, out.as_mut_slice());
+        Some(out)
+    }
+}
+
+impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
+    type ResidualStorage = Owned<f64, Dyn>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
+
+    fn set_params(&mut self, x: &DVector<f64>) {
+        self.x.copy_from(x);
+        self.residuals = self.residuals_at(x.as_slice());
+        self.evaluations += 1;
+    }
+
+    fn params(&self) -> DVector<f64> {
+        self.x.clone()
+    }
+
+    fn residuals(&self) -> Option<DVector<f64>> {
+        self.residuals.clone()
+    }
+
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
+        let n = self.x.len();
+        self.jacobians.fetch_add(1, Ordering::Relaxed);
+        let columns: Vec<Option<DVector<f64>>> = (0..n)
+            .into_par_iter()
+            .map(|j| {
+                let mut x = self.x.as_slice().to_vec();
+                x[j] = self.x[j] + STEP;
+                let plus = self.residuals_at(&x)?;
+                x[j] = self.x[j] - STEP;
+                let minus = self.residuals_at(&x)?;
+                Some((plus - minus) / (2.0 * STEP))
+            })
+            .collect();
+        let columns: Option<Vec<DVector<f64>>> = columns.into_iter().collect();
+        Some(DMatrix::from_columns(&columns?))
+    }
+}
+
+/// Fits `info` to `reference`: free parameters are all but `options.fixed`, which keep their
+/// value in `base`; the first start is `init`. Errors when the reference is empty or no parameter
+/// is free.
+pub fn fit(
+    info: &'static ModelInfo,
+    base: &ParamValues,
+    init: &ParamValues,
+    reference: &Reference,
+    options: &FitOptions,
+) -> Result<Fit, String> {
+    if reference.is_empty() {
+        return Err("no measured grid point to fit".to_string());
+    }
+    let started = Instant::now();
+    let space = ParameterSpace::new(info, base.clone(), &options.fixed);
+    if space.is_empty() {
+        return Err(format!("model '{}' has no free parameter to fit", info.id));
+    }
+    let n = space.len();
+    let solver = LevenbergMarquardt::new()
+        .with_ftol(1e-7)
+        .with_xtol(1e-7)
+        .with_gtol(1e-9)
+        .with_patience(options.patience);
+    let runs: Vec<Run> = space
+        .starts(init, &options.start_fractions)
+        .into_par_iter()
+        .map(|start| {
+            let mut problem = Problem {
+                space: &space,
+                reference,
+                metric: options.metric,
+                x: DVector::from_vec(start.clone()),
+                residuals: None,
+                evaluations: 0,
+                jacobians: AtomicUsize::new(0),
+            };
+            problem.set_params(&DVector::from_vec(start));
+            let (problem, report) = solver.minimize(problem);
+            // The error at the returned coordinates, whatever LM tried last.
+            let error = problem
+                .residuals_at(problem.x.as_slice())
+                .map_or(f64::INFINITY, |r| r.norm());
+            let jacobians = problem.jacobians.load(Ordering::Relaxed);
+            Run {
+                x: problem.x.as_slice().to_vec(),
+                error: if error.is_finite() {
+                    error
+                } else {
+                    f64::INFINITY
+                },
+                evaluations: problem.evaluations + 1 + 2 * n * jacobians,
+                iterations: jacobians,
+                termination: termination_text(&report.termination),
+            }
+        })
+        .collect();
+    let starts = runs.len();
+    let evaluations = runs.iter().map(|r| r.evaluations).sum();
+    let (best_start, best) = runs
+        .into_iter()
+        .enumerate()
+        .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
+        .expect("at least one start");
+    let Run {
+        x,
+        error,
+        iterations,
+        termination,
+        ..
+    } = best;
+    let values = space.values(&x).map_err(|e| e.to_string())?;
+    Ok(Fit {
+        model: info,
+        metric: options.metric,
+        values,
+        error,
+        evaluations,
+        iterations,
+        starts,
+        best_start,
+        termination,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}

@@ -1,0 +1,150 @@
+//! The regular grid of incident and outgoing directions the metrics sum over, and the reference
+//! values sampled on it.
+//!
+//! The data are isotropic, so the incident azimuth is fixed at `φi = 0`: a grid point is
+//! `(θi, θo, φo)` at the centres of `theta × theta × phi` cells over `[0, π/2]² × [0, 2π)`.
+//! Points with `θi` or `θo` above the grazing cut-off are left out, as Ngan et al. 2005 left out
+//! measurements beyond 80° (default [`Grid::DEFAULT_CUTOFF_DEGREES`]); so are points whose data
+//! bin is unmeasured.
+
+use brdfx_core::Brdf;
+use brdfx_core::geometry::direction_from_spherical;
+use brdfx_core::glam::Vec3;
+use rayon::prelude::*;
+use std::f32::consts::{FRAC_PI_2, PI};
+
+/// The grid's resolution and cut-off.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    /// Cells along each of `θi` and `θo` over `[0, 90°]`.
+    pub theta: usize,
+    /// Cells along `φo` over `[0, 360°)`.
+    pub phi: usize,
+    /// Grid points with `θi` or `θo` above this angle (degrees) are left out.
+    pub cutoff_degrees: f32,
+}
+
+impl Grid {
+    /// Ngan et al.'s grazing cut-off, degrees.
+    pub const DEFAULT_CUTOFF_DEGREES: f32 = 80.0;
+
+    /// The grid errors are reported on: 90 × 90 × 180 cells (1°, 1°, 2°), 80 × 80 × 180 =
+    /// 1 152 000 pairs below the cut-off.
+    pub const REPORT: Grid = Grid {
+        theta: 90,
+        phi: 180,
+        cutoff_degrees: Self::DEFAULT_CUTOFF_DEGREES,
+    };
+
+    /// The grid a fit minimises over by default: 30 × 30 × 60 cells (3°, 3°, 6°), 27 × 27 × 60
+    /// = 43 740 pairs below the cut-off.
+    pub const FIT: Grid = Grid {
+        theta: 30,
+        phi: 60,
+        cutoff_degrees: Self::DEFAULT_CUTOFF_DEGREES,
+    };
+
+    /// Every grid point below the cut-off.
+    pub fn pairs(&self) -> Vec<Pair> {
+        let d_theta = FRAC_PI_2 / self.theta as f32;
+        let d_phi = 2.0 * PI / self.phi as f32;
+        let cutoff = self.cutoff_degrees.to_radians();
+        let thetas: Vec<f32> = (0..self.theta)
+            .map(|i| (i as f32 + 0.5) * d_theta)
+            .filter(|&t| t <= cutoff)
+            .collect();
+        let mut pairs = Vec::with_capacity(thetas.len() * thetas.len() * self.phi);
+        for &theta_i in &thetas {
+            let l = direction_from_spherical(theta_i, 0.0);
+            for &theta_o in &thetas {
+                for k in 0..self.phi {
+                    let v = direction_from_spherical(theta_o, (k as f32 + 0.5) * d_phi);
+                    pairs.push(Pair {
+                        l,
+                        v,
+                        cos_i: theta_i.cos(),
+                        sin_i: theta_i.sin(),
+                        sin_o: theta_o.sin(),
+                        cell: d_theta * d_theta * d_phi,
+                    });
+                }
+            }
+        }
+        pairs
+    }
+}
+
+/// One grid point: the directions, the trigonometry the metrics weigh by, and the cell's
+/// measure `Δθi Δθo Δφo` (radians³).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pair {
+    pub l: Vec3,
+    pub v: Vec3,
+    pub cos_i: f32,
+    pub sin_i: f32,
+    pub sin_o: f32,
+    pub cell: f32,
+}
+
+/// Reference values on a grid: the pairs where the data are measured and `f_ref` there (sr⁻¹).
+#[derive(Clone, Debug)]
+pub struct Reference {
+    pub pairs: Vec<Pair>,
+    pub values: Vec<Vec3>,
+}
+
+impl Reference {
+    /// `data` sampled on `grid`, keeping the pairs for which `measured(L, V)` holds.
+    pub fn sample(
+        data: &dyn Brdf,
+        measured: &(dyn Fn(Vec3, Vec3) -> bool + Sync),
+        grid: &Grid,
+    ) -> Self {
+        let (pairs, values) = grid
+            .pairs()
+            .into_par_iter()
+            .filter(|p| measured(p.l, p.v))
+            .map(|p| (p, data.f(p.l, p.v)))
+            .unzip();
+        Self { pairs, values }
+    }
+
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cut_off_leaves_out_grazing_rows() {
+        assert_eq!(Grid::REPORT.pairs().len(), 80 * 80 * 180);
+        assert_eq!(Grid::FIT.pairs().len(), 27 * 27 * 60);
+        let all = Grid {
+            cutoff_degrees: 90.0,
+            ..Grid::FIT
+        };
+        assert_eq!(all.pairs().len(), 30 * 30 * 60);
+    }
+
+    #[test]
+    fn the_cells_cover_the_two_hemispheres() {
+        // Σ sinθi sinθo Δθi Δθo Δφo over the whole grid → ∫∫∫ sinθi sinθo = 1 · 1 · 2π.
+        let grid = Grid {
+            cutoff_degrees: 90.0,
+            ..Grid::FIT
+        };
+        let total: f64 = grid
+            .pairs()
+            .iter()
+            .map(|p| (p.sin_i * p.sin_o * p.cell) as f64)
+            .sum();
+        assert!((total - 2.0 * std::f64::consts::PI).abs() < 3e-3, "{total}");
+    }
+}

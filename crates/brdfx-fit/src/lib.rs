@@ -1,0 +1,31 @@
+//! # brdfx-fit
+//!
+//! Analytic models fitted to measured data (MERL tables, or any [`brdfx_core::Brdf`] used as the
+//! reference):
+//!
+//! * [`grid`]: the regular grid of incident and outgoing directions, with the grazing cut-off,
+//!   and the reference values sampled on it;
+//! * [`metric`]: the error metrics of Ngan et al. 2005 and Löw et al. 2012 and a relative L2,
+//!   each with its formula and unit;
+//! * [`space`]: free parameters as unbounded coordinates mapped into the declared ranges;
+//! * [`fit`](mod@fit): Levenberg–Marquardt from several starts;
+//! * [`table`]: every model fitted to each material, ranked, as CSV and Markdown;
+//! * [`report`]: a fit as a `--set` line and as TOML;
+//! * [`bench`]: timings for `brdfx bench --fit`.
+//!
+//! Conventions as in `brdfx-core`: `f` in sr⁻¹ without the cosine, angles in radians.
+
+pub mod bench;
+pub mod fit;
+pub mod grid;
+pub mod metric;
+pub mod report;
+pub mod space;
+pub mod table;
+
+#[cfg(test)]
+mod tests;
+
+pub use fit::{Fit, FitOptions, fit};
+pub use grid::{Grid, Reference};
+pub use metric::{Errors, Metric};

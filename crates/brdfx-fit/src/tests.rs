@@ -1,0 +1,251 @@
+//! Recovery: MERL tables tabulated from analytic models, with 1 % multiplicative noise, fitted
+//! back by the same model from its default start; every free parameter must come back within 2 %,
+//! and the reported error is recomputed here without the optimiser's code.
+
+use crate::grid::{Grid, Reference};
+use crate::metric::Metric;
+use crate::{FitOptions, fit};
+use brdfx_core::measured::{Bin, Interpolation, Measured, tabulate};
+use brdfx_core::models::lookup;
+use brdfx_core::params::ParamValue;
+use brdfx_core::sampling::random::uniform_pair;
+use brdfx_core::{Brdf, ParamValues};
+use std::sync::Arc;
+
+/// A coarser grid than the default fitting grid, to keep the tests short: 24 × 24 × 48 cells
+/// (3.75°, 3.75°, 7.5°), 21 × 21 × 48 = 21 168 pairs below 80°.
+const TEST_GRID: Grid = Grid {
+    theta: 24,
+    phi: 48,
+    cutoff_degrees: Grid::DEFAULT_CUTOFF_DEGREES,
+};
+
+fn values(id: &str, assignments: &[(&str, &str)]) -> ParamValues {
+    let mut values = lookup(id).unwrap().defaults();
+    for (name, text) in assignments {
+        values.set_text(name, text).unwrap();
+    }
+    values
+}
+
+/// The model tabulated into the MERL grid, each channel of each bin multiplied by
+/// `1 + 0.01 · N(0, 1)` (Box–Muller on the counter-based random pairs, fixed seed).
+fn noisy_measurement(truth: &ParamValues) -> Measured {
+    let model = lookup(truth.model_id())
+        .unwrap()
+        .instantiate(truth)
+        .unwrap();
+    let mut table = tabulate(model.as_ref());
+    for index in 0..table.values().len() {
+        let rgb = table.values()[index];
+        let noisy: [f32; 3] = std::array::from_fn(|k| {
+            let [u1, u2] = uniform_pair(12, index as u32, 0, k as u32);
+            let gauss = (-2.0 * (1.0 - u1).ln()).sqrt() * (std::f32::consts::TAU * u2).cos();
+            if rgb[k] < 0.0 {
+                rgb[k]
+            } else {
+                rgb[k] * (1.0 + 0.01 * gauss)
+            }
+        });
+        table.set(Bin::from_index(index), noisy);
+    }
+    Measured::new(Arc::new(table), Interpolation::Trilinear)
+}
+
+fn reference(data: &Measured) -> Reference {
+    Reference::sample(data, &|l, v| data.is_measured(l, v), &TEST_GRID)
+}
+
+/// Ngan's `E` written out directly from its definition, evaluating both BRDFs afresh.
+fn ngan_error(model: &dyn Brdf, data: &Measured, reference: &Reference) -> f64 {
+    let mut sum = 0.0f64;
+    for pair in &reference.pairs {
+        let (f, g) = (model.f(pair.l, pair.v), data.f(pair.l, pair.v));
+        let weight = pair.sin_i as f64 * pair.sin_o as f64 * pair.cell as f64;
+        for k in 0..3 {
+            sum += ((f[k] as f64 - g[k] as f64) * pair.cos_i as f64).powi(2) * weight;
+        }
+    }
+    sum.sqrt()
+}
+
+/// Fits `truth`'s model to its noisy table from the defaults and checks every free parameter and
+/// the reported error. Returns the fitted error and the error of the truth.
+fn recovers(truth: ParamValues, fixed: &[&str]) -> (f64, f64) {
+    let info = lookup(truth.model_id()).unwrap();
+    let data = noisy_measurement(&truth);
+    let reference = reference(&data);
+    let mut base = info.defaults();
+    for name in fixed {
+        base.set(name, truth.get(name).unwrap()).unwrap();
+    }
+    let options = FitOptions {
+        fixed: fixed.iter().map(|s| s.to_string()).collect(),
+        ..FitOptions::default()
+    };
+    let found = fit(info, &base, &base, &reference, &options).unwrap();
+    let fitted = info.instantiate(&found.values).unwrap();
+    let recomputed = ngan_error(fitted.as_ref(), &data, &reference);
+    assert!(
+        (recomputed - found.error).abs() <= 1e-5 * recomputed,
+        "{}: reported {} but the values give {recomputed}",
+        info.id,
+        found.error
+    );
+    let truth_error = ngan_error(
+        info.instantiate(&truth).unwrap().as_ref(),
+        &data,
+        &reference,
+    );
+    for (spec, (&want, &got)) in info
+        .params
+        .iter()
+        .zip(truth.values().iter().zip(found.values.values()))
+    {
+        let pairs: Vec<(f32, f32)> = match (want, got) {
+            (ParamValue::Float(a), ParamValue::Float(b)) => vec![(a, b)],
+            (ParamValue::Colour(a), ParamValue::Colour(b)) => a.into_iter().zip(b).collect(),
+            _ => continue,
+        };
+        for (a, b) in pairs {
+            assert!(
+                (a - b).abs() <= 0.02 * a.abs(),
+                "{}: {} = {b}, truth {a} (fitted {}, truth {truth_error})",
+                info.id,
+                spec.name,
+                found.error
+            );
+        }
+    }
+    eprintln!(
+        "{}: E_ngan {:.4e} (truth {truth_error:.4e}), {} iterations, {} evaluations, {:.2} s, start {}, {}",
+        info.id,
+        found.error,
+        found.iterations,
+        found.evaluations,
+        found.seconds,
+        found.best_start,
+        found.termination
+    );
+    (found.error, truth_error)
+}
+
+#[test]
+fn recovers_ggx() {
+    recovers(
+        values(
+            "ggx",
+            &[("alpha", "0.2"), ("diffuse", "0.1"), ("specular", "0.7")],
+        ),
+        &[],
+    );
+}
+
+#[test]
+fn recovers_ward() {
+    recovers(
+        values(
+            "ward",
+            &[("alpha", "0.15"), ("diffuse", "0.1"), ("specular", "0.7")],
+        ),
+        &[],
+    );
+}
+
+#[test]
+fn recovers_cook_torrance() {
+    recovers(
+        values(
+            "cook_torrance",
+            &[
+                ("roughness", "0.3"),
+                ("diffuse", "0.15"),
+                ("specular", "0.7"),
+            ],
+        ),
+        &[],
+    );
+}
+
+#[test]
+fn recovers_ashikhmin_shirley() {
+    // The MERL grid is isotropic, so the truth is too (nu = nv).
+    recovers(
+        values(
+            "ashikhmin_shirley",
+            &[
+                ("nu", "200"),
+                ("nv", "200"),
+                ("diffuse", "0.3"),
+                ("specular", "0.05"),
+            ],
+        ),
+        &[],
+    );
+}
+
+#[test]
+fn recovers_blinn_and_reports_f416_beside_it() {
+    let truth = values(
+        "blinn",
+        &[("n", "120"), ("diffuse", "0.1"), ("specular", "0.7")],
+    );
+    let (blinn_error, _) = recovers(truth.clone(), &[]);
+    let data = noisy_measurement(&truth);
+    let reference = reference(&data);
+    let info = lookup("f416").unwrap();
+    let found = fit(
+        info,
+        &info.defaults(),
+        &info.defaults(),
+        &reference,
+        &FitOptions::default(),
+    )
+    .unwrap();
+    let model = info.instantiate(&found.values).unwrap();
+    let recomputed = ngan_error(model.as_ref(), &data, &reference);
+    assert!((recomputed - found.error).abs() <= 1e-5 * recomputed);
+    eprintln!(
+        "Blinn n = 120 data: E_ngan blinn {blinn_error:.4e}, f416 {:.4e} at n = {}",
+        found.error,
+        found.values.float("n")
+    );
+    assert!(
+        found.error >= 0.99 * blinn_error,
+        "the true model fits best"
+    );
+    assert!(
+        found.error < 10.0 * blinn_error,
+        "f416 stays close to Blinn"
+    );
+}
+
+#[test]
+fn every_metric_is_zero_for_the_data_itself_and_grows_with_the_error() {
+    let truth = values("blinn", &[("diffuse", "0.2"), ("specular", "0.5")]);
+    let model = lookup("blinn").unwrap().instantiate(&truth).unwrap();
+    let reference = Reference::sample(model.as_ref(), &|_, _| true, &TEST_GRID);
+    let exact = reference.errors(model.as_ref());
+    assert!(exact.0.iter().all(|&e| e == 0.0), "{exact:?}");
+    let mut off = truth.clone();
+    off.set_text("diffuse", "0.22").unwrap();
+    let off = lookup("blinn").unwrap().instantiate(&off).unwrap();
+    let errors = reference.errors(off.as_ref());
+    // Diffuse off by 0.02: f − g = 0.02/π everywhere, so Ngan's E² = 3 (0.02/π)² ∫∫ cos²θi
+    // sinθi sinθo = 3 (0.02/π)² · (1 − cos³θm)/3 · (1 − cos θm) · 2π, θm the grid's edge.
+    // The 21 cells below the cut-off end at 21 · 3.75° = 78.75°.
+    let c = 78.75f64.to_radians().cos();
+    let expected = (3.0 * (0.02 / std::f64::consts::PI).powi(2) * (1.0 - c.powi(3)) / 3.0
+        * (1.0 - c)
+        * std::f64::consts::TAU)
+        .sqrt();
+    let ngan = errors.get(Metric::Ngan);
+    assert!(
+        (ngan - expected).abs() < 0.02 * expected,
+        "{ngan} vs {expected}"
+    );
+    assert!(errors.0.iter().all(|&e| e > 0.0), "{errors:?}");
+    // The relative error: 0.02/π over f = 0.2/π + lobe, at most 10 %.
+    let relative = errors.get(Metric::Relative);
+    assert!(relative > 0.0 && relative < 0.1, "{relative}");
+}
