@@ -20,6 +20,7 @@ fn frames(c: &mut Criterion) {
     let constant = RenderOptions {
         shading: ShadingMode::Constant,
         aux: false,
+        ..Default::default()
     };
     group.bench_function("visibility_only", |b| {
         b.iter(|| prepared.render(constant, &|_| {}))

@@ -66,6 +66,7 @@ pub fn bench_frames(
     let constant = RenderOptions {
         shading: ShadingMode::Constant,
         aux: false,
+        ..Default::default()
     };
     let scenes = models
         .iter()
@@ -102,6 +103,7 @@ pub fn bench_frames(
         RenderOptions {
             shading: ShadingMode::Constant,
             aux: true,
+            ..Default::default()
         },
         &quiet,
     );

@@ -29,7 +29,10 @@
 pub mod bench;
 pub mod bvh;
 pub mod camera;
+pub mod converge;
+pub mod environment;
 pub mod fig9;
+pub mod ibl;
 pub mod mesh;
 pub mod obj;
 pub mod output;
@@ -42,10 +45,14 @@ pub mod teapot;
 
 pub use bench::{FrameTiming, bench_frames, bench_scene};
 pub use camera::{Camera, Projection, Ray, RayGenerator};
+pub use environment::{Environment, EnvironmentMap, EnvironmentSource, Sky};
 pub use fig9::{Fig9Panels, Fig9Report, PixelZone, fig9};
+pub use ibl::Sampling;
 pub use mesh::{Mesh, MeshError};
 pub use output::{AuxBuffers, Frame, ImageFormat, LitSample, OutputError, check_output_path};
-pub use render::{PreparedScene, RenderError, RenderOptions, render, render_mesh, render_with};
+pub use render::{
+    PreparedScene, RenderError, RenderOptions, render, render_mesh, render_progressive, render_with,
+};
 pub use scene::{
     Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, parse_image_size,
 };

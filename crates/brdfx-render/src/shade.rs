@@ -6,11 +6,14 @@
 
 use crate::bvh::Bvh;
 use crate::camera::Projection;
+use crate::environment::EnvironmentMap;
+use crate::ibl::{self, Sampling, ShadingFrame};
 use crate::mesh::{Mesh, orthogonal_tangent, triangle_normal};
 use crate::output::LitSample;
 use crate::render::RenderOptions;
 use crate::scene::{Light, Scene};
 use brdfx_core::Brdf;
+use brdfx_core::sampling::random::uniform_pair;
 use glam::Vec3;
 
 /// Shadow rays start this far (relative to the scene's size) off the surface.
@@ -78,7 +81,15 @@ pub struct Shader<'a> {
     /// Whether the frame's tangent follows the mesh: for anisotropic models only (see
     /// [`Shader::new`]).
     follow_tangents: bool,
+    environment: Option<&'a EnvironmentMap>,
+    environment_shadows: bool,
+    sampling: Sampling,
+    seed: u32,
 }
+
+/// The dimensions of [`uniform_pair`] a shading sample uses.
+const DIMENSION_BRDF: u32 = 0;
+const DIMENSION_LIGHT: u32 = 1;
 
 /// The result of shading one sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,7 +106,15 @@ impl<'a> Shader<'a> {
     /// the mesh's interpolated tangent when the scene's model is anisotropic; an isotropic
     /// model cannot tell one tangent from another, so it gets the cheapest frame around the
     /// normal (Duff et al. 2017).
-    pub fn new(mesh: &'a Mesh, brdf: &'a dyn Brdf, scene: &Scene, options: RenderOptions) -> Self {
+    /// An `environment` (the scene's, built) adds image-based lighting, sampled as
+    /// `options.sampling` says with random numbers from `options.seed`.
+    pub fn new(
+        mesh: &'a Mesh,
+        brdf: &'a dyn Brdf,
+        environment: Option<&'a EnvironmentMap>,
+        scene: &Scene,
+        options: RenderOptions,
+    ) -> Self {
         let camera = &scene.camera;
         let eye =
             matches!(camera.projection, Projection::Perspective { .. }).then_some(camera.position);
@@ -134,11 +153,18 @@ impl<'a> Shader<'a> {
                 },
             })
             .collect();
+        let environment_shadows = environment.is_some()
+            && scene
+                .environment
+                .as_ref()
+                .and_then(|e| e.shadows)
+                .unwrap_or(shadows_by_default);
         let any_shadows = mode == ShadingMode::Brdf
-            && lights.iter().any(|l| match *l {
-                PreparedLight::Point { shadows, .. }
-                | PreparedLight::Directional { shadows, .. } => shadows,
-            });
+            && (environment_shadows
+                || lights.iter().any(|l| match *l {
+                    PreparedLight::Point { shadows, .. }
+                    | PreparedLight::Directional { shadows, .. } => shadows,
+                }));
         Self {
             mesh,
             face_normals,
@@ -151,7 +177,29 @@ impl<'a> Shader<'a> {
             mode,
             record_first_light,
             follow_tangents: scene.material.model().anisotropic,
+            environment,
+            environment_shadows,
+            sampling: options.sampling,
+            seed: options.seed,
         }
+    }
+
+    /// Whether a shadow ray from `p` (on `triangle` at barycentric `weights`, geometric normal
+    /// `ng`) along unit `towards` is unblocked for `distance` (infinite for lights at infinity).
+    #[allow(clippy::too_many_arguments)]
+    fn unoccluded(
+        &self,
+        bvh: &Bvh,
+        triangle: u32,
+        weights: (f32, f32, f32),
+        p: Vec3,
+        ng: Vec3,
+        towards: Vec3,
+        distance: f32,
+    ) -> bool {
+        let side = if ng.dot(towards) >= 0.0 { ng } else { -ng };
+        let origin = self.shadow_origin(triangle, weights, p, ng) + side * self.shadow_offset;
+        !bvh.occluded(origin, towards, distance - 2.0 * self.shadow_offset)
     }
 
     /// Where a shadow ray leaves the flat triangle: the point lifted onto the smooth surface
@@ -178,9 +226,10 @@ impl<'a> Shader<'a> {
     }
 
     /// Shades triangle `triangle` at barycentrics `(u, v)` (weights `1 − u − v`, `u`, `v` of its
-    /// corners).
+    /// corners); `pixel` and `sample` select the random numbers of the environment's
+    /// estimator.
     #[inline]
-    pub fn shade(&self, triangle: u32, u: f32, v: f32) -> Shaded {
+    pub fn shade(&self, triangle: u32, u: f32, v: f32, pixel: u32, sample: u32) -> Shaded {
         if self.mode == ShadingMode::Constant {
             return Shaded {
                 radiance: Vec3::ONE,
@@ -252,14 +301,11 @@ impl<'a> Shader<'a> {
             if cos_l <= 0.0 || v_local.z <= 0.0 {
                 continue;
             }
-            if shadows && let Some(bvh) = &self.bvh {
-                let side = if ng.dot(towards) >= 0.0 { ng } else { -ng };
-                let origin =
-                    self.shadow_origin(triangle, (w, u, v), p, ng) + side * self.shadow_offset;
-                let t_max = distance - 2.0 * self.shadow_offset;
-                if bvh.occluded(origin, towards, t_max) {
-                    continue;
-                }
+            if shadows
+                && let Some(bvh) = &self.bvh
+                && !self.unoccluded(bvh, triangle, (w, u, v), p, ng, towards, distance)
+            {
+                continue;
             }
             let f = eval_above_horizon(self.brdf, to_local(towards), v_local);
             radiance += f * irradiance * cos_l;
@@ -270,6 +316,29 @@ impl<'a> Shader<'a> {
                     n_dot_v: v_local.z,
                 });
             }
+        }
+        if let Some(environment) = self.environment
+            && v_local.z > 0.0
+        {
+            let frame = ShadingFrame { t, b, n };
+            let bvh = self.bvh.as_ref().filter(|_| self.environment_shadows);
+            let visible = |d: Vec3| {
+                bvh.is_none_or(|bvh| {
+                    self.unoccluded(bvh, triangle, (w, u, v), p, ng, d, f32::INFINITY)
+                })
+            };
+            let evaluate = |l: Vec3, v: Vec3| eval_above_horizon(self.brdf, l, v);
+            radiance += ibl::estimate(
+                environment,
+                self.brdf,
+                &evaluate,
+                self.sampling,
+                &frame,
+                v_local,
+                uniform_pair(self.seed, pixel, sample, DIMENSION_BRDF),
+                uniform_pair(self.seed, pixel, sample, DIMENSION_LIGHT),
+                &visible,
+            );
         }
         Shaded {
             radiance,

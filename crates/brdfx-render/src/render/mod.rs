@@ -2,12 +2,15 @@
 //! parallel) and each sample position (in order) resolve visibility, shade every covered
 //! pixel once, and accumulate.
 //!
-//! Determinism: a pixel's value depends only on its band's work, done start to finish by one
-//! thread in a fixed order (triangles by index, samples by number), so the bytes are the same
-//! for any number of threads. Sample positions are fixed: the pixel centre for one sample per
+//! Determinism: a pixel's value depends only on its band's work, done by one thread per pass
+//! in a fixed order (triangles by index, samples by number), and on random numbers keyed by
+//! the pixel's index and the sample's number, so the bytes are the same for any number of
+//! threads. Sample positions are fixed: the pixel centre for one sample per
 //! pixel, else the first points of the R2 low-discrepancy sequence (M. Roberts, 2018), starting
 //! at the centre.
 
+use crate::environment::{EnvironmentFileError, EnvironmentMap};
+use crate::ibl::Sampling;
 use crate::mesh::Mesh;
 use crate::obj::ObjReport;
 use crate::output::{AuxBuffers, Frame, LitSample, OutputError};
@@ -28,6 +31,10 @@ pub struct RenderOptions {
     pub shading: ShadingMode,
     /// Fill [`Frame::aux`] (coverage and the first light's cosines).
     pub aux: bool,
+    /// How the environment light is sampled (ignored without one).
+    pub sampling: Sampling,
+    /// The seed of every random number (see [`brdfx_core::sampling::random`]).
+    pub seed: u32,
 }
 
 impl Default for RenderOptions {
@@ -35,6 +42,8 @@ impl Default for RenderOptions {
         Self {
             shading: ShadingMode::Brdf,
             aux: false,
+            sampling: Sampling::Mis,
+            seed: 0,
         }
     }
 }
@@ -43,6 +52,7 @@ impl Default for RenderOptions {
 #[derive(Debug)]
 pub enum RenderError {
     Scene(SceneError),
+    Environment(EnvironmentFileError),
     Output(OutputError),
     Io(String, std::io::Error),
 }
@@ -51,6 +61,7 @@ impl fmt::Display for RenderError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             RenderError::Scene(e) => e.fmt(f),
+            RenderError::Environment(e) => e.fmt(f),
             RenderError::Output(e) => e.fmt(f),
             RenderError::Io(what, e) => write!(f, "{what}: {e}"),
         }
@@ -88,31 +99,55 @@ pub struct PreparedScene<'s> {
     pub scene: &'s Scene,
     pub mesh: Mesh,
     pub brdf: Box<dyn Brdf>,
+    /// The scene's environment light, read or baked.
+    pub environment: Option<EnvironmentMap>,
     /// What the OBJ loader repaired, when the mesh came from a file.
     pub obj_report: Option<ObjReport>,
 }
 
 impl<'s> PreparedScene<'s> {
-    /// Validates the scene, builds the mesh and the model.
+    /// Validates the scene, builds the mesh, the model and the environment.
     pub fn new(scene: &'s Scene) -> Result<Self, RenderError> {
         scene.validate()?;
         let (mesh, obj_report) = scene.object.build_mesh()?;
         let brdf = scene.material.build()?;
+        let environment = scene
+            .environment
+            .as_ref()
+            .map(|e| e.build())
+            .transpose()
+            .map_err(RenderError::Environment)?;
         Ok(Self {
             scene,
             mesh,
             brdf,
+            environment,
             obj_report,
         })
     }
 
     /// Renders one frame; `progress` receives the finished fraction, from any thread.
     pub fn render(&self, options: RenderOptions, progress: &(dyn Fn(f32) + Sync)) -> Frame {
-        render_mesh(
+        self.render_progressive(options, &[], &mut |_, _| {}, progress)
+    }
+
+    /// Renders one frame, handing the frame so far to `on_frame` at each sample count of
+    /// `checkpoints` (see [`render_progressive`]).
+    pub fn render_progressive(
+        &self,
+        options: RenderOptions,
+        checkpoints: &[u32],
+        on_frame: &mut dyn FnMut(u32, &Frame),
+        progress: &(dyn Fn(f32) + Sync),
+    ) -> Frame {
+        render_progressive(
             self.scene,
             &self.mesh,
             self.brdf.as_ref(),
+            self.environment.as_ref(),
             options,
+            checkpoints,
+            on_frame,
             progress,
         )
     }
@@ -133,24 +168,80 @@ pub fn render_with(
 }
 
 /// Renders a prepared mesh and model with the scene's camera, lights and sampling (the scene
-/// is assumed valid: see [`Scene::validate`]).
+/// is assumed valid: see [`Scene::validate`]); `environment` is the scene's environment, built.
 pub fn render_mesh(
     scene: &Scene,
     mesh: &Mesh,
     brdf: &dyn Brdf,
+    environment: Option<&EnvironmentMap>,
     options: RenderOptions,
+    progress: &(dyn Fn(f32) + Sync),
+) -> Frame {
+    render_progressive(
+        scene,
+        mesh,
+        brdf,
+        environment,
+        options,
+        &[],
+        &mut |_, _| {},
+        progress,
+    )
+}
+
+/// The frame of `sums` averaged over `count` samples.
+fn averaged(width: u32, height: u32, sums: &[[f64; 3]], count: u32) -> Frame {
+    let mut frame = Frame::black(width, height);
+    let scale = 1.0 / f64::from(count.max(1));
+    for (pixel, sum) in frame.pixels.iter_mut().zip(sums) {
+        *pixel = sum.map(|c| (c * scale) as f32);
+    }
+    frame
+}
+
+/// The sample counts at which a render of `spp` samples stops to report or hand over a
+/// frame: every checkpoint below `spp`, steps of at most `spp / 64` (for the progress bar),
+/// and `spp` itself.
+fn pass_ends(spp: u32, checkpoints: &[u32]) -> Vec<u32> {
+    let step = spp.div_ceil(64).max(1);
+    let mut ends: Vec<u32> = (1..=spp / step)
+        .map(|k| k * step)
+        .chain(checkpoints.iter().copied().filter(|&c| c >= 1 && c < spp))
+        .chain([spp])
+        .collect();
+    ends.sort_unstable();
+    ends.dedup();
+    ends
+}
+
+/// Renders progressively: every pixel accumulates its samples in order (in `f64`), the bands
+/// of rows in parallel, and at each sample count of `checkpoints` (ascending) the frame
+/// averaged so far is handed to `on_frame`. A pixel's samples use the random numbers of its own index and
+/// sample number, so the result does not depend on the number of threads. Returns the frame
+/// of all the scene's samples. Checkpoints beyond the scene's samples per pixel are ignored.
+#[allow(clippy::too_many_arguments)]
+pub fn render_progressive(
+    scene: &Scene,
+    mesh: &Mesh,
+    brdf: &dyn Brdf,
+    environment: Option<&EnvironmentMap>,
+    options: RenderOptions,
+    checkpoints: &[u32],
+    on_frame: &mut dyn FnMut(u32, &Frame),
     progress: &(dyn Fn(f32) + Sync),
 ) -> Frame {
     let camera = &scene.camera;
     let (width, height) = (camera.width, camera.height);
     let spp = scene.samples_per_pixel.max(1);
-    let shader = Shader::new(mesh, brdf, scene, options);
+    let shader = Shader::new(mesh, brdf, environment, scene, options);
     let setups = setup_triangles(mesh, camera);
     let lists = bin_into_bands(&setups, height, BAND_HEIGHT);
+    let rays = camera.ray_generator();
+    let background = environment.filter(|_| options.shading == ShadingMode::Brdf);
 
     let n = width as usize * height as usize;
     let band_len = width as usize * BAND_HEIGHT as usize;
-    let mut frame = Frame::black(width, height);
+    let mut sums = vec![[0.0f64; 3]; n];
     let mut coverage = if options.aux {
         vec![0.0; n]
     } else {
@@ -161,71 +252,81 @@ pub fn render_mesh(
     } else {
         Vec::new()
     };
-    let aux_bands: Vec<Option<AuxBand>> = if options.aux {
-        coverage
-            .chunks_mut(band_len)
-            .zip(first_light.chunks_mut(band_len))
-            .map(Some)
-            .collect()
-    } else {
-        (0..lists.len()).map(|_| None).collect()
-    };
-    let done = AtomicUsize::new(0);
     let offsets: Vec<(f32, f32)> = (0..spp).map(sample_offset).collect();
     let weight = 1.0 / spp as f32;
-
-    frame
-        .pixels
-        .par_chunks_mut(band_len)
-        .zip(aux_bands.into_par_iter())
-        .zip(lists.par_iter())
-        .enumerate()
-        .for_each_init(
-            VisibilityBuffer::new,
-            |vis, (band, ((pixels, mut aux), list))| {
-                let y0 = band as u32 * BAND_HEIGHT;
-                let rows = (pixels.len() / width as usize) as u32;
-                for (s, &offset) in offsets.iter().enumerate() {
-                    vis.reset(width, rows);
-                    vis.rasterise(&setups, list, y0, offset);
+    let mut start = 0u32;
+    for end in pass_ends(spp, checkpoints) {
+        let done = AtomicUsize::new(0);
+        let aux_bands: Vec<Option<AuxBand>> = if options.aux {
+            coverage
+                .chunks_mut(band_len)
+                .zip(first_light.chunks_mut(band_len))
+                .map(Some)
+                .collect()
+        } else {
+            (0..lists.len()).map(|_| None).collect()
+        };
+        sums.par_chunks_mut(band_len)
+            .zip(aux_bands.into_par_iter())
+            .zip(lists.par_iter())
+            .enumerate()
+            .for_each_init(
+                VisibilityBuffer::new,
+                |vis, (band, ((pixels, mut aux), list))| {
+                    let y0 = band as u32 * BAND_HEIGHT;
                     let w = width as usize;
-                    for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
-                        let y = (y0 + row as u32) as f32 + offset.1;
-                        for (col, &triangle) in ids.iter().enumerate() {
-                            if triangle == VisibilityBuffer::NONE {
-                                continue;
-                            }
-                            let x = col as f32 + offset.0;
-                            let Some(setup) = &setups[triangle as usize] else {
-                                continue;
-                            };
-                            let (u, v) = setup.barycentrics(x, y);
-                            let shaded = shader.shade(triangle, u, v);
-                            let k = row * w + col;
-                            for (sum, value) in pixels[k].iter_mut().zip(shaded.radiance.to_array())
-                            {
-                                *sum += value;
-                            }
-                            if let Some((coverage, first)) = aux.as_mut() {
-                                coverage[k] += weight;
-                                if s == 0 {
-                                    first[k] = shaded.first_light;
+                    let rows = (pixels.len() / w) as u32;
+                    for s in start..end {
+                        let offset = offsets[s as usize];
+                        vis.reset(width, rows);
+                        vis.rasterise(&setups, list, y0, offset);
+                        for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
+                            let y = (y0 + row as u32) as f32 + offset.1;
+                            for (col, &triangle) in ids.iter().enumerate() {
+                                let k = row * w + col;
+                                let x = col as f32 + offset.0;
+                                let setup = (triangle != VisibilityBuffer::NONE)
+                                    .then(|| setups[triangle as usize].as_ref())
+                                    .flatten();
+                                let Some(setup) = setup else {
+                                    if let Some(env) = background {
+                                        let seen = env.radiance(rays.ray(x, y).direction);
+                                        for (sum, c) in pixels[k].iter_mut().zip(seen.to_array()) {
+                                            *sum += f64::from(c);
+                                        }
+                                    }
+                                    continue;
+                                };
+                                let (u, v) = setup.barycentrics(x, y);
+                                let pixel = (y0 as usize * w + k) as u32;
+                                let shaded = shader.shade(triangle, u, v, pixel, s);
+                                for (sum, c) in pixels[k].iter_mut().zip(shaded.radiance.to_array())
+                                {
+                                    *sum += f64::from(c);
+                                }
+                                if let Some((coverage, first)) = aux.as_mut() {
+                                    coverage[k] += weight;
+                                    if s == 0 {
+                                        first[k] = shaded.first_light;
+                                    }
                                 }
                             }
                         }
                     }
-                }
-                if spp > 1 {
-                    for p in pixels.iter_mut() {
-                        for c in p.iter_mut() {
-                            *c *= weight;
-                        }
-                    }
-                }
-                let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
-                progress(finished as f32 / lists.len().max(1) as f32);
-            },
-        );
+                    let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    let fraction = finished as f32 / lists.len().max(1) as f32;
+                    progress((start as f32 + fraction * (end - start) as f32) / spp as f32);
+                },
+            );
+        if end < spp && checkpoints.contains(&end) {
+            on_frame(end, &averaged(width, height, &sums, end));
+        }
+        start = end;
+    }
+    let mut frame = averaged(width, height, &sums, spp);
+    if checkpoints.contains(&spp) {
+        on_frame(spp, &frame);
+    }
     if options.aux {
         frame.aux = Some(AuxBuffers {
             coverage,
@@ -237,3 +338,6 @@ pub fn render_mesh(
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod environment_tests;

@@ -272,6 +272,7 @@ fn constant_shading_marks_coverage() {
     let options = RenderOptions {
         shading: ShadingMode::Constant,
         aux: true,
+        ..Default::default()
     };
     let frame = render_with(&scene, options, &quiet).unwrap();
     let cov = &frame.aux.as_ref().unwrap().coverage;

@@ -8,6 +8,7 @@ use super::{
     MeshSource, Scene,
 };
 use crate::camera::Projection;
+use crate::environment::{Environment, EnvironmentSource, Sky};
 use brdfx_core::models::lookup;
 use glam::Vec3;
 use serde::Deserialize;
@@ -111,6 +112,71 @@ struct LightFile {
     direction: Option<Xyz>,
     irradiance: Option<Xyz>,
     shadows: Option<bool>,
+    // Environment lights.
+    file: Option<String>,
+    radiance: Option<Xyz>,
+    rotation_degrees: Option<f32>,
+    scale: Option<f32>,
+    // The analytic sky.
+    zenith: Option<Xyz>,
+    horizon: Option<Xyz>,
+    ground: Option<Xyz>,
+    sun_radiance: Option<Xyz>,
+    sun_elevation_degrees: Option<f32>,
+    sun_azimuth_degrees: Option<f32>,
+    sun_radius_degrees: Option<f32>,
+}
+
+impl LightFile {
+    /// The keys this entry sets, besides `kind`.
+    fn keys(&self) -> Vec<&'static str> {
+        let set = [
+            ("position", self.position.is_some()),
+            ("intensity", self.intensity.is_some()),
+            ("direction", self.direction.is_some()),
+            ("irradiance", self.irradiance.is_some()),
+            ("shadows", self.shadows.is_some()),
+            ("file", self.file.is_some()),
+            ("radiance", self.radiance.is_some()),
+            ("rotation_degrees", self.rotation_degrees.is_some()),
+            ("scale", self.scale.is_some()),
+            ("zenith", self.zenith.is_some()),
+            ("horizon", self.horizon.is_some()),
+            ("ground", self.ground.is_some()),
+            ("sun_radiance", self.sun_radiance.is_some()),
+            (
+                "sun_elevation_degrees",
+                self.sun_elevation_degrees.is_some(),
+            ),
+            ("sun_azimuth_degrees", self.sun_azimuth_degrees.is_some()),
+            ("sun_radius_degrees", self.sun_radius_degrees.is_some()),
+        ];
+        set.iter().filter(|(_, s)| *s).map(|(k, _)| *k).collect()
+    }
+}
+
+/// The keys each kind of light takes, besides `kind`.
+const POINT_KEYS: &[&str] = &["position", "intensity", "shadows"];
+const DIRECTIONAL_KEYS: &[&str] = &["direction", "irradiance", "shadows"];
+const ENVIRONMENT_KEYS: &[&str] = &["file", "rotation_degrees", "scale", "shadows"];
+const CONSTANT_KEYS: &[&str] = &["radiance", "scale", "shadows"];
+const SKY_KEYS: &[&str] = &[
+    "zenith",
+    "horizon",
+    "ground",
+    "sun_radiance",
+    "sun_elevation_degrees",
+    "sun_azimuth_degrees",
+    "sun_radius_degrees",
+    "rotation_degrees",
+    "scale",
+    "shadows",
+];
+
+/// One `[[light]]` entry: a light of [`Scene::lights`] or the scene's environment.
+enum ParsedLight {
+    Light(Light),
+    Environment(Environment),
 }
 
 #[derive(Deserialize, Default)]
@@ -255,11 +321,25 @@ impl Scene {
         }
 
         if let Some(lights) = file.light {
-            scene.lights = lights
-                .into_iter()
-                .enumerate()
-                .map(|(i, l)| Self::parse_light(i, l))
-                .collect::<Result<_, _>>()?;
+            scene.lights.clear();
+            let mut environment_index = None;
+            for (i, l) in lights.into_iter().enumerate() {
+                match Self::parse_light(i, l, base)? {
+                    ParsedLight::Light(light) => scene.lights.push(light),
+                    ParsedLight::Environment(environment) => {
+                        if let Some(first) = environment_index {
+                            return Err(invalid(
+                                &format!("light[{i}].kind"),
+                                format!(
+                                    "a scene has at most one environment light (light[{first}] is one)"
+                                ),
+                            ));
+                        }
+                        environment_index = Some(i);
+                        scene.environment = Some(environment);
+                    }
+                }
+            }
         }
 
         let obj = file.object.unwrap_or_default();
@@ -314,52 +394,105 @@ impl Scene {
         Ok(scene)
     }
 
-    fn parse_light(index: usize, l: LightFile) -> Result<Light, SceneError> {
+    fn parse_light(
+        index: usize,
+        l: LightFile,
+        base: Option<&Path>,
+    ) -> Result<ParsedLight, SceneError> {
         let field = |key: &str| format!("light[{index}].{key}");
-        match l.kind.as_deref().unwrap_or("point") {
-            "point" => {
-                if l.direction.is_some() || l.irradiance.is_some() {
-                    return Err(invalid(
-                        &field("kind"),
-                        "a point light takes `position` and `intensity`, not `direction`/`irradiance`",
-                    ));
-                }
-                Ok(Light::Point {
-                    position: finite_vec(
-                        &field("position"),
-                        l.position.map_or(DEFAULT_LIGHT_POSITION, |v| v.0),
-                    )?,
-                    intensity: finite_vec(
-                        &field("intensity"),
-                        l.intensity.map_or(DEFAULT_LIGHT_INTENSITY, |v| v.0),
-                    )?,
-                    shadows: l.shadows,
-                })
+        let kind = l.kind.clone().unwrap_or_else(|| "point".to_string());
+        let allowed = match kind.as_str() {
+            "point" => POINT_KEYS,
+            "directional" => DIRECTIONAL_KEYS,
+            "environment" => ENVIRONMENT_KEYS,
+            "constant" => CONSTANT_KEYS,
+            "sky" => SKY_KEYS,
+            other => {
+                return Err(invalid(
+                    &field("kind"),
+                    format!(
+                        "'{other}' is not \"point\", \"directional\", \"environment\", \"constant\" or \"sky\""
+                    ),
+                ));
             }
-            "directional" => {
-                if l.position.is_some() || l.intensity.is_some() {
-                    return Err(invalid(
-                        &field("kind"),
-                        "a directional light takes `direction` and `irradiance`, not `position`/`intensity`",
-                    ));
-                }
-                Ok(Light::Directional {
-                    direction: unit_direction(
-                        &field("direction"),
-                        l.direction.map_or(DEFAULT_LIGHT_DIRECTION, |v| v.0),
-                    )?,
-                    irradiance: finite_vec(
-                        &field("irradiance"),
-                        l.irradiance.map_or(DEFAULT_LIGHT_IRRADIANCE, |v| v.0),
-                    )?,
-                    shadows: l.shadows,
-                })
-            }
-            other => Err(invalid(
-                &field("kind"),
-                format!("'{other}' is not \"point\" or \"directional\""),
-            )),
+        };
+        if let Some(key) = l.keys().into_iter().find(|k| !allowed.contains(k)) {
+            return Err(invalid(
+                &field(key),
+                format!(
+                    "does not apply to a {kind} light (it takes {})",
+                    allowed.join(", ")
+                ),
+            ));
         }
+        let colour = |key: &str, v: Option<Xyz>, default: Vec3| -> Result<Vec3, SceneError> {
+            v.map_or(Ok(default), |v| finite_vec(&field(key), v.0))
+        };
+        let environment = |source: EnvironmentSource| {
+            ParsedLight::Environment(Environment {
+                source,
+                rotation_degrees: l.rotation_degrees.unwrap_or(0.0),
+                scale: l.scale.unwrap_or(1.0),
+                shadows: l.shadows,
+            })
+        };
+        Ok(match kind.as_str() {
+            "point" => ParsedLight::Light(Light::Point {
+                position: finite_vec(
+                    &field("position"),
+                    l.position.map_or(DEFAULT_LIGHT_POSITION, |v| v.0),
+                )?,
+                intensity: finite_vec(
+                    &field("intensity"),
+                    l.intensity.map_or(DEFAULT_LIGHT_INTENSITY, |v| v.0),
+                )?,
+                shadows: l.shadows,
+            }),
+            "directional" => ParsedLight::Light(Light::Directional {
+                direction: unit_direction(
+                    &field("direction"),
+                    l.direction.map_or(DEFAULT_LIGHT_DIRECTION, |v| v.0),
+                )?,
+                irradiance: finite_vec(
+                    &field("irradiance"),
+                    l.irradiance.map_or(DEFAULT_LIGHT_IRRADIANCE, |v| v.0),
+                )?,
+                shadows: l.shadows,
+            }),
+            "environment" => {
+                let Some(file) = &l.file else {
+                    return Err(invalid(
+                        &field("file"),
+                        "an environment light needs `file` (an equirectangular .exr, .hdr or .pfm)",
+                    ));
+                };
+                let path = Path::new(file);
+                let path = match base {
+                    Some(base) if path.is_relative() => base.join(path),
+                    _ => path.to_path_buf(),
+                };
+                environment(EnvironmentSource::File(path))
+            }
+            "constant" => environment(EnvironmentSource::Constant(colour(
+                "radiance",
+                l.radiance,
+                Vec3::ONE,
+            )?)),
+            _ => {
+                let d = Sky::default();
+                environment(EnvironmentSource::Sky(Sky {
+                    zenith: colour("zenith", l.zenith, d.zenith)?,
+                    horizon: colour("horizon", l.horizon, d.horizon)?,
+                    ground: colour("ground", l.ground, d.ground)?,
+                    sun_radiance: colour("sun_radiance", l.sun_radiance, d.sun_radiance)?,
+                    sun_elevation_degrees: l
+                        .sun_elevation_degrees
+                        .unwrap_or(d.sun_elevation_degrees),
+                    sun_azimuth_degrees: l.sun_azimuth_degrees.unwrap_or(d.sun_azimuth_degrees),
+                    sun_radius_degrees: l.sun_radius_degrees.unwrap_or(d.sun_radius_degrees),
+                }))
+            }
+        })
     }
 }
 
@@ -442,6 +575,107 @@ mod tests {
         for (text, needle) in cases {
             let err = Scene::from_toml_str(text).unwrap_err().to_string();
             assert!(err.contains(needle), "{text:?} gave {err:?}");
+        }
+    }
+
+    #[test]
+    fn environment_lights() {
+        let scene = Scene::from_toml_str(
+            "[[light]]\nkind = \"sky\"\nsun_elevation_degrees = 20.0\nscale = 0.5\n\
+             [[light]]\nkind = \"directional\"\n",
+        )
+        .unwrap();
+        assert_eq!(scene.lights.len(), 1, "the sky is not among the lights");
+        let env = scene.environment.unwrap();
+        assert_eq!(env.scale, 0.5);
+        match env.source {
+            EnvironmentSource::Sky(sky) => {
+                assert_eq!(sky.sun_elevation_degrees, 20.0);
+                assert_eq!(sky.zenith, Sky::default().zenith);
+            }
+            other => panic!("{other:?}"),
+        }
+        let scene =
+            Scene::from_toml_str("[[light]]\nkind = \"constant\"\nradiance = [1, 2, 3]\n").unwrap();
+        assert_eq!(
+            scene.environment.unwrap().source,
+            EnvironmentSource::Constant(Vec3::new(1.0, 2.0, 3.0))
+        );
+        let scene = Scene::parse(
+            "[[light]]\nkind = \"environment\"\nfile = \"maps/sky.exr\"\nrotation_degrees = 90\n",
+            Some(Path::new("/scenes")),
+        )
+        .unwrap();
+        let env = scene.environment.unwrap();
+        assert_eq!(env.rotation_degrees, 90.0);
+        assert_eq!(
+            env.source,
+            EnvironmentSource::File(Path::new("/scenes/maps/sky.exr").to_path_buf())
+        );
+        assert!(Scene::from_toml_str("").unwrap().environment.is_none());
+    }
+
+    #[test]
+    fn environment_errors_are_clear() {
+        let cases = [
+            (
+                "[[light]]\nkind = \"sky\"\n[[light]]\nkind = \"constant\"\n",
+                "light[1].kind: a scene has at most one environment light (light[0] is one)",
+            ),
+            (
+                "[[light]]\nkind = \"environment\"\n",
+                "light[0].file: an environment light needs",
+            ),
+            (
+                "[[light]]\nkind = \"constant\"\nfile = \"a.exr\"\n",
+                "light[0].file: does not apply to a constant light",
+            ),
+            (
+                "[[light]]\nkind = \"point\"\nscale = 2.0\n",
+                "light[0].scale: does not apply to a point light",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nradiance = [1, 1, 1]\n",
+                "light[0].radiance",
+            ),
+            (
+                "[[light]]\nkind = \"constant\"\nradiance = [1, -1, 1]\n",
+                "negative",
+            ),
+            (
+                "[[light]]\nkind = \"constant\"\nradiance = [1, nan, 1]\n",
+                "not finite",
+            ),
+            (
+                "[[light]]\nkind = \"constant\"\nradiance = [1e10, 1, 1]\nscale = 1e10\n",
+                "after `scale`",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nscale = -1\n",
+                "environment.scale: -1 is outside",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nrotation_degrees = inf\n",
+                "environment.rotation_degrees",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nsun_elevation_degrees = 91\n",
+                "sun_elevation_degrees",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nsun_radius_degrees = -1\n",
+                "sun_radius_degrees",
+            ),
+            (
+                "[[light]]\nkind = \"sky\"\nsun_radiance = [1e16, 0, 0]\n",
+                "sun_radiance",
+            ),
+            ("[[light]]\nkind = \"sky\"\nturbidity = 3\n", "turbidity"),
+        ];
+        for (text, needle) in cases {
+            let err = Scene::from_toml_str(text).unwrap_err().to_string();
+            assert!(err.contains(needle), "{text:?} gave {err:?}");
+            assert_eq!(err.lines().count(), 1);
         }
     }
 

@@ -13,13 +13,29 @@
 //! # projection = "orthographic"   # then `ortho_height`: the image's height in scene units
 //! width = 512                     # pixels, 1 ..= 16384, width·height ≤ 2^28
 //! height = 512
-//! samples_per_pixel = 1           # 1 ..= 1024; 1 is one sample at each pixel's centre
+//! samples_per_pixel = 1           # 1 ..= 65536; 1 is one sample at each pixel's centre
 //!
 //! [[light]]
 //! kind = "point"                  # or "directional" with `direction` and `irradiance`
 //! position = [2.0, 3.0, 4.0]
 //! intensity = [10.0, 10.0, 10.0]  # radiant intensity, linear RGB, W/sr, each in [0, 1e15]
 //! # shadows = true                # overrides [output] shadows for this light
+//!
+//! [[light]]                       # at most one environment light per scene, one of:
+//! kind = "sky"                    # the built-in analytic sky (environment::sky), keys:
+//! # zenith = [0.10, 0.20, 0.45]   #   radiances W·m⁻²·sr⁻¹, each in [0, 1e15]
+//! # horizon = [0.70, 0.75, 0.80]
+//! # ground = [0.12, 0.10, 0.08]
+//! # sun_radiance = [2000.0, 1900.0, 1700.0]
+//! # sun_elevation_degrees = 35.0  #   [-90, 90] above the horizon
+//! # sun_azimuth_degrees = 150.0   #   [-360, 360]: 0 towards −Z, 90 towards +X
+//! # sun_radius_degrees = 1.5      #   [0, 90]
+//! # kind = "environment"          # an equirectangular image: file = "sky.exr" (.exr, .hdr,
+//! #                               #   .pfm; relative to the scene file's folder)
+//! # kind = "constant"             # radiance = [1.0, 1.0, 1.0] from every direction
+//! # rotation_degrees = 0.0        # sky and file: turn about +Y (right-hand), [-360, 360]
+//! # scale = 1.0                   # every kind: radiance multiplier, [0, 1e15]
+//! # shadows = true                # as for the other lights
 //!
 //! [object]
 //! mesh = "sphere"                 # "teapot", "sphere", "plane", or a path to an .obj
@@ -42,6 +58,11 @@
 //! A directional light's `direction` is the way its light travels (so `[0, -1, 0]` shines
 //! straight down) and its `irradiance` (W/m², linear RGB) is measured on a surface facing it.
 //! A relative `.obj` path is resolved against the scene file's folder.
+//!
+//! An environment light sends radiance from infinitely far in every direction, also seen
+//! behind the object. The world's up axis is `+Y`; an image's `(u, v)` maps to directions as
+//! [`crate::environment::map`] documents (`u = 0.5` is `−Z`, `u = 0.75` is `+X`, `v = 0` the
+//! zenith).
 
 mod error;
 mod file;
@@ -61,6 +82,7 @@ pub use validation::{
 };
 
 use crate::camera::{Camera, Projection};
+use crate::environment::Environment;
 use crate::teapot;
 use brdfx_core::models::lookup;
 use brdfx_core::params::split_assignment;
@@ -92,6 +114,8 @@ pub struct Scene {
     /// Samples per pixel, 1 ..= [`MAX_SAMPLES_PER_PIXEL`].
     pub samples_per_pixel: u32,
     pub lights: Vec<Light>,
+    /// The environment light, at most one (see [`crate::environment`]).
+    pub environment: Option<Environment>,
     pub object: Object,
     pub material: Material,
     pub output: OutputSettings,
@@ -130,6 +154,7 @@ impl Scene {
                 intensity: Vec3::from(DEFAULT_LIGHT_INTENSITY),
                 shadows: None,
             }],
+            environment: None,
             object: Object {
                 mesh: MeshSource::Teapot,
                 scale: 1.0,

@@ -3,6 +3,7 @@
 use super::error::{SceneError, invalid};
 use super::{Light, Scene};
 use crate::camera::Projection;
+use crate::environment::{Environment, EnvironmentSource};
 use glam::Vec3;
 
 /// The largest image side accepted, pixels.
@@ -10,7 +11,7 @@ pub const MAX_IMAGE_SIDE: u32 = 16384;
 /// The largest image area accepted, pixels (2^28).
 pub const MAX_IMAGE_PIXELS: u64 = 1 << 28;
 /// The largest number of samples per pixel accepted.
-pub const MAX_SAMPLES_PER_PIXEL: u32 = 1024;
+pub const MAX_SAMPLES_PER_PIXEL: u32 = 1 << 16;
 
 /// The largest magnitude of a coordinate accepted (camera, lights, object placement, mesh
 /// vertices), scene units: squares of distances stay far inside `f32`'s range (≈ 3.4e38).
@@ -93,6 +94,66 @@ fn check_light(index: usize, light: &Light) -> Result<(), SceneError> {
                 ));
             }
             check_power(&field("irradiance"), irradiance, "W/m²")
+        }
+    }
+}
+
+/// Checks `value` (named `field`) is finite and in `[low, high]`.
+fn check_range(field: &str, value: f32, low: f32, high: f32) -> Result<(), SceneError> {
+    if value.is_finite() && (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("{value} is outside [{low}, {high}]"),
+        ))
+    }
+}
+
+/// Checks the environment light (its fields are named `environment.…`).
+fn check_environment(environment: &Environment) -> Result<(), SceneError> {
+    let field = |key: &str| format!("environment.{key}");
+    check_range(
+        &field("rotation_degrees"),
+        environment.rotation_degrees,
+        -360.0,
+        360.0,
+    )?;
+    check_range(&field("scale"), environment.scale, 0.0, MAX_RADIOMETRIC)?;
+    let scaled = |key: &str, v: Vec3| {
+        check_power(&field(key), v, "W·m⁻²·sr⁻¹")?;
+        check_power(
+            &field(key),
+            v * environment.scale,
+            "W·m⁻²·sr⁻¹ after `scale`",
+        )
+    };
+    match &environment.source {
+        EnvironmentSource::File(_) => Ok(()),
+        EnvironmentSource::Constant(radiance) => scaled("radiance", *radiance),
+        EnvironmentSource::Sky(sky) => {
+            scaled("zenith", sky.zenith)?;
+            scaled("horizon", sky.horizon)?;
+            scaled("ground", sky.ground)?;
+            scaled("sun_radiance", sky.sun_radiance)?;
+            check_range(
+                &field("sun_elevation_degrees"),
+                sky.sun_elevation_degrees,
+                -90.0,
+                90.0,
+            )?;
+            check_range(
+                &field("sun_azimuth_degrees"),
+                sky.sun_azimuth_degrees,
+                -360.0,
+                360.0,
+            )?;
+            check_range(
+                &field("sun_radius_degrees"),
+                sky.sun_radius_degrees,
+                0.0,
+                90.0,
+            )
         }
     }
 }
@@ -202,6 +263,9 @@ impl Scene {
         }
         for (index, light) in self.lights.iter().enumerate() {
             check_light(index, light)?;
+        }
+        if let Some(environment) = &self.environment {
+            check_environment(environment)?;
         }
         let o = &self.object;
         if !(o.scale.is_finite() && o.scale > 0.0 && o.scale <= MAX_COORDINATE) {
