@@ -32,6 +32,7 @@ pub mod evaluator;
 pub mod export;
 pub mod model_function;
 pub mod renderer;
+mod renderer_environment;
 pub mod sampling;
 pub mod shader_docs;
 pub mod shaders;
@@ -45,5 +46,7 @@ pub use context::GpuContext;
 pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use evaluator::{EvalKernel, evaluate_builtin};
 pub use export::{ExportOptions, GlslVersion, Lang, Stage, model_function, shader_export};
-pub use renderer::{RenderMaterial, render_gpu, render_gpu_with};
+pub use renderer::{
+    GpuRenderOptions, RenderMaterial, render_gpu, render_gpu_with, render_gpu_with_options,
+};
 pub use shaders::{BlockLayout, shader_source};

@@ -42,6 +42,9 @@
 use crate::brdf_file::BrdfFile;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
+pub use crate::renderer_environment::GpuRenderOptions;
+use crate::renderer_environment::{EnvironmentBuffers, background};
+use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
 use brdfx_core::{ModelInfo, ParamValues};
@@ -152,11 +155,20 @@ impl RenderMaterial<'_> {
 /// The WGSL of the renderer for a material.
 pub fn renderer_source(material: &RenderMaterial<'_>) -> Result<String> {
     Ok(format!(
-        "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n",
+        "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n{SAMPLING_WGSL}\n{ENVIRONMENT_BINDINGS}{ENVIRONMENT_WGSL}",
         material.shading_wgsl()?,
         Bvh::STACK_SIZE
     ))
 }
+
+const ENVIRONMENT_WGSL: &str = include_str!("../shaders/environment.wgsl");
+
+/// The bindings `shaders/environment.wgsl` reads (see `renderer_environment`).
+const ENVIRONMENT_BINDINGS: &str = "
+@group(0) @binding(6) var<storage, read> env_texels: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> distribution_table: array<f32>;
+@group(0) @binding(8) var<uniform> environment: Environment;
+";
 
 const RENDER_WGSL: &str = "
 struct Globals {
@@ -402,6 +414,12 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
         let f = shade_brdf(l_local, v_local);
         radiance += f * irradiance * cos_l;
     }
+    if (environment.size.z != 0u && v_local.z > 0.0) {
+        let info = environment.pass_info;
+        let pixel = (u32(in.clip.y) + info.z) * info.w + u32(in.clip.x) + info.y;
+        let base = shadow_origin(in.triangle, weights, p, ng);
+        radiance += env_estimate(v_local, t, b, n, base, ng, offset, pixel);
+    }
     return vec4<f32>(radiance, 1.0);
 }
 ";
@@ -461,7 +479,8 @@ fn bvh_data(scene: &Scene, mesh: &Mesh) -> (Vec<u32>, Vec<f32>, u32) {
     let any_shadows = scene
         .lights
         .iter()
-        .any(|l| l.casts_shadows(scene.output.shadows));
+        .any(|l| l.casts_shadows(scene.output.shadows))
+        || environment_shadows(scene);
     let bvh = any_shadows.then(|| Bvh::build(mesh));
     let (nodes, triangles) = bvh
         .as_ref()
@@ -485,6 +504,14 @@ fn bvh_data(scene: &Scene, mesh: &Mesh) -> (Vec<u32>, Vec<f32>, u32) {
         triangle_data.resize(4, 0.0);
     }
     (node_data, triangle_data, count)
+}
+
+/// Whether the scene's environment light (if any) is shadowed by the mesh.
+fn environment_shadows(scene: &Scene) -> bool {
+    scene
+        .environment
+        .as_ref()
+        .is_some_and(|e| e.shadows.unwrap_or(scene.output.shadows))
 }
 
 /// Near and far planes that enclose the mesh as seen from the camera.
@@ -516,7 +543,17 @@ pub fn render_gpu_with(
     scene: &Scene,
     material: &RenderMaterial<'_>,
 ) -> Result<Frame> {
-    render_chunked(ctx, scene, material, Chunking::for_device(ctx))
+    render_gpu_with_options(ctx, scene, material, GpuRenderOptions::default())
+}
+
+/// [`render_gpu_with`] with the environment's sampling strategy and the seed.
+pub fn render_gpu_with_options(
+    ctx: &GpuContext,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+    options: GpuRenderOptions,
+) -> Result<Frame> {
+    render_chunked_with(ctx, scene, material, Chunking::for_device(ctx), options)
 }
 
 /// The bind-group layout of the render pipeline (see the WGSL bindings).
@@ -533,6 +570,9 @@ fn render_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             buffer_entry(3, St::FRAGMENT, storage),
             buffer_entry(4, St::FRAGMENT, storage),
             buffer_entry(5, St::FRAGMENT, storage),
+            buffer_entry(6, St::FRAGMENT, storage),
+            buffer_entry(7, St::FRAGMENT, storage),
+            buffer_entry(8, St::FRAGMENT, Ty::Uniform),
         ],
     })
 }
@@ -556,14 +596,32 @@ fn tile_matrix(width: u32, height: u32, tile: (u32, u32, u32, u32)) -> Mat4 {
 }
 
 /// [`render_gpu_with`] split as `chunking` says (tests use small pieces).
+#[cfg(test)]
 pub(crate) fn render_chunked(
     ctx: &GpuContext,
     scene: &Scene,
     material: &RenderMaterial<'_>,
     chunking: Chunking,
 ) -> Result<Frame> {
+    render_chunked_with(ctx, scene, material, chunking, GpuRenderOptions::default())
+}
+
+/// [`render_chunked`] with the environment's sampling options.
+pub(crate) fn render_chunked_with(
+    ctx: &GpuContext,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+    chunking: Chunking,
+    options: GpuRenderOptions,
+) -> Result<Frame> {
     scene
         .validate()
+        .map_err(|e| GpuError::Render(e.to_string()))?;
+    let environment_map = scene
+        .environment
+        .as_ref()
+        .map(|e| e.build())
+        .transpose()
         .map_err(|e| GpuError::Render(e.to_string()))?;
     let camera = &scene.camera;
     if let brdfx_render::Projection::Perspective { fov_y_degrees } = camera.projection
@@ -649,6 +707,12 @@ pub(crate) fn render_chunked(
         "shadow hierarchy's triangle buffer",
         bytemuck::cast_slice(&bvh_triangles),
         storage,
+    )?;
+    let environment = EnvironmentBuffers::new(
+        ctx,
+        environment_map.as_ref(),
+        environment_shadows(scene),
+        options,
     )?;
     let globals = ctx.buffer(
         "render globals",
@@ -742,6 +806,18 @@ pub(crate) fn render_chunked(
                             binding: 5,
                             resource: triangle_buffer.as_entire_binding(),
                         },
+                        wgpu::BindGroupEntry {
+                            binding: 6,
+                            resource: environment.texels.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 7,
+                            resource: environment.distribution.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 8,
+                            resource: environment.uniform.as_entire_binding(),
+                        },
                     ],
                 })
             })?);
@@ -794,6 +870,7 @@ pub(crate) fn render_chunked(
     let towards_camera = -camera.basis().forward;
     let offset = shadow_offset(&mesh);
     let spp = scene.samples_per_pixel.max(1);
+    let rays = camera.ray_generator();
     let mut frame = Frame::black(width, height);
     for y0 in (0..height).step_by(tile_side as usize) {
         for x0 in (0..width).step_by(tile_side as usize) {
@@ -809,7 +886,12 @@ pub(crate) fn render_chunked(
                     0.0,
                 ));
                 let matrix = to_tile * jitter * view_proj;
-                for ((_, light_count), groups) in light_chunks.iter().zip(&bind_groups) {
+                for (chunk, ((_, light_count), groups)) in
+                    light_chunks.iter().zip(&bind_groups).enumerate()
+                {
+                    // The environment is shaded (and the background seen) in the first pass.
+                    let first_pass = chunk == 0;
+                    environment.write_pass(ctx, first_pass, sample, (x0, y0), width);
                     let mut uniform: Vec<f32> = matrix.to_cols_array().to_vec();
                     uniform.extend_from_slice(&[
                         camera.position.x,
@@ -899,8 +981,21 @@ pub(crate) fn render_chunked(
                         let start = (y0 as usize + y) * width as usize + x0 as usize;
                         let pixels = &mut frame.pixels[start..start + w as usize];
                         for (x, pixel) in pixels.iter_mut().enumerate() {
+                            let mut value = [row[4 * x], row[4 * x + 1], row[4 * x + 2]];
+                            if let Some(map) = environment_map.as_ref()
+                                && first_pass
+                                && row[4 * x + 3] == 0.0
+                            {
+                                let seen = background(
+                                    map,
+                                    &rays,
+                                    (x0 as usize + x) as f32 + ox,
+                                    (y0 as usize + y) as f32 + oy,
+                                );
+                                value = seen.to_array();
+                            }
                             for c in 0..3 {
-                                pixel[c] += row[4 * x + c] / spp as f32;
+                                pixel[c] += value[c] / spp as f32;
                             }
                         }
                     }
@@ -914,3 +1009,7 @@ pub(crate) fn render_chunked(
 #[cfg(test)]
 #[path = "renderer_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "renderer_environment_tests.rs"]
+mod environment_tests;

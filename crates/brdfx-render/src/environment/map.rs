@@ -132,6 +132,12 @@ impl EnvironmentMap {
         self.rotation
     }
 
+    /// The distribution [`Self::sample`] draws texture coordinates from (over the texel grid,
+    /// `x = u`, rows `y = v`), for a GPU port that samples the same map.
+    pub fn distribution(&self) -> &Distribution2D {
+        &self.distribution
+    }
+
     /// The unnormalised weights the sampling distribution is built from, one per texel in the
     /// texels' order: luminance times `sin θ` at the row's centre.
     pub fn sampling_weights(&self) -> &[f32] {
