@@ -247,6 +247,8 @@ pub enum ParamError {
         name: String,
         expected: String,
     },
+    /// An assignment without `=` (see [`ParamValues::apply_assignments`]).
+    NotAnAssignment(String),
 }
 
 impl fmt::Display for ParamError {
@@ -265,6 +267,9 @@ impl fmt::Display for ParamError {
             ParamError::OutOfRange { name, reason } => write!(f, "parameter '{name}': {reason}"),
             ParamError::WrongKind { name, expected } => {
                 write!(f, "parameter '{name}' takes a {expected}")
+            }
+            ParamError::NotAnAssignment(text) => {
+                write!(f, "--set expects NAME=VALUE, got '{text}'")
             }
         }
     }
@@ -337,6 +342,23 @@ impl ParamValues {
     pub fn set_text(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
         let i = self.index_of(name)?;
         self.values[i] = self.specs[i].parse(text)?;
+        Ok(())
+    }
+
+    /// Applies `NAME=VALUE` assignments in order, as `--set` takes them (values as text, see
+    /// [`ParamSpec::parse`]), stopping at the first error. Every front end that takes
+    /// parameters by name (the CLI, the Python package) goes through here, so all of them
+    /// refuse the same values with the same message.
+    pub fn apply_assignments<S: AsRef<str>>(
+        &mut self,
+        assignments: &[S],
+    ) -> Result<(), ParamError> {
+        for assignment in assignments {
+            let assignment = assignment.as_ref();
+            let (name, text) = split_assignment(assignment)
+                .ok_or_else(|| ParamError::NotAnAssignment(assignment.to_string()))?;
+            self.set_text(name, text)?;
+        }
         Ok(())
     }
 
@@ -430,6 +452,18 @@ mod tests {
             Some(("diffuse", "0.1,0.2,0.3"))
         );
         assert_eq!(split_assignment("n"), None);
+    }
+
+    #[test]
+    fn applies_assignments_in_order() {
+        let mut p = ParamValues::defaults("m", SPECS);
+        p.apply_assignments(&["n=7", " join = chebyshev"]).unwrap();
+        assert_eq!((p.float("n"), p.choice("join")), (7.0, 1));
+        let err = p.apply_assignments(&["n=8", "n", "n=9"]).unwrap_err();
+        assert_eq!(err.to_string(), "--set expects NAME=VALUE, got 'n'");
+        assert_eq!(p.float("n"), 8.0, "assignments before the error are kept");
+        let err = p.apply_assignments(&["n=0"]).unwrap_err().to_string();
+        assert_eq!(err, "parameter 'n': 0 is outside [1, 10000]");
     }
 
     #[test]

@@ -1,0 +1,20 @@
+"""brdfx from Python: every reflectance model, the paper's lobes and the CPU renderer.
+
+The same models and the same numbers as the ``brdfx`` command line (both call the Rust
+libraries ``brdfx-core`` and ``brdfx-render``), over NumPy arrays at native speed:
+
+    import numpy as np, brdfx
+    m = brdfx.Model("f416", n=120, diffuse=(0.1, 0.1, 0.1))
+    f = m.eval(l, v)            # l, v: (..., 3) arrays, broadcasting; float32 (..., 3) out
+    brdfx.lobes.f416(np.linspace(0.9, 1, 5), 120)
+    img = brdfx.render()        # the paper's teapot, (512, 512, 3) float32 radiance
+
+Conventions: local frame with the normal +Z, tangent +X, bitangent +Y; ``l`` towards the light,
+``v`` towards the viewer, both pointing away from the surface; angles in radians; ``f`` is
+linear RGB in sr⁻¹ without the cosine factor, zero at or below the horizon.
+"""
+
+from . import lobes
+from ._native import PARALLEL_MIN, Model, models, render
+
+__all__ = ["Model", "models", "render", "lobes", "PARALLEL_MIN"]

@@ -1,0 +1,334 @@
+//! `brdfx.Model` and `brdfx.models()`: the registry of `brdfx-core`, configured by keyword as
+//! the CLI's `--set` is, evaluated over NumPy arrays.
+
+use crate::arrays::{Inputs, float_array, map_elements, to_numpy};
+use brdfx_core::geometry::direction_from_spherical;
+use brdfx_core::glam::Vec3;
+use brdfx_core::models::{REGISTRY, lookup};
+use brdfx_core::{Brdf, ModelInfo, ParamKind, ParamSpec, ParamValue, ParamValues};
+use numpy::PyArrayDyn;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+
+/// A reflectance model with validated parameters.
+///
+/// ``Model(id, **params)`` builds the model ``id`` (see :func:`brdfx.models`) with every
+/// parameter at its default except those given by keyword. Keywords are checked exactly as
+/// ``brdfx eval --set NAME=VALUE`` checks them and a refused one raises ``ValueError`` with the
+/// CLI's message. Values: floats as numbers, colours as ``(r, g, b)`` or one grey number,
+/// bools as ``True``/``False``, choices by name (``join="chebyshev"``).
+///
+/// Conventions (all methods): local frame with the normal ``+Z``, tangent ``+X``, bitangent
+/// ``+Y``; ``l`` points to the light and ``v`` to the viewer, both away from the surface; ``f`` is
+/// linear RGB in sr⁻¹ **without** the cosine factor; zero at or below the horizon and for zero
+/// vectors (directions need not be unit: they are normalised).
+#[pyclass(frozen, module = "brdfx._native")]
+pub struct Model {
+    info: &'static ModelInfo,
+    values: ParamValues,
+    brdf: Box<dyn Brdf>,
+}
+
+/// The text `--set` would take for a Python value: bools as `true`/`false`, numbers as Python
+/// prints them, sequences joined by commas, strings as they are.
+fn assignment_text(name: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
+    if let Ok(b) = value.extract::<bool>() {
+        return Ok(b.to_string());
+    }
+    if let Ok(s) = value.cast::<PyString>() {
+        return Ok(s.to_cow()?.into_owned());
+    }
+    if let Ok(x) = value.extract::<f64>() {
+        return Ok(number_text(x));
+    }
+    if let Ok(items) = value.extract::<Vec<f64>>() {
+        return Ok(items
+            .into_iter()
+            .map(number_text)
+            .collect::<Vec<_>>()
+            .join(","));
+    }
+    Err(PyTypeError::new_err(format!(
+        "parameter '{name}': cannot read a {} (give a number, (r, g, b), a bool or an option name)",
+        value.get_type().name()?
+    )))
+}
+
+/// `x` as text that parses back to the same `f32` as the CLI would read it.
+fn number_text(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else {
+        x.to_string()
+    }
+}
+
+/// A parameter value as Python sees it: float, bool, `(r, g, b)` or the option's name.
+fn value_to_py<'py>(
+    py: Python<'py>,
+    spec: &ParamSpec,
+    value: ParamValue,
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match (spec.kind, value) {
+        (_, ParamValue::Float(x)) => x.into_pyobject(py)?.into_any(),
+        (_, ParamValue::Bool(b)) => b.into_pyobject(py)?.to_owned().into_any(),
+        (_, ParamValue::Colour(c)) => PyTuple::new(py, c)?.into_any(),
+        (ParamKind::Choice { options }, ParamValue::Choice(i)) => {
+            options[i].into_pyobject(py)?.into_any()
+        }
+        (_, ParamValue::Choice(i)) => i.into_pyobject(py)?.into_any(),
+    })
+}
+
+impl Model {
+    fn build(
+        info: &'static ModelInfo,
+        mut values: ParamValues,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        if let Some(params) = params {
+            let mut assignments = Vec::with_capacity(params.len());
+            for (name, value) in params.iter() {
+                let name: String = name.extract()?;
+                assignments.push(format!("{name}={}", assignment_text(&name, &value)?));
+            }
+            values
+                .apply_assignments(&assignments)
+                .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        }
+        let brdf = info
+            .instantiate(&values)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok(Self { info, values, brdf })
+    }
+
+    fn vectors<'a>(
+        l: &'a numpy::PyReadonlyArrayDyn<'_, f32>,
+        v: &'a numpy::PyReadonlyArrayDyn<'_, f32>,
+        names: [&'a str; 2],
+    ) -> PyResult<Inputs<'a, f32, 2>> {
+        Inputs::new([(l.as_array(), names[0], 3), (v.as_array(), names[1], 3)])
+    }
+}
+
+/// What [`Model::sample`] returns: `(l, pdf, weight)`.
+type SampleArrays<'py> = (
+    Bound<'py, PyArrayDyn<f32>>,
+    Bound<'py, PyArrayDyn<f32>>,
+    Bound<'py, PyArrayDyn<f32>>,
+);
+
+fn vec3(x: &[f32]) -> Vec3 {
+    Vec3::new(x[0], x[1], x[2])
+}
+
+#[pymethods]
+impl Model {
+    #[new]
+    #[pyo3(signature = (id, **params))]
+    fn new(id: &str, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let info = lookup(id).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Self::build(info, info.defaults(), params)
+    }
+
+    /// A copy with the given parameters changed (validated as in the constructor).
+    #[pyo3(signature = (**params))]
+    fn with_(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        Self::build(self.info, self.values.clone(), params)
+    }
+
+    /// The model's id, e.g. ``"f416"``.
+    #[getter]
+    fn id(&self) -> &'static str {
+        self.info.id
+    }
+
+    /// The model's display name.
+    #[getter]
+    fn name(&self) -> &'static str {
+        self.info.name
+    }
+
+    /// The formula in one line and where it comes from.
+    #[getter]
+    fn source(&self) -> &'static str {
+        self.info.source
+    }
+
+    /// Every parameter's current value, in declaration order: ``{name: value}`` with floats,
+    /// bools, ``(r, g, b)`` tuples and option names.
+    #[getter]
+    fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let dict = PyDict::new(py);
+        for (spec, value) in self.values.specs().iter().zip(self.values.values()) {
+            dict.set_item(spec.name, value_to_py(py, spec, *value)?)?;
+        }
+        Ok(dict)
+    }
+
+    /// ``f(l, v)`` for arrays of shape ``(..., 3)`` that broadcast against each other
+    /// (float32 or float64; computed in float32). Returns float32 of shape ``(..., 3)``:
+    /// linear RGB in sr⁻¹, no cosine factor. Large arrays are evaluated in parallel with the
+    /// GIL released. Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
+    fn eval<'py>(
+        &self,
+        py: Python<'py>,
+        l: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+        let (l, v) = (float_array::<f32>(l, "l")?, float_array::<f32>(v, "v")?);
+        let inputs = Self::vectors(&l, &v, ["l", "v"])?;
+        let brdf = &*self.brdf;
+        let out = map_elements(py, &inputs, 3, |[l, v], out: &mut [f32]| {
+            out.copy_from_slice(&brdf.f(vec3(l), vec3(v)).to_array());
+        })?;
+        to_numpy(py, out, &inputs.shape, 3)
+    }
+
+    /// ``f`` for directions given by polar angle ``theta`` (from the normal) and azimuth
+    /// ``phi`` (from the tangent ``+X``), in radians, or in degrees with ``degrees=True`` (then
+    /// converted exactly as ``brdfx eval --light θ,φ --view θ,φ`` converts them). The four
+    /// arrays broadcast; returns float32 of shape ``(..., 3)``.
+    #[pyo3(signature = (theta_l, phi_l, theta_v, phi_v, *, degrees = false))]
+    fn eval_angles<'py>(
+        &self,
+        py: Python<'py>,
+        theta_l: &Bound<'py, PyAny>,
+        phi_l: &Bound<'py, PyAny>,
+        theta_v: &Bound<'py, PyAny>,
+        phi_v: &Bound<'py, PyAny>,
+        degrees: bool,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+        let arrays = [
+            float_array::<f32>(theta_l, "theta_l")?,
+            float_array::<f32>(phi_l, "phi_l")?,
+            float_array::<f32>(theta_v, "theta_v")?,
+            float_array::<f32>(phi_v, "phi_v")?,
+        ];
+        let names = ["theta_l", "phi_l", "theta_v", "phi_v"];
+        let inputs = Inputs::new(std::array::from_fn(|i| (arrays[i].as_array(), names[i], 0)))?;
+        let brdf = &*self.brdf;
+        let radians = |x: f32| if degrees { x.to_radians() } else { x };
+        let out = map_elements(py, &inputs, 3, |[tl, pl, tv, pv], out: &mut [f32]| {
+            let l = direction_from_spherical(radians(tl[0]), radians(pl[0]));
+            let v = direction_from_spherical(radians(tv[0]), radians(pv[0]));
+            out.copy_from_slice(&brdf.f(l, v).to_array());
+        })?;
+        to_numpy(py, out, &inputs.shape, 3)
+    }
+
+    /// Draws directions ``l`` for ``v`` (shape ``(..., 3)``) from the model's sampling
+    /// distribution, with ``u`` (shape ``(..., 2)``, in ``[0, 1]``; values outside are clamped)
+    /// the random numbers. Returns ``(l, pdf, weight)``: ``l`` float32 ``(..., 3)``, ``pdf``
+    /// float32 ``(...)`` per unit solid angle (sr⁻¹), ``weight = f · cos θ_l / pdf`` float32
+    /// ``(..., 3)``. Where no direction is drawn (``v`` below the horizon, a draw that carries
+    /// no weight) all three are zero. Each model's sampler is its best known strategy where one
+    /// is implemented, cosine-weighted hemisphere sampling otherwise.
+    fn sample<'py>(
+        &self,
+        py: Python<'py>,
+        v: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+    ) -> PyResult<SampleArrays<'py>> {
+        let (v, u) = (float_array::<f32>(v, "v")?, float_array::<f32>(u, "u")?);
+        let inputs = Inputs::new([(v.as_array(), "v", 3), (u.as_array(), "u", 2)])?;
+        let brdf = &*self.brdf;
+        let out = map_elements(py, &inputs, 7, |[v, u], out: &mut [f32]| {
+            if let Some(s) = brdf.sample(vec3(v), [u[0], u[1]]) {
+                out[..3].copy_from_slice(&s.l.to_array());
+                out[3] = s.pdf;
+                out[4..].copy_from_slice(&s.weight.to_array());
+            }
+        })?;
+        let column = |range: std::ops::Range<usize>| -> Vec<f32> {
+            out.chunks_exact(7)
+                .flat_map(|e| e[range.clone()].iter().copied())
+                .collect()
+        };
+        Ok((
+            to_numpy(py, column(0..3), &inputs.shape, 3)?,
+            to_numpy(py, column(3..4), &inputs.shape, 0)?,
+            to_numpy(py, column(4..7), &inputs.shape, 3)?,
+        ))
+    }
+
+    /// The density per unit solid angle (sr⁻¹) with which :meth:`sample` draws ``l`` for
+    /// ``v``; both ``(..., 3)``, broadcasting. Returns float32 ``(...)``; zero below the horizon.
+    fn pdf<'py>(
+        &self,
+        py: Python<'py>,
+        v: &Bound<'py, PyAny>,
+        l: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+        let (v, l) = (float_array::<f32>(v, "v")?, float_array::<f32>(l, "l")?);
+        let inputs = Self::vectors(&v, &l, ["v", "l"])?;
+        let brdf = &*self.brdf;
+        let out = map_elements(py, &inputs, 1, |[v, l], out: &mut [f32]| {
+            out[0] = brdf.pdf(vec3(v), vec3(l));
+        })?;
+        to_numpy(py, out, &inputs.shape, 0)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let mut parts = vec![format!("'{}'", self.info.id)];
+        for (spec, value) in self.values.specs().iter().zip(self.values.values()) {
+            parts.push(format!(
+                "{}={}",
+                spec.name,
+                value_to_py(py, spec, *value)?.repr()?
+            ));
+        }
+        Ok(format!("Model({})", parts.join(", ")))
+    }
+}
+
+/// One parameter's declaration as a dict: name, description, kind (``float``, ``bool``,
+/// ``colour``, ``choice``) with ``min``/``max`` or ``max`` or ``options``, and ``default``.
+fn spec_dict<'py>(py: Python<'py>, spec: &ParamSpec) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("name", spec.name)?;
+    d.set_item("description", spec.description)?;
+    match spec.kind {
+        ParamKind::Float { min, max } => {
+            d.set_item("kind", "float")?;
+            d.set_item("min", min)?;
+            d.set_item("max", max)?;
+        }
+        ParamKind::Bool => d.set_item("kind", "bool")?,
+        ParamKind::Colour { max } => {
+            d.set_item("kind", "colour")?;
+            d.set_item("max", max)?;
+        }
+        ParamKind::Choice { options } => {
+            d.set_item("kind", "choice")?;
+            d.set_item("options", PyList::new(py, options)?)?;
+        }
+    }
+    d.set_item("default", value_to_py(py, spec, spec.default)?)?;
+    Ok(d)
+}
+
+/// Every built-in model, in listing order, as dicts: ``id``, ``name``, ``source``,
+/// ``reciprocal``, ``energy_normalised``, ``anisotropic`` and ``params`` (a list of parameter
+/// dicts: ``name``, ``description``, ``kind``, range, ``default``), as ``brdfx models --json``.
+#[pyfunction]
+pub fn models(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
+    let list = PyList::empty(py);
+    for info in REGISTRY {
+        let d = PyDict::new(py);
+        d.set_item("id", info.id)?;
+        d.set_item("name", info.name)?;
+        d.set_item("source", info.source)?;
+        d.set_item("reciprocal", info.reciprocal)?;
+        d.set_item("energy_normalised", info.energy_normalised)?;
+        d.set_item("anisotropic", info.anisotropic)?;
+        let params = PyList::empty(py);
+        for spec in info.params {
+            params.append(spec_dict(py, spec)?)?;
+        }
+        d.set_item("params", params)?;
+        list.append(d)?;
+    }
+    Ok(list)
+}

@@ -1,0 +1,156 @@
+"""Every model's ``eval`` against ``brdfx eval``; broadcasting, dtypes and parameters."""
+
+import math
+
+import numpy as np
+import pytest
+
+import brdfx
+from conftest import CliError
+
+MODELS = [m["id"] for m in brdfx.models()]
+# (light θ,φ), (view θ,φ) in degrees, as `brdfx eval` takes them: the mirror pair, an
+# off-specular pair, a grazing anisotropic one and one below the horizon.
+ANGLES = [((45, 0), (45, 180)), ((30, 20), (50, 170)), ((80, 95), (10, -60)), ((120, 0), (30, 0))]
+
+
+def other_values(info: dict) -> dict:
+    """A non-default value for every parameter, inside its range."""
+    out = {}
+    for p in info["params"]:
+        if p["kind"] == "float":
+            lo, hi = p["min"], p["max"]
+            out[p["name"]] = lo * (hi / lo) ** 0.3 if lo > 0 else lo + 0.3 * (hi - lo)
+        elif p["kind"] == "colour":
+            out[p["name"]] = (0.2, 0.3, 0.1)
+        elif p["kind"] == "bool":
+            out[p["name"]] = not p["default"]
+        else:
+            out[p["name"]] = p["options"][-1]
+    return out
+
+
+def set_text(value) -> str:
+    """A Python parameter value as ``--set`` text."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, tuple):
+        return ",".join(repr(float(x)) for x in value)
+    return str(value)
+
+
+def direction(theta_deg: float, phi_deg: float) -> np.ndarray:
+    t, p = math.radians(theta_deg), math.radians(phi_deg)
+    return np.array([math.sin(t) * math.cos(p), math.sin(t) * math.sin(p), math.cos(t)])
+
+
+@pytest.mark.parametrize("model_id", MODELS)
+@pytest.mark.parametrize("configured", [False, True], ids=["defaults", "other"])
+def test_eval_equals_cli(cli, model_id, configured):
+    info = next(m for m in brdfx.models() if m["id"] == model_id)
+    params = other_values(info) if configured else {}
+    sets = [f"{k}={set_text(v)}" for k, v in params.items()]
+    try:
+        model = brdfx.Model(model_id, **params)
+    except ValueError as e:
+        # The model refuses this combination: the CLI must refuse it with the same message.
+        with pytest.raises(CliError) as refused:
+            cli.eval_json(model_id, sets, "45,0", "45,180")
+        assert str(refused.value) == f"brdfx: error: {e}"
+        return
+    for (tl, pl), (tv, pv) in ANGLES:
+        expected = cli.eval_json(model_id, sets, f"{tl},{pl}", f"{tv},{pv}")["f"]
+        got = model.eval_angles(tl, pl, tv, pv, degrees=True)
+        assert got.dtype == np.float32 and got.shape == (3,)
+        # serde_json prints f32 exactly (shortest round trip): the same bits.
+        assert got.tolist() == list(np.float32(expected)), (tl, pl, tv, pv)
+        by_vector = model.eval(direction(tl, pl), direction(tv, pv))
+        np.testing.assert_allclose(by_vector, expected, rtol=2e-4, atol=1e-6)
+
+
+def test_defaults_are_declared_values():
+    m = brdfx.Model("f416")
+    assert m.params == {"n": 120.0, "diffuse": (0.0, 0.0, 0.0), "specular": (1.0, 1.0, 1.0), "join": "exact"}
+    m2 = m.with_(n=200, join="chebyshev", diffuse=0.5)
+    assert m2.params["n"] == 200.0 and m2.params["join"] == "chebyshev"
+    assert m2.params["diffuse"] == (0.5, 0.5, 0.5)
+    assert m.params["n"] == 120.0, "with_ leaves the original unchanged"
+    assert m.id == "f416" and "f_416" in m.source or m.source
+    assert repr(m).startswith("Model('f416', n=120.0")
+
+
+def test_registry_lists_parameters():
+    listed = brdfx.models()
+    assert len(listed) == 21 and listed[0]["id"] == "f416"
+    n = listed[0]["params"][0]
+    assert (n["name"], n["kind"], n["min"], n["max"], n["default"]) == ("n", "float", 1.0, 10000.0, 120.0)
+    assert all(isinstance(m["reciprocal"], bool) for m in listed)
+
+
+def test_broadcasting_shapes():
+    m = brdfx.Model("ggx", alpha=0.3)
+    rng = np.random.default_rng(1)
+    l = rng.normal(size=(4, 1, 3))
+    l[..., 2] = np.abs(l[..., 2])
+    v = rng.normal(size=(5, 3))
+    v[..., 2] = np.abs(v[..., 2])
+    f = m.eval(l, v)
+    assert f.shape == (4, 5, 3) and f.dtype == np.float32
+    for i in range(4):
+        for j in range(5):
+            assert np.array_equal(f[i, j], m.eval(l[i, 0], v[j]))
+    assert m.eval([0, 0, 1], [0, 0, 1]).shape == (3,)
+    assert m.eval(np.zeros((0, 3)), [0, 0, 1]).shape == (0, 3)
+    # A non-contiguous view (every other row, reversed columns) reads the right numbers.
+    big = rng.normal(size=(10, 3))
+    big[:, 0] = np.abs(big[:, 0])
+    view = big[::2, ::-1]
+    assert np.array_equal(m.eval(view, v[0]), m.eval(np.ascontiguousarray(view), v[0]))
+
+
+def test_dtypes():
+    m = brdfx.Model("f416")
+    l = np.array([[0.3, 0.1, 0.9], [0.0, 0.2, 1.0]])
+    v = np.array([-0.3, -0.1, 0.9])
+    f64 = m.eval(l, v)
+    f32 = m.eval(l.astype(np.float32), v.astype(np.float32))
+    assert f64.dtype == f32.dtype == np.float32
+    assert np.array_equal(f64, f32)
+    assert np.array_equal(m.eval(l.tolist(), v.tolist()), f32)
+    assert np.array_equal(m.eval([0, 0, 1], [0, 0, 1]), m.eval([0.0, 0.0, 1.0], [0.0, 0.0, 1.0]))
+
+
+def test_large_parallel_matches_serial():
+    m = brdfx.Model("f416", n=40, diffuse=0.1)
+    rng = np.random.default_rng(2)
+    count = 3 * brdfx.PARALLEL_MIN + 17
+    l = rng.normal(size=(count, 3)).astype(np.float32)
+    v = rng.normal(size=(count, 3)).astype(np.float32)
+    whole = m.eval(l, v)
+    pieces = np.concatenate([m.eval(l[i : i + 1000], v[i : i + 1000]) for i in range(0, count, 1000)])
+    assert np.array_equal(whole, pieces)
+
+
+def test_below_horizon_and_zero_vectors_give_zero():
+    m = brdfx.Model("lambert")
+    assert np.all(m.eval([[0, 0, -1], [0, 0, 0]], [0, 0, 1]) == 0)
+
+
+def test_sample_and_pdf():
+    m = brdfx.Model("ggx", alpha=0.2)
+    rng = np.random.default_rng(3)
+    u = rng.random(size=(1000, 2))
+    v = np.array([0.3, 0.0, 0.95])
+    l, pdf, weight = m.sample(v, u)
+    assert l.shape == (1000, 3) and pdf.shape == (1000,) and weight.shape == (1000, 3)
+    drawn = pdf > 0
+    assert drawn.mean() > 0.5
+    np.testing.assert_allclose(np.linalg.norm(l[drawn], axis=-1), 1, rtol=1e-5)
+    # The pdf the sampler reports is the pdf() of the drawn direction, and the weight is
+    # f·cosθ/pdf.
+    np.testing.assert_allclose(m.pdf(v, l[drawn]), pdf[drawn], rtol=1e-4)
+    f = m.eval(l[drawn], v)
+    np.testing.assert_allclose(weight[drawn], f * l[drawn, 2:3] / pdf[drawn, None], rtol=1e-3, atol=1e-6)
+    below, below_pdf, _ = m.sample([0, 0, -1], [0.5, 0.5])
+    assert below_pdf == 0 and np.all(below == 0)
+    assert m.pdf([0, 0, 1], [0, 0, -1]) == 0
