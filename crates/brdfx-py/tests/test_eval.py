@@ -75,7 +75,7 @@ def test_defaults_are_declared_values():
     assert m2.params["n"] == 200.0 and m2.params["join"] == "chebyshev"
     assert m2.params["diffuse"] == (0.5, 0.5, 0.5)
     assert m.params["n"] == 120.0, "with_ leaves the original unchanged"
-    assert m.id == "f416" and "f_416" in m.source or m.source
+    assert m.id == "f416" and m.name and m.source
     assert repr(m).startswith("Model('f416', n=120.0")
 
 
