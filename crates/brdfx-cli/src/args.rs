@@ -21,6 +21,8 @@ pub enum Command {
     Models(ModelsArgs),
     /// Evaluate f(L, V) of one model for one pair of directions.
     Eval(EvalArgs),
+    /// Draw directions L from a model's importance sampler for one view; CSV out.
+    Sample(SampleArgs),
     /// Measure nanoseconds per evaluation of each lobe and model (medians, one run).
     Bench(BenchArgs),
     /// Render a scene (TOML; without one, the paper's teapot) to .png (8-bit sRGB) or .exr/.pfm (linear).
@@ -114,6 +116,36 @@ pub struct EvalArgs {
     /// Evaluate on the GPU as well and print both (built-in models).
     #[arg(long)]
     pub gpu: bool,
+    /// Also print the density (sr⁻¹) with which the model's sampler draws L for V (built-in
+    /// models, CPU).
+    #[arg(long)]
+    pub pdf: bool,
+}
+
+/// The most samples `brdfx sample` draws in one run.
+pub const MAX_SAMPLES: u32 = 100_000_000;
+
+#[derive(Args, Debug)]
+pub struct SampleArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Set a parameter: NAME=VALUE (colours as R,G,B). Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Direction to the viewer: polar angle from the normal and azimuth, degrees.
+    #[arg(
+        long,
+        value_name = "THETA,PHI",
+        allow_hyphen_values = true,
+        default_value = "45,180"
+    )]
+    pub view: Angles,
+    /// Number of draws (draws that fall below the horizon print no row).
+    #[arg(short = 'n', long = "samples", default_value_t = 1000, value_parser = clap::value_parser!(u32).range(1..=MAX_SAMPLES as i64))]
+    pub samples: u32,
+    /// Seed of the counter-based random numbers (the same seed prints the same rows).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u32,
 }
 
 #[derive(Args, Debug)]

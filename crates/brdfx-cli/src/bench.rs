@@ -3,7 +3,10 @@
 use crate::CliResult;
 use crate::args::BenchArgs;
 use brdfx_core::models::REGISTRY;
-use brdfx_core::timing::{LobeBenchmark, direction_pairs, time_brdf};
+use brdfx_core::timing::{
+    LobeBenchmark, direction_pairs, median_seconds, time_brdf, time_half_vector_samplers,
+    time_sampler,
+};
 use serde_json::json;
 
 pub fn bench(args: &BenchArgs) -> CliResult {
@@ -29,6 +32,20 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             )
         })
         .collect();
+    // Short runs (1024 draws), many repeats: a run that fits in a time slice is not preempted.
+    let views: Vec<_> = direction_pairs(4).into_iter().map(|(_, v)| v).collect();
+    let (draws, sample_repeats) = if args.quick { (256, 21) } else { (256, 201) };
+    let samplers: Vec<f64> = REGISTRY
+        .iter()
+        .map(|info| time_sampler(info.default_model().as_ref(), &views, draws, sample_repeats))
+        .collect();
+    let half_vectors = time_half_vector_samplers(args.n, 1024, repeats);
+    // The tabulated sampler's build: a fresh material's first draw builds its table.
+    let table_build_ms = brdfx_core::models::lookup("beard_maxwell").map_or(f64::NAN, |info| {
+        median_seconds(0, if args.quick { 1 } else { 3 }, || {
+            std::hint::black_box(info.default_model().sample(views[0], [0.5, 0.5]));
+        }) * 1e3
+    });
     let frame_repeats = if args.quick { 5 } else { 15 };
     let frames = brdfx_render::bench_frames(1024, &["blinn", "f16", "f416"], frame_repeats)
         .map_err(|e| e.to_string())?;
@@ -48,11 +65,17 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             .collect();
         let model_rows: Vec<_> = models
             .iter()
-            .map(|(id, (scalar, batched))| json!({"model": id, "scalar_ns": scalar, "batch_ns": batched}))
+            .zip(&samplers)
+            .map(|((id, (scalar, batched)), sample)| json!({"model": id, "scalar_ns": scalar, "batch_ns": batched, "sample_ns": sample}))
+            .collect();
+        let half_vector_rows: Vec<_> = half_vectors
+            .iter()
+            .map(|(label, ns)| json!({"sampler": label, "ns": ns}))
             .collect();
         let out = json!({
             "n": args.n, "inputs": inputs, "repeats": repeats, "statistic": "median",
             "lobes": lobe_rows, "models": model_rows, "render_frames": frames,
+            "half_vector_samplers": half_vector_rows, "table_build_ms": table_build_ms,
             "ratios": {
                 "f416_over_f16_scalar": f416_f16_scalar,
                 "f416_over_f16_scalar_coherent": f416_f16_coherent,
@@ -100,9 +123,33 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     say!(
         "Models at their defaults, f(L, V) over 1024 direction pairs, median of {brdf_repeats} runs (ns)"
     );
-    say!("{:<18} {:>8} {:>8}", "model", "scalar", "batched");
-    for (id, (scalar, batched)) in &models {
-        say!("{id:<18} {scalar:>8.2} {batched:>8.2}");
+    say!(
+        "and Brdf::sample at {} views × {draws} draws, median of {sample_repeats} runs (ns per sample)",
+        views.len()
+    );
+    say!(
+        "{:<18} {:>8} {:>8} {:>8} {:>9}",
+        "model",
+        "scalar",
+        "batched",
+        "sample",
+        "sample/f"
+    );
+    for ((id, (scalar, batched)), sample) in models.iter().zip(&samplers) {
+        say!(
+            "{id:<18} {scalar:>8.2} {batched:>8.2} {sample:>8.2} {:>9.2}",
+            sample / scalar
+        );
+    }
+    say!("beard_maxwell's sampling table (16 × 64 × 64 cells) builds in {table_build_ms:.1} ms");
+    say!();
+    say!(
+        "Half-vector samplers, n = {}, 1024 draws, median of {repeats} runs (ns per half vector)",
+        args.n
+    );
+    let blinn = half_vectors.first().map_or(f64::NAN, |(_, ns)| *ns);
+    for (label, ns) in &half_vectors {
+        say!("{label:<18} {ns:>8.2}  ({:.2}× powf-Blinn)", ns / blinn);
     }
     say!();
     say!(

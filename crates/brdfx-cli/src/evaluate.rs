@@ -6,26 +6,17 @@ use crate::gpu::context;
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
-use brdfx_core::params::split_assignment;
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_gpu::{BrdfFile, evaluate_builtin};
 use serde_json::json;
 use std::path::Path;
 
-/// Applies every `NAME=VALUE` to `values`, or returns the first error.
-pub fn apply_assignments(values: &mut ParamValues, assignments: &[String]) -> Result<(), String> {
-    for assignment in assignments {
-        let (name, text) = split_assignment(assignment)
-            .ok_or_else(|| format!("--set expects NAME=VALUE, got '{assignment}'"))?;
-        values.set_text(name, text).map_err(|e| e.to_string())?;
-    }
-    Ok(())
-}
-
 /// The model's defaults with every `NAME=VALUE` applied, or the first error.
 pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValues, String> {
     let mut values = info.defaults();
-    apply_assignments(&mut values, assignments)?;
+    values
+        .apply_assignments(assignments)
+        .map_err(|e| e.to_string())?;
     Ok(values)
 }
 
@@ -46,11 +37,13 @@ pub fn load_brdf_file(
         eprintln!("brdfx: warning: {warning}");
     }
     let mut values = file.defaults();
-    apply_assignments(&mut values, assignments)?;
+    values
+        .apply_assignments(assignments)
+        .map_err(|e| e.to_string())?;
     Ok((file, values))
 }
 
-fn direction(angles: Angles) -> Vec3 {
+pub fn direction(angles: Angles) -> Vec3 {
     direction_from_spherical(
         angles.theta_degrees.to_radians(),
         angles.phi_degrees.to_radians(),
@@ -62,10 +55,15 @@ struct Evaluation {
     model: String,
     cpu: Option<Vec3>,
     gpu: Option<Vec3>,
+    /// The sampler's density `pdf(V, L)` (sr⁻¹), with `--pdf`.
+    pdf: Option<f32>,
 }
 
 fn evaluate(args: &EvalArgs, l: Vec3, v: Vec3) -> Result<Evaluation, String> {
     if is_brdf_file(&args.model) {
+        if args.pdf {
+            return Err("--pdf needs a built-in model (a .brdf file has no sampler)".to_string());
+        }
         let (file, values) = load_brdf_file(&args.model, &args.set)?;
         let ctx = context("evaluating a .brdf file")?;
         let f = file
@@ -75,6 +73,7 @@ fn evaluate(args: &EvalArgs, l: Vec3, v: Vec3) -> Result<Evaluation, String> {
             model: args.model.clone(),
             cpu: None,
             gpu: f.first().copied(),
+            pdf: None,
         });
     }
     let info = lookup(&args.model).map_err(|e| e.to_string())?;
@@ -91,6 +90,7 @@ fn evaluate(args: &EvalArgs, l: Vec3, v: Vec3) -> Result<Evaluation, String> {
         model: info.id.to_string(),
         cpu: Some(model.f(l, v)),
         gpu,
+        pdf: args.pdf.then(|| model.pdf(v, l)),
     })
 }
 
@@ -108,6 +108,7 @@ pub fn eval(args: &EvalArgs) -> CliResult {
             "f": rgb(result.cpu.or(result.gpu)),
             "f_cpu": rgb(result.cpu),
             "f_gpu": rgb(result.gpu),
+            "pdf": result.pdf,
             "note": note,
         });
         say!("{out}");
@@ -120,6 +121,9 @@ pub fn eval(args: &EvalArgs) -> CliResult {
             }
             (Some(f), None) | (None, Some(f)) => say!("{}", line(f)),
             (None, None) => return Err("no value was computed".to_string()),
+        }
+        if let Some(pdf) = result.pdf {
+            say!("pdf {pdf:.9}");
         }
         if let Some(note) = note {
             eprintln!("brdfx: note: {note}");

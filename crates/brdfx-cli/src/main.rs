@@ -16,6 +16,7 @@ mod gpu;
 mod output;
 mod paper;
 mod render;
+mod sample;
 mod shader;
 
 use args::{Cli, Command};
@@ -48,6 +49,7 @@ fn main() -> ExitCode {
         Command::Paper(a) => paper::paper(&a),
         Command::Models(a) => catalogue::models(&a),
         Command::Eval(a) => evaluate::eval(&a),
+        Command::Sample(a) => sample::sample(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Render(a) => render::render(&a),
         Command::Shader(a) => shader::shader(&a),

@@ -145,6 +145,7 @@ fn every_subcommand_has_help() {
         "paper",
         "models",
         "eval",
+        "sample",
         "bench",
         "render",
         "shader",
@@ -510,4 +511,75 @@ fn meshes_of_any_scale_and_shape_render() {
         assert!(out.exists(), "{name}");
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `brdfx sample`'s CSV rows, parsed.
+fn sample_rows(args: &[&str]) -> Vec<Vec<f64>> {
+    let o = brdfx(&[&["sample"][..], args].concat());
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("theta_deg,phi_deg,pdf,weight_r,weight_g,weight_b")
+    );
+    lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect()
+}
+
+#[test]
+fn sample_prints_csv_rows_that_agree_with_eval_pdf() {
+    // Lambert: every draw is kept, pdf = cos θ/π, weight = the albedo.
+    let rows = sample_rows(&["lambert", "--view", "30,0", "-n", "50", "--seed", "3"]);
+    assert_eq!(rows.len(), 50);
+    for row in &rows {
+        assert_eq!(row.len(), 6);
+        let want = row[0].to_radians().cos() / std::f64::consts::PI;
+        assert!((row[2] - want).abs() < 1e-5, "{row:?}");
+        assert!(row[3..].iter().all(|w| (w - 0.8).abs() < 1e-4), "{row:?}");
+    }
+    // Deterministic for a seed, different for another.
+    let again = sample_rows(&["lambert", "--view", "30,0", "-n", "50", "--seed", "3"]);
+    assert_eq!(rows, again);
+    assert_ne!(
+        rows,
+        sample_rows(&["lambert", "--view", "30,0", "-n", "50", "--seed", "4"])
+    );
+    // f416: eval --pdf at a sampled direction gives the sampled pdf.
+    let rows = sample_rows(&["f416", "--set", "n=60", "--view", "40,180", "-n", "5"]);
+    assert!(!rows.is_empty());
+    for row in rows {
+        let light = format!("{},{}", row[0], row[1]);
+        let o = brdfx(&[
+            "eval", "f416", "--set", "n=60", "--view", "40,180", "--light", &light, "--pdf",
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let pdf = json["pdf"].as_f64().unwrap();
+        assert!((pdf - row[2]).abs() <= 1e-3 * row[2], "{pdf} vs {row:?}");
+    }
+}
+
+#[test]
+fn sample_refuses_bad_input_in_one_line() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["sample", "nope"], "unknown model"),
+        (&["sample", "ggx", "--view", "95,0"], "below the horizon"),
+        (&["sample", "ggx", "-n", "0"], "--samples"),
+        (&["sample", "ggx", "-n", "1e3"], "--samples"),
+        (&["sample", "ggx", "--set", "alpha=7"], "alpha"),
+        (
+            &["eval", "examples/glossy.brdf", "--pdf"],
+            "--pdf needs a built-in model",
+        ),
+    ];
+    for (args, expected) in cases {
+        let o = brdfx(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
 }
