@@ -25,6 +25,8 @@ pub enum Command {
     Bench(BenchArgs),
     /// Render a scene (TOML; without one, the paper's teapot) to .png (8-bit sRGB) or .exr/.pfm (linear).
     Render(RenderArgs),
+    /// Convergence of the environment light's sampling strategies (RMSE against a reference).
+    Converge(ConvergeArgs),
     /// Print a model as one paste-ready shader function (WGSL, GLSL, HLSL or MSL).
     Shader(ShaderArgs),
     /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
@@ -224,6 +226,30 @@ pub struct PaperArgs {
 }
 
 #[derive(Args, Debug)]
+pub struct ConvergeArgs {
+    /// Folder for converge.csv and the log-log plot converge.svg/.png.
+    #[arg(long, default_value = "out/converge")]
+    pub out: std::path::PathBuf,
+    /// Image side in pixels of the study's renders.
+    #[arg(long, default_value_t = 64)]
+    pub size: u32,
+    /// Samples per pixel of the reference.
+    #[arg(long, default_value_t = 16384)]
+    pub reference_spp: u32,
+    /// Largest samples per pixel of each strategy's sweep (powers of two up to it).
+    #[arg(long, default_value_t = 1024)]
+    pub max_spp: u32,
+    /// Image side of the samples-per-second measurement.
+    #[arg(long, default_value_t = 512)]
+    pub rate_size: u32,
+    /// Samples per pixel of the samples-per-second measurement.
+    #[arg(long, default_value_t = 8)]
+    pub rate_spp: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u32,
+}
+
+#[derive(Args, Debug)]
 pub struct RenderArgs {
     /// Scene file (TOML). Without one, the paper's teapot with f416, n = 120.
     pub scene: Option<std::path::PathBuf>,
@@ -242,9 +268,16 @@ pub struct RenderArgs {
     /// Image size, WIDTHxHEIGHT (e.g. 1024x1024).
     #[arg(long)]
     pub size: Option<String>,
-    /// Samples per pixel (1: one sample at each pixel centre).
+    /// Samples per pixel, 1 ..= 65536 (1: one sample at each pixel centre); each also draws
+    /// the environment light's directions.
     #[arg(long)]
     pub spp: Option<u32>,
+    /// How the environment light is sampled: brdf, light or mis (one of each, power heuristic).
+    #[arg(long, default_value = "mis")]
+    pub sampling: brdfx_render::Sampling,
+    /// Seed of the environment light's random numbers (same seed, same image, any thread count).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u32,
     /// Exposure in stops for the .png (overrides the scene's).
     #[arg(long, allow_hyphen_values = true)]
     pub exposure: Option<f32>,

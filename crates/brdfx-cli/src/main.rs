@@ -10,6 +10,7 @@ macro_rules! say {
 mod args;
 mod bench;
 mod catalogue;
+mod converge;
 mod evaluate;
 mod gpu;
 mod output;
@@ -49,6 +50,7 @@ fn main() -> ExitCode {
         Command::Eval(a) => evaluate::eval(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Render(a) => render::render(&a),
+        Command::Converge(a) => converge::converge(&a),
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
     };

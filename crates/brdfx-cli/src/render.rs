@@ -62,7 +62,7 @@ fn progress_bar() -> (ProgressBar, Instant) {
     (bar, Instant::now())
 }
 
-fn render_cpu(scene: &Scene) -> Result<Frame, String> {
+fn render_cpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
     let prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
     if let Some(report) = &prepared.obj_report {
         for warning in report.warnings() {
@@ -71,7 +71,12 @@ fn render_cpu(scene: &Scene) -> Result<Frame, String> {
     }
     let (bar, start) = progress_bar();
     let shown = std::sync::atomic::AtomicBool::new(false);
-    let frame = prepared.render(RenderOptions::default(), &|fraction| {
+    let options = RenderOptions {
+        sampling: args.sampling,
+        seed: args.seed,
+        ..RenderOptions::default()
+    };
+    let frame = prepared.render(options, &|fraction| {
         if start.elapsed() > Duration::from_secs(1)
             && !shown.swap(true, std::sync::atomic::Ordering::Relaxed)
         {
@@ -104,10 +109,16 @@ pub fn render(args: &RenderArgs) -> CliResult {
         eprintln!("brdfx: note: a .brdf model is GLSL and renders on the GPU");
     }
     let start = Instant::now();
+    if (args.gpu || brdf_file) && scene.environment.is_some() {
+        return Err(
+            "the GPU renderer does not draw environment lights yet: render the scene without --gpu"
+                .into(),
+        );
+    }
     let frame = if args.gpu || brdf_file {
         render_gpu(args, &scene)?
     } else {
-        render_cpu(&scene)?
+        render_cpu(args, &scene)?
     };
     let elapsed = start.elapsed();
     frame.check_finite().map_err(|e| e.to_string())?;

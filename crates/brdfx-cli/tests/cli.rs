@@ -110,6 +110,7 @@ fn every_subcommand_has_help() {
         "eval",
         "bench",
         "render",
+        "converge",
         "shader",
         "export-brdf",
     ] {
@@ -310,6 +311,18 @@ params = { n = 120.0 }
         (&["render", "--size", "100000x100000"][..], "16384"),
         (&["render", "--size", "abc"][..], "size"),
         (&["render", "--spp", "0"][..], "samples_per_pixel"),
+        (&["render", "--sampling", "both"][..], "brdf, light or mis"),
+        (&["render", "--seed", "-1"][..], "--seed"),
+        (
+            &[
+                "render",
+                "--gpu",
+                concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/sky.toml"),
+            ][..],
+            "does not draw environment lights",
+        ),
+        (&["converge", "--max-spp", "0"][..], "--max-spp"),
+        (&["converge", "--size", "0"][..], "empty"),
         (&["render", "--model", "nope"][..], "unknown model"),
         (&["render", "--set", "n=-1"][..], "'n'"),
         (&["render", "/nonexistent/scene.toml"][..], "scene.toml"),

@@ -126,6 +126,58 @@ pub fn write_png(
     brdfx_render::output::save_png(&image, png).map_err(|e| PaperError::plot(png, e))
 }
 
+/// One curve of [`log_log_chart`]: label, positive points, dashed or not.
+pub type LogLogCurve = (String, Vec<(f64, f64)>, bool);
+
+/// A log–log line chart of positive data, written as `<stem>.svg` and `<stem>.png`: x on a
+/// base-10 logarithmic axis, y as `log₁₀ y` (the label says so), colours in [`PALETTE`] order
+/// from the second (black is kept for references). Points that are not positive are dropped.
+pub fn log_log_chart(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    curves: &[LogLogCurve],
+    stem: &Path,
+) -> Result<Vec<PathBuf>, PaperError> {
+    let positive = |&&(x, y): &&(f64, f64)| x > 0.0 && y > 0.0 && x.is_finite() && y.is_finite();
+    let points = || curves.iter().flat_map(|c| c.1.iter().filter(positive));
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, y) in points() {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y.log10());
+        y1 = y1.max(y.log10());
+    }
+    if x0 > x1 {
+        (x0, x1, y0, y1) = (1.0, 10.0, 0.0, 1.0);
+    }
+    let pad = 0.05 * (y1 - y0).max(0.1);
+    let chart = LineChart {
+        title: title.to_string(),
+        x_label: x_label.to_string(),
+        y_label: format!("log₁₀ {y_label}"),
+        x_range: x0 / 1.2..x1 * 1.2,
+        y_range: y0 - pad..y1 + pad,
+        series: curves
+            .iter()
+            .enumerate()
+            .map(|(i, (label, points, dashed))| Series {
+                label: label.clone(),
+                points: points
+                    .iter()
+                    .filter(positive)
+                    .map(|&(x, y)| (x, y.log10()))
+                    .collect(),
+                colour: PALETTE[1 + i % (PALETTE.len() - 1)],
+                dashed: *dashed,
+            })
+            .collect(),
+        legend_position: SeriesLabelPosition::UpperRight,
+        log_x: true,
+    };
+    chart.render(stem)
+}
+
 /// Plotters' errors as text (their types differ per backend).
 fn text(error: impl std::fmt::Display) -> String {
     error.to_string()
