@@ -11,6 +11,7 @@ mod albedo;
 mod args;
 mod bench;
 mod catalogue;
+mod converge;
 mod evaluate;
 mod gpu;
 mod output;
@@ -52,6 +53,7 @@ fn main() -> ExitCode {
         Command::Sample(a) => sample::sample(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Render(a) => render::render(&a),
+        Command::Converge(a) => converge::converge(&a),
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
         Command::Albedo(a) => albedo::albedo(&a),
