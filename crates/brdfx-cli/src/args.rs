@@ -29,6 +29,60 @@ pub enum Command {
     Shader(ShaderArgs),
     /// Write a built-in model as a Disney BRDF Explorer `.brdf` file.
     ExportBrdf(ExportBrdfArgs),
+    /// Write a model into the MERL grid as a `.binary` file (34 992 012 bytes).
+    Tabulate(TabulateArgs),
+    /// Fit a model to a MERL `.binary` file (Levenberg–Marquardt), or every model to many files (--all).
+    Fit(FitArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct TabulateArgs {
+    /// Model id (see `brdfx models`).
+    pub model: String,
+    /// Set a parameter: NAME=VALUE. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Output file, ending in .binary.
+    #[arg(short, long)]
+    pub output: std::path::PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct FitArgs {
+    /// MODEL DATA.binary; with --all, one or more DATA.binary files.
+    #[arg(required = true, value_name = "MODEL DATA")]
+    pub inputs: Vec<String>,
+    /// Fit every built-in model to each file and write a ranking (fits.csv, fits.md) into --out.
+    #[arg(long)]
+    pub all: bool,
+    /// The metric minimised: ngan, low-l2, low-log or relative (see docs/fitting.md).
+    #[arg(long, default_value = "ngan")]
+    pub metric: String,
+    /// Fix a parameter at a value: NAME=VALUE. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Start from this value instead of the default: NAME=VALUE. Repeatable.
+    #[arg(long = "init", value_name = "NAME=VALUE")]
+    pub init: Vec<String>,
+    /// Starts: the defaults, then every float parameter spread over its range.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=16))]
+    pub starts: u32,
+    /// The fitting grid, THETAxPHI cells (errors are reported on 90x180).
+    #[arg(long, default_value = "30x60")]
+    pub grid: String,
+    /// Grazing cut-off, degrees: grid points with θi or θo above it are left out.
+    #[arg(long, default_value_t = 80.0)]
+    pub cutoff: f32,
+    /// Write the fit as TOML here (default: standard output).
+    #[arg(short, long, conflicts_with = "all")]
+    pub output: Option<std::path::PathBuf>,
+    /// Draw the fit into this folder: θh slices of data, fit and difference, and θh × θd maps
+    /// (fit-slices, fit-data, fit-model, fit-difference; .svg and .png).
+    #[arg(long, value_name = "DIR", conflicts_with = "all")]
+    pub figures: Option<std::path::PathBuf>,
+    /// Folder for the --all table.
+    #[arg(long, default_value = "out/fit")]
+    pub out: std::path::PathBuf,
 }
 
 #[derive(Args, Debug)]
@@ -85,7 +139,8 @@ impl std::str::FromStr for Angles {
 
 #[derive(Args, Debug)]
 pub struct EvalArgs {
-    /// Model id (see `brdfx models`) or a Disney `.brdf` file (evaluated on the GPU).
+    /// Model id (see `brdfx models`), a MERL `.binary` file, or a Disney `.brdf` file
+    /// (evaluated on the GPU).
     pub model: String,
     /// Set a parameter: NAME=VALUE (colours as R,G,B). Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -128,6 +183,10 @@ pub struct BenchArgs {
     /// Measure the lobes on the GPU instead (throughput and SPIR-V instruction counts).
     #[arg(long)]
     pub gpu: bool,
+    /// Measure fitting instead: every metric on the 90x90x180 grid, one fit, and every model
+    /// fitted to 10 tabulated materials (minutes; --quick: 2 materials, 3 models).
+    #[arg(long, conflicts_with = "gpu")]
+    pub fit: bool,
 }
 
 /// Shader languages `brdfx shader` writes.

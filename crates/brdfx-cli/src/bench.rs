@@ -16,6 +16,9 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     if args.gpu {
         return bench_gpu(args);
     }
+    if args.fit {
+        return bench_fit(args);
+    }
     let (inputs, repeats) = if args.quick { (4096, 21) } else { (4096, 201) };
     let lobes = LobeBenchmark::run(args.n, inputs, repeats);
     let pairs = direction_pairs(1024);
@@ -146,4 +149,53 @@ fn bench_gpu(args: &BenchArgs) -> CliResult {
         say!("{}", brdfx_gpu::bench::report(&ctx, &timings).trim_end());
     }
     Ok(())
+}
+
+/// `brdfx bench --fit`: the fitting pipeline's timings (medians of one run).
+fn bench_fit(args: &BenchArgs) -> CliResult {
+    let b = brdfx_fit::bench::run(args.quick);
+    let threads = rayon_threads();
+    if args.json {
+        let out = json!({
+            "threads": threads,
+            "report_grid_pairs": b.report_pairs,
+            "all_metrics_ms": b.all_metrics_ms,
+            "one_metric_residuals_ms": b.residuals_ms,
+            "fit_seconds": b.fit_seconds,
+            "fit_iterations": b.fit_iterations,
+            "fit_evaluations": b.fit_evaluations,
+            "fit_all": {"materials": b.all_materials, "models": b.all_models, "seconds": b.all_seconds},
+        });
+        say!("{out}");
+    } else {
+        say!("fitting, {threads} threads (medians of one run)");
+        say!(
+            "  every metric, GGX, 90x90x180 grid ({} pairs): {:.1} ms",
+            b.report_pairs,
+            b.all_metrics_ms
+        );
+        say!(
+            "  one metric's residuals, same grid:              {:.1} ms ({:.1} ns per pair)",
+            b.residuals_ms,
+            b.residuals_ms * 1e6 / b.report_pairs as f64
+        );
+        say!(
+            "  one GGX fit (30x60 grid, 4 starts):              {:.2} s, {} iterations, {} evaluations",
+            b.fit_seconds,
+            b.fit_iterations,
+            b.fit_evaluations
+        );
+        say!(
+            "  fit --all, {} materials x {} models:            {:.1} s",
+            b.all_materials,
+            b.all_models,
+            b.all_seconds
+        );
+    }
+    Ok(())
+}
+
+/// The worker threads rayon runs on.
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }

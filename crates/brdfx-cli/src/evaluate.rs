@@ -2,12 +2,13 @@
 
 use crate::CliResult;
 use crate::args::{Angles, EvalArgs};
+use crate::fitting::{is_merl_file, load_measured};
 use crate::gpu::context;
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::lookup;
 use brdfx_core::params::split_assignment;
-use brdfx_core::{ModelInfo, ParamValues};
+use brdfx_core::{Brdf, ModelInfo, ParamValues};
 use brdfx_gpu::{BrdfFile, evaluate_builtin};
 use serde_json::json;
 use std::path::Path;
@@ -30,10 +31,12 @@ pub fn parameters(info: &ModelInfo, assignments: &[String]) -> Result<ParamValue
 }
 
 /// Whether a model argument names a Disney `.brdf` file rather than a built-in model: it ends
-/// in `.brdf`, or it is a path (has a directory part) to an existing file.
+/// in `.brdf`, or it is a path (has a directory part) to an existing file other than a MERL
+/// `.binary` file.
 pub fn is_brdf_file(model: &str) -> bool {
     let path = Path::new(model);
-    model.ends_with(".brdf") || (path.components().count() > 1 && path.is_file())
+    model.ends_with(".brdf")
+        || (!is_merl_file(model) && path.components().count() > 1 && path.is_file())
 }
 
 /// Loads a `.brdf` file, printing its warnings, with `--set` applied to its parameters.
@@ -65,6 +68,17 @@ struct Evaluation {
 }
 
 fn evaluate(args: &EvalArgs, l: Vec3, v: Vec3) -> Result<Evaluation, String> {
+    if is_merl_file(&args.model) {
+        if !args.set.is_empty() || args.gpu {
+            return Err("a MERL file has no parameters and evaluates on the CPU only".to_string());
+        }
+        let measured = load_measured(&args.model)?;
+        return Ok(Evaluation {
+            model: args.model.clone(),
+            cpu: Some(measured.f(l, v)),
+            gpu: None,
+        });
+    }
     if is_brdf_file(&args.model) {
         let (file, values) = load_brdf_file(&args.model, &args.set)?;
         let ctx = context("evaluating a .brdf file")?;

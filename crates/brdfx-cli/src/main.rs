@@ -11,6 +11,7 @@ mod args;
 mod bench;
 mod catalogue;
 mod evaluate;
+mod fitting;
 mod gpu;
 mod output;
 mod paper;
@@ -51,6 +52,8 @@ fn main() -> ExitCode {
         Command::Render(a) => render::render(&a),
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
+        Command::Tabulate(a) => fitting::tabulate_command(&a),
+        Command::Fit(a) => fitting::fit_command(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

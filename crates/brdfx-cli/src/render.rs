@@ -4,6 +4,7 @@
 use crate::CliResult;
 use crate::args::RenderArgs;
 use crate::evaluate::{is_brdf_file, load_brdf_file};
+use crate::fitting::{is_merl_file, load_measured};
 use brdfx_render::output::check_output_path;
 use brdfx_render::{Frame, PreparedScene, RenderOptions, Scene, parse_image_size};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -15,7 +16,11 @@ fn scene(args: &RenderArgs) -> Result<Scene, String> {
         Some(path) => Scene::from_file(path).map_err(|e| e.to_string())?,
         None => Scene::default_teapot(),
     };
-    if let Some(model) = args.model.as_deref().filter(|m| !is_brdf_file(m)) {
+    if let Some(model) = args
+        .model
+        .as_deref()
+        .filter(|m| !is_brdf_file(m) && !is_merl_file(m))
+    {
         scene.set_model(model).map_err(|e| e.to_string())?;
     }
     if let Some(mesh) = &args.mesh {
@@ -38,8 +43,11 @@ fn scene(args: &RenderArgs) -> Result<Scene, String> {
         }
         scene.output.exposure = exposure;
     }
-    let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
-    if !brdf_file {
+    let file_model = args
+        .model
+        .as_deref()
+        .is_some_and(|m| is_brdf_file(m) || is_merl_file(m));
+    if !file_model {
         for assignment in &args.set {
             scene
                 .set_param_assignment(assignment)
@@ -62,8 +70,13 @@ fn progress_bar() -> (ProgressBar, Instant) {
     (bar, Instant::now())
 }
 
-fn render_cpu(scene: &Scene) -> Result<Frame, String> {
-    let prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
+/// Renders on the CPU, with the measured model of a MERL file in place of the scene's material
+/// when `--model` names one.
+fn render_cpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
+    let mut prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
+    if let Some(path) = args.model.as_deref().filter(|m| is_merl_file(m)) {
+        prepared.brdf = Box::new(load_measured(path)?);
+    }
     if let Some(report) = &prepared.obj_report {
         for warning in report.warnings() {
             eprintln!("brdfx: warning: {warning}");
@@ -98,6 +111,12 @@ fn render_gpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
 pub fn render(args: &RenderArgs) -> CliResult {
     // The destination is checked before any work: a render is not lost to `-o x.jpg`.
     check_output_path(&args.output).map_err(|e| e.to_string())?;
+    let merl_file = args.model.as_deref().is_some_and(is_merl_file);
+    if merl_file && (args.gpu || !args.set.is_empty()) {
+        return Err(
+            "a MERL file renders on the CPU and has no parameters (no --gpu, no --set)".to_string(),
+        );
+    }
     let scene = scene(args)?;
     let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
     if brdf_file && !args.gpu {
@@ -107,7 +126,7 @@ pub fn render(args: &RenderArgs) -> CliResult {
     let frame = if args.gpu || brdf_file {
         render_gpu(args, &scene)?
     } else {
-        render_cpu(&scene)?
+        render_cpu(args, &scene)?
     };
     let elapsed = start.elapsed();
     frame.check_finite().map_err(|e| e.to_string())?;

@@ -112,6 +112,8 @@ fn every_subcommand_has_help() {
         "render",
         "shader",
         "export-brdf",
+        "tabulate",
+        "fit",
     ] {
         let o = brdfx(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
@@ -473,4 +475,124 @@ fn meshes_of_any_scale_and_shape_render() {
         assert!(out.exists(), "{name}");
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn merl_files_are_written_evaluated_fitted_and_refused() {
+    let dir = std::env::temp_dir().join(format!("brdfx-cli-merl-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("blinn.binary");
+    let path = file.to_str().unwrap();
+    let o = brdfx(&[
+        "tabulate",
+        "blinn",
+        "--set",
+        "n=60",
+        "--set",
+        "diffuse=0.2",
+        "-o",
+        path,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::metadata(&file).unwrap().len(), 34_992_012);
+
+    // At the mirror configuration the table holds 0.2/π + 1 (N·H = 1 at the θh bin centre
+    // 0.0028°, where (N·H)^60 = 1 − 7e-8).
+    let o = brdfx(&["eval", path, "--light", "30,0", "--view", "30,180"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let expected = 0.2 / std::f32::consts::PI + 1.0;
+    for value in text.split_whitespace() {
+        let value: f32 = value.parse().unwrap();
+        assert!((value - expected).abs() < 1e-4, "{text}");
+    }
+
+    let toml = dir.join("fit.toml");
+    let o = brdfx(&[
+        "fit",
+        "blinn",
+        path,
+        "--grid",
+        "12x24",
+        "--starts",
+        "1",
+        "--set",
+        "specular=1",
+        "-o",
+        toml.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("--set n=") && out.contains("error ngan"),
+        "{out}"
+    );
+    let written = std::fs::read_to_string(&toml).unwrap();
+    assert!(
+        written.contains("model = \"blinn\"") && written.contains("[errors]"),
+        "{written}"
+    );
+
+    let all = dir.join("all");
+    let o = brdfx(&[
+        "fit",
+        "--all",
+        path,
+        "--grid",
+        "8x16",
+        "--starts",
+        "1",
+        "--out",
+        all.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(all.join("fits.csv")).unwrap();
+    assert!(csv.starts_with("material,model,rank,ngan"), "{csv}");
+    assert!(csv.lines().any(|l| l.starts_with("blinn,blinn,")), "{csv}");
+    assert!(
+        std::fs::read_to_string(all.join("fits.md"))
+            .unwrap()
+            .contains("| model | mean rank")
+    );
+
+    let image = dir.join("measured.png");
+    let o = brdfx(&[
+        "render",
+        "--model",
+        path,
+        "--size",
+        "32x32",
+        "-o",
+        image.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::metadata(&image).unwrap().len() > 0);
+
+    let truncated = dir.join("short.binary");
+    std::fs::write(&truncated, vec![0u8; 1000]).unwrap();
+    let short = truncated.to_str().unwrap();
+    refused(&["eval", short], "not a MERL file");
+    refused(&["fit", "ggx", short], "not a MERL file");
+    refused(
+        &["tabulate", "ggx", "-o", dir.join("x.bin").to_str().unwrap()],
+        "must end in .binary",
+    );
+    refused(
+        &["fit", "ggx", path, "--metric", "l3"],
+        "unknown metric 'l3'",
+    );
+    refused(&["fit", "ggx", path, "--grid", "0x5"], "θ cells");
+    refused(&["fit", "ggx"], "MODEL DATA.binary");
+    refused(
+        &[
+            "render",
+            "--model",
+            path,
+            "--gpu",
+            "-o",
+            dir.join("x.png").to_str().unwrap(),
+        ],
+        "CPU",
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

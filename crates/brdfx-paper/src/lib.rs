@@ -18,6 +18,7 @@ pub mod coverage;
 pub mod csv;
 pub mod error;
 pub mod figures;
+pub mod fit_figure;
 pub mod font;
 pub mod lobes;
 pub mod merge_fit;

@@ -1,0 +1,239 @@
+//! `brdfx tabulate` (a model into a MERL file), `brdfx fit` (a model fitted to a MERL file, or
+//! every model to many with `--all`), and the loading of `.binary` files wherever a model goes.
+
+use crate::CliResult;
+use crate::args::{FitArgs, TabulateArgs};
+use crate::evaluate::{apply_assignments, parameters};
+use brdfx_core::measured::merl::READ_CAP_BYTES;
+use brdfx_core::measured::{Interpolation, Measured, tabulate};
+use brdfx_core::models::{REGISTRY, lookup};
+use brdfx_fit::report::{fit_toml, set_arguments};
+use brdfx_fit::table::{csv, fit_material, markdown};
+use brdfx_fit::{FitOptions, Grid, Metric, Reference, fit};
+use std::path::{Path, PathBuf};
+
+/// Whether a model argument names a MERL `.binary` file.
+pub fn is_merl_file(model: &str) -> bool {
+    model.ends_with(".binary")
+}
+
+/// A MERL file as a measured model (trilinear), or a one-line error naming the file.
+pub fn load_measured(path: &str) -> Result<Measured, String> {
+    let bytes = brdfx_io::read_capped(Path::new(path), READ_CAP_BYTES, "MERL file")
+        .map_err(|e| e.to_string())?;
+    Measured::from_bytes(&bytes, Interpolation::Trilinear).map_err(|e| format!("{path}: {e}"))
+}
+
+/// The material's name: the file name without `.binary`.
+fn material_name(path: &str) -> String {
+    Path::new(path)
+        .file_stem()
+        .map_or(path.to_string(), |s| s.to_string_lossy().into_owned())
+}
+
+/// Writes `bytes` to `path` atomically, creating its folder first.
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    brdfx_io::write_atomic(path, bytes).map_err(|e| e.to_string())
+}
+
+fn check_binary_output(path: &Path) -> Result<(), String> {
+    if path.extension().and_then(|e| e.to_str()) != Some("binary") {
+        return Err(format!(
+            "{}: a MERL file must end in .binary",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
+pub fn tabulate_command(args: &TabulateArgs) -> CliResult {
+    check_binary_output(&args.output)?;
+    let info = lookup(&args.model).map_err(|e| e.to_string())?;
+    let values = parameters(info, &args.set)?;
+    let model = info.instantiate(&values).map_err(|e| e.to_string())?;
+    let table = tabulate(model.as_ref());
+    write_file(&args.output, &table.to_bytes())?;
+    say!(
+        "{}: {} tabulated into the MERL grid ({} of 1458000 bins below the horizon, unmeasured)",
+        args.output.display(),
+        info.id,
+        table.unmeasured_bins()
+    );
+    Ok(())
+}
+
+/// The grid given as `THETAxPHI` (cells along θi and θo, and along φo).
+fn grid(text: &str, cutoff_degrees: f32) -> Result<Grid, String> {
+    let bad = || format!("--grid expects THETAxPHI, e.g. 30x60, got '{text}'");
+    let (theta, phi) = text.split_once('x').ok_or_else(bad)?;
+    let (theta, phi): (usize, usize) = (
+        theta.trim().parse().map_err(|_| bad())?,
+        phi.trim().parse().map_err(|_| bad())?,
+    );
+    if !(2..=360).contains(&theta) || !(2..=720).contains(&phi) {
+        return Err(format!(
+            "--grid {text}: θ cells must be in [2, 360] and φ cells in [2, 720]"
+        ));
+    }
+    if !(1.0..=90.0).contains(&cutoff_degrees) {
+        return Err(format!(
+            "--cutoff {cutoff_degrees}: the grazing cut-off must be in [1, 90] degrees"
+        ));
+    }
+    Ok(Grid {
+        theta,
+        phi,
+        cutoff_degrees,
+    })
+}
+
+/// The reference values of a measured model on a grid (measured bins only).
+fn reference(data: &Measured, grid: &Grid) -> Result<Reference, String> {
+    let reference = Reference::sample(data, &|l, v| data.is_measured(l, v), grid);
+    if reference.is_empty() {
+        return Err("the data have no measured bin on the grid".to_string());
+    }
+    Ok(reference)
+}
+
+pub fn fit_command(args: &FitArgs) -> CliResult {
+    let metric = Metric::parse(&args.metric)?;
+    let fit_grid = grid(&args.grid, args.cutoff)?;
+    let report_grid = Grid {
+        cutoff_degrees: args.cutoff,
+        ..Grid::REPORT
+    };
+    if args.all {
+        return fit_all(args, metric, &fit_grid, &report_grid);
+    }
+    let [model, data] = args.inputs.as_slice() else {
+        return Err(
+            "brdfx fit takes MODEL DATA.binary (or --all DATA.binary…), e.g. brdfx fit ggx gold.binary"
+                .to_string(),
+        );
+    };
+    let info = lookup(model).map_err(|e| e.to_string())?;
+    let base = parameters(info, &args.set)?;
+    let mut init = base.clone();
+    apply_assignments(&mut init, &args.init)?;
+    let fixed: Vec<String> = args
+        .set
+        .iter()
+        .filter_map(|a| a.split_once('=').map(|(name, _)| name.trim().to_string()))
+        .collect();
+    let measured = load_measured(data)?;
+    let options = FitOptions {
+        metric,
+        fixed,
+        start_fractions: start_fractions(args.starts as usize),
+        ..FitOptions::default()
+    };
+    let found = fit(
+        info,
+        &base,
+        &init,
+        &reference(&measured, &fit_grid)?,
+        &options,
+    )?;
+    let errors = found.errors(&reference(&measured, &report_grid)?);
+    say!("{} fitted to {} ({} metric)", info.id, data, metric.name());
+    say!("{}", set_arguments(&found.values));
+    for m in Metric::ALL {
+        say!("error {:<9} {:.6e}", m.name(), errors.get(m));
+    }
+    say!(
+        "{} iterations, {} evaluations, {} starts (best: {}), {}, {:.2} s",
+        found.iterations,
+        found.evaluations,
+        found.starts,
+        found.best_start,
+        found.termination,
+        found.seconds
+    );
+    if let Some(dir) = &args.figures {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let fitted = info.instantiate(&found.values).map_err(|e| e.to_string())?;
+        let title = format!("{} fitted to {}", info.id, material_name(data));
+        let files =
+            brdfx_paper::fit_figure::write_fit_figures(&measured, fitted.as_ref(), &title, dir)
+                .map_err(|e| e.to_string())?;
+        say!("wrote {} figure files into {}", files.len(), dir.display());
+    }
+    let toml = fit_toml(&found, data, &errors);
+    match &args.output {
+        Some(path) => {
+            write_file(path, toml.as_bytes())?;
+            say!("wrote {}", path.display());
+        }
+        None => say!("\n{toml}"),
+    }
+    Ok(())
+}
+
+/// The start fractions for `starts` starts: the defaults, then floats spread over their ranges.
+fn start_fractions(starts: usize) -> Vec<f64> {
+    let extra = starts.saturating_sub(1);
+    (0..extra)
+        .map(|i| (i as f64 + 1.0) / (extra as f64 + 1.0))
+        .collect()
+}
+
+fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) -> CliResult {
+    if args.inputs.is_empty() {
+        return Err("brdfx fit --all takes one or more DATA.binary files".to_string());
+    }
+    if !args.set.is_empty() || !args.init.is_empty() {
+        return Err("--set and --init apply to one model; not with --all".to_string());
+    }
+    let out: PathBuf = args.out.clone();
+    let models: Vec<_> = REGISTRY.to_vec();
+    let options = FitOptions {
+        metric,
+        start_fractions: start_fractions(args.starts as usize),
+        ..FitOptions::default()
+    };
+    let started = std::time::Instant::now();
+    let mut rows = Vec::new();
+    for data in &args.inputs {
+        let measured = load_measured(data)?;
+        let name = material_name(data);
+        let (mut material_rows, failures) = fit_material(
+            &name,
+            &reference(&measured, fit_grid)?,
+            &reference(&measured, report_grid)?,
+            &models,
+            &options,
+        );
+        for failure in failures {
+            eprintln!("brdfx: warning: {failure}");
+        }
+        if let Some(best) = material_rows.first() {
+            say!(
+                "{name}: best {} ({} {:.4e}), {:.1} s so far",
+                best.model,
+                metric.name(),
+                best.errors.get(metric),
+                started.elapsed().as_secs_f64()
+            );
+        }
+        rows.append(&mut material_rows);
+    }
+    let csv_path = out.join("fits.csv");
+    let md_path = out.join("fits.md");
+    write_file(&csv_path, csv(&rows).as_bytes())?;
+    write_file(&md_path, markdown(&rows, metric).as_bytes())?;
+    say!(
+        "{} materials × {} models in {:.1} s: wrote {} and {}",
+        args.inputs.len(),
+        models.len(),
+        started.elapsed().as_secs_f64(),
+        csv_path.display(),
+        md_path.display()
+    );
+    Ok(())
+}
