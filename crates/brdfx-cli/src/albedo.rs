@@ -4,6 +4,8 @@
 use crate::CliResult;
 use crate::args::{AlbedoArgs, AlbedoStrategyArg};
 use crate::evaluate::parameters;
+use crate::fitting::{is_merl_file, load_measured};
+use brdfx_core::Brdf;
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::models::lookup;
@@ -22,10 +24,16 @@ pub fn albedo(args: &AlbedoArgs) -> CliResult {
     if !args.phi.is_finite() || args.phi.abs() > 360.0 {
         return Err(format!("φ = {}° is outside [-360, 360]", args.phi));
     }
-    let info = lookup(&args.model).map_err(|e| e.to_string())?;
-    let model = info
-        .instantiate(&parameters(info, &args.set)?)
-        .map_err(|e| e.to_string())?;
+    let model: Box<dyn Brdf> = if is_merl_file(&args.model) {
+        if !args.set.is_empty() {
+            return Err("a MERL file has no parameters (no --set)".to_string());
+        }
+        Box::new(load_measured(&args.model)?)
+    } else {
+        let info = lookup(&args.model).map_err(|e| e.to_string())?;
+        info.instantiate(&parameters(info, &args.set)?)
+            .map_err(|e| e.to_string())?
+    };
     let strategy = strategy(args.strategy);
     let mut csv = String::from("theta_deg,albedo_r,albedo_g,albedo_b,stderr_r,stderr_g,stderr_b\n");
     for &theta in &args.theta.0 {

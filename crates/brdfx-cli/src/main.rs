@@ -13,6 +13,7 @@ mod bench;
 mod catalogue;
 mod converge;
 mod evaluate;
+mod fitting;
 mod gpu;
 mod output;
 mod paper;
@@ -57,6 +58,8 @@ fn main() -> ExitCode {
         Command::Shader(a) => shader::shader(&a),
         Command::ExportBrdf(a) => shader::export_brdf(&a),
         Command::Albedo(a) => albedo::albedo(&a),
+        Command::Tabulate(a) => fitting::tabulate_command(&a),
+        Command::Fit(a) => fitting::fit_command(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

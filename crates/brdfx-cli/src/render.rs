@@ -4,6 +4,7 @@
 use crate::CliResult;
 use crate::args::RenderArgs;
 use crate::evaluate::{is_brdf_file, load_brdf_file};
+use crate::fitting::{is_merl_file, load_measured};
 use brdfx_render::output::check_output_path;
 use brdfx_render::{Frame, PreparedScene, RenderOptions, Scene, parse_image_size};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -15,7 +16,11 @@ fn scene(args: &RenderArgs) -> Result<Scene, String> {
         Some(path) => Scene::from_file(path).map_err(|e| e.to_string())?,
         None => Scene::default_teapot(),
     };
-    if let Some(model) = args.model.as_deref().filter(|m| !is_brdf_file(m)) {
+    if let Some(model) = args
+        .model
+        .as_deref()
+        .filter(|m| !is_brdf_file(m) && !is_merl_file(m))
+    {
         scene.set_model(model).map_err(|e| e.to_string())?;
     }
     if let Some(mesh) = &args.mesh {
@@ -38,8 +43,11 @@ fn scene(args: &RenderArgs) -> Result<Scene, String> {
         }
         scene.output.exposure = exposure;
     }
-    let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
-    if !brdf_file {
+    let file_model = args
+        .model
+        .as_deref()
+        .is_some_and(|m| is_brdf_file(m) || is_merl_file(m));
+    if !file_model {
         for assignment in &args.set {
             scene
                 .set_param_assignment(assignment)
@@ -62,8 +70,13 @@ fn progress_bar() -> (ProgressBar, Instant) {
     (bar, Instant::now())
 }
 
+/// Renders on the CPU, with the measured model of a MERL file in place of the scene's material
+/// when `--model` names one.
 fn render_cpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
-    let prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
+    let mut prepared = PreparedScene::new(scene).map_err(|e| e.to_string())?;
+    if let Some(path) = args.model.as_deref().filter(|m| is_merl_file(m)) {
+        prepared.brdf = Box::new(load_measured(path)?);
+    }
     if let Some(report) = &prepared.obj_report {
         for warning in report.warnings() {
             eprintln!("brdfx: warning: {warning}");
@@ -90,31 +103,41 @@ fn render_cpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
 
 fn render_gpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
     let ctx = crate::gpu::context("rendering on the GPU")?;
+    let options = brdfx_gpu::GpuRenderOptions {
+        sampling: args.sampling,
+        seed: args.seed,
+    };
+    let render = |material: &brdfx_gpu::RenderMaterial<'_>| {
+        brdfx_gpu::render_gpu_with_options(&ctx, scene, material, options)
+            .map_err(|e| e.to_string())
+    };
     match args.model.as_deref().filter(|m| is_brdf_file(m)) {
         Some(path) => {
             let (file, values) = load_brdf_file(path, &args.set)?;
-            let material = brdfx_gpu::RenderMaterial::File(&file, &values);
-            brdfx_gpu::render_gpu_with(&ctx, scene, &material).map_err(|e| e.to_string())
+            render(&brdfx_gpu::RenderMaterial::File(&file, &values))
         }
-        None => brdfx_gpu::render_gpu(&ctx, scene).map_err(|e| e.to_string()),
+        None => render(&brdfx_gpu::RenderMaterial::Builtin(
+            scene.material.model(),
+            scene.material.values(),
+        )),
     }
 }
 
 pub fn render(args: &RenderArgs) -> CliResult {
     // The destination is checked before any work: a render is not lost to `-o x.jpg`.
     check_output_path(&args.output).map_err(|e| e.to_string())?;
+    let merl_file = args.model.as_deref().is_some_and(is_merl_file);
+    if merl_file && (args.gpu || !args.set.is_empty()) {
+        return Err(
+            "a MERL file renders on the CPU and has no parameters (no --gpu, no --set)".to_string(),
+        );
+    }
     let scene = scene(args)?;
     let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);
     if brdf_file && !args.gpu {
         eprintln!("brdfx: note: a .brdf model is GLSL and renders on the GPU");
     }
     let start = Instant::now();
-    if (args.gpu || brdf_file) && scene.environment.is_some() {
-        return Err(
-            "the GPU renderer does not draw environment lights yet: render the scene without --gpu"
-                .into(),
-        );
-    }
     let frame = if args.gpu || brdf_file {
         render_gpu(args, &scene)?
     } else {

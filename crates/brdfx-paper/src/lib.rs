@@ -20,6 +20,7 @@ pub mod csv;
 pub mod energy;
 pub mod error;
 pub mod figures;
+pub mod fit_figure;
 pub mod font;
 pub mod lobes;
 pub mod merge_fit;
