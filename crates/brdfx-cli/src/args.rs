@@ -369,7 +369,7 @@ pub struct RenderArgs {
     #[arg(long, default_value = "mis")]
     pub sampling: brdfx_render::Sampling,
     /// Seed of the environment light's random numbers (same seed, same image, any thread count).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub seed: u32,
     /// Exposure in stops for the .png (overrides the scene's).
     #[arg(long, allow_hyphen_values = true)]

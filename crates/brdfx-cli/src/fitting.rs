@@ -74,30 +74,7 @@ fn grid(text: &str, cutoff_degrees: f32) -> Result<Grid, String> {
         theta.trim().parse().map_err(|_| bad())?,
         phi.trim().parse().map_err(|_| bad())?,
     );
-    if !(2..=360).contains(&theta) || !(2..=720).contains(&phi) {
-        return Err(format!(
-            "--grid {text}: θ cells must be in [2, 360] and φ cells in [2, 720]"
-        ));
-    }
-    if !(1.0..=90.0).contains(&cutoff_degrees) {
-        return Err(format!(
-            "--cutoff {cutoff_degrees}: the grazing cut-off must be in [1, 90] degrees"
-        ));
-    }
-    Ok(Grid {
-        theta,
-        phi,
-        cutoff_degrees,
-    })
-}
-
-/// The reference values of a measured model on a grid (measured bins only).
-fn reference(data: &Measured, grid: &Grid) -> Result<Reference, String> {
-    let reference = Reference::sample(data, &|l, v| data.is_measured(l, v), grid);
-    if reference.is_empty() {
-        return Err("the data have no measured bin on the grid".to_string());
-    }
-    Ok(reference)
+    Grid::new(theta, phi, cutoff_degrees)
 }
 
 pub fn fit_command(args: &FitArgs) -> CliResult {
@@ -130,17 +107,17 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
     let options = FitOptions {
         metric,
         fixed,
-        start_fractions: start_fractions(args.starts as usize),
+        start_fractions: FitOptions::start_fractions_for(args.starts as usize),
         ..FitOptions::default()
     };
     let found = fit(
         info,
         &base,
         &init,
-        &reference(&measured, &fit_grid)?,
+        &Reference::measured(&measured, &fit_grid)?,
         &options,
     )?;
-    let errors = found.errors(&reference(&measured, &report_grid)?);
+    let errors = found.errors(&Reference::measured(&measured, &report_grid)?);
     say!("{} fitted to {} ({} metric)", info.id, data, metric.name());
     say!("{}", set_arguments(&found.values));
     for m in Metric::ALL {
@@ -176,14 +153,6 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
     Ok(())
 }
 
-/// The start fractions for `starts` starts: the defaults, then floats spread over their ranges.
-fn start_fractions(starts: usize) -> Vec<f64> {
-    let extra = starts.saturating_sub(1);
-    (0..extra)
-        .map(|i| (i as f64 + 1.0) / (extra as f64 + 1.0))
-        .collect()
-}
-
 fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) -> CliResult {
     if args.inputs.is_empty() {
         return Err("brdfx fit --all takes one or more DATA.binary files".to_string());
@@ -195,7 +164,7 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
     let models: Vec<_> = REGISTRY.to_vec();
     let options = FitOptions {
         metric,
-        start_fractions: start_fractions(args.starts as usize),
+        start_fractions: FitOptions::start_fractions_for(args.starts as usize),
         ..FitOptions::default()
     };
     let started = std::time::Instant::now();
@@ -205,8 +174,8 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
         let name = material_name(data);
         let (mut material_rows, failures) = fit_material(
             &name,
-            &reference(&measured, fit_grid)?,
-            &reference(&measured, report_grid)?,
+            &Reference::measured(&measured, fit_grid)?,
+            &Reference::measured(&measured, report_grid)?,
             &models,
             &options,
         );

@@ -60,6 +60,16 @@ impl AlbedoStrategy {
     /// Every strategy, in the order of the command line's list.
     pub const ALL: [AlbedoStrategy; 4] = [Self::Uniform, Self::Cosine, Self::Brdf, Self::Mis];
 
+    /// The strategy called `name` (as [`Self::name`] gives it), or an error listing the names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|s| s.name() == name)
+            .ok_or_else(|| {
+                format!("unknown albedo strategy '{name}' (expected uniform, cosine, brdf or mis)")
+            })
+    }
+
     /// The name used on the command line and in files.
     pub fn name(self) -> &'static str {
         match self {
@@ -157,6 +167,15 @@ mod tests {
     use super::*;
     use crate::models::REGISTRY;
     use crate::models::lambert::Lambert;
+
+    #[test]
+    fn strategies_parse_by_their_names() {
+        for s in AlbedoStrategy::ALL {
+            assert_eq!(AlbedoStrategy::parse(s.name()), Ok(s));
+        }
+        let e = AlbedoStrategy::parse("importance").unwrap_err();
+        assert!(e.contains("'importance'") && e.contains("mis"), "{e}");
+    }
 
     #[test]
     fn lambert_albedo_is_its_reflectance() {

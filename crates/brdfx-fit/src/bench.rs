@@ -74,7 +74,7 @@ fn material(id: &str, assignments: &[(&str, &str)]) -> Measured {
 }
 
 fn reference(data: &Measured, grid: &Grid) -> Reference {
-    Reference::sample(data, &|l, v| data.is_measured(l, v), grid)
+    Reference::measured(data, grid).expect("the benchmark's tables are measured")
 }
 
 /// Runs the benchmark; `quick` takes 2 materials and 3 models and fewer repeats.

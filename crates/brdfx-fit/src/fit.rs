@@ -44,6 +44,15 @@ impl Default for FitOptions {
     }
 }
 
+impl FitOptions {
+    /// The start fractions for `starts` starts in all (the first is the initial values): the
+    /// others spread evenly over each float parameter's range, `i / starts` for `i` in
+    /// `1..starts`.
+    pub fn start_fractions_for(starts: usize) -> Vec<f64> {
+        (1..starts).map(|i| i as f64 / starts as f64).collect()
+    }
+}
+
 /// What a fit found.
 #[derive(Clone, Debug)]
 pub struct Fit {

@@ -10,6 +10,7 @@
 use brdfx_core::Brdf;
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
+use brdfx_core::measured::Measured;
 use rayon::prelude::*;
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -43,6 +44,26 @@ impl Grid {
         phi: 60,
         cutoff_degrees: Self::DEFAULT_CUTOFF_DEGREES,
     };
+
+    /// A grid of `theta × theta × phi` cells with `cutoff_degrees`, or an error saying which
+    /// value is out of range (θ cells in [2, 360], φ cells in [2, 720], cut-off in [1°, 90°]).
+    pub fn new(theta: usize, phi: usize, cutoff_degrees: f32) -> Result<Grid, String> {
+        if !(2..=360).contains(&theta) || !(2..=720).contains(&phi) {
+            return Err(format!(
+                "grid {theta}x{phi}: θ cells must be in [2, 360] and φ cells in [2, 720]"
+            ));
+        }
+        if !(1.0..=90.0).contains(&cutoff_degrees) {
+            return Err(format!(
+                "cut-off {cutoff_degrees}°: the grazing cut-off must be in [1, 90] degrees"
+            ));
+        }
+        Ok(Grid {
+            theta,
+            phi,
+            cutoff_degrees,
+        })
+    }
 
     /// Every grid point below the cut-off.
     pub fn pairs(&self) -> Vec<Pair> {
@@ -107,6 +128,15 @@ impl Reference {
             .map(|p| (p, data.f(p.l, p.v)))
             .unzip();
         Self { pairs, values }
+    }
+
+    /// The measured bins of `data` on `grid`, or an error when none is.
+    pub fn measured(data: &Measured, grid: &Grid) -> Result<Self, String> {
+        let reference = Self::sample(data, &|l, v| data.is_measured(l, v), grid);
+        if reference.is_empty() {
+            return Err("the data have no measured bin on the grid".to_string());
+        }
+        Ok(reference)
     }
 
     pub fn len(&self) -> usize {

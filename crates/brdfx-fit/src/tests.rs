@@ -53,7 +53,7 @@ fn noisy_measurement(truth: &ParamValues) -> Measured {
 }
 
 fn reference(data: &Measured) -> Reference {
-    Reference::sample(data, &|l, v| data.is_measured(l, v), &TEST_GRID)
+    Reference::measured(data, &TEST_GRID).expect("the test data are measured")
 }
 
 /// Ngan's `E` written out directly from its definition, evaluating both BRDFs afresh.

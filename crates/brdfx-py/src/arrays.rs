@@ -190,6 +190,23 @@ impl<'a, T: Float, const N: usize> Inputs<'a, T, N> {
     }
 }
 
+/// How a vectorised call splits its elements into parallel tasks.
+#[derive(Clone, Copy, Debug)]
+pub struct Split {
+    /// The element count from which the call runs in parallel with the GIL released.
+    pub parallel_min: usize,
+    /// Elements per parallel task.
+    pub chunk: usize,
+}
+
+impl Split {
+    /// For kernels of a few hundred nanoseconds (one `f`, one sample).
+    pub const CHEAP: Split = Split {
+        parallel_min: PARALLEL_MIN,
+        chunk: CHUNK,
+    };
+}
+
 /// Runs `kernel` on every element of `inputs`, writing `out_width` numbers per element, in
 /// parallel (GIL released) when there are at least [`PARALLEL_MIN`] elements. A non-finite
 /// input raises `ValueError` naming the argument and the index; the kernel is not called for
@@ -198,6 +215,18 @@ pub fn map_elements<T: Float, U: Float, const N: usize>(
     py: Python<'_>,
     inputs: &Inputs<'_, T, N>,
     out_width: usize,
+    kernel: impl Fn([&[T]; N], &mut [U]) + Sync,
+) -> PyResult<Vec<U>> {
+    map_elements_split(py, inputs, out_width, Split::CHEAP, kernel)
+}
+
+/// [`map_elements`] with the work split as `split` says (for costly kernels: an albedo
+/// estimate per element).
+pub fn map_elements_split<T: Float, U: Float, const N: usize>(
+    py: Python<'_>,
+    inputs: &Inputs<'_, T, N>,
+    out_width: usize,
+    split: Split,
     kernel: impl Fn([&[T]; N], &mut [U]) + Sync,
 ) -> PyResult<Vec<U>> {
     let count = inputs.count();
@@ -220,11 +249,12 @@ pub fn map_elements<T: Float, U: Float, const N: usize>(
         }
     };
     let mut out = vec![U::default(); count * out_width];
-    if count >= PARALLEL_MIN {
+    if count >= split.parallel_min {
+        let chunk = split.chunk.max(1);
         py.detach(|| {
-            out.par_chunks_mut(CHUNK * out_width)
+            out.par_chunks_mut(chunk * out_width)
                 .enumerate()
-                .for_each(|(c, chunk)| run_chunk(c * CHUNK, chunk));
+                .for_each(|(c, part)| run_chunk(c * chunk, part));
         });
     } else {
         run_chunk(0, &mut out);
@@ -233,6 +263,14 @@ pub fn map_elements<T: Float, U: Float, const N: usize>(
         usize::MAX => Ok(out),
         bad => Err(inputs.non_finite_error(bad)),
     }
+}
+
+/// The numbers `range` of every element of `out` (elements of `width` numbers), in order:
+/// one output array of a kernel that writes several.
+pub fn columns<U: Float>(out: &[U], width: usize, range: std::ops::Range<usize>) -> Vec<U> {
+    out.chunks_exact(width)
+        .flat_map(|e| e[range.clone()].iter().copied())
+        .collect()
 }
 
 /// `out` as a NumPy array of `shape` followed by `width` (no trailing axis for width 0).

@@ -1,15 +1,22 @@
 //! `brdfx.Model` and `brdfx.models()`: the registry of `brdfx-core`, configured by keyword as
-//! the CLI's `--set` is, evaluated over NumPy arrays.
+//! the CLI's `--set` is, or a measured MERL table ([`crate::measured`]), evaluated, sampled and
+//! integrated over NumPy arrays.
 
-use crate::arrays::{Inputs, float_array, map_elements, to_numpy};
+use crate::arrays::{
+    Inputs, Split, columns, float_array, map_elements, map_elements_split, to_numpy,
+};
+use crate::gpu::{context, direction_pairs, rgb_array};
+use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
+use brdfx_core::measured::Measured;
 use brdfx_core::models::{REGISTRY, lookup};
 use brdfx_core::{Brdf, ModelInfo, ParamKind, ParamSpec, ParamValue, ParamValues};
 use numpy::PyArrayDyn;
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyList, PyString, PyTuple};
+use std::path::Path;
 
 /// A reflectance model with validated parameters.
 ///
@@ -23,11 +30,24 @@ use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 /// ``+Y``; ``l`` points to the light and ``v`` to the viewer, both away from the surface; ``f`` is
 /// linear RGB in sr⁻¹ **without** the cosine factor; zero at or below the horizon and for zero
 /// vectors (directions need not be unit: they are normalised).
+///
+/// :func:`brdfx.read_merl` gives a ``Model`` of a measured table: it evaluates, samples and
+/// integrates as the others do, has no parameters, and serves as the data of :func:`brdfx.fit`.
 #[pyclass(frozen, module = "brdfx._native")]
 pub struct Model {
-    info: &'static ModelInfo,
-    values: ParamValues,
+    origin: Origin,
     brdf: Box<dyn Brdf>,
+}
+
+/// Where a [`Model`] comes from.
+pub enum Origin {
+    /// A built-in model with its parameter values.
+    Registry {
+        info: &'static ModelInfo,
+        values: ParamValues,
+    },
+    /// A MERL table read from `path`.
+    Measured { path: String, data: Measured },
 }
 
 /// The text `--set` would take for a Python value: bools as `true`/`false`, numbers as Python
@@ -53,6 +73,25 @@ fn assignment_text(name: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
         "parameter '{name}': cannot read a {} (give a number, (r, g, b), a bool or an option name)",
         value.get_type().name()?
     )))
+}
+
+/// Applies Python keywords to `values` as the CLI applies `--set NAME=VALUE` (same checks, same
+/// messages, as `ValueError`).
+pub fn apply_keywords(
+    values: &mut ParamValues,
+    params: Option<&Bound<'_, PyDict>>,
+) -> PyResult<()> {
+    let Some(params) = params else {
+        return Ok(());
+    };
+    let mut assignments = Vec::with_capacity(params.len());
+    for (name, value) in params.iter() {
+        let name: String = name.extract()?;
+        assignments.push(format!("{name}={}", assignment_text(&name, &value)?));
+    }
+    values
+        .apply_assignments(&assignments)
+        .map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
 /// `x` as text that parses back to the same `f32` as the CLI would read it.
@@ -82,25 +121,61 @@ fn value_to_py<'py>(
 }
 
 impl Model {
+    /// A model of measured data read from `path`.
+    pub fn measured(path: String, data: Measured) -> Self {
+        let brdf = Box::new(data.clone());
+        Self {
+            origin: Origin::Measured { path, data },
+            brdf,
+        }
+    }
+
+    pub fn origin(&self) -> &Origin {
+        &self.origin
+    }
+
+    pub fn brdf(&self) -> &dyn Brdf {
+        &*self.brdf
+    }
+
+    /// An owned copy of the model (for a renderer's material).
+    pub fn boxed_brdf(&self) -> Box<dyn Brdf> {
+        match &self.origin {
+            Origin::Registry { info, values } => info
+                .instantiate(values)
+                .expect("the values were validated when the model was built"),
+            Origin::Measured { data, .. } => Box::new(data.clone()),
+        }
+    }
+
+    /// The registry entry and values, or a `ValueError` saying that `what` needs them.
+    pub fn registry(&self, what: &str) -> PyResult<(&'static ModelInfo, &ParamValues)> {
+        match &self.origin {
+            Origin::Registry { info, values } => Ok((info, values)),
+            Origin::Measured { path, .. } => Err(PyValueError::new_err(format!(
+                "{what} needs a built-in model, and {path} is measured data (it has no parameters)"
+            ))),
+        }
+    }
+
+    /// A built-in model with `values` (already validated).
+    pub fn from_values(info: &'static ModelInfo, values: ParamValues) -> PyResult<Self> {
+        Self::build(info, values, None)
+    }
+
     fn build(
         info: &'static ModelInfo,
         mut values: ParamValues,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        if let Some(params) = params {
-            let mut assignments = Vec::with_capacity(params.len());
-            for (name, value) in params.iter() {
-                let name: String = name.extract()?;
-                assignments.push(format!("{name}={}", assignment_text(&name, &value)?));
-            }
-            values
-                .apply_assignments(&assignments)
-                .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        }
+        apply_keywords(&mut values, params)?;
         let brdf = info
             .instantiate(&values)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        Ok(Self { info, values, brdf })
+        Ok(Self {
+            origin: Origin::Registry { info, values },
+            brdf,
+        })
     }
 
     fn vectors<'a>(
@@ -119,6 +194,9 @@ type SampleArrays<'py> = (
     Bound<'py, PyArrayDyn<f32>>,
 );
 
+/// What [`Model::albedo`] returns: `(albedo, stderr)`.
+type AlbedoArrays<'py> = (Bound<'py, PyArrayDyn<f32>>, Bound<'py, PyArrayDyn<f32>>);
+
 fn vec3(x: &[f32]) -> Vec3 {
     Vec3::new(x[0], x[1], x[2])
 }
@@ -134,35 +212,53 @@ impl Model {
 
     /// A copy with the given parameters changed (validated as in the constructor).
     #[pyo3(signature = (**params))]
+    /// Raises ``ValueError`` for measured data, which has no parameters.
     fn with_(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        Self::build(self.info, self.values.clone(), params)
+        let (info, values) = self.registry("with_")?;
+        Self::build(info, values.clone(), params)
     }
 
-    /// The model's id, e.g. ``"f416"``.
+    /// The model's id, e.g. ``"f416"``; ``"merl"`` for measured data.
     #[getter]
     fn id(&self) -> &'static str {
-        self.info.id
+        match &self.origin {
+            Origin::Registry { info, .. } => info.id,
+            Origin::Measured { .. } => "merl",
+        }
     }
 
-    /// The model's display name.
+    /// The model's display name; the file name without ``.binary`` for measured data.
     #[getter]
-    fn name(&self) -> &'static str {
-        self.info.name
+    fn name(&self) -> String {
+        match &self.origin {
+            Origin::Registry { info, .. } => info.name.to_string(),
+            Origin::Measured { path, .. } => Path::new(path)
+                .file_stem()
+                .map_or(path.clone(), |s| s.to_string_lossy().into_owned()),
+        }
     }
 
-    /// The formula in one line and where it comes from.
+    /// The formula in one line and where it comes from; the file for measured data.
     #[getter]
-    fn source(&self) -> &'static str {
-        self.info.source
+    fn source(&self) -> String {
+        match &self.origin {
+            Origin::Registry { info, .. } => info.source.to_string(),
+            Origin::Measured { path, data } => format!(
+                "MERL table {path} ({:?} interpolation, Matusik et al. 2003)",
+                data.interpolation()
+            ),
+        }
     }
 
     /// Every parameter's current value, in declaration order: ``{name: value}`` with floats,
-    /// bools, ``(r, g, b)`` tuples and option names.
+    /// bools, ``(r, g, b)`` tuples and option names; empty for measured data.
     #[getter]
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let dict = PyDict::new(py);
-        for (spec, value) in self.values.specs().iter().zip(self.values.values()) {
-            dict.set_item(spec.name, value_to_py(py, spec, *value)?)?;
+        if let Origin::Registry { values, .. } = &self.origin {
+            for (spec, value) in values.specs().iter().zip(values.values()) {
+                dict.set_item(spec.name, value_to_py(py, spec, *value)?)?;
+            }
         }
         Ok(dict)
     }
@@ -171,12 +267,25 @@ impl Model {
     /// (float32 or float64; computed in float32). Returns float32 of shape ``(..., 3)``:
     /// linear RGB in sr⁻¹, no cosine factor. Large arrays are evaluated in parallel with the
     /// GIL released. Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
+    /// With ``gpu=True`` the model's WGSL runs on the GPU instead (``brdfx eval --gpu``;
+    /// ``RuntimeError`` without an adapter; built-in models only).
+    #[pyo3(signature = (l, v, *, gpu = false))]
     fn eval<'py>(
         &self,
         py: Python<'py>,
         l: &Bound<'py, PyAny>,
         v: &Bound<'py, PyAny>,
+        gpu: bool,
     ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+        if gpu {
+            let (info, values) = self.registry("eval(gpu=True)")?;
+            let (pairs, shape) = direction_pairs(py, l, v)?;
+            let ctx = context(py, "eval(gpu=True)")?;
+            let f = py
+                .detach(|| brdfx_gpu::evaluate_builtin(ctx, info.id, values, &pairs))
+                .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+            return rgb_array(py, f, &shape);
+        }
         let (l, v) = (float_array::<f32>(l, "l")?, float_array::<f32>(v, "v")?);
         let inputs = Self::vectors(&l, &v, ["l", "v"])?;
         let brdf = &*self.brdf;
@@ -241,15 +350,10 @@ impl Model {
                 out[4..].copy_from_slice(&s.weight.to_array());
             }
         })?;
-        let column = |range: std::ops::Range<usize>| -> Vec<f32> {
-            out.chunks_exact(7)
-                .flat_map(|e| e[range.clone()].iter().copied())
-                .collect()
-        };
         Ok((
-            to_numpy(py, column(0..3), &inputs.shape, 3)?,
-            to_numpy(py, column(3..4), &inputs.shape, 0)?,
-            to_numpy(py, column(4..7), &inputs.shape, 3)?,
+            to_numpy(py, columns(&out, 7, 0..3), &inputs.shape, 3)?,
+            to_numpy(py, columns(&out, 7, 3..4), &inputs.shape, 0)?,
+            to_numpy(py, columns(&out, 7, 4..7), &inputs.shape, 3)?,
         ))
     }
 
@@ -270,9 +374,68 @@ impl Model {
         to_numpy(py, out, &inputs.shape, 0)
     }
 
+    /// The directional albedo ``ρ(v) = ∫ f(l, v) cos θ_l dω_l`` (dimensionless, RGB) for the
+    /// view directions given by ``theta_v`` (polar angle) and ``phi_v`` (azimuth, default 0),
+    /// in radians or with ``degrees=True`` in degrees (converted as ``brdfx albedo --theta``
+    /// converts them), broadcasting. A Monte Carlo estimate by ``brdfx_core``'s
+    /// ``estimate_albedo`` with ``samples`` directions drawn by ``strategy`` (``"uniform"``,
+    /// ``"cosine"``, ``"brdf"`` — the model's own sampler — or ``"mis"``, half cosine and half
+    /// BRDF samples under the power heuristic) and random numbers from ``seed``: the same
+    /// numbers as ``brdfx albedo MODEL --theta … --samples N --strategy S --seed K``. Returns
+    /// ``(albedo, stderr)``, both float32 ``(..., 3)``: the estimate and its standard error
+    /// (sample standard deviation / √N). Views in parallel with the GIL released.
+    #[pyo3(signature = (theta_v, phi_v = None, *, samples = 65536, strategy = "mis", seed = 0, degrees = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn albedo<'py>(
+        &self,
+        py: Python<'py>,
+        theta_v: &Bound<'py, PyAny>,
+        phi_v: Option<&Bound<'py, PyAny>>,
+        samples: usize,
+        strategy: &str,
+        seed: u32,
+        degrees: bool,
+    ) -> PyResult<AlbedoArrays<'py>> {
+        let strategy = AlbedoStrategy::parse(strategy).map_err(PyValueError::new_err)?;
+        if !(2..=100_000_000).contains(&samples) {
+            return Err(PyValueError::new_err(format!(
+                "samples = {samples}: give between 2 and 100000000 (as brdfx albedo --samples)"
+            )));
+        }
+        let zero = PyFloat::new(py, 0.0).into_any();
+        let arrays = [
+            float_array::<f32>(theta_v, "theta_v")?,
+            float_array::<f32>(phi_v.unwrap_or(&zero), "phi_v")?,
+        ];
+        let inputs = Inputs::new([
+            (arrays[0].as_array(), "theta_v", 0),
+            (arrays[1].as_array(), "phi_v", 0),
+        ])?;
+        let brdf = &*self.brdf;
+        let radians = |x: f32| if degrees { x.to_radians() } else { x };
+        let split = Split {
+            parallel_min: 2,
+            chunk: 1,
+        };
+        let out = map_elements_split(py, &inputs, 6, split, |[t, p], out: &mut [f32]| {
+            let v = direction_from_spherical(radians(t[0]), radians(p[0]));
+            let e = estimate_albedo(brdf, v, samples, strategy, seed);
+            out[..3].copy_from_slice(&e.mean.to_array());
+            out[3..].copy_from_slice(&e.standard_error.to_array());
+        })?;
+        Ok((
+            to_numpy(py, columns(&out, 6, 0..3), &inputs.shape, 3)?,
+            to_numpy(py, columns(&out, 6, 3..6), &inputs.shape, 3)?,
+        ))
+    }
+
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        let mut parts = vec![format!("'{}'", self.info.id)];
-        for (spec, value) in self.values.specs().iter().zip(self.values.values()) {
+        let (info, values) = match &self.origin {
+            Origin::Registry { info, values } => (info, values),
+            Origin::Measured { path, .. } => return Ok(format!("brdfx.read_merl({path:?})")),
+        };
+        let mut parts = vec![format!("'{}'", info.id)];
+        for (spec, value) in values.specs().iter().zip(values.values()) {
             parts.push(format!(
                 "{}={}",
                 spec.name,

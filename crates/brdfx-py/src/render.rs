@@ -1,9 +1,12 @@
-//! `brdfx.render`: brdfx-render's CPU renderer on a scene given as a TOML file, TOML text or a
+//! `brdfx.render`: brdfx-render's CPU renderer (or brdfx-gpu's) on a scene given as a TOML file, TOML text or a
 //! dict of the same schema (`crates/brdfx-render/README.md`).
 
-use brdfx_render::{PreparedScene, RenderOptions, Scene, SceneError};
+use crate::gpu::{BrdfFileModel, context};
+use crate::model::Model;
+use brdfx_gpu::{GpuRenderOptions, RenderMaterial, render_gpu_with_options};
+use brdfx_render::{PreparedScene, RenderOptions, Sampling, Scene, SceneError};
 use numpy::PyArrayDyn;
-use pyo3::exceptions::{PyOSError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyOSError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::path::PathBuf;
@@ -93,24 +96,95 @@ fn load_scene(scene: Option<&Bound<'_, PyAny>>) -> PyResult<Scene> {
     )))
 }
 
-/// Renders ``scene`` on the CPU and returns linear radiance (W·m⁻²·sr⁻¹) as float32 of shape
+/// What `material=` of [`render`] holds.
+enum Material<'a> {
+    /// The scene's own.
+    Scene,
+    Model(&'a Model),
+    File(&'a BrdfFileModel),
+}
+
+/// The `material=` argument of [`render`].
+fn material<'a>(value: Option<&'a Bound<'_, PyAny>>) -> PyResult<Material<'a>> {
+    let Some(value) = value else {
+        return Ok(Material::Scene);
+    };
+    if let Ok(m) = value.cast::<Model>() {
+        return Ok(Material::Model(m.get()));
+    }
+    if let Ok(f) = value.cast::<BrdfFileModel>() {
+        return Ok(Material::File(f.get()));
+    }
+    Err(PyTypeError::new_err(format!(
+        "material must be a brdfx.Model, a brdfx.BrdfFile or None, not {}",
+        value.get_type().name()?
+    )))
+}
+
+/// Renders ``scene`` and returns linear radiance (W·m⁻²·sr⁻¹) as float32 of shape
 /// ``(height, width, 3)``, top row first, exactly as ``brdfx render`` computes it before
 /// writing ``.exr``/``.pfm``. ``scene``: ``None`` (the paper's teapot, ``f416`` with
 /// ``n = 120``), a TOML file path, TOML text, or a dict of the same schema (relative OBJ paths
-/// then resolve against the working folder). The GIL is released while rendering. Scene
-/// errors raise ``ValueError`` (``OSError`` when the file cannot be read) with the CLI's
-/// message.
+/// then resolve against the working folder).
+///
+/// ``material``: ``None`` for the scene's own; a :class:`Model` (built-in, or measured data from
+/// :func:`read_merl`) in place of the scene's whole material, as ``brdfx render --model``; or
+/// a :class:`BrdfFile`, which renders on the GPU. ``gpu=True`` renders on the GPU renderer
+/// (``brdfx render --gpu``; ``RuntimeError`` without an adapter; measured data renders on the
+/// CPU only). ``sampling`` (``"brdf"``, ``"light"`` or ``"mis"``) and ``seed`` choose how an
+/// environment light is sampled, as ``--sampling`` and ``--seed``. The GIL is released while
+/// rendering. Scene errors raise ``ValueError`` (``OSError`` when the file cannot be read) with
+/// the CLI's message.
 #[pyfunction]
-#[pyo3(signature = (scene = None))]
+#[pyo3(signature = (scene = None, *, material = None, gpu = false, sampling = "mis", seed = 0))]
 pub fn render<'py>(
     py: Python<'py>,
     scene: Option<&Bound<'py, PyAny>>,
+    material: Option<&Bound<'py, PyAny>>,
+    gpu: bool,
+    sampling: &str,
+    seed: u32,
 ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
     let scene = load_scene(scene)?;
     scene.validate().map_err(scene_error)?;
-    let frame = py
-        .detach(|| PreparedScene::new(&scene).map(|p| p.render(RenderOptions::default(), &|_| {})));
-    let frame = frame.map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let sampling: Sampling = sampling.parse().map_err(PyValueError::new_err)?;
+    let material = self::material(material)?;
+    let on_gpu = gpu || matches!(material, Material::File(_));
+    let frame = if on_gpu {
+        let gpu_material = match material {
+            Material::Scene => {
+                RenderMaterial::Builtin(scene.material.model(), scene.material.values())
+            }
+            Material::Model(m) => {
+                let (info, values) = m.registry("rendering on the GPU")?;
+                RenderMaterial::Builtin(info, values)
+            }
+            Material::File(f) => RenderMaterial::File(f.file(), f.values()),
+        };
+        let ctx = context(py, "rendering on the GPU")?;
+        let options = GpuRenderOptions { sampling, seed };
+        py.detach(|| render_gpu_with_options(ctx, &scene, &gpu_material, options))
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?
+    } else {
+        let brdf = match material {
+            Material::Model(m) => Some(m.boxed_brdf()),
+            _ => None,
+        };
+        let options = RenderOptions {
+            sampling,
+            seed,
+            ..RenderOptions::default()
+        };
+        py.detach(|| {
+            PreparedScene::new(&scene).map(|mut prepared| {
+                if let Some(brdf) = brdf {
+                    prepared.brdf = brdf;
+                }
+                prepared.render(options, &|_| {})
+            })
+        })
+        .map_err(|e| PyValueError::new_err(e.to_string()))?
+    };
     frame
         .check_finite()
         .map_err(|e| PyValueError::new_err(e.to_string()))?;

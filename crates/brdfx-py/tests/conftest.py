@@ -56,3 +56,13 @@ def cli() -> Cli:
     path = _find_cli()
     assert path.is_file(), f"BRDFX_CLI={path} is not a file"
     return Cli(path)
+
+
+def small_sphere(tmp_path: pathlib.Path, width: int, height: int) -> pathlib.Path:
+    """``examples/sphere.toml`` at ``width × height`` pixels, written into ``tmp_path``."""
+    text = (REPO / "examples" / "sphere.toml").read_text()
+    text = text.replace("width = 512", f"width = {width}")
+    text = text.replace("height = 512", f"height = {height}")
+    path = tmp_path / "sphere.toml"
+    path.write_text(text)
+    return path

@@ -2,7 +2,7 @@
 
 import os
 from types import ModuleType
-from typing import Any, Optional, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -39,11 +39,12 @@ class Model:
     @property
     def params(self) -> dict[str, _ParamValue]:
         """Every parameter's current value, in declaration order."""
-    def eval(self, l: npt.ArrayLike, v: npt.ArrayLike) -> _F32:
+    def eval(self, l: npt.ArrayLike, v: npt.ArrayLike, *, gpu: bool = False) -> _F32:
         """``f(l, v)`` over ``(..., 3)`` arrays that broadcast; float32 ``(..., 3)`` out.
 
         Parallel with the GIL released for large arrays; ``ValueError`` for a wrong shape or
-        a non-finite component, ``TypeError`` for a non-numeric array.
+        a non-finite component, ``TypeError`` for a non-numeric array. ``gpu=True`` runs the
+        model's WGSL on the GPU (``RuntimeError`` without an adapter; built-in models only).
         """
     def eval_angles(
         self,
@@ -63,12 +64,88 @@ class Model:
         """
     def pdf(self, v: npt.ArrayLike, l: npt.ArrayLike) -> _F32:
         """The density (sr⁻¹) with which :meth:`sample` draws ``l`` for ``v``; shape ``(...)``."""
+    def albedo(
+        self,
+        theta_v: npt.ArrayLike,
+        phi_v: Optional[npt.ArrayLike] = None,
+        *,
+        samples: int = 65536,
+        strategy: str = "mis",
+        seed: int = 0,
+        degrees: bool = False,
+    ) -> Tuple[_F32, _F32]:
+        """``(albedo, stderr)``, float32 ``(..., 3)`` each: ``∫ f cos θ_l dω_l`` for each view.
+
+        A Monte Carlo estimate with ``samples`` directions drawn by ``strategy`` (``uniform``,
+        ``cosine``, ``brdf`` or ``mis``) from ``seed``: the numbers of ``brdfx albedo``.
+        """
+
+class BrdfFile:
+    """A Disney BRDF Explorer ``.brdf`` file (parameters and GLSL), evaluated on the GPU."""
+
+    def with_(self, **params: Any) -> "BrdfFile":
+        """A copy with the given parameters changed (checked against the file's ranges)."""
+    @property
+    def path(self) -> str:
+        """The path the file was read from."""
+    @property
+    def shader(self) -> str:
+        """The GLSL of the file's shader block."""
+    @property
+    def warnings(self) -> list[str]:
+        """Warnings from reading the file."""
+    @property
+    def params(self) -> dict[str, _ParamValue]:
+        """Every parameter's current value, in file order."""
+    def eval(self, l: npt.ArrayLike, v: npt.ArrayLike) -> _F32:
+        """``f(l, v)`` on the GPU over ``(..., 3)`` arrays that broadcast; float32 out.
+
+        ``RuntimeError`` without a GPU adapter or when the shader fails.
+        """
+
+def read_brdf(path: Union[str, os.PathLike[str]]) -> BrdfFile:
+    """Reads a ``.brdf`` file; ``OSError`` if unreadable, ``ValueError`` (with the line) if invalid."""
+
+def read_merl(path: Union[str, os.PathLike[str]], *, interpolation: str = "trilinear") -> Model:
+    """A MERL ``.binary`` table as a :class:`Model` (no parameters; ``id == "merl"``)."""
+
+def tabulate(model: Model, path: Union[str, os.PathLike[str]]) -> int:
+    """Writes ``model`` into the MERL grid at ``path`` (``.binary``); returns the unmeasured bins."""
+
+def fit(
+    model: Union[str, Model],
+    data: Model,
+    *,
+    metric: str = "ngan",
+    fixed: Sequence[str] = (),
+    starts: int = 4,
+    grid: Tuple[int, int] = (30, 60),
+    cutoff: float = 80.0,
+    report: bool = False,
+) -> dict[str, Any]:
+    """Fits a built-in model to ``data`` (Levenberg–Marquardt, as ``brdfx fit``).
+
+    Returns ``model`` (the fitted :class:`Model`), ``metric``, ``error``, ``set`` (the CLI's
+    ``--set`` arguments), ``iterations``, ``evaluations``, ``starts``, ``best_start``,
+    ``termination``, ``seconds`` and, with ``report=True``, ``errors`` for every metric on the
+    90 × 90 × 180 report grid.
+    """
 
 def models() -> list[dict[str, Any]]:
     """Every built-in model: id, name, source, flags and parameters (kind, range, default)."""
 
-def render(scene: Union[None, str, os.PathLike[str], dict[str, Any]] = None) -> _F32:
-    """Renders a scene on the CPU: ``(height, width, 3)`` float32 linear radiance.
+def render(
+    scene: Union[None, str, os.PathLike[str], dict[str, Any]] = None,
+    *,
+    material: Union[None, Model, BrdfFile] = None,
+    gpu: bool = False,
+    sampling: str = "mis",
+    seed: int = 0,
+) -> _F32:
+    """Renders a scene: ``(height, width, 3)`` float32 linear radiance, as ``brdfx render``.
 
     ``scene``: ``None`` (the paper's teapot), a TOML path, TOML text or a dict of that schema.
+    ``material``: a :class:`Model` (built-in or measured) in place of the scene's, or a
+    :class:`BrdfFile` (rendered on the GPU). ``gpu=True``: the GPU renderer. ``sampling`` and
+    ``seed``: how an environment light is sampled.
     """
