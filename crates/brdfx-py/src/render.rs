@@ -127,9 +127,9 @@ fn material<'a>(value: Option<&'a Bound<'_, PyAny>>) -> PyResult<Material<'a>> {
 /// ``n = 120``), a TOML file path, TOML text, or a dict of the same schema (relative OBJ paths
 /// then resolve against the working folder).
 ///
-/// ``material``: ``None`` for the scene's own; a :class:`Model` (built-in, or measured data from
-/// :func:`read_merl`) in place of the scene's whole material, as ``brdfx render --model``; or
-/// a :class:`BrdfFile`, which renders on the GPU. ``gpu=True`` renders on the GPU renderer
+/// ``material``: ``None`` for the scene's own; a :class:`Model` (built-in, with its own parameter
+/// values, or measured data from :func:`read_merl`, as ``brdfx render --model FILE.binary``) in
+/// place of the scene's whole material; or a :class:`BrdfFile`, which renders on the GPU. ``gpu=True`` renders on the GPU renderer
 /// (``brdfx render --gpu``; ``RuntimeError`` without an adapter; measured data renders on the
 /// CPU only). ``sampling`` (``"brdf"``, ``"light"`` or ``"mis"``) and ``seed`` choose how an
 /// environment light is sampled, as ``--sampling`` and ``--seed``. The GIL is released while

@@ -108,3 +108,13 @@ def test_render_measured_data_as_the_cli(cli, lambert_file, tmp_path):
     np.testing.assert_array_equal(image, read_pfm(out))
     with pytest.raises(ValueError, match="has no parameters"):
         brdfx.render(scene, material=brdfx.read_merl(lambert_file), gpu=True)
+
+
+def test_read_brdf_reads_merl_files_too(lambert_file):
+    data = brdfx.read_brdf(lambert_file)
+    assert isinstance(data, brdfx.Model) and data.id == "merl"
+    nearest = brdfx.read_brdf(str(lambert_file), interpolation="nearest")
+    assert "Nearest" in nearest.source
+    np.testing.assert_allclose(
+        nearest.eval_angles(0.5, 0, 0.5, np.pi), data.eval_angles(0.5, 0, 0.5, np.pi), rtol=1e-5
+    )

@@ -20,18 +20,36 @@ Conventions: local frame with the normal +Z, tangent +X, bitangent +Y; ``l`` tow
 linear RGB in sr⁻¹ without the cosine factor, zero at or below the horizon.
 """
 
-from . import lobes
+import os
+from typing import Union
+
+from . import _native, lobes
 from ._native import (
     PARALLEL_MIN,
     BrdfFile,
     Model,
     fit,
     models,
-    read_brdf,
     read_merl,
     render,
     tabulate,
 )
+
+
+def read_brdf(
+    path: Union[str, "os.PathLike[str]"], *, interpolation: str = "trilinear"
+) -> Union[BrdfFile, Model]:
+    """Reads a BRDF file by its extension, as the CLI reads a model argument.
+
+    A MERL ``.binary`` table gives a :class:`Model` of measured data (:func:`read_merl`, with
+    ``interpolation`` ``"trilinear"`` or ``"nearest"``); any other file is read as a Disney BRDF
+    Explorer ``.brdf`` file and gives a :class:`BrdfFile`, evaluated on the GPU. Raises
+    ``OSError`` when the file cannot be read and ``ValueError`` when it is malformed.
+    """
+    if os.fspath(path).endswith(".binary"):
+        return read_merl(path, interpolation=interpolation)
+    return _native.read_brdf(path)
+
 
 __all__ = [
     "Model",

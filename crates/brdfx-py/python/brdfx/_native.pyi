@@ -104,7 +104,8 @@ class BrdfFile:
         """
 
 def read_brdf(path: Union[str, os.PathLike[str]]) -> BrdfFile:
-    """Reads a ``.brdf`` file; ``OSError`` if unreadable, ``ValueError`` (with the line) if invalid."""
+    """Reads a ``.brdf`` file (``brdfx.read_brdf`` also takes ``.binary``); ``OSError`` if
+    unreadable, ``ValueError`` (with the line) if invalid."""
 
 def read_merl(path: Union[str, os.PathLike[str]], *, interpolation: str = "trilinear") -> Model:
     """A MERL ``.binary`` table as a :class:`Model` (no parameters; ``id == "merl"``)."""
