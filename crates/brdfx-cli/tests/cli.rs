@@ -13,6 +13,18 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// Each command line fails with exit status 1 and a message containing its expected text,
+/// never a panic.
+fn assert_refused(cases: &[(&[&str], &str)]) {
+    for (args, expected) in cases {
+        let o = brdfx(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
 #[test]
 fn eval_prints_the_lobe_value() {
     // At the mirror configuration N·H = 1, so the unnormalised lobe is exactly 1.
@@ -87,13 +99,7 @@ fn bad_input_gets_a_one_line_error() {
         (&["eval", "blinn", "--no-such-flag"], "unexpected argument"),
         (&["no-such-command"], "unrecognized subcommand"),
     ];
-    for (args, expected) in cases {
-        let o = brdfx(args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains(expected), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-    }
+    assert_refused(cases);
 }
 
 #[test]
@@ -582,13 +588,7 @@ fn sample_refuses_bad_input_in_one_line() {
             "--pdf needs a built-in model",
         ),
     ];
-    for (args, expected) in cases {
-        let o = brdfx(args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains(expected), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-    }
+    assert_refused(cases);
 }
 
 #[test]
