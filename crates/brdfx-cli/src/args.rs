@@ -39,6 +39,30 @@ pub enum Command {
     Tabulate(TabulateArgs),
     /// Fit a model to a MERL `.binary` file (Levenberg–Marquardt), or every model to many files (--all).
     Fit(FitArgs),
+    /// Open the interactive explorer (a window), or draw one of its views headless (--screenshot).
+    Explore(ExploreArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ExploreArgs {
+    /// Model ids, Disney `.brdf` files or MERL `.binary` files to open (default: f416 and blinn).
+    pub files: Vec<String>,
+    /// Load this workspace (TOML, as the explorer saves it) after the files.
+    #[arg(long)]
+    pub workspace: Option<std::path::PathBuf>,
+    /// Draw this view without a window into -o (polar, theta-v, theta-h, theta-d, albedo,
+    /// lobe-3d, lit-sphere, image-slice, lit-object).
+    #[arg(long, value_name = "VIEW")]
+    pub screenshot: Option<String>,
+    /// The screenshot's file (.png).
+    #[arg(short, long, default_value = "view.png")]
+    pub output: std::path::PathBuf,
+    /// The screenshot's size, WIDTHxHEIGHT pixels.
+    #[arg(long, default_value = "900x600")]
+    pub size: String,
+    /// Print the time to recompute each plot's data for four BRDFs (medians) and exit.
+    #[arg(long)]
+    pub bench: bool,
 }
 
 #[derive(Args, Debug)]

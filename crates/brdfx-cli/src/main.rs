@@ -13,6 +13,7 @@ mod bench;
 mod catalogue;
 mod converge;
 mod evaluate;
+mod explore;
 mod fitting;
 mod gpu;
 mod output;
@@ -60,6 +61,7 @@ fn main() -> ExitCode {
         Command::Albedo(a) => albedo::albedo(&a),
         Command::Tabulate(a) => fitting::tabulate_command(&a),
         Command::Fit(a) => fitting::fit_command(&a),
+        Command::Explore(a) => explore::explore(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

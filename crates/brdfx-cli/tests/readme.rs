@@ -48,11 +48,14 @@ fn scratch_dir() -> PathBuf {
     dir
 }
 
-/// Whether a command runs on the GPU: `--gpu`, or a `.brdf` file evaluated or rendered (its
-/// GLSL runs only there); writing one (`export-brdf`) does not.
+/// Whether a command runs on the GPU: `--gpu`, a `.brdf` file evaluated or rendered (its
+/// GLSL runs only there), or the explorer (its screenshots are drawn by egui's wgpu
+/// renderer); writing a `.brdf` file (`export-brdf`) does not.
 fn needs_gpu(args: &[&str]) -> bool {
     let runs_models = matches!(args.first(), Some(&"eval") | Some(&"render"));
-    args.contains(&"--gpu") || (runs_models && args.iter().any(|a| a.ends_with(".brdf")))
+    args.contains(&"--gpu")
+        || args.first() == Some(&"explore")
+        || (runs_models && args.iter().any(|a| a.ends_with(".brdf")))
 }
 
 #[test]
@@ -93,6 +96,13 @@ fn gpu_commands_are_recognised() {
     assert!(needs_gpu(&["render", "--model", "x.brdf", "-o", "a.png"]));
     assert!(!needs_gpu(&["export-brdf", "ggx", "-o", "out/ggx.brdf"]));
     assert!(!needs_gpu(&["eval", "f416"]));
+    assert!(needs_gpu(&[
+        "explore",
+        "--screenshot",
+        "polar",
+        "-o",
+        "p.png"
+    ]));
 }
 
 #[test]

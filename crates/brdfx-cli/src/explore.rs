@@ -1,0 +1,30 @@
+//! `brdfx explore`: launches the explorer (crate `brdfx-explorer`), or draws one view of it
+//! headless, or times its plots.
+
+use crate::CliResult;
+use crate::args::ExploreArgs;
+use brdfx_explorer::ExplorerApp;
+
+pub fn explore(args: &ExploreArgs) -> CliResult {
+    if args.bench {
+        println!("plot,median_ms_for_4_brdfs,runs");
+        for t in brdfx_explorer::bench::plot_timings(31)? {
+            println!("{},{:.3},{}", t.plot, t.median_ms, t.runs);
+        }
+        return Ok(());
+    }
+    let Some(view) = &args.screenshot else {
+        return brdfx_explorer::run_window(&args.files, args.workspace.as_deref());
+    };
+    let (width, height) = brdfx_render::parse_image_size(&args.size).map_err(|e| e.to_string())?;
+    let mut app = ExplorerApp::new(&args.files);
+    if let Some(path) = &args.workspace {
+        app.load_workspace(path);
+    }
+    if let Some(problem) = app.state.errors.first() {
+        return Err(problem.clone());
+    }
+    brdfx_explorer::screenshot::save_view(app, view, width, height, &args.output)?;
+    println!("wrote {}", args.output.display());
+    Ok(())
+}

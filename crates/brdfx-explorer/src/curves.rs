@@ -1,0 +1,348 @@
+//! The data of the plots: which `(L, V)` pairs each plot evaluates, and the plotted values.
+//!
+//! Conventions (as Disney's BRDF Explorer): angles in degrees on the plots' axes; the
+//! incident direction `L` is the global (θi, φi); a signed view angle `θ ∈ [−90°, 90°]` lies in
+//! the plane of azimuth φ for `θ ≥ 0` and of φ + 180° for `θ < 0`; half/difference angles are
+//! Rusinkiewicz's ([`HalfDiffAngles`]). Values are [`GlobalControls::plotted`] of `f(L, V)`:
+//! one channel, times `N·L` of each pair's own `L` if asked, `log10(1 + x)` if asked.
+
+use crate::reflectance::Reflectance;
+use crate::state::{Channel, GlobalControls, ViewSettings};
+use brdfx_core::geometry::{HalfDiffAngles, direction_from_spherical};
+use glam::Vec3;
+
+/// Points of the θ axes: every degree.
+pub const STEPS: usize = 181;
+
+/// The abscissae of a plot and the direction pair evaluated at each.
+#[derive(Clone, Debug, Default)]
+pub struct Abscissae {
+    pub x: Vec<f64>,
+    pub pairs: Vec<(Vec3, Vec3)>,
+}
+
+impl Abscissae {
+    fn from_fn(x: impl Iterator<Item = f64>, pair: impl Fn(f64) -> (Vec3, Vec3)) -> Self {
+        let x: Vec<f64> = x.collect();
+        let pairs = x.iter().map(|&x| pair(x)).collect();
+        Self { x, pairs }
+    }
+}
+
+/// `count` evenly spaced values from `start` to `end`, both included.
+pub fn linspace(start: f64, end: f64, count: usize) -> impl Iterator<Item = f64> {
+    let step = (end - start) / (count.max(2) - 1) as f64;
+    (0..count.max(2)).map(move |k| start + step * k as f64)
+}
+
+/// The direction at signed polar angle `theta_deg` in the plane of azimuth `phi_deg`.
+pub fn signed_direction(theta_deg: f64, phi_deg: f64) -> Vec3 {
+    let phi = if theta_deg < 0.0 {
+        phi_deg + 180.0
+    } else {
+        phi_deg
+    };
+    direction_from_spherical(
+        (theta_deg.abs() as f32).to_radians(),
+        (phi as f32).to_radians(),
+    )
+}
+
+/// The view angles of the polar plot and the θV plot: `θV ∈ [−90°, 90°]` at azimuth
+/// `phi_v_deg` (positive angles on that side).
+pub fn theta_v(globals: &GlobalControls, phi_v_deg: f64) -> Abscissae {
+    let l = globals.incident();
+    Abscissae::from_fn(linspace(-90.0, 90.0, STEPS), |theta| {
+        (l, signed_direction(theta, phi_v_deg))
+    })
+}
+
+/// The view azimuth of the θV plot: the mirror azimuth `φi + 180°` when locked.
+pub fn theta_v_azimuth(globals: &GlobalControls, settings: &ViewSettings) -> f64 {
+    if settings.theta_v_lock_phi {
+        f64::from(globals.phi_i_deg) + 180.0
+    } else {
+        f64::from(settings.theta_v_phi_deg)
+    }
+}
+
+/// The polar plot's views: the plane of incidence, mirror side positive.
+pub fn polar(globals: &GlobalControls) -> Abscissae {
+    theta_v(globals, f64::from(globals.phi_i_deg) + 180.0)
+}
+
+/// θH from 0° to 90° at fixed θD and φD.
+pub fn theta_h(settings: &ViewSettings) -> Abscissae {
+    let (theta_d, phi_d) = (settings.theta_h_theta_d_deg, settings.theta_h_phi_d_deg);
+    Abscissae::from_fn(linspace(0.0, 90.0, 91), |theta_h| {
+        half_diff_pair(theta_h as f32, theta_d, phi_d)
+    })
+}
+
+/// θD from 0° to 90° at fixed θH and φD.
+pub fn theta_d(settings: &ViewSettings) -> Abscissae {
+    let (theta_h, phi_d) = (settings.theta_d_theta_h_deg, settings.theta_d_phi_d_deg);
+    Abscissae::from_fn(linspace(0.0, 90.0, 91), |theta_d| {
+        half_diff_pair(theta_h, theta_d as f32, phi_d)
+    })
+}
+
+/// The pair with these half/difference angles (degrees), φH = 0.
+pub fn half_diff_pair(theta_h_deg: f32, theta_d_deg: f32, phi_d_deg: f32) -> (Vec3, Vec3) {
+    HalfDiffAngles {
+        theta_h: theta_h_deg.to_radians(),
+        phi_h: 0.0,
+        theta_d: theta_d_deg.to_radians(),
+        phi_d: phi_d_deg.to_radians(),
+    }
+    .to_directions()
+}
+
+/// The plotted values of `reflectance` at `abscissae`, as `[x, y]` points.
+pub fn curve(
+    reflectance: &Reflectance,
+    abscissae: &Abscissae,
+    globals: &GlobalControls,
+    channel: Channel,
+) -> Result<Vec<[f64; 2]>, String> {
+    let values = reflectance.eval_pairs(&abscissae.pairs)?;
+    Ok(abscissae
+        .x
+        .iter()
+        .zip(&abscissae.pairs)
+        .zip(values)
+        .map(|((&x, (l, _)), f)| [x, globals.plotted(f, l.z, channel)])
+        .collect())
+}
+
+/// A θV curve drawn in polar form: the value `r` at signed angle θ at `(r sin θ, r cos θ)`.
+pub fn polar_points(curve: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    curve
+        .iter()
+        .map(|&[theta, r]| {
+            let t = theta.to_radians();
+            [r * t.sin(), r * t.cos()]
+        })
+        .collect()
+}
+
+/// The incidence angles of the albedo plot, degrees.
+pub fn albedo_angles() -> Vec<f64> {
+    linspace(0.0, 90.0, 31).collect()
+}
+
+/// One point of the albedo plot: the angle (degrees), the estimate and its standard error
+/// (in the plotted channel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlbedoPoint {
+    pub theta_deg: f64,
+    pub albedo: f64,
+    pub standard_error: f64,
+}
+
+/// The directional albedo over θ at the incident azimuth φi, by the view's strategy.
+pub fn albedo_curve(
+    reflectance: &Reflectance,
+    globals: &GlobalControls,
+    settings: &ViewSettings,
+    channel: Channel,
+) -> Result<Vec<AlbedoPoint>, String> {
+    albedo_angles()
+        .into_iter()
+        .map(|theta| {
+            let v = direction_from_spherical(
+                (theta as f32).to_radians(),
+                globals.phi_i_deg.to_radians(),
+            );
+            let e = reflectance.albedo(
+                v,
+                settings.albedo_samples as usize,
+                settings.albedo_strategy,
+                settings.albedo_seed,
+            )?;
+            Ok(AlbedoPoint {
+                theta_deg: theta,
+                albedo: f64::from(channel.of(e.mean)),
+                standard_error: f64::from(channel.of(e.standard_error)),
+            })
+        })
+        .collect()
+}
+
+/// The side of the image slice, in bins (θH across, θD down, one degree each).
+pub const SLICE_SIDE: usize = 90;
+
+/// The θH × θD image slice at φD: row-major linear RGB, `SLICE_SIDE²` values, θH along a row
+/// (squared axis if asked: column `i` is θH = 90°·(i/89)²), θD down the rows, `N·L` applied
+/// if the global control says so.
+pub fn image_slice(
+    reflectance: &Reflectance,
+    globals: &GlobalControls,
+    settings: &ViewSettings,
+) -> Result<Vec<Vec3>, String> {
+    let last = (SLICE_SIDE - 1) as f32;
+    let mut pairs = Vec::with_capacity(SLICE_SIDE * SLICE_SIDE);
+    for row in 0..SLICE_SIDE {
+        for col in 0..SLICE_SIDE {
+            let t = col as f32 / last;
+            let theta_h = if settings.slice_theta_h_squared {
+                t * t
+            } else {
+                t
+            } * 90.0;
+            let theta_d = row as f32 / last * 90.0;
+            pairs.push(half_diff_pair(theta_h, theta_d, settings.slice_phi_d_deg));
+        }
+    }
+    let values = reflectance.eval_pairs(&pairs)?;
+    Ok(values
+        .into_iter()
+        .zip(&pairs)
+        .map(|(f, (l, _))| {
+            let f = if globals.multiply_n_dot_l {
+                f * l.z.max(0.0)
+            } else {
+                f
+            };
+            if f.is_finite() { f } else { Vec3::ZERO }
+        })
+        .collect())
+}
+
+/// The 3D lobe's grid: `rings` polar angles from 0 to 90° by `segments` azimuths, the view
+/// directions for the global incident direction.
+pub fn lobe_grid(globals: &GlobalControls, rings: usize, segments: usize) -> Abscissae {
+    let l = globals.incident();
+    let mut x = Vec::with_capacity(rings * segments);
+    let mut pairs = Vec::with_capacity(rings * segments);
+    for ring in 0..rings {
+        let theta = 90.0 * ring as f32 / (rings - 1) as f32;
+        for segment in 0..segments {
+            let phi = 360.0 * segment as f32 / segments as f32;
+            x.push((ring * segments + segment) as f64);
+            pairs.push((
+                l,
+                direction_from_spherical(theta.to_radians(), phi.to_radians()),
+            ));
+        }
+    }
+    Abscissae { x, pairs }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use brdfx_core::models::lookup;
+    use std::sync::Arc;
+
+    fn ggx() -> (Arc<dyn brdfx_core::Brdf>, Reflectance) {
+        let info = lookup("ggx").unwrap();
+        let brdf: Arc<dyn brdfx_core::Brdf> = Arc::from(info.default_model());
+        (brdf.clone(), Reflectance::Cpu(brdf))
+    }
+
+    #[test]
+    fn polar_values_are_the_model_at_the_plotted_angles() {
+        let (brdf, reflectance) = ggx();
+        let globals = GlobalControls {
+            theta_i_deg: 30.0,
+            phi_i_deg: 40.0,
+            ..Default::default()
+        };
+        let abscissae = polar(&globals);
+        let points = curve(&reflectance, &abscissae, &globals, Channel::Red).unwrap();
+        // At exactly ±90° the view lies in the horizon, where rounding decides the side.
+        for &[theta, value] in points.iter().filter(|[t, _]| t.abs() < 90.0) {
+            // Independent construction of the view direction from the plotted angle.
+            let (t, p) = (
+                theta.abs().to_radians(),
+                (40.0f64 + if theta >= 0.0 { 180.0 } else { 0.0 }).to_radians(),
+            );
+            let v = Vec3::new(
+                (t.sin() * p.cos()) as f32,
+                (t.sin() * p.sin()) as f32,
+                t.cos() as f32,
+            );
+            let l = Vec3::new(
+                30f32.to_radians().sin() * 40f32.to_radians().cos(),
+                30f32.to_radians().sin() * 40f32.to_radians().sin(),
+                30f32.to_radians().cos(),
+            );
+            let expected = f64::from(brdf.f(l, v).x);
+            assert!(
+                (value - expected).abs() <= 1e-4 * expected.max(1.0),
+                "θ {theta}: {value} vs {expected}"
+            );
+        }
+        // The peak is on the mirror side, at θ = θi.
+        let peak = points.iter().max_by(|a, b| a[1].total_cmp(&b[1])).unwrap();
+        assert!((peak[0] - 30.0).abs() <= 1.0, "peak at {}", peak[0]);
+    }
+
+    #[test]
+    fn log_and_n_dot_l_transform_the_values() {
+        let globals = GlobalControls {
+            log_plot: true,
+            multiply_n_dot_l: true,
+            ..Default::default()
+        };
+        let rgb = Vec3::new(3.0, 3.0, 3.0);
+        let x = globals.plotted(rgb, 0.5, Channel::Red);
+        assert!((x - (1.0f64 + 1.5).log10()).abs() < 1e-12);
+        assert_eq!(
+            globals.plotted(Vec3::splat(f32::NAN), 1.0, Channel::Red),
+            0.0
+        );
+    }
+
+    #[test]
+    fn half_difference_pairs_have_the_asked_angles() {
+        for (th, td, pd) in [
+            (0.0f32, 0.0f32, 90.0f32),
+            (30.0, 20.0, 45.0),
+            (10.0, 60.0, 90.0),
+        ] {
+            let (l, v) = half_diff_pair(th, td, pd);
+            let h = (l + v).normalize();
+            assert!((h.z.acos().to_degrees() - th).abs() < 1e-3);
+            assert!((l.dot(h).clamp(-1.0, 1.0).acos().to_degrees() - td).abs() < 1e-3);
+        }
+    }
+
+    #[test]
+    fn albedo_curve_agrees_with_the_library_estimate() {
+        let (brdf, reflectance) = ggx();
+        let globals = GlobalControls::default();
+        let settings = ViewSettings::default();
+        let points = albedo_curve(&reflectance, &globals, &settings, Channel::Green).unwrap();
+        assert_eq!(points.len(), albedo_angles().len());
+        let at_30 = points
+            .iter()
+            .find(|p| (p.theta_deg - 30.0).abs() < 1e-9)
+            .unwrap();
+        let v = direction_from_spherical(30f32.to_radians(), 0.0);
+        let reference = brdfx_core::albedo::estimate_albedo(
+            brdf.as_ref(),
+            v,
+            1 << 16,
+            brdfx_core::albedo::AlbedoStrategy::Cosine,
+            9,
+        );
+        let tolerance = 4.0 * (at_30.standard_error + f64::from(reference.standard_error.y));
+        assert!((at_30.albedo - f64::from(reference.mean.y)).abs() <= tolerance);
+    }
+
+    #[test]
+    fn image_slice_is_finite_and_has_the_peak_at_small_theta_h() {
+        let (_, reflectance) = ggx();
+        let image = image_slice(
+            &reflectance,
+            &GlobalControls::default(),
+            &ViewSettings::default(),
+        )
+        .unwrap();
+        assert_eq!(image.len(), SLICE_SIDE * SLICE_SIDE);
+        assert!(image.iter().all(|p| p.is_finite()));
+        assert!(image[0].x > image[SLICE_SIDE - 1].x);
+    }
+}

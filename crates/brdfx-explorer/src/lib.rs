@@ -1,0 +1,53 @@
+//! # brdfx-explorer
+//!
+//! The interactive BRDF explorer (`brdfx explore`): every model of the library, MERL files
+//! and Disney `.brdf` files in one window, with the views of Disney's BRDF Explorer (polar,
+//! θV, θH, θD, albedo, 3D lobe, lit sphere, image slice, lit object) and what it lacked
+//! (albedo by BRDF and MIS sampling, environment lighting that converges, workspaces, errors
+//! shown instead of crashes, headless screenshots).
+//!
+//! Layout: [`state`] is the plain data every view reads ([`entry`] one BRDF of the list);
+//! [`views`] one file per view behind the [`views::View`] trait, as egui's demo library;
+//! [`panels`] the list, global controls and error panel; [`curves`] the plots' data (pure
+//! functions, tested against `Brdf::f`); [`lit`] the lit views' progressive renders (GPU
+//! renderer, CPU fallback); [`workspace`] TOML files; [`screenshot`] headless PNGs;
+//! [`app`] puts them together for eframe.
+
+pub mod app;
+pub mod bench;
+pub mod curves;
+pub mod entry;
+pub mod fonts;
+pub mod gpu;
+pub mod lit;
+pub mod panels;
+pub mod reflectance;
+pub mod screenshot;
+pub mod state;
+pub mod views;
+pub mod workspace;
+
+pub use app::ExplorerApp;
+
+/// Opens the explorer's window (1280 × 800) with `files` opened (or a workspace loaded);
+/// returns when the window closes. Renders with wgpu.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_window(files: &[String], workspace: Option<&std::path::Path>) -> Result<(), String> {
+    let mut app = ExplorerApp::new(files);
+    if let Some(path) = workspace {
+        app.load_workspace(path);
+    }
+    let options = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_title("brdfx explorer"),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "brdfx explorer",
+        options,
+        Box::new(move |_| Ok(Box::new(app))),
+    )
+    .map_err(|e| format!("cannot open the explorer's window: {e}"))
+}

@@ -1,0 +1,176 @@
+//! Rendering for the lit views: the GPU renderer where it can draw the BRDF, the CPU renderer
+//! otherwise (with a notice), accumulated over frames while nothing changes (environment
+//! lighting converges as the user watches), shown as an egui texture.
+//!
+//! A frame renders the latest values only: the accumulation restarts whenever the scene, the
+//! BRDF or its values change, so a slider drag never queues work.
+
+use crate::entry::{BrdfEntry, Source};
+use crate::gpu::SharedGpu;
+use brdfx_gpu::renderer::RenderMaterial;
+use brdfx_render::{Frame, Mesh, RenderOptions, Sampling, Scene, render_mesh};
+
+/// Frames accumulated at most (then the image is left as it is).
+pub const MAX_FRAMES: u32 = 256;
+
+/// Where a frame was rendered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Device {
+    Gpu,
+    Cpu,
+}
+
+/// A progressive render of one scene and BRDF, and its texture.
+#[derive(Default)]
+pub struct LitImage {
+    key: String,
+    sums: Vec<[f64; 3]>,
+    width: u32,
+    height: u32,
+    /// Frames accumulated in `sums`.
+    pub frames: u32,
+    pub device: Option<Device>,
+    mesh: Option<(String, Mesh)>,
+    texture: Option<((f32, f32), egui::TextureHandle)>,
+}
+
+impl LitImage {
+    /// The image averaged so far, linear radiance.
+    pub fn frame(&self) -> Frame {
+        let mut frame = Frame::black(self.width, self.height);
+        let scale = 1.0 / f64::from(self.frames.max(1));
+        for (pixel, sum) in frame.pixels.iter_mut().zip(&self.sums) {
+            *pixel = sum.map(|c| (c * scale) as f32);
+        }
+        frame
+    }
+
+    /// Renders one more frame of `scene` with `entry` (restarting when `key` differs from the
+    /// last call's) unless enough frames are in; `progressive` scenes (environment lighting)
+    /// accumulate, others stop after one frame. Errors go to the returned text.
+    pub fn update(
+        &mut self,
+        key: String,
+        scene: &Scene,
+        entry: &mut BrdfEntry,
+        gpu: &SharedGpu,
+        sampling: Sampling,
+        progressive: bool,
+    ) -> Result<Option<String>, String> {
+        if key != self.key {
+            self.key = key;
+            self.frames = 0;
+            self.width = scene.camera.width;
+            self.height = scene.camera.height;
+            self.sums = vec![[0.0; 3]; (self.width * self.height) as usize];
+        }
+        let wanted = if progressive { MAX_FRAMES } else { 1 };
+        if self.frames >= wanted {
+            return Ok(None);
+        }
+        let seed = self.frames;
+        let (frame, device, notice) = self.render_once(scene, entry, gpu, sampling, seed)?;
+        for (sum, pixel) in self.sums.iter_mut().zip(&frame.pixels) {
+            for c in 0..3 {
+                sum[c] += f64::from(if pixel[c].is_finite() { pixel[c] } else { 0.0 });
+            }
+        }
+        self.frames += 1;
+        self.device = Some(device);
+        self.texture = None;
+        Ok(notice)
+    }
+
+    fn render_once(
+        &mut self,
+        scene: &Scene,
+        entry: &mut BrdfEntry,
+        gpu: &SharedGpu,
+        sampling: Sampling,
+        seed: u32,
+    ) -> Result<(Frame, Device, Option<String>), String> {
+        let gpu_options = brdfx_gpu::GpuRenderOptions { sampling, seed };
+        let gpu_material = match &entry.source {
+            Source::Builtin(info) => Some(RenderMaterial::Builtin(info, &entry.values)),
+            Source::File { file, .. } => Some(RenderMaterial::File(file, &entry.values)),
+            Source::Measured { .. } => None,
+        };
+        let gpu_failure = match (gpu_material, gpu.context()) {
+            (Some(material), Ok(ctx)) => {
+                match brdfx_gpu::render_gpu_with_options(&ctx, scene, &material, gpu_options) {
+                    Ok(frame) => return Ok((frame, Device::Gpu, None)),
+                    Err(e) => e.to_string(),
+                }
+            }
+            (Some(_), Err(e)) => e,
+            (None, _) => "measured data are drawn by the CPU renderer".to_string(),
+        };
+        if let Source::File { path, .. } = &entry.source {
+            return Err(format!("{path}: a .brdf file needs the GPU: {gpu_failure}"));
+        }
+        let reflectance = entry.reflectance(gpu)?;
+        let brdf = reflectance
+            .cpu()
+            .ok_or_else(|| "no CPU model for this BRDF".to_string())?;
+        let mesh_key = format!("{:?}", scene.object);
+        if self.mesh.as_ref().is_none_or(|(k, _)| *k != mesh_key) {
+            let (mesh, _) = scene.object.build_mesh().map_err(|e| e.to_string())?;
+            self.mesh = Some((mesh_key, mesh));
+        }
+        let mesh = &self.mesh.as_ref().expect("built above").1;
+        let environment = scene
+            .environment
+            .as_ref()
+            .map(|e| e.build())
+            .transpose()
+            .map_err(|e| e.to_string())?;
+        let options = RenderOptions {
+            sampling,
+            seed,
+            ..RenderOptions::default()
+        };
+        let frame = render_mesh(scene, mesh, brdf, environment.as_ref(), options, &|_| {});
+        Ok((
+            frame,
+            Device::Cpu,
+            Some(format!("rendered on the CPU: {gpu_failure}")),
+        ))
+    }
+
+    /// The texture of the image with `exposure` (stops) and display `gamma`, made again
+    /// after each new frame or change of either.
+    pub fn texture(
+        &mut self,
+        ctx: &egui::Context,
+        exposure: f32,
+        gamma: f32,
+    ) -> &egui::TextureHandle {
+        let key = (exposure, gamma);
+        if self.texture.as_ref().is_none_or(|(k, _)| *k != key) {
+            let image = to_colour_image(&self.frame(), exposure, gamma);
+            let handle = ctx.load_texture("lit", image, egui::TextureOptions::LINEAR);
+            self.texture = Some((key, handle));
+        }
+        &self.texture.as_ref().expect("made above").1
+    }
+}
+
+/// Linear radiance to 8-bit: `(2^exposure · x)^(1/gamma)`, clamped (gamma 2.2 ≈ sRGB).
+pub fn to_colour_image(frame: &Frame, exposure: f32, gamma: f32) -> egui::ColorImage {
+    let scale = exposure.exp2();
+    let inverse_gamma = 1.0 / gamma.max(0.1);
+    let encode = |x: f32| {
+        let x = if x.is_finite() {
+            (x * scale).max(0.0)
+        } else {
+            0.0
+        };
+        (x.powf(inverse_gamma).min(1.0) * 255.0 + 0.5) as u8
+    };
+    let pixels = frame
+        .pixels
+        .iter()
+        .map(|p| egui::Color32::from_rgb(encode(p[0]), encode(p[1]), encode(p[2])))
+        .collect();
+    egui::ColorImage::new([frame.width as usize, frame.height as usize], pixels)
+}

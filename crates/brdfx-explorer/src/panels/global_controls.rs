@@ -1,0 +1,36 @@
+//! Disney's global controls: channel, log plot, multiply by N·L, incident θ and φ.
+
+use crate::state::{Channel, GlobalControls};
+
+/// Draws the global controls; returns whether any changed.
+pub fn ui(ui: &mut egui::Ui, globals: &mut GlobalControls) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        for channel in Channel::ALL {
+            changed |= ui
+                .selectable_value(&mut globals.channel, channel, channel.name())
+                .changed();
+        }
+    });
+    ui.horizontal(|ui| {
+        changed |= ui.checkbox(&mut globals.log_plot, "log plot").changed();
+        changed |= ui
+            .checkbox(&mut globals.multiply_n_dot_l, "× N·L")
+            .changed();
+    });
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut globals.theta_i_deg, 0.0..=90.0)
+                .text("incident θ")
+                .suffix("°"),
+        )
+        .changed();
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut globals.phi_i_deg, 0.0..=360.0)
+                .text("incident φ")
+                .suffix("°"),
+        )
+        .changed();
+    changed
+}

@@ -1,0 +1,128 @@
+//! A BRDF ready to evaluate: a CPU model, or a `.brdf` file's kernel on the GPU.
+
+use crate::entry::Source;
+use crate::gpu::SharedGpu;
+use brdfx_core::albedo::{AlbedoEstimate, AlbedoStrategy, estimate_albedo};
+use brdfx_core::measured::Measured;
+use brdfx_core::{Brdf, ParamValues};
+use brdfx_gpu::{EvalKernel, GpuContext};
+use glam::Vec3;
+use std::sync::{Arc, OnceLock};
+
+/// A `.brdf` file's compiled kernel (or why it did not compile), made once per file.
+pub type KernelCache = Arc<OnceLock<Result<Arc<EvalKernel>, String>>>;
+
+/// What a view evaluates: `f(L, V)` in sr⁻¹, local frame, no cosine factor (as `Brdf::f`).
+#[derive(Clone, Debug)]
+pub enum Reflectance {
+    Cpu(Arc<dyn Brdf>),
+    Gpu {
+        gpu: Arc<GpuContext>,
+        kernel: Arc<EvalKernel>,
+        uniform: Arc<Vec<u8>>,
+    },
+}
+
+impl Reflectance {
+    /// The model of `source` with `values`; an error text when the values are refused, the
+    /// shader does not compile or a `.brdf` file finds no GPU.
+    pub fn build(source: &Source, values: &ParamValues, gpu: &SharedGpu) -> Result<Self, String> {
+        match source {
+            Source::Builtin(info) => info
+                .instantiate(values)
+                .map(|b| Reflectance::Cpu(Arc::from(b)))
+                .map_err(|e| e.to_string()),
+            Source::Measured { model, .. } => {
+                Ok(Reflectance::Cpu(Arc::new(Measured::clone(model))))
+            }
+            Source::File { file, kernel, .. } => {
+                let ctx = gpu
+                    .context()
+                    .map_err(|e| format!("{}: needs the GPU: {e}", file.path))?;
+                let kernel = kernel
+                    .get_or_init(|| file.kernel(&ctx).map(Arc::new).map_err(|e| e.to_string()))
+                    .clone()?;
+                let uniform = file.uniform_bytes(values).map_err(|e| e.to_string())?;
+                Ok(Reflectance::Gpu {
+                    gpu: ctx,
+                    kernel,
+                    uniform: Arc::new(uniform),
+                })
+            }
+        }
+    }
+
+    /// The CPU model, where there is one.
+    pub fn cpu(&self) -> Option<&dyn Brdf> {
+        match self {
+            Reflectance::Cpu(b) => Some(b.as_ref()),
+            Reflectance::Gpu { .. } => None,
+        }
+    }
+
+    /// `f(L, V)` for every pair.
+    pub fn eval_pairs(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
+        match self {
+            Reflectance::Cpu(brdf) => {
+                let mut out = vec![Vec3::ZERO; pairs.len()];
+                brdf.f_batch(pairs, &mut out);
+                Ok(out)
+            }
+            Reflectance::Gpu {
+                gpu,
+                kernel,
+                uniform,
+            } => kernel
+                .evaluate(gpu, uniform, pairs)
+                .map_err(|e| e.to_string()),
+        }
+    }
+
+    /// The directional albedo at `v` (see [`estimate_albedo`]). A `.brdf` file has no
+    /// sampler: its estimate is cosine-weighted whatever `strategy` says (the view says so).
+    pub fn albedo(
+        &self,
+        v: Vec3,
+        samples: usize,
+        strategy: AlbedoStrategy,
+        seed: u32,
+    ) -> Result<AlbedoEstimate, String> {
+        match self {
+            Reflectance::Cpu(brdf) => {
+                Ok(estimate_albedo(brdf.as_ref(), v, samples, strategy, seed))
+            }
+            Reflectance::Gpu { .. } => self.cosine_albedo_on_gpu(v, samples.max(2), seed),
+        }
+    }
+
+    /// `∫ f cos θ_L dω_L` with cosine-weighted directions, `f` evaluated in one GPU batch:
+    /// the estimate is `π · mean(f)`.
+    fn cosine_albedo_on_gpu(
+        &self,
+        v: Vec3,
+        count: usize,
+        seed: u32,
+    ) -> Result<AlbedoEstimate, String> {
+        let pairs: Vec<(Vec3, Vec3)> = (0..count)
+            .map(|k| {
+                let u = brdfx_core::sampling::random::uniform_pair(seed, 0, k as u32, 0);
+                (brdfx_core::sampling::cosine_hemisphere(u), v)
+            })
+            .collect();
+        let values = self.eval_pairs(&pairs)?;
+        let (mut sum, mut sum_sq) = (glam::DVec3::ZERO, glam::DVec3::ZERO);
+        for f in &values {
+            let x = f.as_dvec3() * std::f64::consts::PI;
+            sum += x;
+            sum_sq += x * x;
+        }
+        let n = count as f64;
+        let mean = sum / n;
+        let variance = ((sum_sq - sum * mean) / (n - 1.0)).max(glam::DVec3::ZERO);
+        Ok(AlbedoEstimate {
+            mean: mean.as_vec3(),
+            standard_error: (variance / n).map(f64::sqrt).as_vec3(),
+            count,
+        })
+    }
+}

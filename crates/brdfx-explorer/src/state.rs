@@ -1,0 +1,286 @@
+//! The explorer's state: plain data that every panel and view reads and edits.
+//!
+//! Nothing here knows about egui. A view draws from an [`AppState`] and writes the user's
+//! changes back into it, so the views can be driven and screenshotted without a window, and a
+//! workspace file ([`crate::workspace`]) is this state written out.
+
+use crate::entry::BrdfEntry;
+
+/// Which number of a BRDF's RGB value the plots show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Channel {
+    Red,
+    Green,
+    Blue,
+    /// Rec. 709 luminance, `0.2126 R + 0.7152 G + 0.0722 B`.
+    #[default]
+    Luminance,
+}
+
+impl Channel {
+    pub const ALL: [Channel; 4] = [
+        Channel::Red,
+        Channel::Green,
+        Channel::Blue,
+        Channel::Luminance,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Channel::Red => "red",
+            Channel::Green => "green",
+            Channel::Blue => "blue",
+            Channel::Luminance => "luminance",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Channel> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// This channel of a linear RGB value.
+    pub fn of(self, rgb: glam::Vec3) -> f32 {
+        match self {
+            Channel::Red => rgb.x,
+            Channel::Green => rgb.y,
+            Channel::Blue => rgb.z,
+            Channel::Luminance => 0.2126 * rgb.x + 0.7152 * rgb.y + 0.0722 * rgb.z,
+        }
+    }
+}
+
+/// The controls that apply to every view (Disney's "global" controls).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GlobalControls {
+    pub channel: Channel,
+    /// Plot `log10(1 + x)` instead of `x`.
+    pub log_plot: bool,
+    /// Multiply every plotted value by `N·L`, the cosine of the incident direction.
+    pub multiply_n_dot_l: bool,
+    /// Incident (light) direction: polar angle from the normal, degrees, `[0, 90]`.
+    pub theta_i_deg: f32,
+    /// Incident azimuth, degrees, `[0, 360]`.
+    pub phi_i_deg: f32,
+}
+
+impl Default for GlobalControls {
+    fn default() -> Self {
+        Self {
+            channel: Channel::Luminance,
+            log_plot: false,
+            multiply_n_dot_l: false,
+            theta_i_deg: 45.0,
+            phi_i_deg: 0.0,
+        }
+    }
+}
+
+impl GlobalControls {
+    /// The incident direction `L` in the local frame.
+    pub fn incident(&self) -> glam::Vec3 {
+        brdfx_core::geometry::direction_from_spherical(
+            self.theta_i_deg.clamp(0.0, 90.0).to_radians(),
+            self.phi_i_deg.to_radians(),
+        )
+    }
+
+    /// A BRDF value as the plots show it: the channel, times `N·L` if asked, on the log scale
+    /// if asked. Never NaN (a non-finite value plots as 0).
+    pub fn plotted(&self, rgb: glam::Vec3, n_dot_l: f32, channel: Channel) -> f64 {
+        let mut x = f64::from(channel.of(rgb));
+        if self.multiply_n_dot_l {
+            x *= f64::from(n_dot_l.max(0.0));
+        }
+        if self.log_plot {
+            x = (1.0 + x.max(0.0)).log10();
+        }
+        if x.is_finite() { x } else { 0.0 }
+    }
+}
+
+/// The settings of the views that have their own (Disney's per-view controls).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ViewSettings {
+    /// θV plot: the view azimuth, degrees, and whether it follows the incident φ.
+    pub theta_v_phi_deg: f32,
+    pub theta_v_lock_phi: bool,
+    /// θH plot: the fixed difference angles, degrees.
+    pub theta_h_theta_d_deg: f32,
+    pub theta_h_phi_d_deg: f32,
+    /// θD plot: the fixed half angle and φD, degrees.
+    pub theta_d_theta_h_deg: f32,
+    pub theta_d_phi_d_deg: f32,
+    /// Albedo view: samples per angle and the sampling strategy.
+    pub albedo_samples: u32,
+    #[serde(with = "crate::workspace::named")]
+    pub albedo_strategy: brdfx_core::albedo::AlbedoStrategy,
+    /// Albedo view: the seed; "resample" advances it.
+    pub albedo_seed: u32,
+    /// Image slice: φD in degrees, θH on a squared axis, exposure (stops) and gamma.
+    pub slice_phi_d_deg: f32,
+    pub slice_theta_h_squared: bool,
+    pub slice_exposure: f32,
+    pub slice_gamma: f32,
+    /// Lit views: exposure in stops and the display gamma.
+    pub lit_exposure: f32,
+    pub lit_gamma: f32,
+    /// Lit sphere: the direction the light comes from (θ, φ in degrees, camera frame: θ from
+    /// the axis towards the camera).
+    pub sphere_light_theta_deg: f32,
+    pub sphere_light_phi_deg: f32,
+    /// 3D lobe: camera orbit (degrees) and zoom factor.
+    pub lobe_yaw_deg: f32,
+    pub lobe_pitch_deg: f32,
+    pub lobe_zoom: f32,
+    /// Lit object: which mesh, the lighting, the camera orbit and zoom.
+    #[serde(with = "crate::workspace::named")]
+    pub object_mesh: ObjectMesh,
+    #[serde(with = "crate::workspace::named")]
+    pub object_lighting: Lighting,
+    #[serde(with = "crate::workspace::named")]
+    pub object_sampling: brdfx_render::Sampling,
+    pub object_yaw_deg: f32,
+    pub object_pitch_deg: f32,
+    pub object_zoom: f32,
+}
+
+impl Default for ViewSettings {
+    fn default() -> Self {
+        Self {
+            theta_v_phi_deg: 180.0,
+            theta_v_lock_phi: true,
+            theta_h_theta_d_deg: 0.0,
+            theta_h_phi_d_deg: 90.0,
+            theta_d_theta_h_deg: 0.0,
+            theta_d_phi_d_deg: 90.0,
+            albedo_samples: 1024,
+            albedo_strategy: brdfx_core::albedo::AlbedoStrategy::Mis,
+            albedo_seed: 1,
+            slice_phi_d_deg: 90.0,
+            slice_theta_h_squared: true,
+            slice_exposure: 0.0,
+            slice_gamma: 2.2,
+            lit_exposure: 0.0,
+            lit_gamma: 2.2,
+            sphere_light_theta_deg: 45.0,
+            sphere_light_phi_deg: 135.0,
+            lobe_yaw_deg: 30.0,
+            lobe_pitch_deg: 25.0,
+            lobe_zoom: 1.0,
+            object_mesh: ObjectMesh::Teapot,
+            object_lighting: Lighting::Point,
+            object_sampling: brdfx_render::Sampling::Mis,
+            object_yaw_deg: 0.0,
+            object_pitch_deg: 15.0,
+            object_zoom: 1.0,
+        }
+    }
+}
+
+/// The lit object's mesh.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub enum ObjectMesh {
+    #[default]
+    Teapot,
+    Sphere,
+    Plane,
+    /// A Wavefront OBJ file.
+    Obj(String),
+}
+
+impl ObjectMesh {
+    /// The scene file's name for it (`"teapot"`, … or the path).
+    pub fn scene_name(&self) -> &str {
+        match self {
+            ObjectMesh::Teapot => "teapot",
+            ObjectMesh::Sphere => "sphere",
+            ObjectMesh::Plane => "plane",
+            ObjectMesh::Obj(path) => path,
+        }
+    }
+
+    pub fn from_scene_name(name: &str) -> ObjectMesh {
+        match name {
+            "teapot" => ObjectMesh::Teapot,
+            "sphere" => ObjectMesh::Sphere,
+            "plane" => ObjectMesh::Plane,
+            path => ObjectMesh::Obj(path.to_string()),
+        }
+    }
+}
+
+/// How the lit object is lit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Lighting {
+    /// The default scene's point light.
+    #[default]
+    Point,
+    /// A directional light from the lit sphere's light direction.
+    Directional,
+    /// The built-in analytic sky, importance-sampled, accumulating while nothing changes.
+    Environment,
+}
+
+impl Lighting {
+    pub const ALL: [Lighting; 3] = [
+        Lighting::Point,
+        Lighting::Directional,
+        Lighting::Environment,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Lighting::Point => "point",
+            Lighting::Directional => "directional",
+            Lighting::Environment => "environment",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Lighting> {
+        Self::ALL.into_iter().find(|l| l.name() == name)
+    }
+}
+
+/// Everything the explorer shows: the loaded BRDFs, the global controls, the views' settings,
+/// which view is in front, and the messages of the error panel.
+#[derive(Debug, Default)]
+pub struct AppState {
+    pub entries: Vec<BrdfEntry>,
+    pub globals: GlobalControls,
+    pub settings: ViewSettings,
+    /// The name of the view in front (see [`crate::views::VIEW_NAMES`]).
+    pub active_view: String,
+    /// Problems to show (a malformed file, a shader that does not compile, a failed render),
+    /// newest last; the user dismisses them.
+    pub errors: Vec<String>,
+    /// Notices that are not errors (e.g. "rendered on the CPU: no GPU adapter").
+    pub notices: Vec<String>,
+}
+
+impl AppState {
+    /// The entries the plots draw: the solo ones if any is solo, else the visible ones.
+    pub fn plotted_entries(&self) -> impl Iterator<Item = (usize, &BrdfEntry)> {
+        let any_solo = self.entries.iter().any(|e| e.solo);
+        self.entries
+            .iter()
+            .enumerate()
+            .filter(move |(_, e)| if any_solo { e.solo } else { e.visible })
+    }
+
+    /// Records an error for the error panel (once: a repeated message is not added again).
+    pub fn report_error(&mut self, message: impl Into<String>) {
+        let message = message.into();
+        if !self.errors.contains(&message) {
+            self.errors.push(message);
+        }
+    }
+
+    /// Records a notice (once).
+    pub fn report_notice(&mut self, message: impl Into<String>) {
+        let message = message.into();
+        if !self.notices.contains(&message) {
+            self.notices.push(message);
+        }
+    }
+}

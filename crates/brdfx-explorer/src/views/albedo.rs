@@ -1,0 +1,107 @@
+//! Directional albedo over θ (Disney's "Albedo" view, with the strategies Disney left
+//! unimplemented): `ρ(θ) = ∫ f cos θ_L dω_L` at the incident azimuth φi, by uniform, cosine,
+//! BRDF or MIS sampling, with ±2 standard errors shaded; "resample" draws new samples.
+//! Recomputed only when a BRDF, the channel or the view's settings change.
+
+use super::{View, ViewContext};
+use crate::curves::{AlbedoPoint, albedo_curve};
+use brdfx_core::albedo::AlbedoStrategy;
+use egui_plot::{FilledArea, Legend, Line, Plot, PlotPoints};
+
+/// One BRDF's albedo curve: its label, colour and points.
+type AlbedoCurve = (String, egui::Color32, Vec<AlbedoPoint>);
+
+#[derive(Default)]
+pub struct AlbedoView {
+    /// The curves and what they were computed for.
+    cache: Option<(String, Vec<AlbedoCurve>)>,
+}
+
+impl View for AlbedoView {
+    fn name(&self) -> &'static str {
+        "albedo"
+    }
+
+    fn title(&self) -> &'static str {
+        "Albedo"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        let s = &mut ctx.state.settings;
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_label("strategy")
+                .selected_text(s.albedo_strategy.name())
+                .show_ui(ui, |ui| {
+                    for strategy in AlbedoStrategy::ALL {
+                        ui.selectable_value(&mut s.albedo_strategy, strategy, strategy.name());
+                    }
+                });
+            let label = ui.label("samples");
+            ui.add(egui::DragValue::new(&mut s.albedo_samples).range(2..=1_000_000))
+                .labelled_by(label.id);
+            if ui.button("resample").clicked() {
+                s.albedo_seed = s.albedo_seed.wrapping_add(1);
+            }
+            if ui.button("×10 samples").clicked() {
+                s.albedo_samples = (s.albedo_samples.saturating_mul(10)).min(1_000_000);
+            }
+        });
+        let key = format!(
+            "{:?}|{:?}|{:?}",
+            ctx.state.settings,
+            ctx.state.globals,
+            ctx.state
+                .plotted_entries()
+                .map(|(_, e)| (
+                    e.source.key().to_string(),
+                    e.values.clone(),
+                    e.channel_override,
+                    e.colour,
+                    e.label.clone()
+                ))
+                .collect::<Vec<_>>()
+        );
+        if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
+            let (globals, settings) = (ctx.state.globals, ctx.state.settings.clone());
+            let mut curves = Vec::new();
+            for plotted in ctx.plotted() {
+                match albedo_curve(&plotted.reflectance, &globals, &settings, plotted.channel) {
+                    Ok(points) => curves.push((plotted.label, plotted.colour, points)),
+                    Err(e) => ctx.state.report_error(format!("{}: {e}", plotted.label)),
+                }
+            }
+            self.cache = Some((key, curves));
+        }
+        let curves = &self.cache.as_ref().expect("computed above").1;
+        Plot::new("albedo")
+            .legend(Legend::default())
+            .x_axis_label("θ (°)")
+            .y_axis_label("albedo ρ")
+            .include_y(0.0)
+            .include_y(1.0)
+            .show(ui, |plot_ui| {
+                for (label, colour, points) in curves {
+                    let xs: Vec<f64> = points.iter().map(|p| p.theta_deg).collect();
+                    let low: Vec<f64> = points
+                        .iter()
+                        .map(|p| p.albedo - 2.0 * p.standard_error)
+                        .collect();
+                    let high: Vec<f64> = points
+                        .iter()
+                        .map(|p| p.albedo + 2.0 * p.standard_error)
+                        .collect();
+                    plot_ui.add(
+                        FilledArea::new(format!("{label} ±2σ"), &xs, &low, &high)
+                            .fill_color(colour.gamma_multiply(0.25)),
+                    );
+                    let line: Vec<[f64; 2]> =
+                        points.iter().map(|p| [p.theta_deg, p.albedo]).collect();
+                    plot_ui.line(
+                        Line::new(label.clone(), PlotPoints::from(line))
+                            .color(*colour)
+                            .width(2.0),
+                    );
+                }
+            });
+    }
+}

@@ -1,0 +1,66 @@
+//! The θH and θD plots (Disney's "Theta H" and "Theta D"): `f` over the half angle θH at
+//! fixed difference angles θD and φD, or over θD at fixed θH and φD (the Fresnel and
+//! shadowing behaviour of a model). One view type, two axes.
+
+use super::plot::{self, PlotStyle};
+use super::{View, ViewContext};
+use crate::curves::{theta_d, theta_h};
+
+/// Which half/difference angle runs along the x axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    ThetaH,
+    ThetaD,
+}
+
+pub struct HalfDiffView(pub Axis);
+
+impl View for HalfDiffView {
+    fn name(&self) -> &'static str {
+        match self.0 {
+            Axis::ThetaH => "theta-h",
+            Axis::ThetaD => "theta-d",
+        }
+    }
+
+    fn title(&self) -> &'static str {
+        match self.0 {
+            Axis::ThetaH => "θH",
+            Axis::ThetaD => "θD",
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        let s = &mut ctx.state.settings;
+        let (fixed_label, fixed, phi_d, x_label) = match self.0 {
+            Axis::ThetaH => (
+                "θD",
+                &mut s.theta_h_theta_d_deg,
+                &mut s.theta_h_phi_d_deg,
+                "θH (°)",
+            ),
+            Axis::ThetaD => (
+                "θH",
+                &mut s.theta_d_theta_h_deg,
+                &mut s.theta_d_phi_d_deg,
+                "θD (°)",
+            ),
+        };
+        ui.horizontal(|ui| {
+            plot::degrees(ui, fixed_label, fixed, 0.0, 90.0);
+            plot::degrees(ui, "φD", phi_d, 0.0, 180.0);
+        });
+        let abscissae = match self.0 {
+            Axis::ThetaH => theta_h(&ctx.state.settings),
+            Axis::ThetaD => theta_d(&ctx.state.settings),
+        };
+        let curves = plot::curves(ctx, &abscissae, |c| c);
+        let style = PlotStyle {
+            id: self.name(),
+            x_label,
+            y_label: plot::value_label(ctx),
+            equal_aspect: false,
+        };
+        plot::show(ui, &style, &curves, |_| {});
+    }
+}

@@ -1,0 +1,133 @@
+//! The lit object (Disney's "Lit Object"): the teapot (or a sphere, a plane, an OBJ file)
+//! orbited and zoomed by dragging and scrolling, under the default point light, a
+//! directional light, or the built-in sky with BRDF, light or MIS sampling, accumulating
+//! while nothing changes (what Disney's tool left unimplemented).
+
+use super::lit_common::{self, LitTarget};
+use super::{View, ViewContext};
+use crate::lit::LitImage;
+use crate::state::{Lighting, ObjectMesh, ViewSettings};
+use brdfx_render::{Environment, EnvironmentSource, Light, MeshSource, Sampling, Scene, Sky};
+use glam::Vec3;
+
+/// The image size, pixels.
+pub const WIDTH: u32 = 384;
+pub const HEIGHT: u32 = 288;
+
+#[derive(Default)]
+pub struct LitObjectView {
+    image: LitImage,
+    target: LitTarget,
+}
+
+/// The lit object's scene for the view's settings.
+pub fn object_scene(settings: &ViewSettings, width: u32, height: u32) -> Scene {
+    let mut scene = Scene::default_teapot();
+    scene.object.mesh = match &settings.object_mesh {
+        ObjectMesh::Teapot => MeshSource::Teapot,
+        other => MeshSource::parse(other.scene_name(), None),
+    };
+    let distance = 4.8 / settings.object_zoom.clamp(0.1, 10.0);
+    let (yaw, pitch) = (
+        settings.object_yaw_deg.to_radians(),
+        settings.object_pitch_deg.clamp(-89.0, 89.0).to_radians(),
+    );
+    scene.camera.position = distance
+        * Vec3::new(
+            yaw.sin() * pitch.cos(),
+            pitch.sin(),
+            yaw.cos() * pitch.cos(),
+        );
+    scene.camera.look_at = Vec3::ZERO;
+    scene.camera.width = width;
+    scene.camera.height = height;
+    match settings.object_lighting {
+        Lighting::Point => {}
+        Lighting::Directional => {
+            let d = super::lit_sphere::light_direction(
+                settings.sphere_light_theta_deg,
+                settings.sphere_light_phi_deg,
+            );
+            scene.lights = vec![Light::Directional {
+                direction: -d,
+                irradiance: Vec3::splat(3.0),
+                shadows: None,
+            }];
+        }
+        Lighting::Environment => {
+            scene.lights.clear();
+            scene.environment = Some(Environment::new(EnvironmentSource::Sky(Sky::default())));
+        }
+    }
+    scene
+}
+
+impl View for LitObjectView {
+    fn name(&self) -> &'static str {
+        "lit-object"
+    }
+
+    fn title(&self) -> &'static str {
+        "Lit object"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        lit_common::exposure_controls(ui, ctx);
+        let s = &mut ctx.state.settings;
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_label("mesh")
+                .selected_text(s.object_mesh.scene_name().to_string())
+                .show_ui(ui, |ui| {
+                    for mesh in [ObjectMesh::Teapot, ObjectMesh::Sphere, ObjectMesh::Plane] {
+                        let name = mesh.scene_name().to_string();
+                        ui.selectable_value(&mut s.object_mesh, mesh, name);
+                    }
+                });
+            egui::ComboBox::from_label("light")
+                .selected_text(s.object_lighting.name())
+                .show_ui(ui, |ui| {
+                    for l in Lighting::ALL {
+                        ui.selectable_value(&mut s.object_lighting, l, l.name());
+                    }
+                });
+            if s.object_lighting == Lighting::Environment {
+                egui::ComboBox::from_label("sampling")
+                    .selected_text(s.object_sampling.name())
+                    .show_ui(ui, |ui| {
+                        for m in Sampling::ALL {
+                            ui.selectable_value(&mut s.object_sampling, m, m.name());
+                        }
+                    });
+            }
+            if ui.button("reset camera").clicked() {
+                let d = ViewSettings::default();
+                (s.object_yaw_deg, s.object_pitch_deg, s.object_zoom) =
+                    (d.object_yaw_deg, d.object_pitch_deg, d.object_zoom);
+            }
+        });
+        let Some(index) = self.target.choose(ui, ctx) else {
+            ui.label("No BRDF to draw: add one in the list.");
+            return;
+        };
+        let settings = ctx.state.settings.clone();
+        let scene = object_scene(&settings, WIDTH, HEIGHT);
+        let progressive = settings.object_lighting == Lighting::Environment;
+        let key = lit_common::scene_key(
+            &scene,
+            &ctx.state.entries[index],
+            &[settings.object_sampling.name()],
+        );
+        if let Some(response) =
+            lit_common::draw(ui, ctx, &mut self.image, index, key, &scene, progressive)
+        {
+            let s = &mut ctx.state.settings;
+            let drag = response.drag_delta();
+            s.object_yaw_deg = (s.object_yaw_deg - drag.x * 0.5).rem_euclid(360.0);
+            s.object_pitch_deg = (s.object_pitch_deg + drag.y * 0.5).clamp(-89.0, 89.0);
+            if response.hovered() {
+                let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+                s.object_zoom = (s.object_zoom * (scroll * 0.002).exp()).clamp(0.2, 5.0);
+            }
+        }
+    }
+}

@@ -1,0 +1,336 @@
+//! Workspaces: the explorer's state (BRDFs with their values, colours and flags, the global
+//! controls, the views' settings, the view in front) as a TOML file.
+//!
+//! ```toml
+//! [globals]
+//! channel = "luminance"        # red | green | blue | luminance
+//! log_plot = false
+//! multiply_n_dot_l = false
+//! theta_i_deg = 45.0
+//! phi_i_deg = 0.0
+//!
+//! [view]
+//! active = "polar"             # a view name (brdfx explore --screenshot takes the same)
+//! [view.settings]              # every key optional; see ViewSettings
+//! albedo_strategy = "mis"
+//!
+//! [[brdf]]
+//! source = "ggx"               # a model id, or a .brdf / .binary path
+//! label = "ggx"
+//! colour = [230, 85, 13]       # sRGB draw colour
+//! visible = true
+//! solo = false
+//! channel = "red"              # optional: this BRDF's own channel
+//! params = { alpha = "0.3", diffuse = "0.5,0.5,0.5" }   # as --set takes them
+//! ```
+//! Written atomically; a file that does not parse is refused whole, with its reason.
+
+use crate::entry::BrdfEntry;
+use crate::state::{AppState, Channel, GlobalControls, ViewSettings};
+use brdfx_core::{ParamKind, ParamSpec, ParamValue};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// The largest workspace file read.
+pub const MAX_WORKSPACE_BYTES: u64 = 1 << 20;
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WorkspaceFile {
+    #[serde(default)]
+    globals: GlobalsFile,
+    #[serde(default)]
+    view: ViewFile,
+    #[serde(default)]
+    brdf: Vec<EntryFile>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct GlobalsFile {
+    channel: String,
+    log_plot: bool,
+    multiply_n_dot_l: bool,
+    theta_i_deg: f32,
+    phi_i_deg: f32,
+}
+
+impl Default for GlobalsFile {
+    fn default() -> Self {
+        Self::from(&GlobalControls::default())
+    }
+}
+
+impl From<&GlobalControls> for GlobalsFile {
+    fn from(g: &GlobalControls) -> Self {
+        Self {
+            channel: g.channel.name().to_string(),
+            log_plot: g.log_plot,
+            multiply_n_dot_l: g.multiply_n_dot_l,
+            theta_i_deg: g.theta_i_deg,
+            phi_i_deg: g.phi_i_deg,
+        }
+    }
+}
+
+#[derive(Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+struct ViewFile {
+    active: String,
+    settings: ViewSettings,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EntryFile {
+    source: String,
+    label: Option<String>,
+    colour: Option<[u8; 3]>,
+    #[serde(default = "yes")]
+    visible: bool,
+    #[serde(default)]
+    solo: bool,
+    channel: Option<String>,
+    #[serde(default)]
+    params: BTreeMap<String, String>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A parameter value as text that [`ParamSpec::parse`] reads back to the same value.
+pub fn value_text(spec: &ParamSpec, value: ParamValue) -> String {
+    match (spec.kind, value) {
+        (_, ParamValue::Float(x)) => format!("{x}"),
+        (_, ParamValue::Bool(b)) => b.to_string(),
+        (_, ParamValue::Colour([r, g, b])) => format!("{r},{g},{b}"),
+        (ParamKind::Choice { options }, ParamValue::Choice(k)) => {
+            options.get(k).map_or(k.to_string(), |o| (*o).to_string())
+        }
+        (_, ParamValue::Choice(k)) => k.to_string(),
+    }
+}
+
+/// The workspace text of `state`.
+pub fn to_toml(state: &AppState) -> Result<String, String> {
+    let file = WorkspaceFile {
+        globals: GlobalsFile::from(&state.globals),
+        view: ViewFile {
+            active: state.active_view.clone(),
+            settings: state.settings.clone(),
+        },
+        brdf: state
+            .entries
+            .iter()
+            .map(|e| EntryFile {
+                source: e.source.key().to_string(),
+                label: Some(e.label.clone()),
+                colour: Some(e.colour),
+                visible: e.visible,
+                solo: e.solo,
+                channel: e.channel_override.map(|c| c.name().to_string()),
+                params: e
+                    .values
+                    .specs()
+                    .iter()
+                    .zip(e.values.values())
+                    .map(|(s, v)| (s.name.to_string(), value_text(s, *v)))
+                    .collect(),
+            })
+            .collect(),
+    };
+    toml::to_string_pretty(&file).map_err(|e| format!("cannot write the workspace: {e}"))
+}
+
+/// Writes `state` to `path` atomically.
+pub fn save(state: &AppState, path: &Path) -> Result<(), String> {
+    let text = to_toml(state)?;
+    brdfx_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+/// Reads a workspace: the state, and the problems of entries that could not be restored
+/// (a missing file, a parameter the model lacks), which are left out. A file that cannot be
+/// read or parsed is an error.
+pub fn load(path: &Path) -> Result<(AppState, Vec<String>), String> {
+    let text = brdfx_io::read_text_capped(path, MAX_WORKSPACE_BYTES, "workspace")
+        .map_err(|e| e.to_string())?;
+    from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Parses a workspace's text (see [`load`]).
+pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
+    let file: WorkspaceFile = toml::from_str(text).map_err(|e| e.to_string())?;
+    let mut problems = Vec::new();
+    let channel = |name: &str| {
+        Channel::parse(name)
+            .ok_or_else(|| format!("unknown channel '{name}' (red, green, blue or luminance)"))
+    };
+    let g = &file.globals;
+    let globals = GlobalControls {
+        channel: channel(&g.channel)?,
+        log_plot: g.log_plot,
+        multiply_n_dot_l: g.multiply_n_dot_l,
+        theta_i_deg: finite_in(g.theta_i_deg, 0.0, 90.0, "theta_i_deg")?,
+        phi_i_deg: finite_in(g.phi_i_deg, 0.0, 360.0, "phi_i_deg")?,
+    };
+    let mut state = AppState {
+        globals,
+        settings: file.view.settings,
+        active_view: file.view.active.clone(),
+        ..AppState::default()
+    };
+    for (k, e) in file.brdf.iter().enumerate() {
+        let colour = e
+            .colour
+            .unwrap_or(crate::entry::PALETTE[k % crate::entry::PALETTE.len()]);
+        let mut entry = match BrdfEntry::open(&e.source, colour) {
+            Ok(entry) => entry,
+            Err(message) => {
+                problems.push(message);
+                continue;
+            }
+        };
+        for (name, value) in &e.params {
+            if let Err(message) = entry.values.set_text(name, value) {
+                problems.push(format!("{}: {message}", e.source));
+            }
+        }
+        if let Some(label) = &e.label {
+            entry.label = label.clone();
+        }
+        entry.visible = e.visible;
+        entry.solo = e.solo;
+        entry.channel_override = e.channel.as_deref().map(channel).transpose()?;
+        state.entries.push(entry);
+    }
+    if !crate::views::view_names().contains(&state.active_view.as_str()) {
+        state.active_view = crate::views::view_names()[0].to_string();
+    }
+    Ok((state, problems))
+}
+
+fn finite_in(x: f32, min: f32, max: f32, name: &str) -> Result<f32, String> {
+    if x.is_finite() && (min..=max).contains(&x) {
+        Ok(x)
+    } else {
+        Err(format!("{name} = {x} is outside [{min}, {max}]"))
+    }
+}
+
+/// Serde for the enums of the settings, by their names.
+pub(crate) mod named {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// A value written as its name.
+    pub trait Named: Sized {
+        fn to_name(&self) -> String;
+        fn from_name(name: &str) -> Option<Self>;
+    }
+
+    pub fn serialize<T: Named, S: Serializer>(value: &T, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&value.to_name())
+    }
+
+    pub fn deserialize<'de, T: Named, D: Deserializer<'de>>(d: D) -> Result<T, D::Error> {
+        let name = String::deserialize(d)?;
+        T::from_name(&name)
+            .ok_or_else(|| serde::de::Error::custom(format!("unknown value '{name}'")))
+    }
+}
+
+impl named::Named for brdfx_core::albedo::AlbedoStrategy {
+    fn to_name(&self) -> String {
+        self.name().to_string()
+    }
+    fn from_name(name: &str) -> Option<Self> {
+        Self::parse(name).ok()
+    }
+}
+
+impl named::Named for brdfx_render::Sampling {
+    fn to_name(&self) -> String {
+        self.name().to_string()
+    }
+    fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+}
+
+impl named::Named for crate::state::Lighting {
+    fn to_name(&self) -> String {
+        self.name().to_string()
+    }
+    fn from_name(name: &str) -> Option<Self> {
+        Self::parse(name)
+    }
+}
+
+impl named::Named for crate::state::ObjectMesh {
+    fn to_name(&self) -> String {
+        self.scene_name().to_string()
+    }
+    fn from_name(name: &str) -> Option<Self> {
+        Some(Self::from_scene_name(name))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_workspace_round_trips() {
+        let mut state = AppState::default();
+        let mut ggx = BrdfEntry::open("ggx", [1, 2, 3]).unwrap();
+        ggx.values.set_text("alpha", "0.3").unwrap();
+        ggx.values.set_text("diffuse", "0.25,0.5,0.125").unwrap();
+        ggx.solo = true;
+        ggx.channel_override = Some(Channel::Blue);
+        ggx.label = "rough".to_string();
+        state.entries.push(ggx);
+        state
+            .entries
+            .push(BrdfEntry::open("f416", [4, 5, 6]).unwrap());
+        state.globals.theta_i_deg = 30.5;
+        state.globals.log_plot = true;
+        state.settings.albedo_strategy = brdfx_core::albedo::AlbedoStrategy::Uniform;
+        state.settings.object_lighting = crate::state::Lighting::Environment;
+        state.active_view = "albedo".to_string();
+        let text = to_toml(&state).unwrap();
+        let (back, problems) = from_toml(&text).unwrap();
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(back.globals, state.globals);
+        assert_eq!(back.settings, state.settings);
+        assert_eq!(back.active_view, "albedo");
+        assert_eq!(back.entries.len(), 2);
+        for (a, b) in back.entries.iter().zip(&state.entries) {
+            assert_eq!(a.values, b.values);
+            assert_eq!(
+                (a.colour, a.solo, a.visible, a.channel_override),
+                (b.colour, b.solo, b.visible, b.channel_override)
+            );
+            assert_eq!(a.label, b.label);
+        }
+    }
+
+    #[test]
+    fn bad_workspaces_are_refused_or_reported() {
+        assert!(
+            from_toml("[globals]\ntheta_i_deg = 400.0\n")
+                .unwrap_err()
+                .contains("theta_i_deg")
+        );
+        assert!(
+            from_toml("[globals]\nchannel = \"purple\"\n")
+                .unwrap_err()
+                .contains("purple")
+        );
+        assert!(from_toml("nonsense = 1\n").is_err());
+        let (state, problems) =
+            from_toml("[[brdf]]\nsource = \"no-such-model\"\n[[brdf]]\nsource = \"ggx\"\nparams = { alpha = \"7\" }\n").unwrap();
+        assert_eq!(state.entries.len(), 1);
+        assert_eq!(problems.len(), 2, "{problems:?}");
+    }
+}

@@ -1,0 +1,211 @@
+//! The explorer driven through its real controls (egui_kittest: the AccessKit tree that a
+//! screen reader sees, clicks and values as a user makes them), without a window.
+
+use brdfx_core::ParamValue;
+use brdfx_explorer::ExplorerApp;
+use brdfx_explorer::curves::{curve, polar};
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+fn harness(files: &[&str]) -> Harness<'static, ExplorerApp> {
+    let files: Vec<String> = files.iter().map(|s| s.to_string()).collect();
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            |ui, app: &mut ExplorerApp| app.show(ui),
+            ExplorerApp::new(&files),
+        );
+    harness.run_steps(2);
+    harness
+}
+
+/// The polar plot's values of entry 0, as the view computes them from the state.
+fn polar_values(app: &mut ExplorerApp) -> Vec<[f64; 2]> {
+    let globals = app.state.globals;
+    let gpu = brdfx_explorer::gpu::SharedGpu::default();
+    let r = app.state.entries[0].reflectance(&gpu).unwrap();
+    curve(&r, &polar(&globals), &globals, globals.channel).unwrap()
+}
+
+#[test]
+fn moving_a_slider_changes_the_value_and_the_plotted_data() {
+    let mut h = harness(&["blinn"]);
+    let before = polar_values(h.state_mut());
+    h.get_by_role_and_label(Role::Slider, "n")
+        .set_value_accesskit(400.0);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().state.entries[0].values.get("n"),
+        Some(ParamValue::Float(400.0))
+    );
+    let after = polar_values(h.state_mut());
+    assert_ne!(before, after, "the curve did not change with n");
+}
+
+#[test]
+fn a_value_outside_the_declared_range_is_clamped_by_the_slider() {
+    let mut h = harness(&["ggx"]);
+    h.get_by_role_and_label(Role::Slider, "alpha")
+        .set_value_accesskit(50.0);
+    h.run_steps(2);
+    let Some(ParamValue::Float(alpha)) = h.state().state.entries[0].values.get("alpha") else {
+        panic!("alpha is a float")
+    };
+    let spec = h.state().state.entries[0]
+        .values
+        .specs()
+        .iter()
+        .find(|s| s.name == "alpha")
+        .unwrap();
+    let brdfx_core::ParamKind::Float { max, .. } = spec.kind else {
+        panic!()
+    };
+    assert_eq!(alpha, max);
+}
+
+#[test]
+fn global_toggles_reach_the_state() {
+    let mut h = harness(&[]);
+    h.get_by_label("log plot").click();
+    h.get_by_label("× N·L").click();
+    h.get_by_label("red").click();
+    h.run_steps(2);
+    let g = h.state().state.globals;
+    assert!(g.log_plot && g.multiply_n_dot_l);
+    assert_eq!(g.channel, brdfx_explorer::state::Channel::Red);
+    // Log plot makes every plotted value log10(1 + x).
+    let values = polar_values(h.state_mut());
+    assert!(values.iter().all(|[_, y]| *y >= 0.0 && *y < 3.0));
+}
+
+#[test]
+fn solo_and_visible_choose_the_plotted_brdfs() {
+    let mut h = harness(&[]);
+    assert_eq!(h.state().state.plotted_entries().count(), 2);
+    h.get_all_by_label("solo").next().unwrap().click();
+    h.run_steps(2);
+    let plotted: Vec<usize> = h.state().state.plotted_entries().map(|(i, _)| i).collect();
+    assert_eq!(plotted, vec![0]);
+    h.get_all_by_label("solo").next().unwrap().click();
+    h.get_all_by_label("visible").nth(1).unwrap().click();
+    h.run_steps(2);
+    let plotted: Vec<usize> = h.state().state.plotted_entries().map(|(i, _)| i).collect();
+    assert_eq!(plotted, vec![0]);
+}
+
+#[test]
+fn brdfs_are_added_duplicated_and_removed() {
+    let mut h = harness(&[]);
+    assert_eq!(h.state().state.entries.len(), 2);
+    h.get_by_label("add model").click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 3);
+    assert_eq!(h.state().state.entries[2].values.model_id(), "f416");
+    h.get_all_by_label("duplicate").next().unwrap().click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 4);
+    assert!(h.state().state.entries[1].label.ends_with("(copy)"));
+    for _ in 0..4 {
+        h.get_all_by_label("remove").next().unwrap().click();
+        h.run_steps(2);
+    }
+    assert!(h.state().state.entries.is_empty());
+    // The views cope with nothing to draw.
+    for title in ["Lit sphere", "Albedo", "3D lobe", "Polar plot"] {
+        h.get_by_label(title).click();
+        h.run_steps(2);
+    }
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+}
+
+#[test]
+fn a_malformed_brdf_file_shows_in_the_error_panel_and_the_app_keeps_running() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("broken.brdf");
+    std::fs::write(
+        &path,
+        "analytic\n::begin parameters\nfloat n 1 oops 10\n::end parameters\n",
+    )
+    .unwrap();
+    let path = path.display().to_string();
+    let mut h = harness(&["ggx", &path]);
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 1);
+    assert_eq!(
+        h.state().state.errors.len(),
+        1,
+        "{:?}",
+        h.state().state.errors
+    );
+    let message = h.state().state.errors[0].clone();
+    assert!(
+        message.contains("broken.brdf") && message.contains(":3"),
+        "{message}"
+    );
+    h.get_by_label_contains("broken.brdf");
+    // Still running: the controls work, and the message is dismissed.
+    h.get_by_label("log plot").click();
+    h.get_by_label("dismiss errors").click();
+    h.run_steps(2);
+    assert!(h.state().state.globals.log_plot);
+    assert!(h.state().state.errors.is_empty());
+}
+
+#[test]
+fn a_workspace_saved_through_the_ui_loads_back_to_the_same_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("w.toml").display().to_string();
+    let mut h = harness(&["ggx", "f416"]);
+    h.get_by_role_and_label(Role::Slider, "alpha")
+        .set_value_accesskit(0.35);
+    h.get_by_label("log plot").click();
+    h.get_by_label("Albedo").click();
+    h.run_steps(2);
+    h.state_mut().workspace_path = path.clone();
+    h.get_by_label("save workspace").click();
+    h.run_steps(2);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    let saved_values: Vec<_> = h
+        .state()
+        .state
+        .entries
+        .iter()
+        .map(|e| e.values.clone())
+        .collect();
+    let saved_globals = h.state().state.globals;
+    // Change everything, then load.
+    h.get_by_label("log plot").click();
+    h.get_all_by_label("remove").next().unwrap().click();
+    h.run_steps(2);
+    h.get_by_label("load workspace").click();
+    h.run_steps(2);
+    let s = &h.state().state;
+    assert_eq!(
+        s.entries
+            .iter()
+            .map(|e| e.values.clone())
+            .collect::<Vec<_>>(),
+        saved_values
+    );
+    assert_eq!(s.globals, saved_globals);
+    assert_eq!(s.active_view, "albedo");
+}
+
+#[test]
+fn a_missing_workspace_is_an_error_not_a_crash() {
+    let mut h = harness(&[]);
+    h.state_mut().workspace_path = "/no/such/dir/w.toml".to_string();
+    h.get_by_label("load workspace").click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 2, "the state was kept");
+    assert!(h.state().state.errors[0].contains("/no/such/dir/w.toml"));
+}

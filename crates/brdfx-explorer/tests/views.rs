@@ -1,0 +1,117 @@
+//! Every view drawn headless through egui's wgpu renderer (lavapipe in CI), and the lit
+//! sphere's pixels against the CPU renderer's image of the same sphere.
+
+use brdfx_explorer::ExplorerApp;
+use brdfx_explorer::entry::BrdfEntry;
+use brdfx_explorer::gpu::SharedGpu;
+use brdfx_explorer::lit::{Device, LitImage};
+use brdfx_explorer::screenshot::render_view;
+use brdfx_explorer::views::lit_sphere::sphere_scene;
+use brdfx_explorer::views::view_names;
+
+fn gpu_or_skip() -> bool {
+    let available = brdfx_gpu::skips::adapter_available();
+    if !available {
+        brdfx_gpu::skips::record_skipped_gpu_test();
+    }
+    available
+}
+
+/// The standard deviation of the pixels' grey levels: 0 for a blank image.
+fn spread(image: &image::RgbaImage) -> f64 {
+    let grey: Vec<f64> = image
+        .pixels()
+        .map(|p| f64::from(p[0]) + f64::from(p[1]) + f64::from(p[2]))
+        .collect();
+    let mean = grey.iter().sum::<f64>() / grey.len() as f64;
+    (grey.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / grey.len() as f64).sqrt()
+}
+
+#[test]
+fn every_view_renders_a_picture_headless() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for view in view_names() {
+        let app = ExplorerApp::new(&["f416".to_string(), "ggx".to_string()]);
+        let image = render_view(app, view, 640, 420).unwrap_or_else(|e| panic!("{view}: {e}"));
+        assert_eq!(image.dimensions(), (640, 420), "{view}");
+        let s = spread(&image);
+        assert!(s > 5.0, "{view}: the picture is blank (spread {s})");
+        image.save(dir.path().join(format!("{view}.png"))).unwrap();
+    }
+}
+
+#[test]
+fn an_unknown_view_or_size_is_refused() {
+    let app = ExplorerApp::new(&[]);
+    let e = render_view(app, "nope", 10, 10).unwrap_err();
+    assert!(
+        e.contains("unknown view 'nope'") && e.contains("lit-sphere"),
+        "{e}"
+    );
+    let app = ExplorerApp::new(&[]);
+    assert!(
+        render_view(app, "polar", 0, 10)
+            .unwrap_err()
+            .contains("outside")
+    );
+}
+
+#[test]
+fn the_lit_sphere_on_the_gpu_matches_the_cpu_renderer() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let gpu = SharedGpu::default();
+    for model in ["ggx", "f416", "lambert"] {
+        let mut entry = BrdfEntry::open(model, [0, 0, 0]).unwrap();
+        let scene = sphere_scene(40.0, 120.0, 128);
+        let mut image = LitImage::default();
+        image
+            .update(
+                "k".into(),
+                &scene,
+                &mut entry,
+                &gpu,
+                brdfx_render::Sampling::Mis,
+                false,
+            )
+            .unwrap();
+        assert_eq!(
+            image.device,
+            Some(Device::Gpu),
+            "{model} was not drawn on the GPU"
+        );
+        let gpu_pixels = image.frame().to_srgb8(0.0);
+        let brdf = entry.reflectance(&gpu).unwrap();
+        let (mesh, _) = scene.object.build_mesh().unwrap();
+        let cpu = brdfx_render::render_mesh(
+            &scene,
+            &mesh,
+            brdf.cpu().unwrap(),
+            None,
+            Default::default(),
+            &|_| {},
+        );
+        let cpu_pixels = cpu.to_srgb8(0.0);
+        let total: f64 = gpu_pixels
+            .as_raw()
+            .iter()
+            .zip(cpu_pixels.as_raw())
+            .map(|(a, b)| (f64::from(*a) - f64::from(*b)).abs())
+            .sum();
+        let mean = total / gpu_pixels.as_raw().len() as f64;
+        assert!(mean < 1.0, "{model}: mean difference {mean}/255");
+        assert!(
+            spread_rgb(&cpu_pixels) > 5.0,
+            "{model}: the sphere is not lit"
+        );
+    }
+}
+
+fn spread_rgb(image: &image::RgbImage) -> f64 {
+    let rgba = image::DynamicImage::ImageRgb8(image.clone()).to_rgba8();
+    spread(&rgba)
+}
