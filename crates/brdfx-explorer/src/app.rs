@@ -162,7 +162,54 @@ impl ExplorerApp {
                 let path = self.workspace_path.clone();
                 self.load_workspace(Path::new(&path));
             }
+            ui.separator();
+            let label = ui.label("export to");
+            ui.add(egui::TextEdit::singleline(&mut self.state.export_dir).desired_width(140.0))
+                .labelled_by(label.id);
+            if ui.button("view as PNG").clicked() {
+                self.export_view_png();
+            }
+            if ui.button("plot data as CSV").clicked() {
+                self.export_view_csv();
+            }
         });
+    }
+
+    /// Writes the active view's plotted data to `<export folder>/<view>.csv`.
+    pub fn export_view_csv(&mut self) {
+        let name = self.state.active_view.clone();
+        let Some(view) = self.views.iter_mut().find(|v| v.name() == name) else {
+            return;
+        };
+        let mut ctx = ViewContext {
+            state: &mut self.state,
+            gpu: &self.gpu,
+        };
+        match view.csv(&mut ctx) {
+            Some(text) => self.state.export(&format!("{name}.csv"), text.as_bytes()),
+            None => self
+                .state
+                .report_notice(format!("the {name} view plots no curves to export as CSV")),
+        }
+    }
+
+    /// Writes the active view, drawn headless at 1000 × 700 from a copy of the state, to
+    /// `<export folder>/<view>.png`.
+    pub fn export_view_png(&mut self) {
+        let name = self.state.active_view.clone();
+        let copy = workspace::to_toml(&self.state).and_then(|text| workspace::from_toml(&text));
+        let result = copy.and_then(|(state, _)| {
+            let mut app = ExplorerApp::new(&[]);
+            app.state = state;
+            let path = Path::new(&self.state.export_dir).join(format!("{name}.png"));
+            crate::screenshot::save_view(app, &name, 1000, 700, &path).map(|()| path)
+        });
+        match result {
+            Ok(path) => self
+                .state
+                .report_notice(format!("wrote {}", path.display())),
+            Err(e) => self.state.report_error(e),
+        }
     }
 
     fn open_dropped_files(&mut self, ui: &egui::Ui) {

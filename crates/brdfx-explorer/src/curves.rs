@@ -229,6 +229,57 @@ pub fn lobe_grid(globals: &GlobalControls, rings: usize, segments: usize) -> Abs
     Abscissae { x, pairs }
 }
 
+/// The zones of a two-piece lobe (`f_416`, `f_ab`) along the half angle θH, degrees: the
+/// epicentre `[0, merge(n)]` (near member), the attenuation zone `[merge(n), lim(n)]` (far
+/// member) and the cut beyond `lim(n)` (zero; `None` when the lobe never reaches zero on the
+/// hemisphere). See `docs/paper.md` §4.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LobeZones {
+    pub label: String,
+    pub colour: [u8; 3],
+    pub merge_deg: f64,
+    pub lim_deg: Option<f64>,
+}
+
+/// The zones of a model's lobe, for the two-piece models only.
+pub fn lobe_zones(values: &brdfx_core::ParamValues) -> Option<(f64, Option<f64>)> {
+    use brdfx_core::join::{JoinRule, lim_angle};
+    use brdfx_core::lobe::{CosinePower, TwoPieceLobe};
+    let lobe = match values.model_id() {
+        "f416" => TwoPieceLobe::f416(
+            values.float("n"),
+            JoinRule::from_index(values.choice("join")),
+        ),
+        "fab" => TwoPieceLobe::new(
+            CosinePower::ALL[values.choice("a")],
+            CosinePower::ALL[values.choice("b")],
+            values.float("n"),
+            JoinRule::Exact,
+        ),
+        _ => return None,
+    };
+    let lim = lim_angle(lobe.far, f64::from(lobe.n))
+        .filter(|l| *l <= std::f64::consts::FRAC_PI_2)
+        .map(f64::to_degrees);
+    Some((f64::from(lobe.merge_angle()).to_degrees(), lim))
+}
+
+/// The zones of every plotted two-piece BRDF.
+pub fn plotted_zones(state: &crate::state::AppState) -> Vec<LobeZones> {
+    state
+        .plotted_entries()
+        .filter(|(_, e)| matches!(e.source, crate::entry::Source::Builtin(_)))
+        .filter_map(|(_, e)| {
+            lobe_zones(&e.values).map(|(merge_deg, lim_deg)| LobeZones {
+                label: e.label.clone(),
+                colour: e.colour,
+                merge_deg,
+                lim_deg,
+            })
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -330,6 +381,24 @@ mod tests {
         );
         let tolerance = 4.0 * (at_30.standard_error + f64::from(reference.standard_error.y));
         assert!((at_30.albedo - f64::from(reference.mean.y)).abs() <= tolerance);
+    }
+
+    #[test]
+    fn f416_zones_are_where_its_pieces_change() {
+        let info = lookup("f416").unwrap();
+        let values = info.defaults();
+        let (merge, lim) = lobe_zones(&values).unwrap();
+        let n = f64::from(values.float("n"));
+        // Independently: lim(n) = acos((n − 16)/n) for the far member f_16.
+        let expected_lim = ((n - 16.0) / n).acos().to_degrees();
+        assert!((lim.unwrap() - expected_lim).abs() < 1e-6);
+        // merge(n) = acos((n − x*)/n), x* = 0.330074… (the join of f_4 and f_16).
+        let expected_merge = ((n - 0.330074) / n).acos().to_degrees();
+        assert!(
+            (merge - expected_merge).abs() < 1e-3,
+            "{merge} vs {expected_merge}"
+        );
+        assert!(lobe_zones(&lookup("ggx").unwrap().defaults()).is_none());
     }
 
     #[test]

@@ -244,13 +244,17 @@ impl Lighting {
 
 /// Everything the explorer shows: the loaded BRDFs, the global controls, the views' settings,
 /// which view is in front, and the messages of the error panel.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct AppState {
     pub entries: Vec<BrdfEntry>,
     pub globals: GlobalControls,
     pub settings: ViewSettings,
-    /// The name of the view in front (see [`crate::views::VIEW_NAMES`]).
+    /// The name of the view in front (see [`crate::views::view_names`]).
     pub active_view: String,
+    /// Compare mode: the entry (index) the plots measure the others against.
+    pub reference: Option<usize>,
+    /// Where exports (CSV, PNG, shaders, `.brdf` files) are written.
+    pub export_dir: String,
     /// Problems to show (a malformed file, a shader that does not compile, a failed render),
     /// newest last; the user dismisses them.
     pub errors: Vec<String>,
@@ -258,7 +262,50 @@ pub struct AppState {
     pub notices: Vec<String>,
 }
 
+impl Default for AppState {
+    fn default() -> Self {
+        Self {
+            entries: Vec::new(),
+            globals: GlobalControls::default(),
+            settings: ViewSettings::default(),
+            active_view: String::new(),
+            reference: None,
+            export_dir: "brdfx-export".to_string(),
+            errors: Vec::new(),
+            notices: Vec::new(),
+        }
+    }
+}
+
 impl AppState {
+    /// Removes entry `index`, keeping the compare reference on the same BRDF (or clearing it
+    /// when that BRDF is removed).
+    pub fn remove_entry(&mut self, index: usize) {
+        if index >= self.entries.len() {
+            return;
+        }
+        self.entries.remove(index);
+        self.reference = match self.reference {
+            Some(r) if r == index => None,
+            Some(r) if r > index => Some(r - 1),
+            other => other,
+        };
+    }
+
+    /// Writes `bytes` to `name` in the export folder (made if missing, written atomically);
+    /// a notice or an error says what happened.
+    pub fn export(&mut self, name: &str, bytes: &[u8]) {
+        let dir = std::path::Path::new(&self.export_dir);
+        let path = dir.join(name);
+        let result = std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))
+            .and_then(|()| brdfx_io::write_atomic(&path, bytes).map_err(|e| e.to_string()));
+        match result {
+            Ok(()) => self.report_notice(format!("wrote {}", path.display())),
+            Err(e) => self.report_error(e),
+        }
+    }
+
     /// The entries the plots draw: the solo ones if any is solo, else the visible ones.
     pub fn plotted_entries(&self) -> impl Iterator<Item = (usize, &BrdfEntry)> {
         let any_solo = self.entries.iter().any(|e| e.solo);

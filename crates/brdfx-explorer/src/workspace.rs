@@ -11,6 +11,7 @@
 //!
 //! [view]
 //! active = "polar"             # a view name (brdfx explore --screenshot takes the same)
+//! compare = 0                  # optional: compare mode against the first BRDF
 //! [view.settings]              # every key optional; see ViewSettings
 //! albedo_strategy = "mis"
 //!
@@ -78,6 +79,8 @@ impl From<&GlobalControls> for GlobalsFile {
 #[serde(default, deny_unknown_fields)]
 struct ViewFile {
     active: String,
+    /// Compare mode: the index (from 0) of the reference BRDF.
+    compare: Option<usize>,
     settings: ViewSettings,
 }
 
@@ -119,6 +122,7 @@ pub fn to_toml(state: &AppState) -> Result<String, String> {
         globals: GlobalsFile::from(&state.globals),
         view: ViewFile {
             active: state.active_view.clone(),
+            compare: state.reference,
             settings: state.settings.clone(),
         },
         brdf: state
@@ -205,6 +209,7 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
         entry.channel_override = e.channel.as_deref().map(channel).transpose()?;
         state.entries.push(entry);
     }
+    state.reference = file.view.compare.filter(|&r| r < state.entries.len());
     if !crate::views::view_names().contains(&state.active_view.as_str()) {
         state.active_view = crate::views::view_names()[0].to_string();
     }

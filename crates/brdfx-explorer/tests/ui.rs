@@ -209,3 +209,67 @@ fn a_missing_workspace_is_an_error_not_a_crash() {
     assert_eq!(h.state().state.entries.len(), 2, "the state was kept");
     assert!(h.state().state.errors[0].contains("/no/such/dir/w.toml"));
 }
+
+#[test]
+fn compare_mode_plots_the_error_against_the_reference() {
+    let mut h = harness(&["f416", "blinn"]);
+    h.get_all_by_label("compare against this")
+        .next()
+        .unwrap()
+        .click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.reference, Some(0));
+    h.get_by_label_contains("error against f416");
+    // Removing an entry before the reference keeps the reference on the same BRDF.
+    h.get_all_by_label("compare against this")
+        .nth(1)
+        .unwrap()
+        .click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.reference, Some(1));
+    h.get_all_by_label("remove").next().unwrap().click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.reference, Some(0));
+    assert_eq!(h.state().state.entries[0].values.model_id(), "blinn");
+}
+
+#[test]
+fn exports_write_csv_shader_and_brdf_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(&["f416"]);
+    h.state_mut().state.export_dir = dir.path().display().to_string();
+    h.get_by_label("plot data as CSV").click();
+    h.get_by_label("save .brdf").click();
+    h.get_by_label("save shader").click();
+    h.run_steps(2);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    let csv = std::fs::read_to_string(dir.path().join("polar.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("theta_v_deg,f416"));
+    assert_eq!(lines.count(), brdfx_explorer::curves::STEPS);
+    let brdf = std::fs::read_to_string(dir.path().join("f416.brdf")).unwrap();
+    assert!(
+        brdf.contains("::begin shader") && brdf.contains("float n"),
+        "{brdf}"
+    );
+    let glsl = std::fs::read_to_string(dir.path().join("f416.glsl")).unwrap();
+    assert!(glsl.contains("vec3"), "{glsl}");
+    // The exported .brdf file opens in the explorer again.
+    let path = dir.path().join("f416.brdf").display().to_string();
+    assert!(brdfx_explorer::entry::BrdfEntry::open(&path, [0; 3]).is_ok());
+}
+
+#[test]
+fn the_theta_h_view_marks_f416_zones() {
+    let mut h = harness(&["f416"]);
+    h.get_by_label("θH").click();
+    h.run_steps(2);
+    let zones = brdfx_explorer::curves::plotted_zones(&h.state().state);
+    assert_eq!(zones.len(), 1);
+    assert!(zones[0].merge_deg > 0.0 && zones[0].lim_deg.unwrap() > zones[0].merge_deg);
+    h.get_by_label_contains("epicentre ends");
+}

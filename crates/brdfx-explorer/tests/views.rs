@@ -115,3 +115,21 @@ fn spread_rgb(image: &image::RgbImage) -> f64 {
     let rgba = image::DynamicImage::ImageRgb8(image.clone()).to_rgba8();
     spread(&rgba)
 }
+
+#[test]
+fn the_active_view_exports_as_png() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = ExplorerApp::new(&["ggx".to_string()]);
+    app.state.export_dir = dir.path().display().to_string();
+    app.state.active_view = "lit-sphere".to_string();
+    app.export_view_png();
+    assert!(app.state.errors.is_empty(), "{:?}", app.state.errors);
+    let image = image::open(dir.path().join("lit-sphere.png"))
+        .unwrap()
+        .to_rgba8();
+    assert_eq!(image.dimensions(), (1000, 700));
+    assert!(spread(&image) > 5.0);
+}

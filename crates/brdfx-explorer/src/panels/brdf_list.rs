@@ -3,9 +3,10 @@
 //! bool; colour picker per colour; combo per choice), visible, solo, channel, draw colour,
 //! reload, duplicate, remove.
 
-use crate::entry::{BrdfEntry, PALETTE};
+use crate::entry::{BrdfEntry, PALETTE, Source};
 use crate::state::{AppState, Channel};
 use brdfx_core::{ParamKind, ParamSpec, ParamValue};
+use brdfx_gpu::{ExportOptions, Lang};
 
 /// What the list asks the app to do after drawing.
 #[derive(Default)]
@@ -17,18 +18,77 @@ pub struct ListActions {
 }
 
 /// The model picker's state.
-#[derive(Default)]
 pub struct BrdfList {
     /// The model id picked in the "add" combo.
     pub picked: String,
+    /// The language of shader exports.
+    pub lang: Lang,
 }
 
+impl Default for BrdfList {
+    fn default() -> Self {
+        Self {
+            picked: "f416".to_string(),
+            lang: Lang::Glsl,
+        }
+    }
+}
+
+/// A file to write into the export folder (name, text), or why it could not be made.
+type Export = Result<(String, String), String>;
+
 impl BrdfList {
+    /// Shader export of a built-in model: the language, "copy shader" (to the clipboard),
+    /// "save shader" and "save .brdf" (into the export folder).
+    fn export_controls(&mut self, ui: &mut egui::Ui, entry: &BrdfEntry) -> Vec<Export> {
+        let Source::Builtin(info) = entry.source else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_label("shader")
+                .selected_text(self.lang.name())
+                .width(60.0)
+                .show_ui(ui, |ui| {
+                    for lang in Lang::ALL {
+                        ui.selectable_value(&mut self.lang, lang, lang.name());
+                    }
+                });
+            let shader = || {
+                brdfx_gpu::shader_export(
+                    info.id,
+                    &entry.values,
+                    &ExportOptions::function(self.lang),
+                )
+                .map_err(|e| e.to_string())
+            };
+            if ui.button("copy shader").clicked() {
+                match shader() {
+                    Ok(text) => ui.ctx().copy_text(text),
+                    Err(e) => out.push(Err(e)),
+                }
+            }
+            if ui.button("save shader").clicked() {
+                out.push(shader().map(|t| {
+                    (
+                        format!("{}.{}", file_stem(&entry.label), self.lang.extension()),
+                        t,
+                    )
+                }));
+            }
+            if ui.button("save .brdf").clicked() {
+                out.push(
+                    brdfx_gpu::export_brdf(info.id, &entry.values)
+                        .map(|t| (format!("{}.brdf", file_stem(&entry.label)), t))
+                        .map_err(|e| e.to_string()),
+                );
+            }
+        });
+        out
+    }
+
     pub fn ui(&mut self, ui: &mut egui::Ui, state: &mut AppState) -> ListActions {
         let mut actions = ListActions::default();
-        if self.picked.is_empty() {
-            self.picked = "f416".to_string();
-        }
         ui.horizontal(|ui| {
             egui::ComboBox::from_label("model")
                 .selected_text(self.picked.clone())
@@ -49,12 +109,23 @@ impl BrdfList {
         let mut remove = None;
         let mut duplicate = None;
         let mut problems = Vec::new();
+        let mut exports = Vec::new();
+        let mut reference = state.reference;
         for (index, entry) in state.entries.iter_mut().enumerate() {
             egui::CollapsingHeader::new(entry.label.clone())
                 .id_salt(("brdf entry", index))
                 .default_open(true)
                 .show(ui, |ui| {
                     ui.push_id(("brdf entry", index), |ui| {
+                        let is_reference = reference == Some(index);
+                        if ui
+                            .selectable_label(is_reference, "compare against this")
+                            .on_hover_text("compare mode: the plots show every other BRDF's error against this one")
+                            .clicked()
+                        {
+                            reference = if is_reference { None } else { Some(index) };
+                        }
+                        exports.extend(self.export_controls(ui, entry));
                         match entry_controls(ui, entry) {
                             EntryAction::Remove => remove = Some(index),
                             EntryAction::Duplicate => duplicate = Some(index),
@@ -71,8 +142,15 @@ impl BrdfList {
                     });
                 });
         }
+        state.reference = reference;
         for problem in problems {
             state.report_error(problem);
+        }
+        for export in exports {
+            match export {
+                Ok((name, text)) => state.export(&name, text.as_bytes()),
+                Err(e) => state.report_error(e),
+            }
         }
         if let Some(index) = duplicate {
             let mut copy = state.entries[index].clone();
@@ -81,9 +159,28 @@ impl BrdfList {
             state.entries.insert(index + 1, copy);
         }
         if let Some(index) = remove {
-            state.entries.remove(index);
+            state.remove_entry(index);
         }
         actions
+    }
+}
+
+/// A label as a file name: letters, digits, `-` and `_` kept, anything else `_`.
+pub fn file_stem(label: &str) -> String {
+    let stem: String = label
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if stem.is_empty() {
+        "brdf".to_string()
+    } else {
+        stem
     }
 }
 

@@ -15,6 +15,15 @@ pub enum Axis {
 
 pub struct HalfDiffView(pub Axis);
 
+impl HalfDiffView {
+    fn abscissae(&self, ctx: &ViewContext<'_>) -> crate::curves::Abscissae {
+        match self.0 {
+            Axis::ThetaH => theta_h(&ctx.state.settings),
+            Axis::ThetaD => theta_d(&ctx.state.settings),
+        }
+    }
+}
+
 impl View for HalfDiffView {
     fn name(&self) -> &'static str {
         match self.0 {
@@ -28,6 +37,15 @@ impl View for HalfDiffView {
             Axis::ThetaH => "θH",
             Axis::ThetaD => "θD",
         }
+    }
+
+    fn csv(&mut self, ctx: &mut ViewContext<'_>) -> Option<String> {
+        let abscissae = self.abscissae(ctx);
+        let x = match self.0 {
+            Axis::ThetaH => "theta_h_deg",
+            Axis::ThetaD => "theta_d_deg",
+        };
+        Some(plot::csv(x, &plot::curves(ctx, &abscissae)))
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
@@ -50,17 +68,27 @@ impl View for HalfDiffView {
             plot::degrees(ui, fixed_label, fixed, 0.0, 90.0);
             plot::degrees(ui, "φD", phi_d, 0.0, 180.0);
         });
-        let abscissae = match self.0 {
-            Axis::ThetaH => theta_h(&ctx.state.settings),
-            Axis::ThetaD => theta_d(&ctx.state.settings),
-        };
-        let curves = plot::curves(ctx, &abscissae, |c| c);
+        let abscissae = self.abscissae(ctx);
+        let curves = plot::curves(ctx, &abscissae);
         let style = PlotStyle {
             id: self.name(),
             x_label,
             y_label: plot::value_label(ctx),
             equal_aspect: false,
         };
-        plot::show(ui, &style, &curves, |_| {});
+        let zones = match self.0 {
+            Axis::ThetaH => crate::curves::plotted_zones(ctx.state),
+            Axis::ThetaD => Vec::new(),
+        };
+        plot::show(
+            ui,
+            &style,
+            &curves,
+            <[_]>::to_vec,
+            ctx.state.reference,
+            |plot_ui| {
+                super::zones::draw(plot_ui, &zones);
+            },
+        );
     }
 }

@@ -12,6 +12,7 @@ mod lobe_3d;
 mod plot;
 mod polar;
 mod theta_v;
+mod zones;
 
 use crate::gpu::SharedGpu;
 use crate::reflectance::Reflectance;
@@ -74,6 +75,10 @@ pub trait View {
     fn title(&self) -> &'static str;
     /// Draws the view (its own controls first, then its content) into `ui`.
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>);
+    /// The plotted data as CSV, for views that plot curves.
+    fn csv(&mut self, _ctx: &mut ViewContext<'_>) -> Option<String> {
+        None
+    }
 }
 
 /// Every view, in the order of the tabs.

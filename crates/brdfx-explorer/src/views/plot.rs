@@ -13,31 +13,34 @@ pub struct PlotStyle {
     pub equal_aspect: bool,
 }
 
-/// The curve of every plotted BRDF at `abscissae`, transformed by `points` (identity for
-/// ordinary plots), each with its label and colour.
-pub fn curves(
-    ctx: &mut ViewContext<'_>,
-    abscissae: &Abscissae,
-    points: impl Fn(Vec<[f64; 2]>) -> Vec<[f64; 2]>,
-) -> Vec<(Plotted, Vec<[f64; 2]>)> {
+/// The curve of every plotted BRDF at `abscissae` (`[x, plotted value]`), each with its
+/// label and colour.
+pub fn curves(ctx: &mut ViewContext<'_>, abscissae: &Abscissae) -> Vec<(Plotted, Vec<[f64; 2]>)> {
     let globals = ctx.state.globals;
     let mut out = Vec::new();
     for plotted in ctx.plotted() {
         match curve(&plotted.reflectance, abscissae, &globals, plotted.channel) {
-            Ok(c) => out.push((plotted, points(c))),
+            Ok(c) => out.push((plotted, c)),
             Err(e) => ctx.state.report_error(format!("{}: {e}", plotted.label)),
         }
     }
     out
 }
 
-/// Draws `curves` (and `extra` items) in a plot with `style`.
+/// Draws `curves` (each shown through `display`, the identity for ordinary plots) and
+/// `extra` items in a plot with `style`. With a `reference` entry among the curves (compare
+/// mode), a second plot below shows every other curve's absolute error `y − y_ref` and its
+/// relative error `(y − y_ref)/y_ref` in percent (where `y_ref` exceeds 10⁻³ of its maximum),
+/// over the same x.
 pub fn show(
     ui: &mut egui::Ui,
     style: &PlotStyle,
     curves: &[(Plotted, Vec<[f64; 2]>)],
+    display: impl Fn(&[[f64; 2]]) -> Vec<[f64; 2]>,
+    reference: Option<usize>,
     extra: impl FnOnce(&mut egui_plot::PlotUi<'_>),
 ) {
+    let reference = reference.and_then(|r| curves.iter().find(|(p, _)| p.index == r));
     let mut plot = Plot::new(style.id)
         .legend(Legend::default())
         .x_axis_label(style.x_label)
@@ -45,16 +48,107 @@ pub fn show(
     if style.equal_aspect {
         plot = plot.data_aspect(1.0);
     }
+    if reference.is_some() {
+        plot = plot.height(ui.available_height() * 0.6);
+    }
     plot.show(ui, |plot_ui| {
         for (plotted, points) in curves {
             plot_ui.line(
-                Line::new(plotted.label.clone(), PlotPoints::from(points.clone()))
+                Line::new(plotted.label.clone(), PlotPoints::from(display(points)))
                     .color(plotted.colour)
                     .width(2.0),
             );
         }
         extra(plot_ui);
     });
+    if let Some((reference, reference_points)) = reference {
+        error_plot(ui, style, curves, reference, reference_points);
+    }
+}
+
+/// The absolute and relative error of each curve against the reference's.
+pub fn errors(points: &[[f64; 2]], reference: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let peak = reference.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
+    let absolute = points
+        .iter()
+        .zip(reference)
+        .map(|(p, r)| [p[0], p[1] - r[1]])
+        .collect();
+    let relative = points
+        .iter()
+        .zip(reference)
+        .filter(|(_, r)| r[1].abs() > 1e-3 * peak)
+        .map(|(p, r)| [p[0], 100.0 * (p[1] - r[1]) / r[1]])
+        .collect();
+    (absolute, relative)
+}
+
+fn error_plot(
+    ui: &mut egui::Ui,
+    style: &PlotStyle,
+    curves: &[(Plotted, Vec<[f64; 2]>)],
+    reference: &Plotted,
+    reference_points: &[[f64; 2]],
+) {
+    ui.label(format!("error against {}", reference.label));
+    let others: Vec<_> = curves
+        .iter()
+        .filter(|(p, _)| p.index != reference.index)
+        .map(|(p, points)| (p, errors(points, reference_points)))
+        .collect();
+    ui.columns(2, |columns| {
+        for (k, (ui, y_label)) in columns
+            .iter_mut()
+            .zip(["absolute error", "relative error (%)"])
+            .enumerate()
+        {
+            Plot::new((style.id, y_label))
+                .legend(Legend::default())
+                .x_axis_label(style.x_label)
+                .y_axis_label(y_label)
+                .show(ui, |plot_ui| {
+                    for (plotted, (absolute, relative)) in &others {
+                        let points = if k == 0 { absolute } else { relative };
+                        plot_ui.line(
+                            Line::new(
+                                format!("{} vs {}", plotted.label, reference.label),
+                                PlotPoints::from(points.clone()),
+                            )
+                            .color(plotted.colour),
+                        );
+                    }
+                });
+        }
+    });
+}
+
+/// The curves as CSV: `x_label` and one column per curve, rows by x (every curve of a plot
+/// has the same abscissae).
+pub fn csv(x_label: &str, curves: &[(Plotted, Vec<[f64; 2]>)]) -> String {
+    let mut text = csv_field(x_label);
+    for (plotted, _) in curves {
+        text.push(',');
+        text.push_str(&csv_field(&plotted.label));
+    }
+    text.push('\n');
+    let rows = curves.first().map_or(0, |(_, p)| p.len());
+    for row in 0..rows {
+        text.push_str(&format!("{}", curves[0].1[row][0]));
+        for (_, points) in curves {
+            text.push_str(&format!(",{}", points.get(row).map_or(f64::NAN, |p| p[1])));
+        }
+        text.push('\n');
+    }
+    text
+}
+
+/// A CSV field, quoted when it holds a comma, a quote or a line break.
+pub fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
 }
 
 /// The y axis label for the global controls.
@@ -74,4 +168,26 @@ pub fn value_label(ctx: &ViewContext<'_>) -> &'static str {
 pub fn degrees(ui: &mut egui::Ui, label: &str, value: &mut f32, min: f32, max: f32) -> bool {
     ui.add(egui::Slider::new(value, min..=max).text(label).suffix("°"))
         .changed()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_are_absolute_and_relative_against_the_reference() {
+        let reference = [[0.0, 2.0], [1.0, 4.0], [2.0, 0.0]];
+        let points = [[0.0, 3.0], [1.0, 2.0], [2.0, 1.0]];
+        let (absolute, relative) = errors(&points, &reference);
+        assert_eq!(absolute, vec![[0.0, 1.0], [1.0, -2.0], [2.0, 1.0]]);
+        // Where the reference is 0 the relative error is left out.
+        assert_eq!(relative, vec![[0.0, 50.0], [1.0, -50.0]]);
+    }
+
+    #[test]
+    fn csv_fields_are_quoted_when_needed() {
+        assert_eq!(csv_field("f416"), "f416");
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
+    }
 }

@@ -17,12 +17,17 @@ impl View for PolarView {
         "Polar plot"
     }
 
+    fn csv(&mut self, ctx: &mut ViewContext<'_>) -> Option<String> {
+        let abscissae = polar(&ctx.state.globals);
+        Some(plot::csv("theta_v_deg", &plot::curves(ctx, &abscissae)))
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         let abscissae = polar(&ctx.state.globals);
-        let curves = plot::curves(ctx, &abscissae, |c| polar_points(&c));
+        let curves = plot::curves(ctx, &abscissae);
         let reach = curves
             .iter()
-            .flat_map(|(_, p)| p.iter().map(|[x, y]| x.hypot(*y)))
+            .flat_map(|(_, p)| p.iter().map(|[_, r]| r.abs()))
             .fold(0.0f64, f64::max)
             .max(1e-6);
         let theta = f64::from(ctx.state.globals.theta_i_deg).to_radians();
@@ -33,7 +38,8 @@ impl View for PolarView {
             y_label: plot::value_label(ctx),
             equal_aspect: true,
         };
-        plot::show(ui, &style, &curves, |plot_ui| {
+        let reference = ctx.state.reference;
+        plot::show(ui, &style, &curves, polar_points, reference, |plot_ui| {
             plot_ui.line(
                 Line::new("incident", PlotPoints::from(incident))
                     .color(egui::Color32::YELLOW)

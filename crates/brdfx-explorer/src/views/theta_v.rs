@@ -16,6 +16,12 @@ impl View for ThetaVView {
         "θV"
     }
 
+    fn csv(&mut self, ctx: &mut ViewContext<'_>) -> Option<String> {
+        let phi_v = theta_v_azimuth(&ctx.state.globals, &ctx.state.settings);
+        let abscissae = theta_v(&ctx.state.globals, phi_v);
+        Some(plot::csv("theta_v_deg", &plot::curves(ctx, &abscissae)))
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         let settings = &mut ctx.state.settings;
         ui.horizontal(|ui| {
@@ -26,13 +32,20 @@ impl View for ThetaVView {
         });
         let phi_v = theta_v_azimuth(&ctx.state.globals, &ctx.state.settings);
         let abscissae = theta_v(&ctx.state.globals, phi_v);
-        let curves = plot::curves(ctx, &abscissae, |c| c);
+        let curves = plot::curves(ctx, &abscissae);
         let style = PlotStyle {
             id: "theta-v",
             x_label: "θV (°)",
             y_label: plot::value_label(ctx),
             equal_aspect: false,
         };
-        plot::show(ui, &style, &curves, |_| {});
+        plot::show(
+            ui,
+            &style,
+            &curves,
+            <[_]>::to_vec,
+            ctx.state.reference,
+            |_| {},
+        );
     }
 }
