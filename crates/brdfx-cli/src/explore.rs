@@ -11,6 +11,20 @@ pub fn explore(args: &ExploreArgs) -> CliResult {
         for t in brdfx_explorer::bench::plot_timings(31)? {
             println!("{},{:.3},{}", t.plot, t.median_ms, t.runs);
         }
+        let adapter = brdfx_explorer::gpu::SharedGpu::default()
+            .context()
+            .map_or_else(|e| e, |c| c.adapter_description());
+        println!("window 1280x800 on {adapter}: views,median_frame_ms,p99_frame_ms,frames");
+        for (view, beside, frames) in [
+            ("polar", None, 60),
+            ("lit-sphere", None, 20),
+            ("lit-object", None, 20),
+            ("lit-sphere", Some("lit-object"), 20),
+        ] {
+            let t = brdfx_explorer::bench::frame_timings(view, beside, frames)?;
+            let views = beside.map_or(view.to_string(), |b| format!("{view}+{b}"));
+            println!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
+        }
         return Ok(());
     }
     let Some(view) = &args.screenshot else {

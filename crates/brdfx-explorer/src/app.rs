@@ -124,27 +124,74 @@ impl ExplorerApp {
                 });
             });
         egui::CentralPanel::default().show(ui, |ui| {
-            ui.horizontal_wrapped(|ui| {
-                for view in &self.views {
-                    let active = self.state.active_view == view.name();
-                    if ui.selectable_label(active, view.title()).clicked() {
-                        self.state.active_view = view.name().to_string();
-                    }
-                }
-            });
+            self.view_tabs(ui);
             ui.separator();
-            let active = self.state.active_view.clone();
-            let mut ctx = ViewContext {
-                state: &mut self.state,
-                gpu: &self.gpu,
-            };
-            if let Some(view) = self.views.iter_mut().find(|v| v.name() == active) {
-                view.ui(ui, &mut ctx);
-            } else if let Some(view) = self.views.first_mut() {
-                ctx.state.active_view = view.name().to_string();
-                view.ui(ui, &mut ctx);
-            }
+            self.show_views(ui);
         });
+    }
+
+    /// The tabs that pick the view in front, and the view shown beside it.
+    fn view_tabs(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for view in &self.views {
+                let active = self.state.active_view == view.name();
+                if ui.selectable_label(active, view.title()).clicked() {
+                    self.state.active_view = view.name().to_string();
+                }
+            }
+            ui.separator();
+            let beside = self.state.second_view.clone();
+            let title = |name: &Option<String>| {
+                name.as_ref()
+                    .and_then(|n| self.views.iter().find(|v| v.name() == n))
+                    .map_or("nothing", |v| v.title())
+            };
+            egui::ComboBox::from_label("beside")
+                .selected_text(title(&beside))
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut self.state.second_view, None, "nothing");
+                    for view in &self.views {
+                        ui.selectable_value(
+                            &mut self.state.second_view,
+                            Some(view.name().to_string()),
+                            view.title(),
+                        );
+                    }
+                });
+        });
+    }
+
+    /// The active view, and the second one beside it when one is chosen (and differs).
+    fn show_views(&mut self, ui: &mut egui::Ui) {
+        let position = |name: &str| self.views.iter().position(|v| v.name() == name);
+        let first = position(&self.state.active_view).unwrap_or(0);
+        self.state.active_view = self.views[first].name().to_string();
+        let second = self
+            .state
+            .second_view
+            .as_deref()
+            .and_then(position)
+            .filter(|&s| s != first);
+        let mut ctx = ViewContext {
+            state: &mut self.state,
+            gpu: &self.gpu,
+        };
+        // Each view under its own id, so that two views' widgets of the same label never clash.
+        let show = |view: &mut Box<dyn View>, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>| {
+            ui.push_id(view.name(), |ui| view.ui(ui, ctx));
+        };
+        match second {
+            None => show(&mut self.views[first], ui, &mut ctx),
+            Some(second) => {
+                let (low, high) = self.views.split_at_mut(first.max(second));
+                let (a, b) = (&mut low[first.min(second)], &mut high[0]);
+                let (left, right) = if first < second { (a, b) } else { (b, a) };
+                ui.columns(2, |columns| {
+                    show(left, &mut columns[0], &mut ctx);
+                    show(right, &mut columns[1], &mut ctx);
+                });
+            }
+        }
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
@@ -228,7 +275,7 @@ impl ExplorerApp {
     #[cfg(not(target_arch = "wasm32"))]
     fn open_with_dialog(&mut self) {
         let picked = rfd::FileDialog::new()
-            .add_filter("BRDF files", &["brdf", "binary"])
+            .add_filter("BRDF files", &["brdf", "binary", "bparam"])
             .pick_files();
         for path in picked.unwrap_or_default() {
             self.open(&path.display().to_string());

@@ -93,6 +93,56 @@ pub fn plot_timings(runs: usize) -> Result<Vec<PlotTiming>, String> {
     Ok(out)
 }
 
+/// Frame times of the whole window, milliseconds.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameTiming {
+    pub median_ms: f64,
+    pub p99_ms: f64,
+    pub frames: usize,
+}
+
+/// The 99th percentile of `xs` (nearest rank).
+fn percentile_99(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    let rank = ((xs.len() as f64) * 0.99).ceil() as usize;
+    xs[rank.clamp(1, xs.len()) - 1]
+}
+
+/// Times `frames` frames of the whole explorer at 1280 × 800 showing `view` (and `beside`
+/// it), four BRDFs loaded, each frame after a change of `f416`'s `n` (so every view computes
+/// again), laid out, painted and read back by egui's wgpu renderer without a window.
+/// Read-back is included, so a window's real frame is at most this.
+pub fn frame_timings(
+    view: &str,
+    beside: Option<&str>,
+    frames: usize,
+) -> Result<FrameTiming, String> {
+    let files: Vec<String> = MODELS.iter().map(|m| m.to_string()).collect();
+    let mut app = crate::ExplorerApp::new(&files);
+    app.state.active_view = view.to_string();
+    app.state.second_view = beside.map(str::to_string);
+    let mut harness = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut crate::ExplorerApp| app.show(ui), app);
+    harness.run_steps(2);
+    harness.render()?;
+    let mut times = Vec::with_capacity(frames);
+    for k in 0..frames.max(1) {
+        let n = if k % 2 == 0 { 200.0 } else { 120.0 };
+        harness.state_mut().state.entries[0].set("n", brdfx_core::ParamValue::Float(n))?;
+        let start = Instant::now();
+        harness.step();
+        harness.render()?;
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+    }
+    Ok(FrameTiming {
+        median_ms: median(times.clone()),
+        p99_ms: percentile_99(times),
+        frames: frames.max(1),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

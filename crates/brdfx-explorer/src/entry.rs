@@ -97,9 +97,12 @@ impl BrdfEntry {
         )
     }
 
-    /// A model id, a `.binary` MERL file or a `.brdf` file, as the command line takes it.
+    /// A model id, a `.binary` MERL file, a `.brdf` file or a `.bparam` parameter file (see
+    /// [`crate::bparam`]), as the command line takes it.
     pub fn open(what: &str, colour: [u8; 3]) -> Result<Self, String> {
-        if what.ends_with(".binary") {
+        if what.ends_with(".bparam") {
+            crate::bparam::load(what, colour)
+        } else if what.ends_with(".binary") {
             Self::measured(what, colour)
         } else if what.ends_with(".brdf") {
             Self::brdf_file(what, colour)

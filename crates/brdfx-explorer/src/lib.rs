@@ -15,6 +15,7 @@
 
 pub mod app;
 pub mod bench;
+pub mod bparam;
 pub mod curves;
 pub mod entry;
 pub mod fonts;

@@ -251,6 +251,8 @@ pub struct AppState {
     pub settings: ViewSettings,
     /// The name of the view in front (see [`crate::views::view_names`]).
     pub active_view: String,
+    /// A second view shown beside the active one (side-by-side split), if any.
+    pub second_view: Option<String>,
     /// Compare mode: the entry (index) the plots measure the others against.
     pub reference: Option<usize>,
     /// Where exports (CSV, PNG, shaders, `.brdf` files) are written.
@@ -269,6 +271,7 @@ impl Default for AppState {
             globals: GlobalControls::default(),
             settings: ViewSettings::default(),
             active_view: String::new(),
+            second_view: None,
             reference: None,
             export_dir: "brdfx-export".to_string(),
             errors: Vec::new(),

@@ -12,6 +12,7 @@
 //! [view]
 //! active = "polar"             # a view name (brdfx explore --screenshot takes the same)
 //! compare = 0                  # optional: compare mode against the first BRDF
+//! beside = "lit-object"        # optional: a second view shown beside the active one
 //! [view.settings]              # every key optional; see ViewSettings
 //! albedo_strategy = "mis"
 //!
@@ -81,6 +82,8 @@ struct ViewFile {
     active: String,
     /// Compare mode: the index (from 0) of the reference BRDF.
     compare: Option<usize>,
+    /// The view shown beside the active one.
+    beside: Option<String>,
     settings: ViewSettings,
 }
 
@@ -123,6 +126,7 @@ pub fn to_toml(state: &AppState) -> Result<String, String> {
         view: ViewFile {
             active: state.active_view.clone(),
             compare: state.reference,
+            beside: state.second_view.clone(),
             settings: state.settings.clone(),
         },
         brdf: state
@@ -210,6 +214,10 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
         state.entries.push(entry);
     }
     state.reference = file.view.compare.filter(|&r| r < state.entries.len());
+    state.second_view = file
+        .view
+        .beside
+        .filter(|b| crate::views::view_names().contains(&b.as_str()));
     if !crate::views::view_names().contains(&state.active_view.as_str()) {
         state.active_view = crate::views::view_names()[0].to_string();
     }
@@ -303,12 +311,16 @@ mod tests {
         state.settings.albedo_strategy = brdfx_core::albedo::AlbedoStrategy::Uniform;
         state.settings.object_lighting = crate::state::Lighting::Environment;
         state.active_view = "albedo".to_string();
+        state.second_view = Some("lit-object".to_string());
+        state.reference = Some(1);
         let text = to_toml(&state).unwrap();
         let (back, problems) = from_toml(&text).unwrap();
         assert!(problems.is_empty(), "{problems:?}");
         assert_eq!(back.globals, state.globals);
         assert_eq!(back.settings, state.settings);
         assert_eq!(back.active_view, "albedo");
+        assert_eq!(back.second_view.as_deref(), Some("lit-object"));
+        assert_eq!(back.reference, Some(1));
         assert_eq!(back.entries.len(), 2);
         for (a, b) in back.entries.iter().zip(&state.entries) {
             assert_eq!(a.values, b.values);

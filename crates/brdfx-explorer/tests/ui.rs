@@ -273,3 +273,45 @@ fn the_theta_h_view_marks_f416_zones() {
     assert!(zones[0].merge_deg > 0.0 && zones[0].lim_deg.unwrap() > zones[0].merge_deg);
     h.get_by_label_contains("epicentre ends");
 }
+
+#[test]
+fn two_views_show_side_by_side() {
+    let mut h = harness(&["f416"]);
+    h.state_mut().state.second_view = Some("theta-h".to_string());
+    h.get_by_label("θV").click();
+    h.run_steps(2);
+    // Both views' own controls are on screen.
+    h.get_by_label("lock φV to φi + 180°");
+    h.get_by_label_contains("epicentre ends");
+    assert_eq!(h.state().state.active_view, "theta-v");
+    // The two lit views share widget labels ("BRDF drawn", "exposure"): no id clash (egui
+    // would paint a warning, which this harness refuses).
+    h.state_mut().state.second_view = Some("lit-object".to_string());
+    h.state_mut().state.active_view = "lit-sphere".to_string();
+    h.run_steps(2);
+    assert_eq!(h.get_all_by_label("BRDF drawn").count(), 2);
+}
+
+#[test]
+fn a_bparam_file_saved_from_the_list_opens_with_its_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(&["ggx"]);
+    h.state_mut().state.export_dir = dir.path().display().to_string();
+    h.get_by_role_and_label(Role::Slider, "alpha")
+        .set_value_accesskit(0.42);
+    h.run_steps(2);
+    h.get_by_label("save .bparam").click();
+    h.run_steps(2);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    let path = dir.path().join("ggx.bparam").display().to_string();
+    h.state_mut().open(&path);
+    h.run_steps(2);
+    let entries = &h.state().state.entries;
+    assert_eq!(entries.len(), 2);
+    assert_eq!(entries[1].label, "ggx.bparam");
+    assert_eq!(entries[1].values, entries[0].values);
+}

@@ -41,10 +41,14 @@ impl BrdfList {
     /// Shader export of a built-in model: the language, "copy shader" (to the clipboard),
     /// "save shader" and "save .brdf" (into the export folder).
     fn export_controls(&mut self, ui: &mut egui::Ui, entry: &BrdfEntry) -> Vec<Export> {
-        let Source::Builtin(info) = entry.source else {
-            return Vec::new();
-        };
         let mut out = Vec::new();
+        if ui.button("save .bparam").clicked() {
+            let name = format!("{}.bparam", file_stem(&entry.label));
+            out.push(Ok((name, crate::bparam::to_text(entry))));
+        }
+        let Source::Builtin(info) = entry.source else {
+            return out;
+        };
         ui.horizontal(|ui| {
             egui::ComboBox::from_label("shader")
                 .selected_text(self.lang.name())
