@@ -315,3 +315,20 @@ fn a_bparam_file_saved_from_the_list_opens_with_its_values() {
     assert_eq!(entries[1].label, "ggx.bparam");
     assert_eq!(entries[1].values, entries[0].values);
 }
+
+#[test]
+fn compare_mode_on_the_lit_sphere_shows_the_reference_and_an_error_map() {
+    let mut h = harness(&["f416", "blinn"]);
+    h.get_all_by_label("compare against this")
+        .nth(1)
+        .unwrap()
+        .click();
+    h.get_by_label("Lit sphere").click();
+    h.run_steps(3);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    h.get_by_label_contains("|ΔY| from 0 to");
+}

@@ -22,6 +22,7 @@
 //! [`quiet_headless_window_probe`]) the layer is skipped before the first instance is made.
 
 use crate::error::{GpuError, Result};
+use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
 /// Environment variable that turns a missing adapter into a test failure (set by CI, which
@@ -43,7 +44,16 @@ pub struct GpuContext {
     error_scope: Mutex<()>,
     /// The first error wgpu raised outside an error scope since the last [`GpuContext::wait`].
     uncaptured: Arc<Mutex<Option<String>>>,
+    /// Render pipelines already built, by their WGSL source (see [`GpuContext::pipeline`]).
+    pipelines: Mutex<HashMap<String, CachedPipeline>>,
 }
+
+/// A render pipeline and its bind-group layout.
+pub type CachedPipeline = (wgpu::RenderPipeline, wgpu::BindGroupLayout);
+
+/// The most pipelines kept; past it the cache starts again (a session rarely has more
+/// materials than this).
+pub const MAX_CACHED_PIPELINES: usize = 64;
 
 /// A wgpu error on one line: its description and every source, joined with `: `.
 pub fn one_line(error: &(dyn std::error::Error + 'static)) -> String {
@@ -143,6 +153,7 @@ impl GpuContext {
             adapter_info: adapter.get_info(),
             timestamps,
             error_scope: Mutex::new(()),
+            pipelines: Mutex::default(),
             uncaptured,
         }))
     }
@@ -158,6 +169,31 @@ impl GpuContext {
             None => Ok(()),
             Some(message) => Err(GpuError::Device(message)),
         }
+    }
+
+    /// The render pipeline for `source`, built by `build` the first time and kept: building a
+    /// pipeline (compiling its shaders) is most of a small frame's cost, and an interactive
+    /// view renders the same material many times. A failed build is not kept.
+    pub fn pipeline(
+        &self,
+        source: &str,
+        build: impl FnOnce() -> Result<CachedPipeline>,
+    ) -> Result<CachedPipeline> {
+        let lock = || {
+            self.pipelines
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+        };
+        if let Some(cached) = lock().get(source) {
+            return Ok(cached.clone());
+        }
+        let built = build()?;
+        let mut cache = lock();
+        if cache.len() >= MAX_CACHED_PIPELINES {
+            cache.clear();
+        }
+        cache.insert(source.to_string(), built.clone());
+        Ok(built)
     }
 
     /// Refuses a buffer of `size` bytes for `what` that this device cannot hold or bind with

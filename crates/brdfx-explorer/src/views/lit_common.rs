@@ -60,17 +60,93 @@ pub fn scene_key(scene: &Scene, entry: &BrdfEntry, extra: &[&str]) -> String {
         + &format!("{:?}", entry.values)
 }
 
-/// Renders one more frame of `entry` in `scene` into `image` and shows it at its pixel size;
-/// the image's response (click and drag sense) where it was drawn.
+/// A lit view's images: the drawn BRDF's and, in compare mode, the reference's.
+#[derive(Default)]
+pub struct LitImages {
+    pub main: LitImage,
+    pub reference: LitImage,
+    heat_map: Option<(String, egui::TextureHandle, f32)>,
+}
+
+/// Renders one more frame of entry `index` in `scene` (identified by the scene, the BRDF
+/// and `extra`) and shows it at its pixel size; in compare mode (a reference other than
+/// `index`), the reference's image and an error heat map beside it. Returns the main image's
+/// response (click and drag sense).
 pub fn draw(
     ui: &mut egui::Ui,
     ctx: &mut ViewContext<'_>,
-    image: &mut LitImage,
+    images: &mut LitImages,
     index: usize,
-    key: String,
+    extra: &[&str],
     scene: &Scene,
     progressive: bool,
 ) -> Option<egui::Response> {
+    let reference = ctx
+        .state
+        .reference
+        .filter(|&r| r != index && r < ctx.state.entries.len());
+    if !render(ctx, &mut images.main, index, extra, scene, progressive) {
+        return None;
+    }
+    if let Some(r) = reference
+        && !render(ctx, &mut images.reference, r, extra, scene, progressive)
+    {
+        return None;
+    }
+    let device = match images.main.device {
+        Some(Device::Gpu) => "GPU",
+        _ => "CPU",
+    };
+    ui.label(format!("{} frame(s), {device}", images.main.frames));
+    if progressive && images.main.frames < MAX_FRAMES {
+        ui.ctx().request_repaint();
+    }
+    let (exposure, gamma) = (
+        ctx.state.settings.lit_exposure,
+        ctx.state.settings.lit_gamma,
+    );
+    let mut response = None;
+    ui.horizontal(|ui| {
+        let texture = images.main.texture(ui.ctx(), exposure, gamma);
+        let size = texture.size_vec2();
+        response = Some(
+            ui.add(egui::Image::new((texture.id(), size)).sense(egui::Sense::click_and_drag())),
+        );
+        if let Some(r) = reference {
+            let texture = images.reference.texture(ui.ctx(), exposure, gamma);
+            ui.add(egui::Image::new((texture.id(), size)))
+                .on_hover_text(format!("reference: {}", ctx.state.entries[r].label));
+            let key = format!(
+                "{}|{}|{}",
+                images.main.frames, images.reference.frames, ctx.state.entries[r].label
+            );
+            if images.heat_map.as_ref().is_none_or(|(k, _, _)| *k != key) {
+                let (image, max) = heat_map(&images.main.frame(), &images.reference.frame());
+                let handle =
+                    ui.ctx()
+                        .load_texture("error heat map", image, egui::TextureOptions::NEAREST);
+                images.heat_map = Some((key, handle, max));
+            }
+            let (_, handle, max) = images.heat_map.as_ref().expect("made above");
+            ui.vertical(|ui| {
+                ui.add(egui::Image::new((handle.id(), size)));
+                colour_bar(ui, *max);
+            });
+        }
+    });
+    response
+}
+
+/// Renders one more frame of entry `index`; `false` (with the error reported) on failure.
+fn render(
+    ctx: &mut ViewContext<'_>,
+    image: &mut LitImage,
+    index: usize,
+    extra: &[&str],
+    scene: &Scene,
+    progressive: bool,
+) -> bool {
+    let key = scene_key(scene, &ctx.state.entries[index], extra);
     let sampling = ctx.state.settings.object_sampling;
     let result = image.update(
         key,
@@ -85,25 +161,82 @@ pub fn draw(
         Ok(None) => {}
         Err(e) => {
             ctx.state.report_error(e);
-            return None;
+            return false;
         }
     }
-    if image.frames == 0 {
-        return None;
+    image.frames > 0
+}
+
+/// The error heat map of two images of the same size: each pixel's absolute luminance
+/// difference `|Y − Y_ref|` (linear radiance) over the largest one, through the colour map of
+/// [`heat_colour`]; and that largest difference.
+pub fn heat_map(
+    image: &brdfx_render::Frame,
+    reference: &brdfx_render::Frame,
+) -> (egui::ColorImage, f32) {
+    let luminance = |p: &[f32; 3]| 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    let differences: Vec<f32> = image
+        .pixels
+        .iter()
+        .zip(&reference.pixels)
+        .map(|(a, b)| {
+            let d = (luminance(a) - luminance(b)).abs();
+            if d.is_finite() { d } else { 0.0 }
+        })
+        .collect();
+    let max = differences.iter().copied().fold(0.0f32, f32::max);
+    let pixels = differences
+        .iter()
+        .map(|d| heat_colour(if max > 0.0 { d / max } else { 0.0 }))
+        .collect();
+    (
+        egui::ColorImage::new([image.width as usize, image.height as usize], pixels),
+        max,
+    )
+}
+
+/// A colour map from black (0) through blue and red to yellow (1).
+pub fn heat_colour(t: f32) -> egui::Color32 {
+    let t = t.clamp(0.0, 1.0);
+    let channel = |x: f32| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    egui::Color32::from_rgb(
+        channel(3.0 * t - 1.0),
+        channel(3.0 * t - 2.0),
+        channel(if t < 0.5 { 2.0 * t } else { 2.0 - 2.0 * t }),
+    )
+}
+
+/// The heat map's colour bar, from 0 to `max` (radiance).
+fn colour_bar(ui: &mut egui::Ui, max: f32) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(160.0, 12.0), egui::Sense::hover());
+    let steps = 32;
+    for k in 0..steps {
+        let t = k as f32 / (steps - 1) as f32;
+        let x0 = rect.left() + rect.width() * k as f32 / steps as f32;
+        let x1 = rect.left() + rect.width() * (k + 1) as f32 / steps as f32;
+        let cell =
+            egui::Rect::from_min_max(egui::pos2(x0, rect.top()), egui::pos2(x1, rect.bottom()));
+        ui.painter().rect_filled(cell, 0.0, heat_colour(t));
     }
-    let device = match image.device {
-        Some(Device::Gpu) => "GPU",
-        _ => "CPU",
-    };
-    ui.label(format!("{} frame(s), {device}", image.frames));
-    if progressive && image.frames < MAX_FRAMES {
-        ui.ctx().request_repaint();
+    ui.label(format!("|ΔY| from 0 to {max:.3e} (W·m⁻²·sr⁻¹)"));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use brdfx_render::Frame;
+
+    #[test]
+    fn the_heat_map_is_the_luminance_difference_over_its_maximum() {
+        let mut a = Frame::black(2, 1);
+        let b = Frame::black(2, 1);
+        assert_eq!(heat_map(&a, &b).1, 0.0);
+        a.pixels[1] = [1.0, 1.0, 1.0];
+        a.pixels[0] = [f32::NAN, 0.0, 0.0];
+        let (image, max) = heat_map(&a, &b);
+        assert!((max - 1.0).abs() < 1e-6);
+        assert_eq!(image.pixels[0], heat_colour(0.0));
+        assert_eq!(image.pixels[1], heat_colour(1.0));
+        assert_eq!(heat_colour(0.0), egui::Color32::BLACK);
     }
-    let (exposure, gamma) = (
-        ctx.state.settings.lit_exposure,
-        ctx.state.settings.lit_gamma,
-    );
-    let texture = image.texture(ui.ctx(), exposure, gamma);
-    let size = texture.size_vec2();
-    Some(ui.add(egui::Image::new((texture.id(), size)).sense(egui::Sense::click_and_drag())))
 }

@@ -5,7 +5,6 @@
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
-use crate::lit::LitImage;
 use crate::state::{Lighting, ObjectMesh, ViewSettings};
 use brdfx_render::{Environment, EnvironmentSource, Light, MeshSource, Sampling, Scene, Sky};
 use glam::Vec3;
@@ -16,7 +15,7 @@ pub const HEIGHT: u32 = 288;
 
 #[derive(Default)]
 pub struct LitObjectView {
-    image: LitImage,
+    images: lit_common::LitImages,
     target: LitTarget,
 }
 
@@ -112,14 +111,16 @@ impl View for LitObjectView {
         let settings = ctx.state.settings.clone();
         let scene = object_scene(&settings, WIDTH, HEIGHT);
         let progressive = settings.object_lighting == Lighting::Environment;
-        let key = lit_common::scene_key(
+        let extra = [settings.object_sampling.name()];
+        if let Some(response) = lit_common::draw(
+            ui,
+            ctx,
+            &mut self.images,
+            index,
+            &extra,
             &scene,
-            &ctx.state.entries[index],
-            &[settings.object_sampling.name()],
-        );
-        if let Some(response) =
-            lit_common::draw(ui, ctx, &mut self.image, index, key, &scene, progressive)
-        {
+            progressive,
+        ) {
             let s = &mut ctx.state.settings;
             let drag = response.drag_delta();
             s.object_yaw_deg = (s.object_yaw_deg - drag.x * 0.5).rem_euclid(360.0);

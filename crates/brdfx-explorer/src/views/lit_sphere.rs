@@ -4,7 +4,6 @@
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
-use crate::lit::LitImage;
 use brdfx_render::{Light, MeshSource, Projection, Scene};
 use glam::Vec3;
 
@@ -13,7 +12,7 @@ pub const SIZE: u32 = 256;
 
 #[derive(Default)]
 pub struct LitSphereView {
-    image: LitImage,
+    images: lit_common::LitImages,
     target: LitTarget,
 }
 
@@ -64,8 +63,7 @@ impl View for LitSphereView {
             settings.sphere_light_phi_deg,
             SIZE,
         );
-        let key = lit_common::scene_key(&scene, &ctx.state.entries[index], &[]);
-        let response = lit_common::draw(ui, ctx, &mut self.image, index, key, &scene, false);
+        let response = lit_common::draw(ui, ctx, &mut self.images, index, &[], &scene, false);
         if let Some(pos) = response.and_then(|r| r.interact_pointer_pos().map(|p| (r.rect, p))) {
             let (rect, p) = pos;
             // The sphere fills 2/2.2 of the image: map the point to the unit disk.
