@@ -242,6 +242,15 @@ impl ExplorerApp {
 
     /// Writes the active view, drawn headless at 1000 × 700 from a copy of the state, to
     /// `<export folder>/<view>.png`.
+    #[cfg(target_arch = "wasm32")]
+    pub fn export_view_png(&mut self) {
+        self.state
+            .report_notice("PNG export needs the desktop build (it draws the view headless)");
+    }
+
+    /// Writes the active view, drawn headless at 1000 × 700 from a copy of the state, to
+    /// `<export folder>/<view>.png`.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn export_view_png(&mut self) {
         let name = self.state.active_view.clone();
         let copy = workspace::to_toml(&self.state).and_then(|text| workspace::from_toml(&text));

@@ -14,6 +14,7 @@
 //! [`app`] puts them together for eframe.
 
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 pub mod bparam;
 pub mod curves;
@@ -23,6 +24,7 @@ pub mod gpu;
 pub mod lit;
 pub mod panels;
 pub mod reflectance;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod screenshot;
 pub mod state;
 pub mod views;
