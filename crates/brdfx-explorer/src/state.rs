@@ -120,6 +120,9 @@ pub struct ViewSettings {
     /// Image slice: φD in degrees, θH on a squared axis, exposure (stops) and gamma.
     pub slice_phi_d_deg: f32,
     pub slice_theta_h_squared: bool,
+    /// Image slice: show chroma only, each pixel's RGB over its largest channel (the colour
+    /// without its intensity).
+    pub slice_chroma: bool,
     pub slice_exposure: f32,
     pub slice_gamma: f32,
     /// Lit views: exposure in stops and the display gamma.
@@ -129,6 +132,9 @@ pub struct ViewSettings {
     /// the axis towards the camera).
     pub sphere_light_theta_deg: f32,
     pub sphere_light_phi_deg: f32,
+    /// Lit sphere: a drag sets the light at twice the polar angle of the point dragged to, so
+    /// the sphere's rim reaches lights from behind it (Disney's "double θ").
+    pub sphere_double_theta: bool,
     /// 3D lobe: camera orbit (degrees) and zoom factor.
     pub lobe_yaw_deg: f32,
     pub lobe_pitch_deg: f32,
@@ -159,12 +165,14 @@ impl Default for ViewSettings {
             albedo_seed: 1,
             slice_phi_d_deg: 90.0,
             slice_theta_h_squared: true,
+            slice_chroma: false,
             slice_exposure: 0.0,
             slice_gamma: 2.2,
             lit_exposure: 0.0,
             lit_gamma: 2.2,
             sphere_light_theta_deg: 45.0,
             sphere_light_phi_deg: 135.0,
+            sphere_double_theta: false,
             lobe_yaw_deg: 30.0,
             lobe_pitch_deg: 25.0,
             lobe_zoom: 1.0,

@@ -332,3 +332,52 @@ fn compare_mode_on_the_lit_sphere_shows_the_reference_and_an_error_map() {
     );
     h.get_by_label_contains("|ΔY| from 0 to");
 }
+
+#[test]
+fn the_lit_object_takes_an_obj_file_and_reports_a_bad_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("tri.obj");
+    std::fs::write(&good, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let mut h = harness(&["lambert"]);
+    h.get_by_label("Lit object").click();
+    h.run_steps(2);
+    h.get_by_label("OBJ").focus();
+    h.get_by_label("OBJ").type_text(&good.display().to_string());
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+    assert_eq!(
+        h.state().state.settings.object_mesh,
+        brdfx_explorer::state::ObjectMesh::Obj(good.display().to_string())
+    );
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    h.state_mut().state.settings.object_mesh =
+        brdfx_explorer::state::ObjectMesh::Obj("/no/such.obj".to_string());
+    h.run_steps(2);
+    assert!(
+        h.state()
+            .state
+            .errors
+            .iter()
+            .any(|e| e.contains("/no/such.obj")),
+        "{:?}",
+        h.state().state.errors
+    );
+}
+
+#[test]
+fn double_theta_and_chroma_reach_the_state() {
+    let mut h = harness(&["ggx"]);
+    h.get_by_label("Lit sphere").click();
+    h.run_steps(2);
+    h.get_by_label("double θ").click();
+    h.get_by_label("Image slice").click();
+    h.run_steps(2);
+    h.get_by_label("chroma").click();
+    h.run_steps(2);
+    let s = &h.state().state.settings;
+    assert!(s.sphere_double_theta && s.slice_chroma);
+}

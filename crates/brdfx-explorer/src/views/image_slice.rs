@@ -7,6 +7,16 @@ use crate::curves::{SLICE_SIDE, image_slice};
 /// Pixels per bin on screen.
 const ZOOM: f32 = 3.0;
 
+/// The colour of `rgb` without its intensity: `rgb / max(r, g, b)` (black stays black).
+pub fn chroma(rgb: glam::Vec3) -> glam::Vec3 {
+    let peak = rgb.max_element();
+    if peak > 0.0 && peak.is_finite() {
+        rgb / peak
+    } else {
+        glam::Vec3::ZERO
+    }
+}
+
 #[derive(Default)]
 pub struct ImageSliceView {
     target: super::lit_common::LitTarget,
@@ -27,6 +37,7 @@ impl View for ImageSliceView {
         ui.horizontal(|ui| {
             super::plot::degrees(ui, "φD", &mut s.slice_phi_d_deg, 0.0, 180.0);
             ui.checkbox(&mut s.slice_theta_h_squared, "θH squared");
+            ui.checkbox(&mut s.slice_chroma, "chroma");
             ui.add(egui::Slider::new(&mut s.slice_exposure, -10.0..=10.0).text("exposure"));
             ui.add(egui::Slider::new(&mut s.slice_gamma, 1.0..=3.0).text("gamma"));
         });
@@ -55,7 +66,17 @@ impl View for ImageSliceView {
             let frame = brdfx_render::Frame {
                 width: SLICE_SIDE as u32,
                 height: SLICE_SIDE as u32,
-                pixels: values.iter().map(|v| v.to_array()).collect(),
+                pixels: values
+                    .iter()
+                    .map(|v| {
+                        if settings.slice_chroma {
+                            chroma(*v)
+                        } else {
+                            *v
+                        }
+                        .to_array()
+                    })
+                    .collect(),
                 aux: None,
             };
             let image =
@@ -68,5 +89,21 @@ impl View for ImageSliceView {
         let texture = &self.texture.as_ref().expect("made above").1;
         ui.label("θH → (0° … 90°), θD ↓ (0° … 90°)");
         ui.image((texture.id(), texture.size_vec2() * ZOOM));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::chroma;
+    use glam::Vec3;
+
+    #[test]
+    fn chroma_keeps_the_colour_and_drops_the_intensity() {
+        assert_eq!(chroma(Vec3::new(2.0, 1.0, 0.5)), Vec3::new(1.0, 0.5, 0.25));
+        assert_eq!(
+            chroma(Vec3::new(0.02, 0.01, 0.005)),
+            Vec3::new(1.0, 0.5, 0.25)
+        );
+        assert_eq!(chroma(Vec3::ZERO), Vec3::ZERO);
     }
 }

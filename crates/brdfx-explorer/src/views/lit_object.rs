@@ -17,6 +17,8 @@ pub const HEIGHT: u32 = 288;
 pub struct LitObjectView {
     images: lit_common::LitImages,
     target: LitTarget,
+    /// The OBJ path being typed.
+    obj_path: String,
 }
 
 /// The lit object's scene for the view's settings.
@@ -82,6 +84,17 @@ impl View for LitObjectView {
                         ui.selectable_value(&mut s.object_mesh, mesh, name);
                     }
                 });
+            let label = ui.label("OBJ");
+            let field = ui
+                .add(
+                    egui::TextEdit::singleline(&mut self.obj_path)
+                        .desired_width(120.0)
+                        .hint_text("path.obj, Enter"),
+                )
+                .labelled_by(label.id);
+            if field.lost_focus() && !self.obj_path.trim().is_empty() {
+                s.object_mesh = ObjectMesh::Obj(self.obj_path.trim().to_string());
+            }
             egui::ComboBox::from_label("light")
                 .selected_text(s.object_lighting.name())
                 .show_ui(ui, |ui| {

@@ -53,6 +53,8 @@ impl View for LitSphereView {
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         lit_common::exposure_controls(ui, ctx);
+        ui.checkbox(&mut ctx.state.settings.sphere_double_theta, "double θ")
+            .on_hover_text("a drag sets the light at twice the polar angle of the point");
         let Some(index) = self.target.choose(ui, ctx) else {
             ui.label("No BRDF to draw: add one in the list.");
             return;
@@ -73,7 +75,12 @@ impl View for LitSphereView {
             let z = (1.0 - r2).sqrt();
             let d = Vec3::new(x, y, z).normalize_or(Vec3::Z);
             let s = &mut ctx.state.settings;
-            s.sphere_light_theta_deg = d.z.clamp(-1.0, 1.0).acos().to_degrees();
+            let theta = d.z.clamp(-1.0, 1.0).acos().to_degrees();
+            s.sphere_light_theta_deg = if s.sphere_double_theta {
+                (2.0 * theta).min(180.0)
+            } else {
+                theta
+            };
             s.sphere_light_phi_deg = d.y.atan2(d.x).to_degrees().rem_euclid(360.0);
         }
     }
