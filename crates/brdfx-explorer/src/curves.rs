@@ -264,6 +264,33 @@ pub fn lobe_zones(values: &brdfx_core::ParamValues) -> Option<(f64, Option<f64>)
     Some((f64::from(lobe.merge_angle()).to_degrees(), lim))
 }
 
+/// The abscissae at which the half angle θH of the plot's pairs crosses `angle_deg`,
+/// interpolated linearly between neighbouring samples (pairs without a half vector skipped).
+pub fn half_angle_crossings(abscissae: &Abscissae, angle_deg: f64) -> Vec<f64> {
+    let theta_h: Vec<Option<f64>> = abscissae
+        .pairs
+        .iter()
+        .map(|(l, v)| {
+            let h = (*l + *v).try_normalize()?;
+            Some(f64::from(h.z.clamp(-1.0, 1.0)).acos().to_degrees())
+        })
+        .collect();
+    let mut crossings = Vec::new();
+    for i in 1..abscissae.x.len() {
+        let (Some(a), Some(b)) = (theta_h[i - 1], theta_h[i]) else {
+            continue;
+        };
+        let (da, db) = (a - angle_deg, b - angle_deg);
+        if da == 0.0 {
+            crossings.push(abscissae.x[i - 1]);
+        } else if da * db < 0.0 {
+            let t = da / (da - db);
+            crossings.push(abscissae.x[i - 1] + t * (abscissae.x[i] - abscissae.x[i - 1]));
+        }
+    }
+    crossings
+}
+
 /// The zones of every plotted two-piece BRDF.
 pub fn plotted_zones(state: &crate::state::AppState) -> Vec<LobeZones> {
     state
@@ -399,6 +426,26 @@ mod tests {
             "{merge} vs {expected_merge}"
         );
         assert!(lobe_zones(&lookup("ggx").unwrap().defaults()).is_none());
+    }
+
+    #[test]
+    fn half_angle_crossings_are_found_along_any_plot() {
+        // Along the θH axis the crossing is the angle itself.
+        let settings = ViewSettings::default();
+        let c = half_angle_crossings(&theta_h(&settings), 12.5);
+        assert_eq!(c.len(), 1);
+        assert!((c[0] - 12.5).abs() < 1e-3, "{c:?}");
+        // In the plane of incidence at θi = 30°, θH = 10° twice: at θV = 10° and 50°.
+        let globals = GlobalControls {
+            theta_i_deg: 30.0,
+            ..Default::default()
+        };
+        let c = half_angle_crossings(&polar(&globals), 10.0);
+        assert_eq!(c.len(), 2, "{c:?}");
+        assert!(
+            (c[0] - 10.0).abs() < 0.05 && (c[1] - 50.0).abs() < 0.05,
+            "{c:?}"
+        );
     }
 
     #[test]

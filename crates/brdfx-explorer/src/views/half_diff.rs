@@ -76,10 +76,7 @@ impl View for HalfDiffView {
             y_label: plot::value_label(ctx),
             equal_aspect: false,
         };
-        let zones = match self.0 {
-            Axis::ThetaH => crate::curves::plotted_zones(ctx.state),
-            Axis::ThetaD => Vec::new(),
-        };
+        let zones = crate::curves::plotted_zones(ctx.state);
         plot::show(
             ui,
             &style,
@@ -87,7 +84,7 @@ impl View for HalfDiffView {
             <[_]>::to_vec,
             ctx.state.reference,
             |plot_ui| {
-                super::zones::draw(plot_ui, &zones);
+                super::zones::draw(plot_ui, &zones, &abscissae, super::zones::Marks::Vertical);
             },
         );
     }

@@ -39,7 +39,14 @@ impl View for PolarView {
             equal_aspect: true,
         };
         let reference = ctx.state.reference;
+        let zones = crate::curves::plotted_zones(ctx.state);
         plot::show(ui, &style, &curves, polar_points, reference, |plot_ui| {
+            super::zones::draw(
+                plot_ui,
+                &zones,
+                &abscissae,
+                super::zones::Marks::Rays { reach },
+            );
             plot_ui.line(
                 Line::new("incident", PlotPoints::from(incident))
                     .color(egui::Color32::YELLOW)
