@@ -272,6 +272,10 @@ fn the_theta_h_view_marks_f416_zones() {
     assert_eq!(zones.len(), 1);
     assert!(zones[0].merge_deg > 0.0 && zones[0].lim_deg.unwrap() > zones[0].merge_deg);
     h.get_by_label_contains("epicentre ends");
+    // The θV plot marks them too.
+    h.get_by_label("θV").click();
+    h.run_steps(2);
+    h.get_by_label_contains("epicentre ends");
 }
 
 #[test]
@@ -282,7 +286,8 @@ fn two_views_show_side_by_side() {
     h.run_steps(2);
     // Both views' own controls are on screen.
     h.get_by_label("lock φV to φi + 180°");
-    h.get_by_label_contains("epicentre ends");
+    // Each of the two plots (θV and θH) marks the f416 epicentre.
+    assert_eq!(h.get_all_by_label_contains("epicentre ends").count(), 2);
     assert_eq!(h.state().state.active_view, "theta-v");
     // The two lit views share widget labels ("BRDF drawn", "exposure"): no id clash (egui
     // would paint a warning, which this harness refuses).

@@ -76,16 +76,6 @@ impl View for HalfDiffView {
             y_label: plot::value_label(ctx),
             equal_aspect: false,
         };
-        let zones = crate::curves::plotted_zones(ctx.state);
-        plot::show(
-            ui,
-            &style,
-            &curves,
-            <[_]>::to_vec,
-            ctx.state.reference,
-            |plot_ui| {
-                super::zones::draw(plot_ui, &zones, &abscissae, super::zones::Marks::Vertical);
-            },
-        );
+        plot::show_with_zones(ui, ctx, &style, &curves, &abscissae);
     }
 }

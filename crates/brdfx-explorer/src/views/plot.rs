@@ -66,6 +66,28 @@ pub fn show(
     }
 }
 
+/// [`show`] for a plot in Cartesian form (θV, θH, θD) with the compare reference and the
+/// `f_416`/`f_ab` zone boundaries where the plot's half angle crosses them.
+pub fn show_with_zones(
+    ui: &mut egui::Ui,
+    ctx: &ViewContext<'_>,
+    style: &PlotStyle,
+    curves: &[(Plotted, Vec<[f64; 2]>)],
+    abscissae: &Abscissae,
+) {
+    let zones = crate::curves::plotted_zones(ctx.state);
+    show(
+        ui,
+        style,
+        curves,
+        <[_]>::to_vec,
+        ctx.state.reference,
+        |plot_ui| {
+            super::zones::draw(plot_ui, &zones, abscissae, super::zones::Marks::Vertical);
+        },
+    );
+}
+
 /// The absolute and relative error of each curve against the reference's.
 pub fn errors(points: &[[f64; 2]], reference: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
     let peak = reference.iter().map(|p| p[1].abs()).fold(0.0, f64::max);

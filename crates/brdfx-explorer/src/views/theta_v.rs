@@ -39,13 +39,6 @@ impl View for ThetaVView {
             y_label: plot::value_label(ctx),
             equal_aspect: false,
         };
-        plot::show(
-            ui,
-            &style,
-            &curves,
-            <[_]>::to_vec,
-            ctx.state.reference,
-            |_| {},
-        );
+        plot::show_with_zones(ui, ctx, &style, &curves, &abscissae);
     }
 }
