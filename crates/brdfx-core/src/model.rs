@@ -6,9 +6,10 @@
 //! cosine factor `N·L`.
 
 use crate::params::{ParamError, ParamSpec, ParamValues};
+use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
-use crate::sampling::mixture::{LobeMixture, mean};
-use crate::sampling::{self, Sample};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
 
@@ -50,23 +51,31 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         }
     }
 
+    /// This model's sampler as data ([`SamplingPlan`]): the strategy of its one-sample
+    /// diffuse/specular mixture and the albedo estimates that pick between them. Each model
+    /// returns its best known strategy and names the source in its doc comment; the default is
+    /// cosine-weighted hemisphere sampling. [`Brdf::sample_local`] and [`Brdf::pdf_local`]
+    /// execute the plan, and the GPU renderer runs the same plan in WGSL, so a model that
+    /// states its sampler here is sampled alike on both.
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan::DIFFUSE
+    }
+
     /// Draws a direction `L` for `V` from this model's sampling distribution, for unit `v`
     /// strictly above the horizon and `u ∈ [0, 1]²`; `None` when the draw falls below the horizon
     /// or carries no weight. Implementations may rely on the preconditions; callers should use
-    /// [`Brdf::sample`]. The default is cosine-weighted hemisphere sampling; each model
-    /// overrides it with its best known strategy and names the source in its doc comment.
+    /// [`Brdf::sample`]. The default draws from [`Brdf::sampling_plan`].
     /// The returned pdf must equal [`Brdf::pdf_local`] at the returned `L`.
     fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let l = sampling::cosine_hemisphere(u);
-        Sample::new(l, sampling::cosine_hemisphere_pdf(l.z), self.f(l, v))
+        sample_towards(self, v, self.sampling_plan().sample(v, u))
     }
 
     /// The density per unit solid angle (sr⁻¹) with which [`Brdf::sample_local`] draws `l` for
     /// `v`, both unit and above the horizon. Must integrate over the hemisphere to the
     /// probability that `sample_local` returns `Some` (1 unless a model documents otherwise).
+    /// The default is [`Brdf::sampling_plan`]'s density.
     fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        let _ = v;
-        sampling::cosine_hemisphere_pdf(l.z)
+        self.sampling_plan().pdf(v, l)
     }
 
     /// A sample of `L` for any `v` and `u`: `v` is normalised, `u` clamped to `[0, 1]`; a zero,
@@ -201,7 +210,7 @@ pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
 /// `f = diffuse/π + specular · lobe(N·H)`: how the paper's lobes (Blinn, the cosine-power
 /// family, `f_416`, Schlick, Gauss) combine with a diffuse and a specular colour.
 ///
-/// Sampling: a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the lobe's
+/// Sampling ([`SamplingPlan`]): a one-sample mixture of cosine-weighted directions and the lobe's
 /// half-vector density ([`HalfVectorLobe::density`]), `L = reflect(V, H)`. The albedo estimates
 /// are `A_d = mean(diffuse)` and `A_s = mean(specular) · min(8π ∫₀¹ lobe(c) dc, π)`: at normal
 /// incidence `∫ lobe cos θ_L dω_L = 8π ∫ lobe(c) c (2c² − 1) dc ≈ 8π ∫ lobe dc` for a narrow
@@ -213,7 +222,8 @@ pub struct DiffusePlusLobe<L> {
     pub specular: Vec3,
     pub lobe: L,
     density: HalfVectorDensity,
-    mixture: LobeMixture,
+    diffuse_albedo: f32,
+    specular_albedo: f32,
 }
 
 impl<L: HalfVectorLobe> DiffusePlusLobe<L> {
@@ -229,7 +239,8 @@ impl<L: HalfVectorLobe> DiffusePlusLobe<L> {
             specular,
             lobe,
             density,
-            mixture: LobeMixture::from_albedos(mean(diffuse), specular_albedo),
+            diffuse_albedo: mean(diffuse),
+            specular_albedo,
         }
     }
 }
@@ -240,15 +251,13 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let l = self
-            .mixture
-            .sample_reflected(v, u, |u| self.density.sample(u));
-        sample_towards(self, v, l)
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.mixture.pdf_reflected(v, l, |h| self.density.pdf_h(h))
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan {
+            diffuse_albedo: self.diffuse_albedo,
+            specular_albedo: self.specular_albedo,
+            view_factor: ViewFactor::One,
+            strategy: SpecularStrategy::HalfVector(self.density),
+        }
     }
 
     fn shader_constants(&self) -> Vec<f32> {

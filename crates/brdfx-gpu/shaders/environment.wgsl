@@ -71,9 +71,8 @@ fn env_pdf(d: vec3<f32>) -> f32 {
 
 // One estimate of the environment light reflected towards v_local at a point with frame
 // (t, b, n); shadow rays leave from `base` (on the triangle), moved by `offset` to the side of
-// the geometric normal `ng` they go to, as the point lights' do. The BRDF strategy draws cosine-weighted
-// directions (the CPU draws from the model's own sampler: the same integral, another
-// estimator).
+// the geometric normal `ng` they go to, as the point lights' do. The BRDF strategy draws from
+// the material's sampling plan (brdf_sampling.wgsl), as the CPU draws from the model's sampler.
 fn env_visible(d: vec3<f32>, base: vec3<f32>, ng: vec3<f32>, offset: f32) -> bool {
     if (environment.size.w == 0u) {
         return true;
@@ -88,8 +87,12 @@ fn env_estimate(v_local: vec3<f32>, t: vec3<f32>, b: vec3<f32>, n: vec3<f32>, ba
     let sample = environment.pass_info.x;
     var sum = vec3<f32>(0.0);
     if (strategy != 2u) {
-        let l = cosine_hemisphere(uniform_pair(seed, pixel, sample, 0u));
-        let pdf = l.z * (1.0 / ENV_PI);
+        let drawn = brdf_sample(v_local, uniform_pair(seed, pixel, sample, 0u));
+        let l = drawn.xyz;
+        var pdf = 0.0;
+        if (drawn.w != 0.0) {
+            pdf = brdf_pdf(v_local, l);
+        }
         let d = t * l.x + b * l.y + n * l.z;
         if (pdf > 0.0) {
             let radiance = env_radiance(d);
@@ -98,8 +101,10 @@ fn env_estimate(v_local: vec3<f32>, t: vec3<f32>, b: vec3<f32>, n: vec3<f32>, ba
                 if (strategy == 3u) {
                     w = power_heuristic(pdf, env_pdf(d));
                 }
-                let f = shade_brdf(l, v_local);
-                sum += f * radiance * (l.z * w / pdf);
+                let contribution = shade_brdf(l, v_local) * radiance * (l.z * w / pdf);
+                if (all(contribution < vec3<f32>(3.0e38))) {
+                    sum += contribution;
+                }
             }
         }
     }
@@ -116,7 +121,7 @@ fn env_estimate(v_local: vec3<f32>, t: vec3<f32>, b: vec3<f32>, n: vec3<f32>, ba
                 if (any(f != vec3<f32>(0.0)) && env_visible(d.xyz, base, ng, offset)) {
                     var w = 1.0;
                     if (strategy == 3u) {
-                        w = power_heuristic(pdf, l.z * (1.0 / ENV_PI));
+                        w = power_heuristic(pdf, brdf_pdf(v_local, l));
                     }
                     let contribution = f * radiance * (l.z * w / pdf);
                     if (all(contribution < vec3<f32>(3.0e38))) {

@@ -51,8 +51,8 @@ fn power_heuristic(pdf_f: f32, pdf_g: f32) -> f32 {
     return 0.0;
 }
 
-// A piecewise-constant 2D distribution lives in `distribution_table` (declared by the module
-// that includes this file) as: marginal CDF (height + 1 floats), then each row's CDF
+// A piecewise-constant 2D distribution lives in the table that `distribution_value(i)`
+// (defined by the module that includes this file) reads, as: marginal CDF (height + 1 floats), then each row's CDF
 // (width + 1 floats), from `base`.
 
 // The last cell i of the CDF at `start` (cells `count`) with cdf[i] <= u, skipping empty cells.
@@ -61,14 +61,14 @@ fn cdf_cell(start: u32, count: u32, u: f32) -> u32 {
     var hi = count;
     while (hi - lo > 1u) {
         let mid = (lo + hi) / 2u;
-        if (distribution_table[start + mid] <= u) {
+        if (distribution_value(start + mid) <= u) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
     var i = lo;
-    while (i + 1u < count && distribution_table[start + i + 1u] <= distribution_table[start + i]) {
+    while (i + 1u < count && distribution_value(start + i + 1u) <= distribution_value(start + i)) {
         i += 1u;
     }
     return i;
@@ -76,15 +76,15 @@ fn cdf_cell(start: u32, count: u32, u: f32) -> u32 {
 
 // The density of cell i of the CDF at `start` relative to [0, 1).
 fn cdf_cell_pdf(start: u32, count: u32, i: u32) -> f32 {
-    return (distribution_table[start + i + 1u] - distribution_table[start + i]) * f32(count);
+    return (distribution_value(start + i + 1u) - distribution_value(start + i)) * f32(count);
 }
 
 // Samples the CDF at `start`: (x, pdf, cell).
 fn cdf_sample(start: u32, count: u32, u_in: f32) -> vec3<f32> {
     let u = min(clamp(u_in, 0.0, 1.0), 0.99999994);
     let i = cdf_cell(start, count, u);
-    let lo = distribution_table[start + i];
-    let width = distribution_table[start + i + 1u] - lo;
+    let lo = distribution_value(start + i);
+    let width = distribution_value(start + i + 1u) - lo;
     var t = 0.5;
     if (width > 0.0) {
         t = clamp((u - lo) / width, 0.0, 1.0);

@@ -13,7 +13,9 @@
 //!   built-in model; [`brdf_export`]: built-in models written as `.brdf` files ([`export_brdf`]);
 //! * [`spirv_cost`], [`bench`](mod@bench): the lobes' instruction counts in SPIR-V and their throughput on
 //!   the adapter found ([`bench::bench_lobes`]);
-//! * [`renderer`]: the CPU renderer's scenes drawn with a render pipeline ([`render_gpu`]).
+//! * [`renderer`]: the CPU renderer's scenes drawn with a render pipeline ([`render_gpu`]),
+//!   with image-based lighting sampled by each model's own strategy ([`brdf_sampling`]: the
+//!   core's `SamplingPlan` in WGSL) and by the environment map.
 //!
 //! Conventions are brdfx-core's: local frame with the normal `+Z`, tangent `+X`, bitangent
 //! `+Y`; `L` and `V` point away from the surface; `f` is in sr⁻¹ without the cosine factor.
@@ -25,6 +27,7 @@
 pub mod bench;
 pub mod brdf_export;
 pub mod brdf_file;
+pub mod brdf_sampling;
 pub mod context;
 pub mod direction_pairs;
 pub mod error;

@@ -40,6 +40,7 @@
 //! layout, so a material that leaves a binding unused still binds.
 
 use crate::brdf_file::BrdfFile;
+use crate::brdf_sampling::BRDF_SAMPLING_WGSL;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
 pub use crate::renderer_environment::GpuRenderOptions;
@@ -47,6 +48,7 @@ use crate::renderer_environment::{EnvironmentBuffers, background};
 use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
+use brdfx_core::sampling::plan::SamplingPlan;
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_render::bvh::Bvh;
 use brdfx_render::render::sample_offset;
@@ -141,6 +143,26 @@ impl RenderMaterial<'_> {
         }
     }
 
+    /// The built-in model with its values (`None` for a `.brdf` file), whose sampling plan
+    /// the environment light's BRDF strategy follows.
+    fn model(&self) -> Result<Option<Box<dyn brdfx_core::Brdf>>> {
+        match self {
+            RenderMaterial::Builtin(info, values) => Ok(Some(info.instantiate(values)?)),
+            RenderMaterial::File(..) => Ok(None),
+        }
+    }
+
+    /// Whether the shading frame's tangent follows the mesh, as the CPU renderer decides it:
+    /// for anisotropic built-in models (an isotropic one gets glam's `any_orthonormal_pair`
+    /// around the normal, on both renderers, so that BRDF samples line up) and for `.brdf`
+    /// files, whose use of the tangent is unknown.
+    fn follows_tangents(&self) -> bool {
+        match self {
+            RenderMaterial::Builtin(info, _) => info.anisotropic,
+            RenderMaterial::File(..) => true,
+        }
+    }
+
     /// The bytes of the material uniform.
     fn uniform_bytes(&self) -> Result<Vec<u8>> {
         match self {
@@ -155,7 +177,7 @@ impl RenderMaterial<'_> {
 /// The WGSL of the renderer for a material.
 pub fn renderer_source(material: &RenderMaterial<'_>) -> Result<String> {
     Ok(format!(
-        "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n{SAMPLING_WGSL}\n{ENVIRONMENT_BINDINGS}{ENVIRONMENT_WGSL}",
+        "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n{SAMPLING_WGSL}\n{ENVIRONMENT_BINDINGS}{BRDF_SAMPLING_WGSL}\n{ENVIRONMENT_WGSL}",
         material.shading_wgsl()?,
         Bvh::STACK_SIZE
     ))
@@ -167,7 +189,9 @@ const ENVIRONMENT_WGSL: &str = include_str!("../shaders/environment.wgsl");
 const ENVIRONMENT_BINDINGS: &str = "
 @group(0) @binding(6) var<storage, read> env_texels: array<vec4<f32>>;
 @group(0) @binding(7) var<storage, read> distribution_table: array<f32>;
+fn distribution_value(i: u32) -> f32 { return distribution_table[i]; }
 @group(0) @binding(8) var<uniform> environment: Environment;
+@group(0) @binding(9) var<uniform> brdf_sampling: BrdfSampling;
 ";
 
 const RENDER_WGSL: &str = "
@@ -177,7 +201,8 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: unit direction towards an orthographic camera.
     towards_camera: vec4<f32>,
-    // x: lights in this pass's light buffer; y: BVH nodes (0 when no light casts shadows).
+    // x: lights in this pass's light buffer; y: BVH nodes (0 when no light casts shadows);
+    // z: 1 if the shading frame's tangent follows the mesh (anisotropic models), else 0.
     counts: vec4<u32>,
     // x: how far off the surface shadow rays start (brdfx_render::shade::shadow_offset).
     shadow: vec4<f32>,
@@ -373,12 +398,24 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
         n = -n;
         ng = -ng;
     }
-    let projected = try_normalize(in.tangent - n * dot3(n, in.tangent));
-    var t = projected.xyz;
-    if (projected.w == 0.0) {
-        t = orthogonal_tangent(n);
+    var t = vec3<f32>(0.0);
+    var b = vec3<f32>(0.0);
+    if (globals.counts.z != 0u) {
+        let projected = try_normalize(in.tangent - n * dot3(n, in.tangent));
+        t = projected.xyz;
+        if (projected.w == 0.0) {
+            t = orthogonal_tangent(n);
+        }
+        b = cross3(n, t);
+    } else {
+        // glam's Vec3::any_orthonormal_pair (Duff et al., JCGT 6(1), 2017), as the CPU renderer's
+        // frame for isotropic models.
+        let sign = select(1.0, -1.0, (bitcast<u32>(n.z) >> 31u) != 0u);
+        let a = -1.0 / (sign + n.z);
+        let c = n.x * n.y * a;
+        t = vec3<f32>(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
+        b = vec3<f32>(c, sign + n.y * n.y * a, -n.y);
     }
-    let b = cross3(n, t);
     let v_local = vec3<f32>(dot3(view, t), dot3(view, b), dot3(view, n));
     var radiance = vec3<f32>(0.0);
     let offset = globals.shadow.x;
@@ -634,6 +671,7 @@ fn render_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             buffer_entry(6, St::FRAGMENT, storage),
             buffer_entry(7, St::FRAGMENT, storage),
             buffer_entry(8, St::FRAGMENT, Ty::Uniform),
+            buffer_entry(9, St::FRAGMENT, Ty::Uniform),
         ],
     })
 }
@@ -698,6 +736,8 @@ pub(crate) fn render_chunked_with(
     ctx.check_texture("colour target", tile_side.min(width), tile_side.min(height))?;
     let label = material.label();
     let material_bytes = material.uniform_bytes()?;
+    let model = material.model()?;
+    let follow_tangents = material.follows_tangents();
     ctx.check_buffer(
         "material parameter block",
         material_bytes.len() as u64,
@@ -768,9 +808,13 @@ pub(crate) fn render_chunked_with(
         bytemuck::cast_slice(&bvh_triangles),
         storage,
     )?;
+    let plan = model
+        .as_ref()
+        .map_or(SamplingPlan::DIFFUSE, |m| m.sampling_plan());
     let environment = EnvironmentBuffers::new(
         ctx,
         environment_map.as_ref(),
+        &plan,
         environment_shadows(scene),
         options,
     )?;
@@ -829,6 +873,10 @@ pub(crate) fn render_chunked_with(
                         wgpu::BindGroupEntry {
                             binding: 8,
                             resource: environment.uniform.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 9,
+                            resource: environment.brdf_sampling.as_entire_binding(),
                         },
                     ],
                 })
@@ -921,7 +969,7 @@ pub(crate) fn render_chunked_with(
                     bytes.extend_from_slice(bytemuck::cast_slice(&[
                         *light_count,
                         bvh_node_count,
-                        0,
+                        u32::from(follow_tangents),
                         0,
                     ]));
                     bytes.extend_from_slice(bytemuck::cast_slice(&[offset, 0.0, 0.0, 0.0]));

@@ -5,16 +5,18 @@
 //! The map is the CPU renderer's own [`EnvironmentMap`] (same texels, rotation and
 //! distribution), and the shader draws its random numbers with the core's PCG pairs
 //! ([`crate::sampling`]) under the same `(seed, pixel, sample, dimension)` keys as
-//! `brdfx_render::shade`, so light sampling follows the CPU's sequence. The BRDF strategy draws
-//! cosine-weighted directions for every model (the CPU uses each model's own sampler), so
-//! `--sampling brdf` and `mis` estimate the same integral with another estimator: images agree
-//! in the mean, not sample for sample. The background is looked up on the host, exactly as
-//! the CPU renderer does it, after the pass is read back.
+//! `brdfx_render::shade`, so light sampling follows the CPU's sequence; the BRDF strategy runs
+//! the model's own sampling plan ([`crate::brdf_sampling`], binding 9, its tables behind the
+//! map's in the distribution table), so BRDF sampling follows it too (a `.brdf` file, which
+//! has no plan, is sampled cosine-weighted on both). The background is looked up on the host,
+//! exactly as the CPU renderer does it, after the pass is read back.
 
+use crate::brdf_sampling::SamplingBlock;
 use crate::context::GpuContext;
 use crate::error::Result;
 use crate::sampling::distribution_table;
 use brdfx_core::glam::Vec3;
+use brdfx_core::sampling::plan::SamplingPlan;
 use brdfx_render::{EnvironmentMap, RayGenerator, Sampling};
 
 /// Shading options the GPU renderer takes beside the scene (the CPU's `RenderOptions` subset).
@@ -35,12 +37,13 @@ impl Default for GpuRenderOptions {
     }
 }
 
-/// The buffers of the environment bindings (texels at 6, distribution at 7, uniform at 8) and
-/// what the per-pass uniform needs.
+/// The buffers of the environment bindings (texels at 6, distribution at 7, uniform at 8, the
+/// material's sampling plan at 9) and what the per-pass uniform needs.
 pub(crate) struct EnvironmentBuffers {
     pub texels: wgpu::Buffer,
     pub distribution: wgpu::Buffer,
     pub uniform: wgpu::Buffer,
+    pub brdf_sampling: wgpu::Buffer,
     size: (u32, u32),
     strategy: u32,
     shadows: bool,
@@ -52,10 +55,12 @@ pub(crate) struct EnvironmentBuffers {
 const UNIFORM_BYTES: u64 = 64;
 
 impl EnvironmentBuffers {
-    /// Uploads `map` (or one black placeholder texel when the scene has none).
+    /// Uploads `map` (or one black placeholder texel when the scene has none) and the
+    /// material's sampling `plan`.
     pub fn new(
         ctx: &GpuContext,
         map: Option<&EnvironmentMap>,
+        plan: &SamplingPlan<'_>,
         shadows: bool,
         options: GpuRenderOptions,
     ) -> Result<Self> {
@@ -73,6 +78,8 @@ impl EnvironmentBuffers {
             }
             None => (vec![0.0; 4], vec![0.0, 1.0], (0, 0)),
         };
+        let sampling = SamplingBlock::new(plan, table.len() as u32);
+        let table: Vec<f32> = table.into_iter().chain(sampling.tables.clone()).collect();
         let texel_bytes: &[u8] = bytemuck::cast_slice(&texels);
         let table_bytes: &[u8] = bytemuck::cast_slice(&table);
         ctx.check_buffer("environment map", texel_bytes.len() as u64, storage)?;
@@ -94,6 +101,11 @@ impl EnvironmentBuffers {
                 "environment uniform",
                 UNIFORM_BYTES,
                 wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            )?,
+            brdf_sampling: ctx.buffer_init(
+                "brdf sampling plan",
+                sampling.bytes(),
+                wgpu::BufferUsages::UNIFORM,
             )?,
             size,
             strategy: if map.is_some() { strategy } else { 0 },

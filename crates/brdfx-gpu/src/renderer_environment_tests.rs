@@ -29,6 +29,22 @@ fn mean_difference(gpu: &Frame, cpu: &Frame) -> (f64, f64, usize) {
     (mean, (variance / n).sqrt(), d.len())
 }
 
+/// The pixels of a `size`² image within `radius` pixels of its centre, and how many of them
+/// differ (red channel) by more than 0.5 % (or 5e-5 absolute).
+fn interior_agreement(gpu: &Frame, cpu: &Frame, size: usize, radius: f32) -> (usize, usize) {
+    let centre = size as f32 / 2.0;
+    let mut inside = 0;
+    let mut differing = 0;
+    for (i, (g, c)) in gpu.pixels.iter().zip(&cpu.pixels).enumerate() {
+        let (x, y) = ((i % size) as f32 + 0.5, (i / size) as f32 + 0.5);
+        if (x - centre).hypot(y - centre) < radius {
+            inside += 1;
+            differing += usize::from((g[0] - c[0]).abs() > 5e-3 * c[0].abs().max(0.01));
+        }
+    }
+    (inside, differing)
+}
+
 #[test]
 fn a_lambert_sphere_in_a_white_furnace_is_its_albedo() {
     let Some(ctx) = test_context() else {
@@ -65,40 +81,52 @@ fn a_lambert_sphere_in_a_white_furnace_is_its_albedo() {
     }
 }
 
+/// Both renderers draw the same random numbers, the light strategy from the same map and the
+/// BRDF strategy from the same sampling plan, so every strategy agrees pixel for pixel (to
+/// the rasteriser's and the ray tracer's slightly different shading points), not only in the
+/// mean: for a microfacet model, the exact cosine-power sampler of `f416` and a tabulated
+/// sampler.
 #[test]
-fn environment_lighting_matches_the_cpu_renderer_in_the_mean() {
+fn environment_lighting_matches_the_cpu_renderer_pixel_for_pixel() {
     let Some(ctx) = test_context() else {
         return;
     };
-    let scene = sphere_scene(
+    for material in [
         "specular_model = \"ggx\"\ndiffuse = [0.2, 0.2, 0.2]\nparams = { alpha = 0.5 }",
-        "[[light]]\nkind = \"sky\"",
-        24,
-        256,
-    );
-    for sampling in Sampling::ALL {
-        let material = RenderMaterial::Builtin(scene.material.model(), scene.material.values());
-        let gpu = render_gpu_with_options(
-            ctx,
-            &scene,
-            &material,
-            GpuRenderOptions { sampling, seed: 1 },
-        )
-        .unwrap();
-        let options = RenderOptions {
-            sampling,
-            seed: 1,
-            ..RenderOptions::default()
-        };
-        let cpu = brdfx_render::render_with(&scene, options, &|_| {}).unwrap();
-        let (mean, error, n) = mean_difference(&gpu, &cpu);
-        assert!(
-            mean.abs() < 4.0 * error + 1e-4,
-            "{sampling}: mean difference {mean} over {n} pixels, standard error {error}"
-        );
-        if sampling == Sampling::Light {
-            // The same random numbers drive the same estimator: pixel for pixel.
-            assert!(error < 1e-2, "{sampling}: {error}");
+        "specular_model = \"f416\"\ndiffuse = [0.1, 0.1, 0.1]\nparams = { n = 300 }",
+        "specular_model = \"beard_maxwell\"",
+    ] {
+        let scene = sphere_scene(material, "[[light]]\nkind = \"sky\"", 24, 256);
+        for sampling in Sampling::ALL {
+            let model = RenderMaterial::Builtin(scene.material.model(), scene.material.values());
+            let gpu = render_gpu_with_options(
+                ctx,
+                &scene,
+                &model,
+                GpuRenderOptions { sampling, seed: 1 },
+            )
+            .unwrap();
+            let options = RenderOptions {
+                sampling,
+                seed: 1,
+                ..RenderOptions::default()
+            };
+            let cpu = brdfx_render::render_with(&scene, options, &|_| {}).unwrap();
+            let (mean, error, n) = mean_difference(&gpu, &cpu);
+            let label = scene.material.model().id;
+            assert!(
+                mean.abs() < 4.0 * error + 1e-4,
+                "{label} {sampling}: mean difference {mean} over {n} pixels, standard error {error}"
+            );
+            // The same random numbers drive the same estimator: pixel for pixel inside the
+            // sphere's rim (on the rim the rasteriser's and the ray tracer's shading points
+            // differ, whatever the strategy), but for a rare pixel where a rounding difference
+            // turns one of 256 draws into the sun or out of it.
+            let (inside, differing) = interior_agreement(&gpu, &cpu, 24, 8.5);
+            assert!(
+                differing * 33 <= inside,
+                "{label} {sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 %"
+            );
         }
     }
 }

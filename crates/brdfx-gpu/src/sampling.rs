@@ -5,8 +5,8 @@
 
 use brdfx_core::sampling::Distribution2D;
 
-/// `shaders/sampling.wgsl`. A module that includes it must declare the table it samples as
-/// `distribution_table` (an `array<f32>` in any address space).
+/// `shaders/sampling.wgsl`. A module that includes it must define the table it samples as
+/// `fn distribution_value(i: u32) -> f32` (float `i` of the layout [`distribution_table`] writes).
 pub const SAMPLING_WGSL: &str = include_str!("../shaders/sampling.wgsl");
 
 /// `distribution` as `sampling.wgsl` reads it: the marginal CDF (`height + 1` floats), then each
@@ -38,6 +38,7 @@ mod tests {
              @group(0) @binding(1) var<storage, read> brdfx_directions: array<vec4<f32>>;\n\
              @group(0) @binding(2) var<storage, read_write> brdfx_values: array<vec4<f32>>;\n\
              var<private> distribution_table: array<f32, 64>;\n\
+             fn distribution_value(i: u32) -> f32 {{ return distribution_table[i]; }}\n\
              {SAMPLING_WGSL}\n\
              @compute @workgroup_size(64)\n\
              fn probe(@builtin(global_invocation_id) gid: vec3<u32>) {{\n\

@@ -5,18 +5,15 @@
 //! `f_d = 28 Rd/(23π) (1 − Rs)(1 − (1 − N·L/2)^5)(1 − (1 − N·V/2)^5)`.
 //! `Rs` is the `specular` colour, `Rd` the `diffuse` colour; `nu` runs along the tangent X.
 //!
-//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the
+//! Sampled ([`SamplingPlan`]) as a one-sample mixture of cosine-weighted directions and the
 //! paper's own anisotropic half-vector sampling (Ashikhmin & Shirley 2000, eq. 9 and §5), with
 //! albedo estimates `A_d = mean(Rd (1 − Rs))`, `A_s = mean(F(N·V))`.
 
 use crate::microfacet::fresnel_schlick;
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR};
 use crate::params::{ParamError, ParamSpec, ParamValue, ParamValues};
-use crate::sampling::Sample;
-use crate::sampling::microfacet::{
-    ashikhmin_shirley_half_vector, ashikhmin_shirley_half_vector_pdf,
-};
-use crate::sampling::mixture::{LobeMixture, mean};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -53,26 +50,17 @@ impl Brdf for AshikhminShirley {
         specular + diffuse
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let l = self
-            .mixture(v)
-            .sample_reflected(v, u, |u| ashikhmin_shirley_half_vector(self.nu, self.nv, u));
-        sample_towards(self, v, l)
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.mixture(v).pdf_reflected(v, l, |h| {
-            ashikhmin_shirley_half_vector_pdf(h, self.nu, self.nv)
-        })
-    }
-}
-
-impl AshikhminShirley {
-    fn mixture(&self, v: Vec3) -> LobeMixture {
-        LobeMixture::from_albedos(
-            mean(self.rd * (Vec3::ONE - self.rs)),
-            mean(fresnel_schlick(self.rs, v.z)),
-        )
+    /// `mean(F(N·V))` is Schlick's Fresnel of `mean(Rs)` (the formula is affine in `Rs`).
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan {
+            diffuse_albedo: mean(self.rd * (Vec3::ONE - self.rs)),
+            specular_albedo: 1.0,
+            view_factor: ViewFactor::Schlick { f0: mean(self.rs) },
+            strategy: SpecularStrategy::AshikhminShirley {
+                nu: self.nu,
+                nv: self.nv,
+            },
+        }
     }
 }
 

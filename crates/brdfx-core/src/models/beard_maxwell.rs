@@ -19,10 +19,10 @@
 
 use crate::geometry::angle_between;
 use crate::microfacet::fresnel_conductor;
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
 use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy};
 use crate::sampling::tabulated::{TableResolution, TabulatedSampler};
 use glam::Vec3;
 use std::sync::{Arc, OnceLock};
@@ -67,12 +67,8 @@ impl Brdf for BeardMaxwell {
             + self.volume * (2.0 / (l.z + v.z))
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        sample_towards(self, v, self.table().sample(v, u))
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.table().pdf(v, l)
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan::only(SpecularStrategy::Tabulated(self.table()))
     }
 }
 

@@ -5,7 +5,7 @@
 //! with `D` Beckmann or a Gaussian in the angle, `F` Schlick's or the exact dielectric Fresnel
 //! from `ior`, and the V-groove `G`.
 //!
-//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the facet
+//! Sampled ([`SamplingPlan`]) as a one-sample mixture of cosine-weighted directions and the facet
 //! distribution: Beckmann by `D·cos θh` (Walter et al. 2007, eq. 28; not Beckmann's visible
 //! normals, whose inversion is iterative, Jakob 2014), the Gaussian by a truncated Rayleigh
 //! density in `θh` ([`HalfVectorDensity::Rayleigh`] with `n = 2/m²`). Albedo estimates:
@@ -14,12 +14,11 @@
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
 };
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
-use crate::sampling::microfacet::{beckmann_half_vector, beckmann_half_vector_pdf};
-use crate::sampling::mixture::{LobeMixture, mean};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,24 +55,25 @@ impl Brdf for CookTorrance {
         lambert_term(self.diffuse) + self.specular * (d * f * g / (4.0 * l.z * v.z))
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
         let m = self.roughness;
-        let l = self
-            .mixture(v)
-            .sample_reflected(v, u, |u| match self.distribution {
-                Distribution::Beckmann => beckmann_half_vector(m, m, u),
-                Distribution::Gaussian => self.gaussian_density().sample(u),
-            });
-        sample_towards(self, v, l)
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        let m = self.roughness;
-        self.mixture(v)
-            .pdf_reflected(v, l, |h| match self.distribution {
-                Distribution::Beckmann => beckmann_half_vector_pdf(h, m, m),
-                Distribution::Gaussian => self.gaussian_density().pdf_h(h),
-            })
+        SamplingPlan {
+            diffuse_albedo: mean(self.diffuse),
+            specular_albedo: mean(self.specular),
+            view_factor: match self.fresnel {
+                Fresnel::Schlick => ViewFactor::Schlick {
+                    f0: f0_from_ior(self.ior),
+                },
+                Fresnel::Dielectric => ViewFactor::Dielectric { ior: self.ior },
+            },
+            strategy: match self.distribution {
+                Distribution::Beckmann => SpecularStrategy::Beckmann {
+                    alpha_x: m,
+                    alpha_y: m,
+                },
+                Distribution::Gaussian => SpecularStrategy::HalfVector(self.gaussian_density()),
+            },
+        }
     }
 }
 
@@ -90,10 +90,6 @@ impl CookTorrance {
         HalfVectorDensity::Rayleigh {
             n: 2.0 / (self.roughness * self.roughness),
         }
-    }
-
-    fn mixture(&self, v: Vec3) -> LobeMixture {
-        LobeMixture::from_albedos(mean(self.diffuse), mean(self.specular) * self.fresnel(v.z))
     }
 }
 

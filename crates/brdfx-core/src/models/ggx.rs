@@ -3,16 +3,15 @@
 //! (E. Heitz 2014) and Schlick's Fresnel from `ior`:
 //! `f = diffuse/π + specular · D(H) F(L·H) G(L, V) / (4 (N·L)(N·V))`.
 //!
-//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and GGX
+//! Sampled ([`SamplingPlan`]) as a one-sample mixture of cosine-weighted directions and GGX
 //! visible normals (Heitz, "Sampling the GGX Distribution of Visible Normals", JCGT 2018),
 //! with albedo estimates `A_d = mean(diffuse)`, `A_s = mean(specular) · F_Schlick(F0, N·V)`.
 
 use crate::microfacet::{f0_from_ior, fresnel_schlick, ggx, ggx_smith_g};
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
-use crate::sampling::microfacet::{ggx_visible_normal, ggx_visible_normal_pdf};
-use crate::sampling::mixture::{LobeMixture, mean};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 
 #[derive(Clone, Copy, Debug)]
@@ -32,23 +31,15 @@ impl Brdf for Ggx {
         lambert_term(self.diffuse) + self.specular * (d * g * f / (4.0 * l.z * v.z))
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let l = self
-            .mixture(v)
-            .sample_reflected(v, u, |u| ggx_visible_normal(v, self.alpha, self.alpha, u));
-        sample_towards(self, v, l)
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.mixture(v)
-            .pdf_reflected(v, l, |h| ggx_visible_normal_pdf(v, h, self.alpha))
-    }
-}
-
-impl Ggx {
-    fn mixture(&self, v: Vec3) -> LobeMixture {
-        let f = fresnel_schlick(Vec3::splat(f0_from_ior(self.ior)), v.z).x;
-        LobeMixture::from_albedos(mean(self.diffuse), mean(self.specular) * f)
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan {
+            diffuse_albedo: mean(self.diffuse),
+            specular_albedo: mean(self.specular),
+            view_factor: ViewFactor::Schlick {
+                f0: f0_from_ior(self.ior),
+            },
+            strategy: SpecularStrategy::GgxVisible { alpha: self.alpha },
+        }
     }
 }
 

@@ -5,9 +5,9 @@
 //! the normalisation `(n+2)/(2π)`.
 
 use super::phong::{PARAMS, Phong, mirror_lobe, read};
-use crate::model::{Brdf, ModelInfo, lambert_term, sample_towards};
+use crate::model::{Brdf, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamValues};
-use crate::sampling::Sample;
+use crate::sampling::plan::SamplingPlan;
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -21,12 +21,8 @@ impl Brdf for Lafortune {
         lambert_term(p.diffuse) + p.specular * (norm * mirror_lobe(l, v, p.n))
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        sample_towards(self, v, self.0.sample_direction(v, u, self.scale()))
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.0.direction_pdf(v, l, self.scale())
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        self.0.plan(self.scale())
     }
 }
 

@@ -16,6 +16,7 @@ pub mod lafortune;
 pub mod lambert;
 pub mod oren_nayar;
 pub mod phong;
+pub mod sampling_cases;
 pub mod schlick;
 pub mod ward;
 

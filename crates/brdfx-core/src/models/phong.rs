@@ -9,13 +9,11 @@
 //! `(n+2)/(2π)` for Lafortune): `∫ (R·L)^n cos θ_L dω ≈ cos θ_R · 2π/(n+1)` for a narrow lobe.
 
 use crate::geometry::mirror;
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
-use crate::sampling::microfacet::{cosine_lobe_around, cosine_lobe_around_pdf};
-use crate::sampling::mixture::{LobeMixture, mean};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
-use std::f32::consts::PI;
 
 /// `max(0, R·V)^n`: the cosine of the angle between `V` and the mirror direction of `L`, powered.
 pub fn mirror_lobe(l: Vec3, v: Vec3, n: f32) -> f32 {
@@ -34,34 +32,22 @@ impl Brdf for Phong {
         lambert_term(self.diffuse) + self.specular * mirror_lobe(l, v, self.n)
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        sample_towards(self, v, self.sample_direction(v, u, 1.0))
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.direction_pdf(v, l, 1.0)
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        self.plan(1.0)
     }
 }
 
 impl Phong {
-    fn mixture(&self, v: Vec3, lobe_scale: f32) -> LobeMixture {
-        let lobe_albedo = (2.0 * PI / (self.n + 1.0) * v.z).min(PI);
-        LobeMixture::from_albedos(
-            mean(self.diffuse),
-            mean(self.specular) * lobe_scale * lobe_albedo,
-        )
-    }
-
-    /// A direction from the mixture, the specular lobe scaled by `lobe_scale`.
-    pub(crate) fn sample_direction(&self, v: Vec3, u: [f32; 2], lobe_scale: f32) -> Option<Vec3> {
-        self.mixture(v, lobe_scale)
-            .sample(u, |u| Some(cosine_lobe_around(mirror(v), self.n, u)))
-    }
-
-    /// The density of [`Self::sample_direction`].
-    pub(crate) fn direction_pdf(&self, v: Vec3, l: Vec3, lobe_scale: f32) -> f32 {
-        self.mixture(v, lobe_scale)
-            .pdf(l, || cosine_lobe_around_pdf(mirror(v), self.n, l))
+    /// A mixture of cosine-weighted directions and the mirror lobe (Lafortune & Willems
+    /// 1994), the specular lobe scaled by `lobe_scale`: `A_d = mean(diffuse)`,
+    /// `A_s = mean(specular) · lobe_scale · min(2π cos θ_V/(n + 1), π)`.
+    pub(crate) fn plan(&self, lobe_scale: f32) -> SamplingPlan<'static> {
+        SamplingPlan {
+            diffuse_albedo: mean(self.diffuse),
+            specular_albedo: mean(self.specular) * lobe_scale,
+            view_factor: ViewFactor::MirrorLobe { n: self.n },
+            strategy: SpecularStrategy::MirrorLobe { n: self.n },
+        }
     }
 }
 

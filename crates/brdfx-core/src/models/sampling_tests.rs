@@ -1,7 +1,8 @@
 //! Every registered model's sampler, checked by the χ² test ([`crate::sampling::chi2`]) for
 //! several parameter sets and views, plus the properties `sample` and `pdf` must have.
 
-use super::{REGISTRY, lookup};
+use super::REGISTRY;
+use super::sampling_cases::{SAMPLING_CASES, sampling_case, sampling_case_models};
 use crate::geometry::direction_from_spherical;
 use crate::model::Brdf;
 use crate::sampling::Sample;
@@ -9,135 +10,11 @@ use crate::sampling::chi2::{Chi2Config, chi2_test_brdf, sidak_significance};
 use glam::Vec3;
 use proptest::prelude::*;
 
-/// Parameter sets per model: rough, shiny and (where it applies) anisotropic, some with a
-/// diffuse term so that the mixture is exercised. Every registered model must appear.
-/// Parameter assignments `(name, text)` as `--set` takes them.
-type Assignments = &'static [(&'static str, &'static str)];
-
-const CASES: &[(&str, &[Assignments])] = &[
-    (
-        "f416",
-        &[
-            &[("n", "8"), ("diffuse", "0.3")],
-            &[("n", "1000")],
-            &[("join", "chebyshev")],
-        ],
-    ),
-    (
-        "fab",
-        &[
-            &[("n", "50"), ("a", "2"), ("b", "8"), ("diffuse", "0.2")],
-            &[("n", "1000")],
-        ],
-    ),
-    (
-        "blinn",
-        &[&[("n", "5"), ("diffuse", "0.3")], &[("n", "1000")]],
-    ),
-    (
-        "f2",
-        &[&[("n", "1.5")], &[("n", "500"), ("diffuse", "0.3")]],
-    ),
-    ("f4", &[&[("n", "3")], &[("n", "500")]]),
-    ("f8", &[&[("n", "3")], &[("n", "500")]]),
-    (
-        "f16",
-        &[&[("n", "10"), ("diffuse", "0.3")], &[("n", "1000")]],
-    ),
-    ("f32", &[&[("n", "3")], &[("n", "500")]]),
-    ("f64", &[&[("n", "40")], &[("n", "800")]]),
-    (
-        "schlick",
-        &[&[("n", "4"), ("diffuse", "0.3")], &[("n", "1000")]],
-    ),
-    (
-        "gauss",
-        &[&[("n", "2")], &[("n", "1000"), ("diffuse", "0.2")]],
-    ),
-    (
-        "phong",
-        &[&[("n", "3"), ("diffuse", "0.3")], &[("n", "1000")]],
-    ),
-    (
-        "lafortune",
-        &[&[("n", "3"), ("diffuse", "0.3")], &[("n", "1000")]],
-    ),
-    ("lambert", &[&[]]),
-    ("oren_nayar", &[&[("sigma", "0.3")], &[("sigma", "1.2")]]),
-    (
-        "ward",
-        &[
-            &[("alpha", "0.5"), ("diffuse", "0.3")],
-            &[("alpha", "0.05")],
-        ],
-    ),
-    (
-        "ward_aniso",
-        &[
-            &[("alpha_x", "0.05"), ("alpha_y", "0.4")],
-            &[("alpha_x", "0.5"), ("alpha_y", "0.1"), ("diffuse", "0.3")],
-        ],
-    ),
-    (
-        "cook_torrance",
-        &[
-            &[("roughness", "0.5"), ("diffuse", "0.3")],
-            &[("roughness", "0.05")],
-            &[
-                ("roughness", "0.3"),
-                ("distribution", "gaussian"),
-                ("fresnel", "dielectric"),
-            ],
-            &[("roughness", "0.05"), ("distribution", "gaussian")],
-        ],
-    ),
-    (
-        "ggx",
-        &[
-            &[("alpha", "0.5"), ("diffuse", "0.3")],
-            &[("alpha", "0.03")],
-        ],
-    ),
-    (
-        "ashikhmin_shirley",
-        &[
-            &[],
-            &[("nu", "100"), ("nv", "100")],
-            &[("nu", "1000"), ("nv", "10"), ("diffuse", "0")],
-        ],
-    ),
-    (
-        "beard_maxwell",
-        &[&[], &[("s", "0.05"), ("b", "10"), ("volume", "0.1")]],
-    ),
-];
-
 /// View directions: normal, oblique and grazing (85°), off the tangent's azimuth.
 const VIEW_THETA_DEGREES: [f32; 4] = [0.0, 30.0, 60.0, 85.0];
 
 fn view(theta_degrees: f32) -> Vec3 {
     direction_from_spherical(theta_degrees.to_radians(), 0.4)
-}
-
-fn model(id: &str, set: &[(&str, &str)]) -> Box<dyn Brdf> {
-    let info = lookup(id).unwrap();
-    let mut values = info.defaults();
-    for (name, text) in set {
-        values
-            .set_text(name, text)
-            .unwrap_or_else(|e| panic!("{id}: {e}"));
-    }
-    info.instantiate(&values).unwrap()
-}
-
-fn all_models() -> Vec<(String, Box<dyn Brdf>)> {
-    CASES
-        .iter()
-        .flat_map(|(id, sets)| {
-            sets.iter()
-                .map(move |set| (format!("{id} {set:?}"), model(id, set)))
-        })
-        .collect()
 }
 
 /// The χ² configuration for a model: the tabulated sampler's piecewise-constant density needs
@@ -154,7 +31,7 @@ fn config_for(label: &str) -> Chi2Config {
 fn every_registered_model_has_sampling_cases() {
     for info in REGISTRY {
         assert!(
-            CASES.iter().any(|(id, _)| *id == info.id),
+            SAMPLING_CASES.iter().any(|(id, _)| *id == info.id),
             "{} has no χ² case",
             info.id
         );
@@ -165,7 +42,7 @@ fn every_registered_model_has_sampling_cases() {
 /// density's integral must match the fraction of draws that return a direction.
 #[test]
 fn every_sampler_passes_the_chi2_test() {
-    let models = all_models();
+    let models = sampling_case_models();
     let tests = models.len() * VIEW_THETA_DEGREES.len();
     let significance = sidak_significance(0.01, tests);
     let mut failures = Vec::new();
@@ -228,7 +105,7 @@ fn a_skewed_sampler_fails_the_chi2_test() {
     ];
     let significance = sidak_significance(0.01, cases.len() * 2);
     for (id, set) in cases {
-        let skewed = Skewed(model(id, set));
+        let skewed = Skewed(sampling_case(id, set));
         for theta in [0.0, 60.0] {
             let outcome = chi2_test_brdf(&config_for(id), &skewed, view(theta));
             assert!(
@@ -259,7 +136,7 @@ fn corners_of_the_unit_square_and_edge_views_give_no_nan() {
             && s.weight.is_finite()
             && s.weight.min_element() >= 0.0
     };
-    for (label, model) in all_models() {
+    for (label, model) in sampling_case_models() {
         for v in edge_views() {
             for u in [
                 [0.0, 0.0],
@@ -302,7 +179,7 @@ proptest! {
         theta in 0.0f32..1.57, phi in -3.2f32..3.2, u0 in 0.0f32..=1.0, u1 in 0.0f32..=1.0,
     ) {
         let v = direction_from_spherical(theta, phi);
-        for (label, model) in all_models() {
+        for (label, model) in sampling_case_models() {
             if let Some(s) = model.sample(v, [u0, u1]) {
                 let p = model.pdf(v, s.l);
                 prop_assert!((s.pdf - p).abs() <= 1e-5 * p.max(s.pdf), "{label}: {} vs {p}", s.pdf);

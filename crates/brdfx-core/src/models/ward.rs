@@ -4,16 +4,15 @@
 //! The lobe integrates to about 1 at normal incidence but is not bounded at grazing angles, so it
 //! is not declared energy-normalised. `ward` is the isotropic case `αx = αy = α`.
 //!
-//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and Walter's
+//! Sampled ([`SamplingPlan`]) as a one-sample mixture of cosine-weighted directions and Walter's
 //! (2005) half-vector sampling, density `D_Beckmann(H; αx, αy) cos θh` (his eqs. 6–9, anisotropic
 //! included); albedo estimates `A_d = mean(diffuse)`, `A_s = mean(specular)` (the lobe integrates
 //! to about 1 at normal incidence).
 
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term, sample_towards};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
-use crate::sampling::microfacet::{beckmann_half_vector, beckmann_half_vector_pdf};
-use crate::sampling::mixture::{LobeMixture, mean};
+use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -34,23 +33,16 @@ impl Brdf for Ward {
         lambert_term(self.diffuse) + self.specular * lobe
     }
 
-    fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let l = self.mixture().sample_reflected(v, u, |u| {
-            beckmann_half_vector(self.alpha_x, self.alpha_y, u)
-        });
-        sample_towards(self, v, l)
-    }
-
-    fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
-        self.mixture().pdf_reflected(v, l, |h| {
-            beckmann_half_vector_pdf(h, self.alpha_x, self.alpha_y)
-        })
-    }
-}
-
-impl Ward {
-    fn mixture(&self) -> LobeMixture {
-        LobeMixture::from_albedos(mean(self.diffuse), mean(self.specular))
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        SamplingPlan {
+            diffuse_albedo: mean(self.diffuse),
+            specular_albedo: mean(self.specular),
+            view_factor: ViewFactor::One,
+            strategy: SpecularStrategy::Beckmann {
+                alpha_x: self.alpha_x,
+                alpha_y: self.alpha_y,
+            },
+        }
     }
 }
 

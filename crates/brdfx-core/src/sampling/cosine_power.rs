@@ -79,6 +79,21 @@ impl PowerPiece {
         self.integral
     }
 
+    /// The member `f_a`.
+    pub fn member(&self) -> CosinePower {
+        self.member
+    }
+
+    /// `(x0, x1)`, the piece's interval.
+    pub fn bounds(&self) -> (f32, f32) {
+        (self.x0, self.x1)
+    }
+
+    /// `(t0, q)` of the inversion: `t0 = 1 − x0/a`, `q = 1 − (t1/t0)^(a+1)`.
+    pub fn inversion(&self) -> (f32, f32) {
+        (self.t0, self.q)
+    }
+
     /// The `x` with CDF `u ∈ [0, 1]` (see the module's derivation), inside `[x0, x1]`.
     pub fn sample(&self, u: f32) -> f32 {
         let a = self.member.exponent() as f32;
@@ -163,6 +178,26 @@ impl CosinePowerSampler {
     /// The shininess `n`.
     pub fn n(&self) -> f32 {
         self.n
+    }
+
+    /// The near and far pieces.
+    pub fn pieces(&self) -> &[PowerPiece; 2] {
+        &self.pieces
+    }
+
+    /// The probability of the near piece.
+    pub fn near_probability(&self) -> f32 {
+        self.near_probability
+    }
+
+    /// `I_near + I_far`, the lobe's integral over `x ∈ [0, n]`.
+    pub fn integral_x(&self) -> f32 {
+        self.integral_x
+    }
+
+    /// The join `x_merge` (the near member applies at `x ≤ x_merge`).
+    pub fn x_merge(&self) -> f32 {
+        self.x_merge
     }
 }
 

@@ -4,7 +4,8 @@
 //! renderer deterministic for a seed whatever the thread count ([`random`]); the models'
 //! strategies: half-vector sampling ([`half_vector`]) with the exact cosine-power inversion
 //! ([`cosine_power`]), microfacet and mirror-lobe samplers ([`microfacet`]), the diffuse/specular
-//! mixture ([`mixture`]) and tabulated sampling ([`tabulated`]); and the χ² goodness-of-fit test
+//! mixture ([`mixture`]) and tabulated sampling ([`tabulated`]), and a model's choice among
+//! them as data ([`plan`]); and the χ² goodness-of-fit test
 //! that checks them ([`chi2`]).
 //!
 //! Conventions: directions are in the local frame (normal `+Z`); a pdf is a density **per unit
@@ -17,6 +18,7 @@ pub mod distribution;
 pub mod half_vector;
 pub mod microfacet;
 pub mod mixture;
+pub mod plan;
 pub mod random;
 pub mod tabulated;
 

@@ -98,6 +98,12 @@ impl TabulatedSampler {
         self.resolution
     }
 
+    /// One table per view bin, bin 0 first (`θ_V` from 0): each over `(φ_L − φ_V, θ_L)` on the
+    /// unit square, `phi_cells` wide and `theta_cells` high.
+    pub fn tables(&self) -> &[Distribution2D] {
+        &self.tables
+    }
+
     fn table(&self, v: Vec3) -> &Distribution2D {
         let (theta_v, _) = angles(v);
         let k = (theta_v / FRAC_PI_2 * self.tables.len() as f32) as usize;
