@@ -19,8 +19,8 @@ fn blinn() -> Box<dyn Brdf> {
     info.instantiate(&values).unwrap()
 }
 
-/// The Blinn table and its file bytes, made once for every test here.
-fn blinn_file() -> &'static (Arc<MerlTable>, Vec<u8>) {
+/// The Blinn table and its file bytes, made once for every test here and in `sampling_tests`.
+pub(super) fn blinn_file() -> &'static (Arc<MerlTable>, Vec<u8>) {
     static FILE: OnceLock<(Arc<MerlTable>, Vec<u8>)> = OnceLock::new();
     FILE.get_or_init(|| {
         let table = tabulate(blinn().as_ref());
