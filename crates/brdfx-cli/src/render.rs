@@ -111,6 +111,9 @@ fn render_gpu(args: &RenderArgs, scene: &Scene) -> Result<Frame, String> {
         brdfx_gpu::render_gpu_with_options(&ctx, scene, material, options)
             .map_err(|e| e.to_string())
     };
+    if let Some(path) = args.model.as_deref().filter(|m| is_merl_file(m)) {
+        return render(&brdfx_gpu::RenderMaterial::Measured(&load_measured(path)?));
+    }
     match args.model.as_deref().filter(|m| is_brdf_file(m)) {
         Some(path) => {
             let (file, values) = load_brdf_file(path, &args.set)?;
@@ -127,10 +130,8 @@ pub fn render(args: &RenderArgs) -> CliResult {
     // The destination is checked before any work: a render is not lost to `-o x.jpg`.
     check_output_path(&args.output).map_err(|e| e.to_string())?;
     let merl_file = args.model.as_deref().is_some_and(is_merl_file);
-    if merl_file && (args.gpu || !args.set.is_empty()) {
-        return Err(
-            "a MERL file renders on the CPU and has no parameters (no --gpu, no --set)".to_string(),
-        );
+    if merl_file && !args.set.is_empty() {
+        return Err("a MERL file has no parameters (no --set)".to_string());
     }
     let scene = scene(args)?;
     let brdf_file = args.model.as_deref().is_some_and(is_brdf_file);

@@ -702,11 +702,27 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
             "render",
             "--model",
             path,
-            "--gpu",
+            "--set",
+            "n=3",
             "-o",
-            dir.join("x.png").to_str().unwrap(),
+            image.to_str().unwrap(),
         ],
-        "CPU",
+        "no parameters",
     );
+    if gpu_available() {
+        let on_gpu = dir.join("measured-gpu.png");
+        let o = brdfx(&[
+            "render",
+            "--model",
+            path,
+            "--gpu",
+            "--size",
+            "32x32",
+            "-o",
+            on_gpu.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(std::fs::metadata(&on_gpu).unwrap().len() > 0);
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -91,19 +91,18 @@ impl LitImage {
     ) -> Result<(Frame, Device, Option<String>), String> {
         let gpu_options = brdfx_gpu::GpuRenderOptions { sampling, seed };
         let gpu_material = match &entry.source {
-            Source::Builtin(info) => Some(RenderMaterial::Builtin(info, &entry.values)),
-            Source::File { file, .. } => Some(RenderMaterial::File(file, &entry.values)),
-            Source::Measured { .. } => None,
+            Source::Builtin(info) => RenderMaterial::Builtin(info, &entry.values),
+            Source::File { file, .. } => RenderMaterial::File(file, &entry.values),
+            Source::Measured { model, .. } => RenderMaterial::Measured(model),
         };
-        let gpu_failure = match (gpu_material, gpu.context()) {
-            (Some(material), Ok(ctx)) => {
-                match brdfx_gpu::render_gpu_with_options(&ctx, scene, &material, gpu_options) {
+        let gpu_failure = match gpu.context() {
+            Ok(ctx) => {
+                match brdfx_gpu::render_gpu_with_options(&ctx, scene, &gpu_material, gpu_options) {
                     Ok(frame) => return Ok((frame, Device::Gpu, None)),
                     Err(e) => e.to_string(),
                 }
             }
-            (Some(_), Err(e)) => e,
-            (None, _) => "measured data are drawn by the CPU renderer".to_string(),
+            Err(e) => e,
         };
         if let Source::File { path, .. } = &entry.source {
             return Err(format!("{path}: a .brdf file needs the GPU: {gpu_failure}"));

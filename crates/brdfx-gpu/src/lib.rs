@@ -13,6 +13,7 @@
 //!   built-in model; [`brdf_export`]: built-in models written as `.brdf` files ([`export_brdf`]);
 //! * [`spirv_cost`], [`bench`](mod@bench): the lobes' instruction counts in SPIR-V and their throughput on
 //!   the adapter found ([`bench::bench_lobes`]);
+//! * [`measured`]: MERL tables looked up on the GPU as the core looks them up;
 //! * [`renderer`]: the CPU renderer's scenes drawn with a render pipeline ([`render_gpu`]),
 //!   with image-based lighting sampled by each model's own strategy ([`brdf_sampling`]: the
 //!   core's `SamplingPlan` in WGSL) and by the environment map.
@@ -33,6 +34,7 @@ pub mod direction_pairs;
 pub mod error;
 pub mod evaluator;
 pub mod export;
+pub mod measured;
 pub mod model_function;
 pub mod renderer;
 mod renderer_environment;

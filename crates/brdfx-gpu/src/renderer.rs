@@ -43,11 +43,13 @@ use crate::brdf_file::BrdfFile;
 use crate::brdf_sampling::BRDF_SAMPLING_WGSL;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
+use crate::measured::{MERL_WGSL, is_trilinear, table_floats};
 pub use crate::renderer_environment::GpuRenderOptions;
 use crate::renderer_environment::{EnvironmentBuffers, background};
 use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
+use brdfx_core::measured::Measured;
 use brdfx_core::sampling::plan::SamplingPlan;
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_render::bvh::Bvh;
@@ -106,11 +108,13 @@ impl Chunking {
     }
 }
 
-/// What the renderer shades with: a built-in model or a `.brdf` file, with its values.
+/// What the renderer shades with: a built-in model or a `.brdf` file, with its values, or
+/// measured data (a MERL table, looked up by `shaders/merl.wgsl`).
 #[derive(Clone, Copy, Debug)]
 pub enum RenderMaterial<'a> {
     Builtin(&'static ModelInfo, &'a ParamValues),
     File(&'a BrdfFile, &'a ParamValues),
+    Measured(&'a Measured),
 }
 
 impl RenderMaterial<'_> {
@@ -118,6 +122,7 @@ impl RenderMaterial<'_> {
         match self {
             RenderMaterial::Builtin(info, _) => info.id,
             RenderMaterial::File(file, _) => file.id(),
+            RenderMaterial::Measured(_) => "measured",
         }
     }
 
@@ -140,6 +145,18 @@ impl RenderMaterial<'_> {
                 library_prelude(),
                 file.wgsl_function("shade_brdf", 0, 1)?
             )),
+            RenderMaterial::Measured(_) => Ok(format!(
+                "{}\n@group(0) @binding(1) var<uniform> material: ParamBlock;\n\
+                 @group(0) @binding(10) var<storage, read> merl_table: array<f32>;\n\
+                 fn merl_value(i: u32) -> f32 {{\n\
+                 \x20   return merl_table[i];\n\
+                 }}\n\
+                 {MERL_WGSL}\n\
+                 fn shade_brdf(L: vec3<f32>, V: vec3<f32>) -> vec3<f32> {{\n\
+                 \x20   return merl_brdf(L, V, material[0].x != 0.0);\n\
+                 }}\n",
+                library_prelude()
+            )),
         }
     }
 
@@ -149,6 +166,7 @@ impl RenderMaterial<'_> {
         match self {
             RenderMaterial::Builtin(info, values) => Ok(Some(info.instantiate(values)?)),
             RenderMaterial::File(..) => Ok(None),
+            RenderMaterial::Measured(m) => Ok(Some(Box::new((*m).clone()))),
         }
     }
 
@@ -160,7 +178,20 @@ impl RenderMaterial<'_> {
         match self {
             RenderMaterial::Builtin(info, _) => info.anisotropic,
             RenderMaterial::File(..) => true,
+            RenderMaterial::Measured(_) => false,
         }
+    }
+
+    /// The buffer at binding 10: the MERL table of measured data, a placeholder otherwise.
+    fn table_buffer(&self, ctx: &GpuContext) -> Result<wgpu::Buffer> {
+        let storage = wgpu::BufferUsages::STORAGE;
+        let floats = match self {
+            RenderMaterial::Measured(m) => table_floats(m.table()),
+            _ => vec![0.0; 4],
+        };
+        let bytes: &[u8] = bytemuck::cast_slice(&floats);
+        ctx.check_buffer("measured table", bytes.len() as u64, storage)?;
+        ctx.buffer_init("measured table", bytes, storage)
     }
 
     /// The bytes of the material uniform.
@@ -170,6 +201,11 @@ impl RenderMaterial<'_> {
                 Ok(bytemuck::cast_slice(&pack_params(values)?).to_vec())
             }
             RenderMaterial::File(file, values) => file.uniform_bytes(values),
+            RenderMaterial::Measured(m) => {
+                let mut block = [0.0f32; 64];
+                block[0] = f32::from(u8::from(is_trilinear(m)));
+                Ok(bytemuck::cast_slice(&block).to_vec())
+            }
         }
     }
 }
@@ -672,6 +708,7 @@ fn render_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             buffer_entry(7, St::FRAGMENT, storage),
             buffer_entry(8, St::FRAGMENT, Ty::Uniform),
             buffer_entry(9, St::FRAGMENT, Ty::Uniform),
+            buffer_entry(10, St::FRAGMENT, storage),
         ],
     })
 }
@@ -738,6 +775,7 @@ pub(crate) fn render_chunked_with(
     let material_bytes = material.uniform_bytes()?;
     let model = material.model()?;
     let follow_tangents = material.follows_tangents();
+    let table_buffer = material.table_buffer(ctx)?;
     ctx.check_buffer(
         "material parameter block",
         material_bytes.len() as u64,
@@ -877,6 +915,10 @@ pub(crate) fn render_chunked_with(
                         wgpu::BindGroupEntry {
                             binding: 9,
                             resource: environment.brdf_sampling.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 10,
+                            resource: table_buffer.as_entire_binding(),
                         },
                     ],
                 })

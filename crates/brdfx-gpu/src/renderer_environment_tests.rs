@@ -130,3 +130,57 @@ fn environment_lighting_matches_the_cpu_renderer_pixel_for_pixel() {
         }
     }
 }
+
+/// Measured data on the GPU (the MERL table in a storage buffer, the tabulated sampler's
+/// tables in the distribution table) render as the CPU renders them: a sphere of GGX data
+/// under the sky, pixel for pixel inside the rim.
+#[test]
+fn measured_data_render_on_the_gpu_as_on_the_cpu() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let info = brdfx_core::models::lookup("ggx").unwrap();
+    let mut values = info.defaults();
+    values.set_text("alpha", "0.3").unwrap();
+    values.set_text("diffuse", "0.2").unwrap();
+    let table = brdfx_core::measured::tabulate(info.instantiate(&values).unwrap().as_ref());
+    let measured = brdfx_core::measured::Measured::new(
+        std::sync::Arc::new(table),
+        brdfx_core::measured::Interpolation::Trilinear,
+    );
+    let scene = sphere_scene(
+        "specular_model = \"ggx\"",
+        "[[light]]\nkind = \"sky\"",
+        24,
+        64,
+    );
+    let (mesh, _) = scene.object.build_mesh().unwrap();
+    let environment = scene.environment.as_ref().unwrap().build().unwrap();
+    for sampling in [Sampling::Brdf, Sampling::Mis] {
+        let gpu = render_gpu_with_options(
+            ctx,
+            &scene,
+            &RenderMaterial::Measured(&measured),
+            GpuRenderOptions { sampling, seed: 2 },
+        )
+        .unwrap();
+        let options = RenderOptions {
+            sampling,
+            seed: 2,
+            ..RenderOptions::default()
+        };
+        let cpu = brdfx_render::render_mesh(
+            &scene,
+            &mesh,
+            &measured,
+            Some(&environment),
+            options,
+            &|_| {},
+        );
+        let (inside, differing) = interior_agreement(&gpu, &cpu, 24, 8.5);
+        assert!(
+            differing * 33 <= inside,
+            "{sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 %"
+        );
+    }
+}

@@ -25,6 +25,7 @@ pub use tabulate::tabulate;
 use crate::model::{Brdf, sample_towards};
 use crate::sampling::Sample;
 use crate::sampling::mixture::mean;
+use crate::sampling::plan::{SamplingPlan, SpecularStrategy};
 use crate::sampling::tabulated::{TableResolution, TabulatedSampler};
 use glam::Vec3;
 use grid::{PHI_D_BINS, THETA_D_BINS, THETA_H_BINS};
@@ -211,6 +212,15 @@ impl Brdf for Measured {
             (v, l)
         };
         MerlAngles::from_directions(l, v).map_or(Vec3::ZERO, |a| self.eval_angles(a))
+    }
+
+    /// The tabulated sampler, as a plan (so the GPU renderer draws the same directions); a
+    /// table that reflects nothing has no sampler and falls back to the cosine-weighted plan,
+    /// although [`Brdf::sample_local`] and [`Brdf::pdf_local`] give nothing for it.
+    fn sampling_plan(&self) -> SamplingPlan<'_> {
+        self.sampler().map_or(SamplingPlan::DIFFUSE, |s| {
+            SamplingPlan::only(SpecularStrategy::Tabulated(s))
+        })
     }
 
     fn sample_local(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
