@@ -4,8 +4,8 @@ use crate::CliResult;
 use crate::args::BenchArgs;
 use brdfx_core::models::REGISTRY;
 use brdfx_core::timing::{
-    LobeBenchmark, direction_pairs, median_seconds, time_brdf, time_half_vector_samplers,
-    time_sampler,
+    BrdfTiming, LobeBenchmark, direction_pairs, median_seconds, time_brdf,
+    time_half_vector_samplers, time_sampler,
 };
 use serde_json::json;
 
@@ -26,7 +26,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     let lobes = LobeBenchmark::run(args.n, inputs, repeats);
     let pairs = direction_pairs(1024);
     let brdf_repeats = if args.quick { 11 } else { 101 };
-    let models: Vec<(&str, (f64, f64))> = REGISTRY
+    let models: Vec<(&str, BrdfTiming)> = REGISTRY
         .iter()
         .map(|info| {
             (
@@ -69,7 +69,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         let model_rows: Vec<_> = models
             .iter()
             .zip(&samplers)
-            .map(|((id, (scalar, batched)), sample)| json!({"model": id, "scalar_ns": scalar, "batch_ns": batched, "sample_ns": sample}))
+            .map(|((id, t), sample)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "sample_ns": sample}))
             .collect();
         let half_vector_rows: Vec<_> = half_vectors
             .iter()
@@ -130,18 +130,23 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         "and Brdf::sample at {} views × {draws} draws, median of {sample_repeats} runs (ns per sample)",
         views.len()
     );
+    say!("(columns: Brdf::f_columns, structure of arrays, vectorised; one core)");
     say!(
-        "{:<18} {:>8} {:>8} {:>8} {:>9}",
+        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>9}",
         "model",
         "scalar",
         "batched",
+        "columns",
         "sample",
         "sample/f"
     );
-    for ((id, (scalar, batched)), sample) in models.iter().zip(&samplers) {
+    for ((id, t), sample) in models.iter().zip(&samplers) {
         say!(
-            "{id:<18} {scalar:>8.2} {batched:>8.2} {sample:>8.2} {:>9.2}",
-            sample / scalar
+            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {sample:>8.2} {:>9.2}",
+            t.scalar_ns,
+            t.batch_ns,
+            t.columns_ns,
+            sample / t.scalar_ns
         );
     }
     say!("beard_maxwell's sampling table (16 × 64 × 64 cells) builds in {table_build_ms:.1} ms");

@@ -146,6 +146,31 @@ fn square_repeatedly(mut x: f32, times: u32) -> f32 {
     x
 }
 
+/// `f_ab` at `x = n(1 − c)` without branches (see the module documentation): `NEAR` and `FAR`
+/// are the members' numbers of squarings (`a = 2^NEAR`, `b = 2^FAR`).
+#[inline(always)]
+pub(crate) fn two_piece_at<const NEAR: u32, const FAR: u32>(x: f32, x_merge: f32) -> f32 {
+    let epicentre = x <= x_merge;
+    // Constants written here fold to immediates; captured ones would make LLVM turn this
+    // select into a gather from a closure's environment.
+    let k = if epicentre {
+        1.0 / (1u32 << NEAR) as f32
+    } else {
+        1.0 / (1u32 << FAR) as f32
+    };
+    // Flush bases whose far power would be subnormal (see `cosine_power_of_x`); epicentre
+    // bases are near 1, far above this floor, so one floor serves both lanes.
+    let t = 1.0 - x * k;
+    let t = if t < f32::normal_power_floor(FAR) {
+        0.0
+    } else {
+        t
+    };
+    let p = square_repeatedly(t, NEAR);
+    let q = square_repeatedly(p, FAR - NEAR);
+    if epicentre { p } else { q }
+}
+
 fn two_piece_kernel<const NEAR: u32, const FAR: u32>(
     lobe: &TwoPieceLobe,
     c: &[f32],
@@ -153,52 +178,39 @@ fn two_piece_kernel<const NEAR: u32, const FAR: u32>(
 ) {
     let (n, x_merge) = (lobe.n, lobe.x_merge);
     map(c, out, move |c| {
-        let x = lobe_x(c, n);
-        let epicentre = x <= x_merge;
-        // Constants written inside the closure fold to immediates; captured ones would make
-        // LLVM turn this select into a gather from the closure's environment.
-        let k = if epicentre {
-            1.0 / (1u32 << NEAR) as f32
-        } else {
-            1.0 / (1u32 << FAR) as f32
-        };
-        // Flush bases whose far power would be subnormal (see `cosine_power_of_x`); epicentre
-        // bases are near 1, far above this floor, so one floor serves both lanes.
-        let t = 1.0 - x * k;
-        let t = if t < f32::normal_power_floor(FAR) {
-            0.0
-        } else {
-            t
-        };
-        let p = square_repeatedly(t, NEAR);
-        let q = square_repeatedly(p, FAR - NEAR);
-        if epicentre { p } else { q }
+        two_piece_at::<NEAR, FAR>(lobe_x(c, n), x_merge)
     });
 }
 
-macro_rules! dispatch_far {
-    ($near:literal, $lobe:expr, $c:expr, $out:expr) => {
+/// Calls `$kernel::<NEAR, FAR>($args…)` for the lobe's members (`NEAR`, `FAR` as in
+/// [`two_piece_at`]).
+macro_rules! dispatch_two_piece {
+    ($kernel:ident, $lobe:expr, $($args:expr),*) => {
+        match $lobe.near {
+            $crate::lobe::CosinePower::A2 => dispatch_two_piece!(@far 1, $kernel, $lobe, $($args),*),
+            $crate::lobe::CosinePower::A4 => dispatch_two_piece!(@far 2, $kernel, $lobe, $($args),*),
+            $crate::lobe::CosinePower::A8 => dispatch_two_piece!(@far 3, $kernel, $lobe, $($args),*),
+            $crate::lobe::CosinePower::A16 => dispatch_two_piece!(@far 4, $kernel, $lobe, $($args),*),
+            $crate::lobe::CosinePower::A32 => dispatch_two_piece!(@far 5, $kernel, $lobe, $($args),*),
+            $crate::lobe::CosinePower::A64 => dispatch_two_piece!(@far 6, $kernel, $lobe, $($args),*),
+        }
+    };
+    (@far $near:literal, $kernel:ident, $lobe:expr, $($args:expr),*) => {
         match $lobe.far {
-            CosinePower::A2 => two_piece_kernel::<$near, 1>($lobe, $c, $out),
-            CosinePower::A4 => two_piece_kernel::<$near, 2>($lobe, $c, $out),
-            CosinePower::A8 => two_piece_kernel::<$near, 3>($lobe, $c, $out),
-            CosinePower::A16 => two_piece_kernel::<$near, 4>($lobe, $c, $out),
-            CosinePower::A32 => two_piece_kernel::<$near, 5>($lobe, $c, $out),
-            CosinePower::A64 => two_piece_kernel::<$near, 6>($lobe, $c, $out),
+            $crate::lobe::CosinePower::A2 => $kernel::<$near, 1>($($args),*),
+            $crate::lobe::CosinePower::A4 => $kernel::<$near, 2>($($args),*),
+            $crate::lobe::CosinePower::A8 => $kernel::<$near, 3>($($args),*),
+            $crate::lobe::CosinePower::A16 => $kernel::<$near, 4>($($args),*),
+            $crate::lobe::CosinePower::A32 => $kernel::<$near, 5>($($args),*),
+            $crate::lobe::CosinePower::A64 => $kernel::<$near, 6>($($args),*),
         }
     };
 }
+pub(crate) use dispatch_two_piece;
 
 /// `f_416` / `f_ab` over a slice, branch-free (see the module documentation).
 pub fn two_piece_batch(lobe: &TwoPieceLobe, c: &[f32], out: &mut [f32]) {
-    match lobe.near {
-        CosinePower::A2 => dispatch_far!(1, lobe, c, out),
-        CosinePower::A4 => dispatch_far!(2, lobe, c, out),
-        CosinePower::A8 => dispatch_far!(3, lobe, c, out),
-        CosinePower::A16 => dispatch_far!(4, lobe, c, out),
-        CosinePower::A32 => dispatch_far!(5, lobe, c, out),
-        CosinePower::A64 => dispatch_far!(6, lobe, c, out),
-    }
+    dispatch_two_piece!(two_piece_kernel, lobe, lobe, c, out);
 }
 
 #[cfg(test)]

@@ -9,7 +9,8 @@
 //! * [`join`]: `merge(n)` and `lim(n)`, exact and approximated;
 //! * [`chebyshev`]: Chebyshev fitting and conversion to ordinary polynomials;
 //! * [`model`], [`models`]: the [`Brdf`] trait, model metadata and every built-in model;
-//! * [`batch`]: lobes over slices, written to vectorise;
+//! * [`batch`]: lobes over slices, written to vectorise; [`columns`]: every model over direction
+//!   pairs in structure-of-arrays form ([`Brdf::f_columns`]), the same values as `f`, vectorised;
 //! * [`sampling`]: importance sampling (the [`Sample`] a model's sampler returns, hemisphere
 //!   warps, MIS heuristics, piecewise-constant distributions, counter-based random numbers);
 //! * [`measured`]: MERL measured BRDFs (the `.binary` format, tabulation of any model, a
@@ -23,6 +24,7 @@
 pub mod albedo;
 pub mod batch;
 pub mod chebyshev;
+pub mod columns;
 pub mod geometry;
 pub mod join;
 pub mod lobe;

@@ -8,6 +8,7 @@ use std::f32::consts::PI;
 
 /// Beckmann's distribution, anisotropic: `exp(−tan²θh (cos²φh/αx² + sin²φh/αy²)) / (π αx αy cos⁴θh)`
 /// (Beckmann & Spizzichino 1963; as in Walter et al. 2007).
+#[inline]
 pub fn beckmann(h: Vec3, alpha_x: f32, alpha_y: f32) -> f32 {
     let cos2 = h.z * h.z;
     if cos2 <= 0.0 {
@@ -25,6 +26,7 @@ pub fn gaussian_angle(h: Vec3, m: f32) -> f32 {
 }
 
 /// GGX / Trowbridge-Reitz, isotropic: `α² / (π ((N·H)²(α² − 1) + 1)²)` (Walter et al. 2007).
+#[inline]
 pub fn ggx(cos_h: f32, alpha: f32) -> f32 {
     let a2 = alpha * alpha;
     let d = cos_h * cos_h * (a2 - 1.0) + 1.0;
@@ -32,6 +34,7 @@ pub fn ggx(cos_h: f32, alpha: f32) -> f32 {
 }
 
 /// Smith's `Λ` for GGX: `(−1 + √(1 + α² tan²θ)) / 2`.
+#[inline]
 pub fn ggx_lambda(cos_theta: f32, alpha: f32) -> f32 {
     let cos2 = cos_theta * cos_theta;
     let tan2 = (1.0 - cos2).max(0.0) / cos2;
@@ -39,12 +42,14 @@ pub fn ggx_lambda(cos_theta: f32, alpha: f32) -> f32 {
 }
 
 /// Height-correlated Smith shadowing-masking for GGX, `1 / (1 + Λ(L) + Λ(V))` (Heitz 2014).
+#[inline]
 pub fn ggx_smith_g(cos_l: f32, cos_v: f32, alpha: f32) -> f32 {
     1.0 / (1.0 + ggx_lambda(cos_l, alpha) + ggx_lambda(cos_v, alpha))
 }
 
 /// The V-groove shadowing-masking of Torrance & Sparrow (1967) as Blinn (1977) and Cook &
 /// Torrance (1982) write it: `min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H))`.
+#[inline]
 pub fn v_groove_g(l: Vec3, v: Vec3, h: Vec3) -> f32 {
     let vh = v.dot(h).max(1e-7);
     let both = 2.0 * h.z / vh;
@@ -52,6 +57,7 @@ pub fn v_groove_g(l: Vec3, v: Vec3, h: Vec3) -> f32 {
 }
 
 /// Schlick's Fresnel approximation, `F0 + (1 − F0)(1 − cos θ)^5` (Schlick 1994).
+#[inline]
 pub fn fresnel_schlick(f0: Vec3, cos_theta: f32) -> Vec3 {
     let m = (1.0 - cos_theta).clamp(0.0, 1.0);
     let m5 = m * m * m * m * m;
@@ -59,6 +65,7 @@ pub fn fresnel_schlick(f0: Vec3, cos_theta: f32) -> Vec3 {
 }
 
 /// `F0 = ((η − 1)/(η + 1))²` for a dielectric of relative index `η`.
+#[inline]
 pub fn f0_from_ior(eta: f32) -> f32 {
     ((eta - 1.0) / (eta + 1.0)).powi(2)
 }
@@ -66,6 +73,7 @@ pub fn f0_from_ior(eta: f32) -> f32 {
 /// Exact unpolarised Fresnel reflectance of a dielectric of relative index `η` at incidence
 /// cosine `cos θ` (Cook & Torrance 1982's form with `g = √(η² + c² − 1)`); 1 under total
 /// internal reflection.
+#[inline]
 pub fn fresnel_dielectric(cos_theta: f32, eta: f32) -> f32 {
     let c = cos_theta.clamp(0.0, 1.0);
     let g2 = eta * eta + c * c - 1.0;

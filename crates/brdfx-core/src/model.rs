@@ -5,6 +5,7 @@
 //! vectors point away from the surface), returns linear RGB in sr⁻¹, and does **not** include the
 //! cosine factor `N·L`.
 
+use crate::columns::{PairColumns, RgbColumns, eval_columns};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
@@ -49,6 +50,15 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         for (o, &(l, v)) in out.iter_mut().zip(pairs) {
             *o = self.f(l, v);
         }
+    }
+
+    /// [`Brdf::f`] over pairs in structure-of-arrays form, into `out`: the same values bit for
+    /// bit, from one branch-free loop over this model's `eval_local` that the compiler
+    /// vectorises where the formula allows (see [`crate::columns`]); the fastest way to
+    /// evaluate many pairs (fits, plots, tables). Pairs beyond the shorter of `pairs` and `out`
+    /// are left alone.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns(pairs, out, |l, v| self.eval_local(l, v));
     }
 
     /// This model's sampler as data ([`SamplingPlan`]): the strategy of its one-sample
@@ -198,6 +208,21 @@ pub fn lambert_term(diffuse: Vec3) -> Vec3 {
 pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
     fn eval(&self, c: f32) -> f32;
 
+    /// [`Brdf::f_columns`] of `diffuse/π + specular · lobe(N·H)`. The default runs the lobe's
+    /// `eval` in [`eval_columns`]'s one vectorised loop (bit for bit `f`'s values); a lobe
+    /// whose `eval` does not vectorise overrides it.
+    fn diffuse_plus_columns(
+        &self,
+        diffuse: Vec3,
+        specular: Vec3,
+        pairs: &PairColumns,
+        out: &mut RgbColumns,
+    ) {
+        eval_columns(pairs, out, |l, v| {
+            lambert_term(diffuse) + specular * self.eval((l + v).normalize().z)
+        });
+    }
+
     /// The density of `c` its sampler draws from (see [`HalfVectorDensity`]).
     fn density(&self) -> HalfVectorDensity;
 
@@ -246,9 +271,16 @@ impl<L: HalfVectorLobe> DiffusePlusLobe<L> {
 }
 
 impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let c = (l + v).normalize().z;
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
+    }
+
+    /// [`HalfVectorLobe::diffuse_plus_columns`].
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        self.lobe
+            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out);
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {

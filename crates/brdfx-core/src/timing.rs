@@ -123,14 +123,23 @@ pub fn direction_pairs(count: usize) -> Vec<(glam::Vec3, glam::Vec3)> {
         .collect()
 }
 
-/// Nanoseconds per evaluation of a model: `(scalar, batched)`, where scalar is one dynamic call
-/// of [`crate::Brdf::f`] per pair and batched is [`crate::Brdf::f_batch`] over all pairs;
-/// medians of `repeats` runs.
+/// Nanoseconds per evaluation of a model three ways (medians of `repeats` runs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrdfTiming {
+    /// One dynamic call of [`crate::Brdf::f`] per pair.
+    pub scalar_ns: f64,
+    /// [`crate::Brdf::f_batch`] over all pairs (one dynamic call, pairs as `(Vec3, Vec3)`).
+    pub batch_ns: f64,
+    /// [`crate::Brdf::f_columns`] over all pairs (structure of arrays, vectorised).
+    pub columns_ns: f64,
+}
+
+/// [`BrdfTiming`] of `model` over `pairs`.
 pub fn time_brdf(
     model: &dyn crate::Brdf,
     pairs: &[(glam::Vec3, glam::Vec3)],
     repeats: usize,
-) -> (f64, f64) {
+) -> BrdfTiming {
     use std::hint::black_box;
     let count = pairs.len().max(1) as f64;
     let scalar = median_seconds(2, repeats, || {
@@ -145,7 +154,17 @@ pub fn time_brdf(
         model.f_batch(black_box(pairs), &mut out);
         black_box(&out);
     });
-    (scalar * 1e9 / count, batched * 1e9 / count)
+    let columns = crate::columns::PairColumns::from_pairs(pairs);
+    let mut rgb = crate::columns::RgbColumns::zeros(pairs.len());
+    let by_columns = median_seconds(2, repeats, || {
+        model.f_columns(black_box(&columns), &mut rgb);
+        black_box(&rgb);
+    });
+    BrdfTiming {
+        scalar_ns: scalar * 1e9 / count,
+        batch_ns: batched * 1e9 / count,
+        columns_ns: by_columns * 1e9 / count,
+    }
 }
 
 /// Nanoseconds per call of [`crate::Brdf::sample`] (scalar, one dynamic call per draw) over

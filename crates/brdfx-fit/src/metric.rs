@@ -17,6 +17,7 @@
 
 use crate::grid::{Pair, Reference};
 use brdfx_core::Brdf;
+use brdfx_core::columns::{PairColumns, RgbColumns};
 use brdfx_core::glam::Vec3;
 use rayon::prelude::*;
 
@@ -83,6 +84,15 @@ impl Metric {
     }
 }
 
+/// `model`'s values at `pairs` (sr⁻¹), by its vectorised structure-of-arrays path
+/// ([`Brdf::f_columns`], `f`'s values).
+fn values_at(model: &dyn Brdf, pairs: &[Pair]) -> RgbColumns {
+    let pairs: Vec<(Vec3, Vec3)> = pairs.iter().map(|p| (p.l, p.v)).collect();
+    let mut values = RgbColumns::zeros(pairs.len());
+    model.f_columns(&PairColumns::from_pairs(&pairs), &mut values);
+    values
+}
+
 impl Reference {
     /// `1/W` of the relative metric.
     fn relative_weight(&self) -> f32 {
@@ -105,8 +115,11 @@ impl Reference {
                     .zip(self.values.par_chunks(CHUNK)),
             )
             .for_each(|(out, (pairs, values))| {
-                for ((r, pair), g) in out.chunks_exact_mut(3).zip(pairs).zip(values) {
-                    let f = model.f(pair.l, pair.v);
+                let fs = values_at(model, pairs);
+                for (i, ((r, pair), g)) in
+                    out.chunks_exact_mut(3).zip(pairs).zip(values).enumerate()
+                {
+                    let f = fs.get(i);
                     for k in 0..3 {
                         r[k] = metric.residual(f[k], g[k], pair, relative_weight);
                     }
@@ -123,8 +136,9 @@ impl Reference {
             .zip(self.values.par_chunks(CHUNK))
             .map(|(pairs, values)| {
                 let mut sums = [0.0f64; 4];
-                for (pair, g) in pairs.iter().zip(values) {
-                    let f: Vec3 = model.f(pair.l, pair.v);
+                let fs = values_at(model, pairs);
+                for (i, (pair, g)) in pairs.iter().zip(values).enumerate() {
+                    let f: Vec3 = fs.get(i);
                     for (sum, metric) in sums.iter_mut().zip(Metric::ALL) {
                         for k in 0..3 {
                             *sum += metric.residual(f[k], g[k], pair, relative_weight).powi(2);

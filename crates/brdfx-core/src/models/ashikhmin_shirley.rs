@@ -9,6 +9,7 @@
 //! paper's own anisotropic half-vector sampling (Ashikhmin & Shirley 2000, eq. 9 and §5), with
 //! albedo estimates `A_d = mean(Rd (1 − Rs))`, `A_s = mean(F(N·V))`.
 
+use crate::columns::{PairColumns, RgbColumns, by_pairs};
 use crate::microfacet::fresnel_schlick;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR};
 use crate::params::{ParamError, ParamSpec, ParamValue, ParamValues};
@@ -30,6 +31,12 @@ fn pow5(x: f32) -> f32 {
 }
 
 impl Brdf for AshikhminShirley {
+    /// Pair by pair: the formula calls `powf` with a per-pair exponent, which does not vectorise.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        by_pairs(self, pairs, out);
+    }
+
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let sin2 = h.x * h.x + h.y * h.y;

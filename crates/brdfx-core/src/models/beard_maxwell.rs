@@ -17,6 +17,7 @@
 //! ([`TabulatedSampler`], 16 view bins × 64 × 64 cells of `mean(f) cos θ`, see its module),
 //! built on first use and shared by clones of the material.
 
+use crate::columns::{PairColumns, RgbColumns, by_pairs};
 use crate::geometry::angle_between;
 use crate::microfacet::fresnel_conductor;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
@@ -49,6 +50,12 @@ pub fn shadowing_obscuration(theta_n: f32, beta: f32, tau: f32, omega: f32) -> f
 }
 
 impl Brdf for BeardMaxwell {
+    /// Pair by pair: the formula calls `atan2`, `exp` and a complex Fresnel, which does not vectorise.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        by_pairs(self, pairs, out);
+    }
+
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let cos_n = h.z.clamp(-1.0, 1.0);

@@ -11,6 +11,7 @@
 //! density in `θh` ([`HalfVectorDensity::Rayleigh`] with `n = 2/m²`). Albedo estimates:
 //! `A_d = mean(diffuse)`, `A_s = mean(specular) · F(N·V)`.
 
+use crate::columns::{PairColumns, RgbColumns, by_pairs};
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
 };
@@ -44,6 +45,12 @@ pub struct CookTorrance {
 }
 
 impl Brdf for CookTorrance {
+    /// Pair by pair: the formula calls `exp` (Beckmann) or `acos` (Gaussian facets), which does not vectorise.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        by_pairs(self, pairs, out);
+    }
+
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let d = match self.distribution {

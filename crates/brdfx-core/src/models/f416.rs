@@ -6,16 +6,47 @@
 //! proportional to the lobe, each piece inverted in closed form and the piece picked by the
 //! pieces' integrals ([`crate::sampling::cosine_power`], which states the derivation).
 
+use crate::batch::{dispatch_two_piece, two_piece_at};
+use crate::columns::{PairColumns, RgbColumns, eval_columns};
 use crate::join::JoinRule;
-use crate::lobe::TwoPieceLobe;
+use crate::lobe::{TwoPieceLobe, lobe_x};
 use crate::model::{
-    Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, ModelInfo, SHININESS, SPECULAR,
+    Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, ModelInfo, SHININESS, SPECULAR, lambert_term,
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::cosine_power::CosinePowerSampler;
 use crate::sampling::half_vector::HalfVectorDensity;
+use glam::Vec3;
+
+/// [`HalfVectorLobe::diffuse_plus_columns`] of a two-piece lobe with members `2^NEAR`, `2^FAR`.
+fn two_piece_columns<const NEAR: u32, const FAR: u32>(
+    lobe: &TwoPieceLobe,
+    diffuse: Vec3,
+    specular: Vec3,
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+) {
+    let (n, x_merge) = (lobe.n, lobe.x_merge);
+    eval_columns(pairs, out, |l, v| {
+        let x = lobe_x((l + v).normalize().z, n);
+        lambert_term(diffuse) + specular * two_piece_at::<NEAR, FAR>(x, x_merge)
+    });
+}
 
 impl HalfVectorLobe for TwoPieceLobe {
+    /// `eval` picks its members at run time (a `match` per call), which does not vectorise:
+    /// here the members are dispatched once and each pair runs `batch`'s branch-free form,
+    /// equal to `eval` within float rounding.
+    fn diffuse_plus_columns(
+        &self,
+        diffuse: Vec3,
+        specular: Vec3,
+        pairs: &PairColumns,
+        out: &mut RgbColumns,
+    ) {
+        dispatch_two_piece!(two_piece_columns, self, self, diffuse, specular, pairs, out);
+    }
+
     #[inline]
     fn eval(&self, c: f32) -> f32 {
         TwoPieceLobe::eval(self, c)

@@ -23,6 +23,7 @@ pub struct Ggx {
 }
 
 impl Brdf for Ggx {
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let d = ggx(h.z, self.alpha);

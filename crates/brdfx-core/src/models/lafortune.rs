@@ -5,6 +5,7 @@
 //! the normalisation `(n+2)/(2π)`.
 
 use super::phong::{PARAMS, Phong, mirror_lobe, read};
+use crate::columns::{PairColumns, RgbColumns, by_pairs};
 use crate::model::{Brdf, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamValues};
 use crate::sampling::plan::SamplingPlan;
@@ -15,6 +16,12 @@ use std::f32::consts::PI;
 pub struct Lafortune(pub Phong);
 
 impl Brdf for Lafortune {
+    /// Pair by pair: the formula calls `powf` of the mirror cosine, which does not vectorise.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        by_pairs(self, pairs, out);
+    }
+
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let p = &self.0;
         let norm = self.scale();

@@ -13,6 +13,7 @@ pub struct Lambert {
 }
 
 impl Brdf for Lambert {
+    #[inline]
     fn eval_local(&self, _l: Vec3, _v: Vec3) -> Vec3 {
         lambert_term(self.diffuse)
     }

@@ -31,6 +31,7 @@ impl OrenNayar {
 }
 
 impl Brdf for OrenNayar {
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let sin_l = (1.0 - l.z * l.z).max(0.0).sqrt();
         let sin_v = (1.0 - v.z * v.z).max(0.0).sqrt();

@@ -8,6 +8,7 @@
 //! `A_s = mean(specular) · k · min(2π/(n+1) · N·V, π)` with `k` the lobe's scale (1 here,
 //! `(n+2)/(2π)` for Lafortune): `∫ (R·L)^n cos θ_L dω ≈ cos θ_R · 2π/(n+1)` for a narrow lobe.
 
+use crate::columns::{PairColumns, RgbColumns, by_pairs};
 use crate::geometry::mirror;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
@@ -28,6 +29,12 @@ pub struct Phong {
 }
 
 impl Brdf for Phong {
+    /// Pair by pair: the formula calls `powf` of the mirror cosine, which does not vectorise.
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        by_pairs(self, pairs, out);
+    }
+
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         lambert_term(self.diffuse) + self.specular * mirror_lobe(l, v, self.n)
     }

@@ -81,6 +81,7 @@ fn every_sampler_passes_the_chi2_test() {
 struct Skewed(Box<dyn Brdf>);
 
 impl Brdf for Skewed {
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         self.0.eval_local(l, v)
     }

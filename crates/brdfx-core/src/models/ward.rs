@@ -25,6 +25,7 @@ pub struct Ward {
 }
 
 impl Brdf for Ward {
+    #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = l + v; // unnormalised: the exponent is a ratio
         let exponent = ((h.x / self.alpha_x).powi(2) + (h.y / self.alpha_y).powi(2)) / (h.z * h.z);
