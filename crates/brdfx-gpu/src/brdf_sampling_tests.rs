@@ -5,6 +5,7 @@
 use super::*;
 use crate::context::test_context;
 use crate::evaluator::EvalKernel;
+use crate::evaluator::tests::pairs_then_table;
 use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::library_prelude;
 use brdfx_core::geometry::direction_from_spherical;
@@ -69,14 +70,7 @@ fn draw_on_gpu(block: &SamplingBlock, probes: &[(Vec3, [f32; 2])]) -> Option<Vec
         let u = Vec3::new(u[0], u[1], 0.0);
         pairs.extend([(v, Vec3::ZERO), (u, Vec3::ZERO)]);
     }
-    for chunk in block.tables.chunks(6) {
-        let mut six = [0.0f32; 6];
-        six[..chunk.len()].copy_from_slice(chunk);
-        pairs.push((
-            Vec3::new(six[0], six[1], six[2]),
-            Vec3::new(six[3], six[4], six[5]),
-        ));
-    }
+    let pairs = pairs_then_table(&pairs, &block.tables);
     let mut uniform = [0u8; 256];
     uniform[..BLOCK_BYTES].copy_from_slice(block.bytes());
     let out = kernel.evaluate(ctx, &uniform, &pairs).unwrap();

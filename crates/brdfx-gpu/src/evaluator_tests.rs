@@ -111,6 +111,22 @@ fn conditioning_spread(model: &dyn brdfx_core::Brdf, l: Vec3, v: Vec3, value: Ve
 /// Perturbations per pair in [`conditioning_spread`].
 const PERTURBATIONS: u32 = 8;
 
+/// `pairs` followed by `table`, six floats to a pair (three to a direction slot), for probe
+/// shaders that read a table from the direction buffer: float `i` of the table is component
+/// `i % 3` of `vec4` number `2 · pairs.len() + i / 3`.
+pub(crate) fn pairs_then_table(pairs: &[(Vec3, Vec3)], table: &[f32]) -> Vec<(Vec3, Vec3)> {
+    let mut all = pairs.to_vec();
+    for chunk in table.chunks(6) {
+        let mut six = [0.0f32; 6];
+        six[..chunk.len()].copy_from_slice(chunk);
+        all.push((
+            Vec3::new(six[0], six[1], six[2]),
+            Vec3::new(six[3], six[4], six[5]),
+        ));
+    }
+    all
+}
+
 /// Compares GPU values with the CPU model: below the horizon both must be exactly zero; where
 /// the CPU value exceeds [`FLOOR`] the GPU must agree to [`RELATIVE`] (plus the
 /// [`transcendental_allowance`]) plus twice the CPU's

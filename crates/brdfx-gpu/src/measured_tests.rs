@@ -5,6 +5,7 @@
 use super::*;
 use crate::context::test_context;
 use crate::evaluator::EvalKernel;
+use crate::evaluator::tests::pairs_then_table;
 use crate::shaders::library_prelude;
 use brdfx_core::Brdf;
 use brdfx_core::geometry::direction_from_spherical;
@@ -63,15 +64,7 @@ fn lookup_on_gpu(table: &[f32], trilinear: bool, pairs: &[(Vec3, Vec3)]) -> Opti
         wgpu::ShaderSource::Wgsl(source.into()),
     )
     .unwrap();
-    let mut all = pairs.to_vec();
-    for chunk in table.chunks(6) {
-        let mut six = [0.0f32; 6];
-        six[..chunk.len()].copy_from_slice(chunk);
-        all.push((
-            Vec3::new(six[0], six[1], six[2]),
-            Vec3::new(six[3], six[4], six[5]),
-        ));
-    }
+    let all = pairs_then_table(pairs, table);
     assert!(
         all.len() <= EvalKernel::max_batch(ctx),
         "one batch holds the table"

@@ -59,13 +59,7 @@ fn measured_sampler_passes_the_chi2_test() {
     for (label, model) in materials() {
         for theta in VIEW_THETA_DEGREES {
             let outcome = chi2_test_brdf(&cfg, model, view(theta));
-            let f = outcome.sampled_fraction;
-            let mass_tolerance = 5.0 * (f * (1.0 - f) / f64::from(cfg.samples)).sqrt() + 6e-3;
-            eprintln!("{label} θv={theta}: {outcome:?}");
-            if !outcome.passes(significance)
-                || (outcome.integrated_pdf - f).abs() > mass_tolerance
-                || outcome.integrated_pdf > 1.0 + 6e-3
-            {
+            if !outcome.accepts(significance, cfg.samples, 6e-3) {
                 failures.push(format!("{label} θv={theta}: {outcome:?}"));
             }
         }

@@ -50,19 +50,13 @@ fn every_sampler_passes_the_chi2_test() {
         let cfg = config_for(label);
         for theta in VIEW_THETA_DEGREES {
             let outcome = chi2_test_brdf(&cfg, model.as_ref(), view(theta));
-            let f = outcome.sampled_fraction;
             // Quadrature error: the plain rule on a tabulated density's steps is less exact.
             let quadrature_error = if cfg == Chi2Config::TABULATED {
                 6e-3
             } else {
                 3e-3
             };
-            let mass_tolerance =
-                5.0 * (f * (1.0 - f) / f64::from(cfg.samples)).sqrt() + quadrature_error;
-            if !outcome.passes(significance)
-                || (outcome.integrated_pdf - f).abs() > mass_tolerance
-                || outcome.integrated_pdf > 1.0 + quadrature_error
-            {
+            if !outcome.accepts(significance, cfg.samples, quadrature_error) {
                 failures.push(format!("{label} θv={theta}: {outcome:?}"));
             }
         }

@@ -92,6 +92,17 @@ impl Chi2Outcome {
     pub fn passes(&self, significance: f64) -> bool {
         self.samples_in_empty_cells == 0 && self.p_value >= significance
     }
+
+    /// [`Self::passes`], and the density's integral equal to the fraction of draws that
+    /// returned a direction (within 5 binomial standard errors of `samples` draws plus the
+    /// quadrature's `quadrature_error`) and not above 1 by more than `quadrature_error`.
+    pub fn accepts(&self, significance: f64, samples: u32, quadrature_error: f64) -> bool {
+        let f = self.sampled_fraction;
+        let mass_tolerance = 5.0 * (f * (1.0 - f) / f64::from(samples)).sqrt() + quadrature_error;
+        self.passes(significance)
+            && (self.integrated_pdf - f).abs() <= mass_tolerance
+            && self.integrated_pdf <= 1.0 + quadrature_error
+    }
 }
 
 /// The per-test significance that keeps the chance of any false rejection among `tests`
