@@ -26,11 +26,7 @@ pub struct PairColumns {
 impl PairColumns {
     /// The columns of `pairs`.
     pub fn from_pairs(pairs: &[(Vec3, Vec3)]) -> Self {
-        let column = |f: fn(&(Vec3, Vec3)) -> f32| pairs.iter().map(f).collect::<Vec<f32>>();
-        Self {
-            l: [column(|p| p.0.x), column(|p| p.0.y), column(|p| p.0.z)],
-            v: [column(|p| p.1.x), column(|p| p.1.y), column(|p| p.1.z)],
-        }
+        pairs.iter().copied().collect()
     }
 
     /// The number of pairs (the shortest column's length).
@@ -46,6 +42,21 @@ impl PairColumns {
     /// Whether there is no pair.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+}
+
+impl FromIterator<(Vec3, Vec3)> for PairColumns {
+    fn from_iter<I: IntoIterator<Item = (Vec3, Vec3)>>(pairs: I) -> Self {
+        let mut columns = Self::default();
+        for (l, v) in pairs {
+            for (column, x) in columns.l.iter_mut().zip(l.to_array()) {
+                column.push(x);
+            }
+            for (column, x) in columns.v.iter_mut().zip(v.to_array()) {
+                column.push(x);
+            }
+        }
+        columns
     }
 }
 

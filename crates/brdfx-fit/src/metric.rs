@@ -87,9 +87,9 @@ impl Metric {
 /// `model`'s values at `pairs` (sr⁻¹), by its vectorised structure-of-arrays path
 /// ([`Brdf::f_columns`], `f`'s values).
 fn values_at(model: &dyn Brdf, pairs: &[Pair]) -> RgbColumns {
-    let pairs: Vec<(Vec3, Vec3)> = pairs.iter().map(|p| (p.l, p.v)).collect();
+    let columns: PairColumns = pairs.iter().map(|p| (p.l, p.v)).collect();
     let mut values = RgbColumns::zeros(pairs.len());
-    model.f_columns(&PairColumns::from_pairs(&pairs), &mut values);
+    model.f_columns(&columns, &mut values);
     values
 }
 

@@ -241,17 +241,26 @@ fn ashikhmin_shirley_half_vector_pdf(h: vec3<f32>, nu: f32, nv: f32) -> f32 {
     return sqrt((nu + 1.0) * (nv + 1.0)) / (2.0 * PI) * pow(min(h.z, 1.0), exponent);
 }
 
-// microfacet::cosine_lobe_around (Lafortune & Willems 1994) with Duff et al.'s frame (2017).
+// Two unit vectors completing unit `axis` to an orthonormal frame: Duff et al., "Building an
+// Orthonormal Basis, Revisited" (JCGT 6(1), 2017), as microfacet::frame_around and glam's
+// Vec3::any_orthonormal_pair compute it (the sign from z's sign bit, so -0 counts as negative).
+fn orthonormal_pair(axis: vec3<f32>) -> array<vec3<f32>, 2> {
+    let sign = select(1.0, -1.0, (bitcast<u32>(axis.z) >> 31u) != 0u);
+    let a = -1.0 / (sign + axis.z);
+    let b = axis.x * axis.y * a;
+    return array<vec3<f32>, 2>(
+        vec3<f32>(1.0 + sign * axis.x * axis.x * a, sign * b, -sign * axis.x),
+        vec3<f32>(b, sign + axis.y * axis.y * a, -axis.y),
+    );
+}
+
+// microfacet::cosine_lobe_around (Lafortune & Willems 1994).
 fn cosine_lobe_around(axis: vec3<f32>, n: f32, u: vec2<f32>) -> vec3<f32> {
     let c = pow(u.x, 1.0 / (n + 1.0));
     let s = sqrt(max(1.0 - c * c, 0.0));
     let phi = 2.0 * PI * u.y;
-    let sign = select(1.0, -1.0, (bitcast<u32>(axis.z) >> 31u) != 0u);
-    let a = -1.0 / (sign + axis.z);
-    let b = axis.x * axis.y * a;
-    let t = vec3<f32>(1.0 + sign * axis.x * axis.x * a, sign * b, -sign * axis.x);
-    let bt = vec3<f32>(b, sign + axis.y * axis.y * a, -axis.y);
-    return normalize(c * axis + s * (cos(phi) * t + sin(phi) * bt));
+    let frame = orthonormal_pair(axis);
+    return normalize(c * axis + s * (cos(phi) * frame[0] + sin(phi) * frame[1]));
 }
 
 // microfacet::cosine_lobe_around_pdf.
@@ -263,18 +272,10 @@ fn cosine_lobe_around_pdf(axis: vec3<f32>, n: f32, l: vec3<f32>) -> f32 {
     return (n + 1.0) / (2.0 * PI) * pow(min(c, 1.0), n);
 }
 
-// tabulated.rs's `angles`: (theta, phi in [0, 2 pi)) of a unit direction; phi = 0 on the
-// pole, as Rust's atan2(0, 0) gives (WGSL leaves atan2(0, 0) undefined; lavapipe gives 3 pi/4).
+// tabulated.rs's `angles`: (theta, phi in [0, 2 pi)) of a unit direction.
 fn tabulated_angles(d: vec3<f32>) -> vec2<f32> {
-    let theta = atan2(sqrt(d.x * d.x + d.y * d.y), d.z);
-    var phi = 0.0;
-    if (d.x != 0.0 || d.y != 0.0) {
-        phi = atan2(d.y, d.x);
-    }
-    if (phi < 0.0) {
-        phi = phi + 2.0 * PI;
-    }
-    return vec2<f32>(theta, phi);
+    let a = polar_angles(d);
+    return vec2<f32>(a.x, select(a.y, a.y + 2.0 * PI, a.y < 0.0));
 }
 
 // The offset of the table of v's view bin.
@@ -283,12 +284,6 @@ fn tabulated_table(v: vec3<f32>) -> u32 {
     let bins = t.y;
     let k = min(u32(tabulated_angles(v).x / (0.5 * PI) * f32(bins)), bins - 1u);
     return t.x + k * (t.z + 1u + t.z * (t.w + 1u));
-}
-
-fn rotate_z(d: vec3<f32>, angle: f32) -> vec3<f32> {
-    let s = sin(angle);
-    let c = cos(angle);
-    return vec3<f32>(c * d.x - s * d.y, s * d.x + c * d.y, d.z);
 }
 
 // TabulatedSampler::sample.

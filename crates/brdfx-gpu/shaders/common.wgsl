@@ -92,6 +92,24 @@ fn angle_between(a: vec3<f32>, b: vec3<f32>) -> f32 {
     return atan2(length3(cross3(a, b)), dot3(a, b));
 }
 
+// (polar angle, azimuth in (-pi, pi]) of a unit vector, the polar angle by atan2 (accurate near
+// the pole, where acos is not); azimuth 0 on the pole, as Rust's atan2(0, 0) gives (WGSL leaves
+// atan2(0, 0) undefined; lavapipe gives 3 pi / 4).
+fn polar_angles(d: vec3<f32>) -> vec2<f32> {
+    var phi = 0.0;
+    if (d.x != 0.0 || d.y != 0.0) {
+        phi = atan2(d.y, d.x);
+    }
+    return vec2<f32>(atan2(sqrt(d.x * d.x + d.y * d.y), d.z), phi);
+}
+
+// d rotated by angle about +Z.
+fn rotate_z(d: vec3<f32>, angle: f32) -> vec3<f32> {
+    let s = sin(angle);
+    let c = cos(angle);
+    return vec3<f32>(c * d.x - s * d.y, s * d.x + c * d.y, d.z);
+}
+
 // The cosine N.H of the normalised half vector.
 fn half_cosine(L: vec3<f32>, V: vec3<f32>) -> f32 {
     return unit(L + V).z;

@@ -12,15 +12,6 @@ const MERL_THETA_H_BINS: u32 = 90u;
 const MERL_THETA_D_BINS: u32 = 90u;
 const MERL_PHI_D_BINS: u32 = 180u;
 
-// (polar angle, azimuth) of a unit vector; azimuth 0 on the pole (Rust's atan2(0, 0)).
-fn merl_polar(d: vec3<f32>) -> vec2<f32> {
-    var phi = 0.0;
-    if (d.x != 0.0 || d.y != 0.0) {
-        phi = atan2(d.y, d.x);
-    }
-    return vec2<f32>(atan2(sqrt(d.x * d.x + d.y * d.y), d.z), phi);
-}
-
 // The continuous bin coordinates (u_h, u_d, u_phi) of the pair (l, v), both unit; w = 0 when
 // l = -v.
 fn merl_coordinates(l: vec3<f32>, v: vec3<f32>) -> vec4<f32> {
@@ -29,14 +20,12 @@ fn merl_coordinates(l: vec3<f32>, v: vec3<f32>) -> vec4<f32> {
     if (!(len > 0.0)) {
         return vec4<f32>(0.0);
     }
-    let h = merl_polar(sum / len);
+    let h = polar_angles(sum / len);
     // d = Rot_y(-theta_h) Rot_z(-phi_h) l: l in the frame whose pole is the half vector.
-    let sz = sin(-h.y);
-    let cz = cos(-h.y);
-    let a = vec3<f32>(cz * l.x - sz * l.y, sz * l.x + cz * l.y, l.z);
+    let a = rotate_z(l, -h.y);
     let sy = sin(-h.x);
     let cy = cos(-h.x);
-    let d = merl_polar(vec3<f32>(cy * a.x + sy * a.z, a.y, -sy * a.x + cy * a.z));
+    let d = polar_angles(vec3<f32>(cy * a.x + sy * a.z, a.y, -sy * a.x + cy * a.z));
     var phi_d = d.y;
     if (phi_d < 0.0) {
         phi_d = phi_d + MERL_PI;

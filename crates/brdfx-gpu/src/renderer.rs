@@ -160,8 +160,8 @@ impl RenderMaterial<'_> {
         }
     }
 
-    /// The built-in model with its values (`None` for a `.brdf` file), whose sampling plan
-    /// the environment light's BRDF strategy follows.
+    /// The CPU model of the material (`None` for a `.brdf` file), whose sampling plan the
+    /// environment light's BRDF strategy follows.
     fn model(&self) -> Result<Option<Box<dyn brdfx_core::Brdf>>> {
         match self {
             RenderMaterial::Builtin(info, values) => Ok(Some(info.instantiate(values)?)),
@@ -444,13 +444,10 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
         }
         b = cross3(n, t);
     } else {
-        // glam's Vec3::any_orthonormal_pair (Duff et al., JCGT 6(1), 2017), as the CPU renderer's
-        // frame for isotropic models.
-        let sign = select(1.0, -1.0, (bitcast<u32>(n.z) >> 31u) != 0u);
-        let a = -1.0 / (sign + n.z);
-        let c = n.x * n.y * a;
-        t = vec3<f32>(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
-        b = vec3<f32>(c, sign + n.y * n.y * a, -n.y);
+        // The CPU renderer's frame for isotropic models (brdf_sampling.wgsl).
+        let frame = orthonormal_pair(n);
+        t = frame[0];
+        b = frame[1];
     }
     let v_local = vec3<f32>(dot3(view, t), dot3(view, b), dot3(view, n));
     var radiance = vec3<f32>(0.0);
@@ -773,7 +770,13 @@ pub(crate) fn render_chunked_with(
     ctx.check_texture("colour target", tile_side.min(width), tile_side.min(height))?;
     let label = material.label();
     let material_bytes = material.uniform_bytes()?;
-    let model = material.model()?;
+    // The plan only serves the environment light: without one, a tabulated model's table
+    // (Beard-Maxwell's, a measured material's) is not built.
+    let model = if environment_map.is_some() {
+        material.model()?
+    } else {
+        None
+    };
     let follow_tangents = material.follows_tangents();
     let table_buffer = material.table_buffer(ctx)?;
     ctx.check_buffer(

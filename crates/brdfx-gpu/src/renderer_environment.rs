@@ -65,7 +65,7 @@ impl EnvironmentBuffers {
         options: GpuRenderOptions,
     ) -> Result<Self> {
         let storage = wgpu::BufferUsages::STORAGE;
-        let (texels, table, size) = match map {
+        let (texels, mut table, size) = match map {
             Some(map) => {
                 let (w, h) = map.size();
                 let texels: Vec<f32> = map
@@ -79,7 +79,7 @@ impl EnvironmentBuffers {
             None => (vec![0.0; 4], vec![0.0, 1.0], (0, 0)),
         };
         let sampling = SamplingBlock::new(plan, table.len() as u32);
-        let table: Vec<f32> = table.into_iter().chain(sampling.tables.clone()).collect();
+        table.extend_from_slice(&sampling.tables);
         let texel_bytes: &[u8] = bytemuck::cast_slice(&texels);
         let table_bytes: &[u8] = bytemuck::cast_slice(&table);
         ctx.check_buffer("environment map", texel_bytes.len() as u64, storage)?;
