@@ -93,6 +93,16 @@ pub struct AlbedoEstimate {
     pub count: usize,
 }
 
+/// The number of independent estimates [`estimate_albedo`] averages for `samples` directions:
+/// at least 2; for [`AlbedoStrategy::Mis`] `samples/2` (each estimate draws one direction of
+/// each kind).
+pub fn estimate_count(samples: usize, strategy: AlbedoStrategy) -> usize {
+    match strategy {
+        AlbedoStrategy::Mis => (samples / 2).max(2),
+        _ => samples.max(2),
+    }
+}
+
 /// Estimates `ρ(V)` with `samples` directions drawn by `strategy` (at least 2 are used; for
 /// [`AlbedoStrategy::Mis`] `samples/2` of each kind). `v` below the horizon or zero gives 0.
 /// The result is a function of `(model, v, samples, strategy, seed)` only.
@@ -103,24 +113,62 @@ pub fn estimate_albedo(
     strategy: AlbedoStrategy,
     seed: u32,
 ) -> AlbedoEstimate {
-    let count = match strategy {
-        AlbedoStrategy::Mis => (samples / 2).max(2),
-        _ => samples.max(2),
-    };
-    let (mut sum, mut sum_sq) = (DVec3::ZERO, DVec3::ZERO);
-    for k in 0..count {
-        let u = |dimension| uniform_pair(seed, 0, k as u32, dimension);
-        let x = one_estimate(model, v, strategy, u).as_dvec3();
-        sum += x;
-        sum_sq += x * x;
+    let mut sums = AlbedoSums::default();
+    sums.add(
+        model,
+        v,
+        strategy,
+        seed,
+        0..estimate_count(samples, strategy),
+    );
+    sums.estimate()
+}
+
+/// Running sums of independent estimates of `ρ(V)`, for an estimate built over several calls
+/// (the explorer adds a slice of estimates per frame): adding the index ranges `0..a`,
+/// `a..b`, … in order gives exactly [`estimate_albedo`]'s result for `b` estimates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AlbedoSums {
+    sum: DVec3,
+    sum_sq: DVec3,
+    /// The estimates summed so far.
+    pub count: usize,
+}
+
+impl AlbedoSums {
+    /// Adds the estimates of index `indices` (estimate `k` draws from
+    /// `uniform_pair(seed, 0, k, ·)`, so disjoint ranges are independent).
+    pub fn add(
+        &mut self,
+        model: &dyn Brdf,
+        v: Vec3,
+        strategy: AlbedoStrategy,
+        seed: u32,
+        indices: std::ops::Range<usize>,
+    ) {
+        for k in indices {
+            let u = |dimension| uniform_pair(seed, 0, k as u32, dimension);
+            let x = one_estimate(model, v, strategy, u).as_dvec3();
+            self.sum += x;
+            self.sum_sq += x * x;
+            self.count += 1;
+        }
     }
-    let n = count as f64;
-    let mean = sum / n;
-    let variance = ((sum_sq - sum * mean) / (n - 1.0)).max(DVec3::ZERO);
-    AlbedoEstimate {
-        mean: mean.as_vec3(),
-        standard_error: (variance / n).map(f64::sqrt).as_vec3(),
-        count,
+
+    /// The mean and its standard error (zero error below 2 estimates; zeros for none).
+    pub fn estimate(&self) -> AlbedoEstimate {
+        let n = self.count.max(1) as f64;
+        let mean = self.sum / n;
+        let variance = if self.count > 1 {
+            ((self.sum_sq - self.sum * mean) / (n - 1.0)).max(DVec3::ZERO)
+        } else {
+            DVec3::ZERO
+        };
+        AlbedoEstimate {
+            mean: mean.as_vec3(),
+            standard_error: (variance / n).map(f64::sqrt).as_vec3(),
+            count: self.count,
+        }
     }
 }
 
@@ -221,6 +269,21 @@ mod tests {
             a,
             estimate_albedo(m.as_ref(), v, 512, AlbedoStrategy::Mis, 2)
         );
+    }
+
+    #[test]
+    fn sums_added_in_slices_equal_one_estimate() {
+        let m = crate::models::find("ggx").unwrap().default_model();
+        let v = Vec3::new(0.6, 0.0, 0.8);
+        let whole = estimate_albedo(m.as_ref(), v, 300, AlbedoStrategy::Mis, 4);
+        let mut sums = AlbedoSums::default();
+        for range in [0..7, 7..64, 64..150] {
+            sums.add(m.as_ref(), v, AlbedoStrategy::Mis, 4, range);
+        }
+        assert_eq!(sums.estimate(), whole);
+        assert_eq!(whole.count, estimate_count(300, AlbedoStrategy::Mis));
+        let empty = AlbedoSums::default().estimate();
+        assert_eq!((empty.mean, empty.count), (Vec3::ZERO, 0));
     }
 
     #[test]

@@ -1,6 +1,8 @@
 //! The explorer's speed, measured (not asserted): the time to recompute every plot's data for
-//! four overlaid BRDFs after a parameter change, medians of repeated runs.
+//! four overlaid BRDFs after a parameter change, medians of repeated runs. The albedo view is
+//! timed twice: the slice a change costs in its first frame, and the finished curve.
 
+use crate::albedo_curve::{ProgressiveAlbedo, albedo_curve};
 use crate::curves;
 use crate::reflectance::Reflectance;
 use crate::state::{Channel, GlobalControls, ViewSettings};
@@ -67,11 +69,21 @@ pub fn plot_timings(runs: usize) -> Result<Vec<PlotTiming>, String> {
         ),
         (
             "image-slice",
-            Box::new(|r| curves::image_slice(r, &globals, &settings).map(drop)),
+            Box::new(|r| {
+                let pairs = curves::slice_pairs(&settings);
+                curves::image_slice(r, &pairs, &globals).map(drop)
+            }),
         ),
         (
-            "albedo",
-            Box::new(|r| curves::albedo_curve(r, &globals, &settings, channel).map(drop)),
+            "albedo-slice",
+            Box::new(|r| {
+                let mut curve = ProgressiveAlbedo::new(&globals, &settings);
+                curve.advance(r, crate::views::albedo::SLICE)
+            }),
+        ),
+        (
+            "albedo-finished",
+            Box::new(|r| albedo_curve(r, &globals, &settings, channel).map(drop)),
         ),
     ];
     let mut out = Vec::new();
@@ -148,7 +160,7 @@ mod tests {
     #[test]
     fn every_plot_is_timed() {
         let timings = super::plot_timings(1).unwrap();
-        assert_eq!(timings.len(), 7);
+        assert_eq!(timings.len(), 8);
         assert!(
             timings
                 .iter()

@@ -126,78 +126,53 @@ pub fn polar_points(curve: &[[f64; 2]]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// The incidence angles of the albedo plot, degrees.
-pub fn albedo_angles() -> Vec<f64> {
-    linspace(0.0, 90.0, 31).collect()
-}
-
-/// One point of the albedo plot: the angle (degrees), the estimate and its standard error
-/// (in the plotted channel).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AlbedoPoint {
-    pub theta_deg: f64,
-    pub albedo: f64,
-    pub standard_error: f64,
-}
-
-/// The directional albedo over θ at the incident azimuth φi, by the view's strategy.
-pub fn albedo_curve(
-    reflectance: &Reflectance,
-    globals: &GlobalControls,
-    settings: &ViewSettings,
-    channel: Channel,
-) -> Result<Vec<AlbedoPoint>, String> {
-    albedo_angles()
-        .into_iter()
-        .map(|theta| {
-            let v = direction_from_spherical(
-                (theta as f32).to_radians(),
-                globals.phi_i_deg.to_radians(),
-            );
-            let e = reflectance.albedo(
-                v,
-                settings.albedo_samples as usize,
-                settings.albedo_strategy,
-                settings.albedo_seed,
-            )?;
-            Ok(AlbedoPoint {
-                theta_deg: theta,
-                albedo: f64::from(channel.of(e.mean)),
-                standard_error: f64::from(channel.of(e.standard_error)),
-            })
-        })
-        .collect()
-}
-
 /// The side of the image slice, in bins (θH across, θD down, one degree each).
 pub const SLICE_SIDE: usize = 90;
 
-/// The θH × θD image slice at φD: row-major linear RGB, `SLICE_SIDE²` values, θH along a row
-/// (squared axis if asked: column `i` is θH = 90°·(i/89)²), θD down the rows, `N·L` applied
-/// if the global control says so.
-pub fn image_slice(
-    reflectance: &Reflectance,
-    globals: &GlobalControls,
-    settings: &ViewSettings,
-) -> Result<Vec<Vec3>, String> {
+/// The image slice's direction pairs, row-major: θH along a row (squared axis if asked:
+/// column `i` is θH = 90°·(i/89)²), θD down the rows, at the view's φD and φH = 0.
+///
+/// Rusinkiewicz's construction as [`HalfDiffAngles::to_directions`] makes it (the difference
+/// vector rotated by θH about the binormal; `V` is `L` mirrored about the half vector, which
+/// in the half-vector frame negates `x` and `y`), with each row's and column's sines and
+/// cosines computed once instead of per pair.
+pub fn slice_pairs(settings: &ViewSettings) -> Vec<(Vec3, Vec3)> {
     let last = (SLICE_SIDE - 1) as f32;
-    let mut pairs = Vec::with_capacity(SLICE_SIDE * SLICE_SIDE);
-    for row in 0..SLICE_SIDE {
-        for col in 0..SLICE_SIDE {
+    let phi_d = settings.slice_phi_d_deg.to_radians();
+    let columns: Vec<(f32, f32)> = (0..SLICE_SIDE)
+        .map(|col| {
             let t = col as f32 / last;
-            let theta_h = if settings.slice_theta_h_squared {
+            let t = if settings.slice_theta_h_squared {
                 t * t
             } else {
                 t
-            } * 90.0;
-            let theta_d = row as f32 / last * 90.0;
-            pairs.push(half_diff_pair(theta_h, theta_d, settings.slice_phi_d_deg));
+            };
+            (t * 90.0).to_radians().sin_cos()
+        })
+        .collect();
+    let mut pairs = Vec::with_capacity(SLICE_SIDE * SLICE_SIDE);
+    for row in 0..SLICE_SIDE {
+        let d = direction_from_spherical((row as f32 / last * 90.0).to_radians(), phi_d);
+        let mirrored = Vec3::new(-d.x, -d.y, d.z);
+        for &(s, c) in &columns {
+            let rotate = |v: Vec3| Vec3::new(c * v.x + s * v.z, v.y, -s * v.x + c * v.z);
+            pairs.push((rotate(d), rotate(mirrored)));
         }
     }
-    let values = reflectance.eval_pairs(&pairs)?;
+    pairs
+}
+
+/// The θH × θD image slice at φD over [`slice_pairs`]: row-major linear RGB, `SLICE_SIDE²`
+/// values, `N·L` applied if the global control says so.
+pub fn image_slice(
+    reflectance: &Reflectance,
+    pairs: &[(Vec3, Vec3)],
+    globals: &GlobalControls,
+) -> Result<Vec<Vec3>, String> {
+    let values = reflectance.eval_pairs(pairs)?;
     Ok(values
         .into_iter()
-        .zip(&pairs)
+        .zip(pairs)
         .map(|(f, (l, _))| {
             let f = if globals.multiply_n_dot_l {
                 f * l.z.max(0.0)
@@ -388,29 +363,6 @@ mod tests {
     }
 
     #[test]
-    fn albedo_curve_agrees_with_the_library_estimate() {
-        let (brdf, reflectance) = ggx();
-        let globals = GlobalControls::default();
-        let settings = ViewSettings::default();
-        let points = albedo_curve(&reflectance, &globals, &settings, Channel::Green).unwrap();
-        assert_eq!(points.len(), albedo_angles().len());
-        let at_30 = points
-            .iter()
-            .find(|p| (p.theta_deg - 30.0).abs() < 1e-9)
-            .unwrap();
-        let v = direction_from_spherical(30f32.to_radians(), 0.0);
-        let reference = brdfx_core::albedo::estimate_albedo(
-            brdf.as_ref(),
-            v,
-            1 << 16,
-            brdfx_core::albedo::AlbedoStrategy::Cosine,
-            9,
-        );
-        let tolerance = 4.0 * (at_30.standard_error + f64::from(reference.standard_error.y));
-        assert!((at_30.albedo - f64::from(reference.mean.y)).abs() <= tolerance);
-    }
-
-    #[test]
     fn f416_zones_are_where_its_pieces_change() {
         let info = lookup("f416").unwrap();
         let values = info.defaults();
@@ -451,14 +403,39 @@ mod tests {
     #[test]
     fn image_slice_is_finite_and_has_the_peak_at_small_theta_h() {
         let (_, reflectance) = ggx();
-        let image = image_slice(
-            &reflectance,
-            &GlobalControls::default(),
-            &ViewSettings::default(),
-        )
-        .unwrap();
+        let pairs = slice_pairs(&ViewSettings::default());
+        let image = image_slice(&reflectance, &pairs, &GlobalControls::default()).unwrap();
         assert_eq!(image.len(), SLICE_SIDE * SLICE_SIDE);
         assert!(image.iter().all(|p| p.is_finite()));
         assert!(image[0].x > image[SLICE_SIDE - 1].x);
+    }
+
+    #[test]
+    fn slice_pairs_have_their_bins_half_and_difference_angles() {
+        for (phi_d, squared) in [(90.0, false), (37.0, true)] {
+            let settings = ViewSettings {
+                slice_phi_d_deg: phi_d,
+                slice_theta_h_squared: squared,
+                ..ViewSettings::default()
+            };
+            let pairs = slice_pairs(&settings);
+            assert_eq!(pairs.len(), SLICE_SIDE * SLICE_SIDE);
+            for (k, &(l, v)) in pairs.iter().enumerate() {
+                let (row, col) = ((k / SLICE_SIDE) as f32, (k % SLICE_SIDE) as f32);
+                let t = col / 89.0;
+                let theta_h = if squared { t * t } else { t } * 90.0;
+                let expected = half_diff_pair(theta_h, row / 89.0 * 90.0, phi_d);
+                assert!(
+                    (l - expected.0).length() < 1e-5,
+                    "{k}: {l} vs {:?}",
+                    expected.0
+                );
+                assert!(
+                    (v - expected.1).length() < 1e-5,
+                    "{k}: {v} vs {:?}",
+                    expected.1
+                );
+            }
+        }
     }
 }

@@ -9,10 +9,12 @@
 //! Layout: [`state`] is the plain data every view reads ([`entry`] one BRDF of the list);
 //! [`views`] one file per view behind the [`views::View`] trait, as egui's demo library;
 //! [`panels`] the list, global controls and error panel; [`curves`] the plots' data (pure
-//! functions, tested against `Brdf::f`); [`lit`] the lit views' progressive renders (GPU
-//! renderer, CPU fallback); [`workspace`] TOML files; [`screenshot`] headless PNGs;
-//! [`app`] puts them together for eframe.
+//! functions, tested against `Brdf::f`) and [`albedo_curve`] the albedo plot's, estimated a
+//! slice per frame; [`lit`] the lit views' progressive renders (GPU renderer, CPU fallback)
+//! and [`zone_overlay`] the two-piece zones drawn over them; [`workspace`] TOML files;
+//! [`screenshot`] headless PNGs; [`app`] puts them together for eframe.
 
+pub mod albedo_curve;
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
@@ -29,6 +31,7 @@ pub mod screenshot;
 pub mod state;
 pub mod views;
 pub mod workspace;
+pub mod zone_overlay;
 
 pub use app::ExplorerApp;
 

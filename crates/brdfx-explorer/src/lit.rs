@@ -111,12 +111,7 @@ impl LitImage {
         let brdf = reflectance
             .cpu()
             .ok_or_else(|| "no CPU model for this BRDF".to_string())?;
-        let mesh_key = format!("{:?}", scene.object);
-        if self.mesh.as_ref().is_none_or(|(k, _)| *k != mesh_key) {
-            let (mesh, _) = scene.object.build_mesh().map_err(|e| e.to_string())?;
-            self.mesh = Some((mesh_key, mesh));
-        }
-        let mesh = &self.mesh.as_ref().expect("built above").1;
+        let mesh = self.mesh(scene)?;
         let environment = scene
             .environment
             .as_ref()
@@ -134,6 +129,16 @@ impl LitImage {
             Device::Cpu,
             Some(format!("rendered on the CPU: {gpu_failure}")),
         ))
+    }
+
+    /// The CPU mesh of `scene`'s object, built once per object.
+    pub fn mesh(&mut self, scene: &Scene) -> Result<&Mesh, String> {
+        let mesh_key = format!("{:?}", scene.object);
+        if self.mesh.as_ref().is_none_or(|(k, _)| *k != mesh_key) {
+            let (mesh, _) = scene.object.build_mesh().map_err(|e| e.to_string())?;
+            self.mesh = Some((mesh_key, mesh));
+        }
+        Ok(&self.mesh.as_ref().expect("built above").1)
     }
 
     /// The texture of the image with `exposure` (stops) and display `gamma`, made again

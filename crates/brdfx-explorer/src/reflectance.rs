@@ -3,6 +3,7 @@
 use crate::entry::Source;
 use crate::gpu::SharedGpu;
 use brdfx_core::albedo::{AlbedoEstimate, AlbedoStrategy, estimate_albedo};
+use brdfx_core::columns::{PairColumns, RgbColumns};
 use brdfx_core::measured::Measured;
 use brdfx_core::{Brdf, ParamValues};
 use brdfx_gpu::{EvalKernel, GpuContext};
@@ -11,6 +12,11 @@ use std::sync::{Arc, OnceLock};
 
 /// A `.brdf` file's compiled kernel (or why it did not compile), made once per file.
 pub type KernelCache = Arc<OnceLock<Result<Arc<EvalKernel>, String>>>;
+
+/// Pairs per call of [`Brdf::f_columns`]: small columns stay in the cache and in the
+/// allocator's free lists (columns of a whole 8 100-pair image slice cost more to allocate
+/// and fill than to evaluate, measured on this project's VM).
+const COLUMN_CHUNK: usize = 512;
 
 /// What a view evaluates: `f(L, V)` in sr⁻¹, local frame, no cosine factor (as `Brdf::f`).
 #[derive(Clone, Debug)]
@@ -60,13 +66,18 @@ impl Reflectance {
         }
     }
 
-    /// `f(L, V)` for every pair.
+    /// `f(L, V)` for every pair (a CPU model through its vectorised [`Brdf::f_columns`]).
     pub fn eval_pairs(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
         match self {
             Reflectance::Cpu(brdf) => {
-                let mut out = vec![Vec3::ZERO; pairs.len()];
-                brdf.f_batch(pairs, &mut out);
-                Ok(out)
+                let mut values = Vec::with_capacity(pairs.len());
+                for chunk in pairs.chunks(COLUMN_CHUNK) {
+                    let columns = PairColumns::from_pairs(chunk);
+                    let mut out = RgbColumns::zeros(chunk.len());
+                    brdf.f_columns(&columns, &mut out);
+                    values.extend((0..chunk.len()).map(|i| out.get(i)));
+                }
+                Ok(values)
             }
             Reflectance::Gpu {
                 gpu,

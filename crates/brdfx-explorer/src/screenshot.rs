@@ -32,6 +32,8 @@ pub fn render_view(
         ));
     }
     let name = view.to_string();
+    let mut app = app;
+    app.state.frame_budget = None;
     let mut harness = Harness::builder()
         .with_size(egui::vec2(width as f32, height as f32))
         .wgpu()

@@ -128,6 +128,8 @@ pub struct ViewSettings {
     /// Lit views: exposure in stops and the display gamma.
     pub lit_exposure: f32,
     pub lit_gamma: f32,
+    /// Lit views: overlay the zones of a two-piece BRDF (`f416`, `fab`).
+    pub lit_zones: bool,
     /// Lit sphere: the direction the light comes from (θ, φ in degrees, camera frame: θ from
     /// the axis towards the camera).
     pub sphere_light_theta_deg: f32,
@@ -170,6 +172,7 @@ impl Default for ViewSettings {
             slice_gamma: 2.2,
             lit_exposure: 0.0,
             lit_gamma: 2.2,
+            lit_zones: true,
             sphere_light_theta_deg: 45.0,
             sphere_light_phi_deg: 135.0,
             sphere_double_theta: false,
@@ -270,7 +273,13 @@ pub struct AppState {
     pub errors: Vec<String>,
     /// Notices that are not errors (e.g. "rendered on the CPU: no GPU adapter").
     pub notices: Vec<String>,
+    /// The time a frame may spend on progressive work (the albedo view's estimates) before
+    /// it shows what it has; `None` finishes the work in one frame (headless screenshots).
+    pub frame_budget: Option<std::time::Duration>,
 }
+
+/// The default [`AppState::frame_budget`]: the plots' aim for the work of one change.
+pub const FRAME_BUDGET: std::time::Duration = std::time::Duration::from_millis(2);
 
 impl Default for AppState {
     fn default() -> Self {
@@ -284,6 +293,7 @@ impl Default for AppState {
             export_dir: "brdfx-export".to_string(),
             errors: Vec::new(),
             notices: Vec::new(),
+            frame_budget: Some(FRAME_BUDGET),
         }
     }
 }

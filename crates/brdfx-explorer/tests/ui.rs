@@ -386,3 +386,104 @@ fn double_theta_and_chroma_reach_the_state() {
     let s = &h.state().state.settings;
     assert!(s.sphere_double_theta && s.slice_chroma);
 }
+
+/// A file on disk as the native integration hands a dropped file to egui.
+#[derive(Debug)]
+struct FileOnDisk(std::path::PathBuf);
+
+impl egui::DroppedFile for FileOnDisk {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+/// Drops `path` on the window, as the platform reports a file dragged onto it.
+fn drop_file(h: &mut Harness<'static, ExplorerApp>, path: &std::path::Path) {
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(FileOnDisk(path.to_path_buf())));
+    h.run_steps(2);
+}
+
+#[test]
+fn dropped_files_open_and_a_bad_one_shows_its_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(&["ggx"]);
+    h.state_mut().state.export_dir = dir.path().display().to_string();
+    h.get_by_role_and_label(Role::Slider, "alpha")
+        .set_value_accesskit(0.3);
+    h.run_steps(2);
+    h.get_by_label("save .bparam").click();
+    h.run_steps(2);
+    drop_file(&mut h, &dir.path().join("ggx.bparam"));
+    let entries = &h.state().state.entries;
+    assert_eq!(entries.len(), 2, "{:?}", h.state().state.errors);
+    assert_eq!(entries[1].label, "ggx.bparam");
+    assert_eq!(entries[1].values, entries[0].values);
+    // Dropped once, opened once: the next frames do not open it again.
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 2);
+
+    let broken = dir.path().join("dropped.brdf");
+    std::fs::write(&broken, "analytic\n::begin parameters\nfloat\n").unwrap();
+    drop_file(&mut h, &broken);
+    assert_eq!(h.state().state.entries.len(), 2);
+    h.get_by_label_contains("dropped.brdf");
+    h.get_by_label("log plot").click();
+    h.run_steps(1);
+    assert!(h.state().state.globals.log_plot, "the app keeps running");
+}
+
+/// The lit sphere's pixels, rendered headless, with the zone switch as `zones` says.
+fn lit_sphere_pixels(model: &str, zones: bool) -> Option<image::RgbaImage> {
+    if !brdfx_gpu::skips::adapter_available() {
+        brdfx_gpu::skips::record_skipped_gpu_test();
+        return None;
+    }
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(
+            |ui, app: &mut ExplorerApp| app.show(ui),
+            ExplorerApp::new(&[model.to_string()]),
+        );
+    h.run_steps(2);
+    h.get_by_label("Lit sphere").click();
+    h.run_steps(3);
+    if !zones {
+        h.get_by_label("zones").click();
+        h.run_steps(3);
+    }
+    assert_eq!(h.state().state.settings.lit_zones, zones);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    Some(h.render().unwrap())
+}
+
+#[test]
+fn the_zones_switch_overlays_f416s_zones_on_the_lit_sphere() {
+    let changed = |model: &str| {
+        let on = lit_sphere_pixels(model, true)?;
+        let off = lit_sphere_pixels(model, false)?;
+        Some(
+            on.pixels()
+                .zip(off.pixels())
+                .filter(|(a, b)| a != b)
+                .count(),
+        )
+    };
+    let (Some(f416), Some(ggx)) = (changed("f416"), changed("ggx")) else {
+        return;
+    };
+    // For ggx (no zones) only the check box and its tooltip change.
+    println!("pixels changed: f416 {f416}, ggx {ggx}");
+    assert!(ggx < 2_000, "ggx: {ggx} pixels changed");
+    assert!(f416 > ggx + 1_000, "f416: {f416} pixels changed, ggx {ggx}");
+}

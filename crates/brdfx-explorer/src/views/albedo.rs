@@ -1,15 +1,29 @@
 //! Directional albedo over θ (Disney's "Albedo" view, with the strategies Disney left
 //! unimplemented): `ρ(θ) = ∫ f cos θ_L dω_L` at the incident azimuth φi, by uniform, cosine,
 //! BRDF or MIS sampling, with ±2 standard errors shaded; "resample" draws new samples.
-//! Recomputed only when a BRDF, the channel or the view's settings change.
+//! Estimated again only when a BRDF, the channel or the view's settings change, a slice of
+//! estimates per frame within [`crate::state::AppState::frame_budget`], so a slider drag
+//! costs one slice and the curve sharpens while the user watches.
 
 use super::{View, ViewContext};
-use crate::curves::{AlbedoPoint, albedo_curve};
+use crate::albedo_curve::ProgressiveAlbedo;
+use crate::reflectance::Reflectance;
+use crate::state::Channel;
 use brdfx_core::albedo::AlbedoStrategy;
 use egui_plot::{FilledArea, Legend, Line, Plot, PlotPoints};
 
-/// One BRDF's albedo curve: its label, colour and points.
-type AlbedoCurve = (String, egui::Color32, Vec<AlbedoPoint>);
+/// Estimates added per angle and BRDF in one slice (a slice of 16 MIS estimates for four
+/// BRDFs at 31 angles is about 4 000 samples).
+pub const SLICE: usize = 16;
+
+/// One BRDF's albedo curve as it is estimated.
+struct AlbedoCurve {
+    label: String,
+    colour: egui::Color32,
+    channel: Channel,
+    reflectance: Reflectance,
+    curve: ProgressiveAlbedo,
+}
 
 #[derive(Default)]
 pub struct AlbedoView {
@@ -63,16 +77,50 @@ impl View for AlbedoView {
         );
         if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
             let (globals, settings) = (ctx.state.globals, ctx.state.settings.clone());
-            let mut curves = Vec::new();
-            for plotted in ctx.plotted() {
-                match albedo_curve(&plotted.reflectance, &globals, &settings, plotted.channel) {
-                    Ok(points) => curves.push((plotted.label, plotted.colour, points)),
-                    Err(e) => ctx.state.report_error(format!("{}: {e}", plotted.label)),
-                }
-            }
+            let curves = ctx
+                .plotted()
+                .into_iter()
+                .map(|p| AlbedoCurve {
+                    label: p.label,
+                    colour: p.colour,
+                    channel: p.channel,
+                    reflectance: p.reflectance,
+                    curve: ProgressiveAlbedo::new(&globals, &settings),
+                })
+                .collect();
             self.cache = Some((key, curves));
         }
-        let curves = &self.cache.as_ref().expect("computed above").1;
+        let curves = &mut self.cache.as_mut().expect("made above").1;
+        let start = web_time::Instant::now();
+        loop {
+            // A curve that fails (a `.brdf` file's GPU batch) is reported and dropped.
+            curves.retain_mut(|c| match c.curve.advance(&c.reflectance, SLICE) {
+                Ok(()) => true,
+                Err(e) => {
+                    ctx.state.report_error(format!("{}: {e}", c.label));
+                    false
+                }
+            });
+            let finished = curves.iter().all(|c| c.curve.is_finished());
+            let out_of_time = ctx
+                .state
+                .frame_budget
+                .is_some_and(|budget| start.elapsed() >= budget);
+            if finished || out_of_time {
+                break;
+            }
+        }
+        if let Some((done, target)) = curves
+            .iter()
+            .filter(|c| !c.curve.is_finished())
+            .map(|c| c.curve.progress())
+            .min()
+        {
+            ui.label(format!(
+                "estimating: {done} of {target} estimates per angle"
+            ));
+            ui.ctx().request_repaint();
+        }
         Plot::new("albedo")
             .legend(Legend::default())
             .x_axis_label("θ (°)")
@@ -80,7 +128,9 @@ impl View for AlbedoView {
             .include_y(0.0)
             .include_y(1.0)
             .show(ui, |plot_ui| {
-                for (label, colour, points) in curves {
+                for c in curves.iter() {
+                    let (label, colour) = (&c.label, &c.colour);
+                    let points = c.curve.points(c.channel);
                     let xs: Vec<f64> = points.iter().map(|p| p.theta_deg).collect();
                     let low: Vec<f64> = points
                         .iter()

@@ -2,7 +2,7 @@
 //! fixed φD, as MERL data are laid out; θH on a squared axis if asked; exposure and gamma.
 
 use super::{View, ViewContext};
-use crate::curves::{SLICE_SIDE, image_slice};
+use crate::curves::{SLICE_SIDE, image_slice, slice_pairs};
 
 /// Pixels per bin on screen.
 const ZOOM: f32 = 3.0;
@@ -59,7 +59,7 @@ impl View for ImageSliceView {
                 Ok(r) => r,
                 Err(e) => return ctx.state.report_error(e),
             };
-            let values = match image_slice(&reflectance, &globals, &settings) {
+            let values = match image_slice(&reflectance, &slice_pairs(&settings), &globals) {
                 Ok(v) => v,
                 Err(e) => return ctx.state.report_error(e),
             };

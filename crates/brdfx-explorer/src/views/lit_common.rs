@@ -2,8 +2,9 @@
 //! progressive image.
 
 use super::ViewContext;
-use crate::entry::BrdfEntry;
+use crate::entry::{BrdfEntry, Source};
 use crate::lit::{Device, LitImage, MAX_FRAMES};
+use crate::zone_overlay::{ZoneClassifier, overlay_image, zone_map};
 use brdfx_render::Scene;
 
 /// Which of the plotted BRDFs a lit view draws (one at a time, as Disney's lit views).
@@ -42,12 +43,15 @@ impl LitTarget {
     }
 }
 
-/// Exposure and gamma sliders of the lit views.
+/// Exposure and gamma sliders of the lit views, and the zone overlay's switch.
 pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
     let s = &mut ctx.state.settings;
     ui.horizontal(|ui| {
         ui.add(egui::Slider::new(&mut s.lit_exposure, -10.0..=10.0).text("exposure (stops)"));
         ui.add(egui::Slider::new(&mut s.lit_gamma, 1.0..=3.0).text("gamma"));
+        ui.checkbox(&mut s.lit_zones, "zones").on_hover_text(
+            "f416 and fab: shade the epicentre, outline the merge and the cut (θH of the light)",
+        );
     });
 }
 
@@ -66,6 +70,41 @@ pub struct LitImages {
     pub main: LitImage,
     pub reference: LitImage,
     heat_map: Option<(String, egui::TextureHandle, f32)>,
+    /// The zone overlay of the main image and what it was made for.
+    zones: Option<(String, Result<egui::TextureHandle, String>)>,
+}
+
+impl LitImages {
+    /// The zone overlay of entry `index` in `scene` (see [`crate::zone_overlay`]), made again
+    /// when either changes; `None` where the overlay is off or the BRDF has no zones, an error
+    /// text where the scene has no light to draw them for.
+    fn zone_overlay(
+        &mut self,
+        ui: &egui::Ui,
+        ctx: &ViewContext<'_>,
+        index: usize,
+        scene: &Scene,
+    ) -> Option<Result<egui::TextureHandle, String>> {
+        let entry = &ctx.state.entries[index];
+        if !ctx.state.settings.lit_zones || !matches!(entry.source, Source::Builtin(_)) {
+            return None;
+        }
+        let (merge_deg, lim_deg) = crate::curves::lobe_zones(&entry.values)?;
+        let key = scene_key(scene, entry, &["zones"]);
+        if self.zones.as_ref().is_none_or(|(k, _)| *k != key) {
+            let classifier = ZoneClassifier::new(merge_deg, lim_deg);
+            let overlay = self.main.mesh(scene).and_then(|mesh| {
+                let zones = zone_map(scene, mesh, &classifier)?;
+                let (w, h) = (scene.camera.width as usize, scene.camera.height as usize);
+                let image = overlay_image(&zones, w, h, entry.colour);
+                Ok(ui
+                    .ctx()
+                    .load_texture("zones", image, egui::TextureOptions::NEAREST))
+            });
+            self.zones = Some((key, overlay));
+        }
+        self.zones.as_ref().map(|(_, overlay)| overlay.clone())
+    }
 }
 
 /// Renders one more frame of entry `index` in `scene` (identified by the scene, the BRDF
@@ -105,13 +144,22 @@ pub fn draw(
         ctx.state.settings.lit_exposure,
         ctx.state.settings.lit_gamma,
     );
+    let zones = images.zone_overlay(ui, ctx, index, scene);
+    if let Some(Err(why)) = &zones {
+        ui.label(format!("zones: {why}"));
+    }
     let mut response = None;
     ui.horizontal(|ui| {
         let texture = images.main.texture(ui.ctx(), exposure, gamma);
         let size = texture.size_vec2();
-        response = Some(
-            ui.add(egui::Image::new((texture.id(), size)).sense(egui::Sense::click_and_drag())),
-        );
+        let image =
+            ui.add(egui::Image::new((texture.id(), size)).sense(egui::Sense::click_and_drag()));
+        if let Some(Ok(overlay)) = &zones {
+            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+            ui.painter()
+                .image(overlay.id(), image.rect, uv, egui::Color32::WHITE);
+        }
+        response = Some(image);
         if let Some(r) = reference {
             let texture = images.reference.texture(ui.ctx(), exposure, gamma);
             ui.add(egui::Image::new((texture.id(), size)))

@@ -2,7 +2,7 @@
 //! reads the plain [`AppState`] (and writes the user's changes back into it) through a
 //! [`ViewContext`], so it can be tested and screenshotted without a window.
 
-mod albedo;
+pub mod albedo;
 mod half_diff;
 mod image_slice;
 mod lit_common;
