@@ -27,20 +27,95 @@ fn spread(image: &image::RgbaImage) -> f64 {
     (grey.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / grey.len() as f64).sqrt()
 }
 
+/// The golden screenshots, one per view: `f416` and `ggx` at 640 × 420, made on Mesa's
+/// lavapipe (software Vulkan), which CI runs.
+const SNAPSHOTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/snapshots");
+
+/// A pixel differs from its golden one when a channel is off by more than this (of 255).
+const PIXEL_TOLERANCE: u8 = 24;
+
+/// The share of pixels that may differ (anti-aliased text edges and rounding).
+const DIFFERING_SHARE: f64 = 0.002;
+
+/// How many pixels of `image` differ from `golden`.
+fn differing_pixels(image: &image::RgbaImage, golden: &image::RgbaImage) -> usize {
+    image
+        .pixels()
+        .zip(golden.pixels())
+        .filter(|(a, b)| {
+            a.0.iter()
+                .zip(b.0.iter())
+                .any(|(x, y)| x.abs_diff(*y) > PIXEL_TOLERANCE)
+        })
+        .count()
+}
+
+/// Every view, drawn headless, is a picture (not blank) and, on lavapipe, the picture of its
+/// golden screenshot: a change that moves a control, a curve or the lit image fails here.
+/// `BRDFX_UPDATE_SNAPSHOTS=1` writes the goldens again (look at them before committing).
 #[test]
-fn every_view_renders_a_picture_headless() {
+fn every_view_renders_its_golden_picture_headless() {
     if !gpu_or_skip() {
         return;
     }
+    let adapter = SharedGpu::default()
+        .context()
+        .map(|c| c.adapter_description())
+        .unwrap_or_default();
+    let on_lavapipe = adapter.contains("llvmpipe");
+    let update = std::env::var_os("BRDFX_UPDATE_SNAPSHOTS").is_some();
     let dir = tempfile::tempdir().unwrap();
+    let mut failures = Vec::new();
     for view in view_names() {
         let app = ExplorerApp::new(&["f416".to_string(), "ggx".to_string()]);
         let image = render_view(app, view, 640, 420).unwrap_or_else(|e| panic!("{view}: {e}"));
         assert_eq!(image.dimensions(), (640, 420), "{view}");
         let s = spread(&image);
         assert!(s > 5.0, "{view}: the picture is blank (spread {s})");
-        image.save(dir.path().join(format!("{view}.png"))).unwrap();
+        let golden_path = std::path::Path::new(SNAPSHOTS).join(format!("{view}.png"));
+        if update {
+            std::fs::create_dir_all(SNAPSHOTS).unwrap();
+            image.save(&golden_path).unwrap();
+            continue;
+        }
+        if !on_lavapipe {
+            continue;
+        }
+        let golden = image::open(&golden_path)
+            .unwrap_or_else(|e| panic!("{}: {e}", golden_path.display()))
+            .to_rgba8();
+        assert_eq!(golden.dimensions(), image.dimensions(), "{view}");
+        let differing = differing_pixels(&image, &golden);
+        let allowed = (DIFFERING_SHARE * f64::from(640 * 420)) as usize;
+        if differing > allowed {
+            let actual = dir.path().join(format!("{view}.png"));
+            image.save(&actual).unwrap();
+            failures.push(format!(
+                "{view}: {differing} pixels differ from {} (at most {allowed})",
+                golden_path.display()
+            ));
+        }
     }
+    if !failures.is_empty() {
+        let kept = dir.keep();
+        panic!(
+            "{}\nthe pictures drawn are in {}; BRDFX_UPDATE_SNAPSHOTS=1 accepts them",
+            failures.join("\n"),
+            kept.display()
+        );
+    }
+}
+
+#[test]
+fn a_changed_picture_fails_its_golden_comparison() {
+    let golden = image::RgbaImage::from_pixel(100, 100, image::Rgba([10, 20, 30, 255]));
+    let mut changed = golden.clone();
+    assert_eq!(differing_pixels(&changed, &golden), 0);
+    for x in 0..100 {
+        changed.put_pixel(x, 50, image::Rgba([10, 20, 30 + PIXEL_TOLERANCE + 1, 255]));
+        changed.put_pixel(x, 51, image::Rgba([10, 20, 30 + PIXEL_TOLERANCE, 255]));
+    }
+    assert_eq!(differing_pixels(&changed, &golden), 100);
 }
 
 #[test]
