@@ -3,11 +3,14 @@
 //! lighting converges as the user watches), shown as an egui texture.
 //!
 //! A frame renders the latest values only: the accumulation restarts whenever the scene, the
-//! BRDF or its values change, so a slider drag never queues work.
+//! BRDF or its values change, so a slider drag never queues work. The GPU renderer's
+//! resources (mesh, shadow hierarchy, environment map, a measured table) are kept between
+//! frames ([`RenderCache`]) and rebuilt only when what they are made from changes.
 
 use crate::entry::{BrdfEntry, Source};
 use crate::gpu::SharedGpu;
 use brdfx_gpu::renderer::RenderMaterial;
+use brdfx_gpu::{RenderCache, render_gpu_cached};
 use brdfx_render::{Frame, Mesh, RenderOptions, Sampling, Scene, render_mesh};
 
 /// Frames accumulated at most (then the image is left as it is).
@@ -31,6 +34,8 @@ pub struct LitImage {
     pub frames: u32,
     pub device: Option<Device>,
     mesh: Option<(String, Mesh)>,
+    /// The GPU renderer's geometry, environment and material, kept from frame to frame.
+    gpu_cache: RenderCache,
     texture: Option<((f32, f32), egui::TextureHandle)>,
 }
 
@@ -97,7 +102,8 @@ impl LitImage {
         };
         let gpu_failure = match gpu.context() {
             Ok(ctx) => {
-                match brdfx_gpu::render_gpu_with_options(&ctx, scene, &gpu_material, gpu_options) {
+                let cache = &mut self.gpu_cache;
+                match render_gpu_cached(&ctx, cache, scene, &gpu_material, gpu_options) {
                     Ok(frame) => return Ok((frame, Device::Gpu, None)),
                     Err(e) => e.to_string(),
                 }

@@ -36,6 +36,7 @@ pub mod evaluator;
 pub mod export;
 pub mod measured;
 pub mod model_function;
+pub mod render_cache;
 pub mod renderer;
 mod renderer_environment;
 pub mod sampling;
@@ -51,7 +52,9 @@ pub use context::GpuContext;
 pub use error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 pub use evaluator::{EvalKernel, evaluate_builtin};
 pub use export::{ExportOptions, GlslVersion, Lang, Stage, model_function, shader_export};
+pub use render_cache::RenderCache;
 pub use renderer::{
-    GpuRenderOptions, RenderMaterial, render_gpu, render_gpu_with, render_gpu_with_options,
+    GpuRenderOptions, RenderMaterial, render_gpu, render_gpu_cached, render_gpu_with,
+    render_gpu_with_options,
 };
 pub use shaders::{BlockLayout, shader_source};

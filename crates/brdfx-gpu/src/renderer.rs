@@ -43,16 +43,15 @@ use crate::brdf_file::BrdfFile;
 use crate::brdf_sampling::BRDF_SAMPLING_WGSL;
 use crate::context::GpuContext;
 use crate::error::{GpuError, Result};
-use crate::measured::{MERL_WGSL, is_trilinear, table_floats};
+use crate::measured::{MERL_WGSL, is_trilinear};
+use crate::render_cache::{RenderCache, environment_shadows};
 pub use crate::renderer_environment::GpuRenderOptions;
-use crate::renderer_environment::{EnvironmentBuffers, background};
+use crate::renderer_environment::background;
 use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
 use brdfx_core::glam::{Mat4, Vec3};
 use brdfx_core::measured::Measured;
-use brdfx_core::sampling::plan::SamplingPlan;
 use brdfx_core::{ModelInfo, ParamValues};
-use brdfx_render::bvh::Bvh;
 use brdfx_render::render::sample_offset;
 use brdfx_render::shade::shadow_offset;
 use brdfx_render::{Frame, Light, Mesh, Scene};
@@ -160,16 +159,6 @@ impl RenderMaterial<'_> {
         }
     }
 
-    /// The CPU model of the material (`None` for a `.brdf` file), whose sampling plan the
-    /// environment light's BRDF strategy follows.
-    fn model(&self) -> Result<Option<Box<dyn brdfx_core::Brdf>>> {
-        match self {
-            RenderMaterial::Builtin(info, values) => Ok(Some(info.instantiate(values)?)),
-            RenderMaterial::File(..) => Ok(None),
-            RenderMaterial::Measured(m) => Ok(Some(Box::new((*m).clone()))),
-        }
-    }
-
     /// Whether the shading frame's tangent follows the mesh, as the CPU renderer decides it:
     /// for anisotropic built-in models (an isotropic one gets glam's `any_orthonormal_pair`
     /// around the normal, on both renderers, so that BRDF samples line up) and for `.brdf`
@@ -180,18 +169,6 @@ impl RenderMaterial<'_> {
             RenderMaterial::File(..) => true,
             RenderMaterial::Measured(_) => false,
         }
-    }
-
-    /// The buffer at binding 10: the MERL table of measured data, a placeholder otherwise.
-    fn table_buffer(&self, ctx: &GpuContext) -> Result<wgpu::Buffer> {
-        let storage = wgpu::BufferUsages::STORAGE;
-        let floats = match self {
-            RenderMaterial::Measured(m) => table_floats(m.table()),
-            _ => vec![0.0; 4],
-        };
-        let bytes: &[u8] = bytemuck::cast_slice(&floats);
-        ctx.check_buffer("measured table", bytes.len() as u64, storage)?;
-        ctx.buffer_init("measured table", bytes, storage)
     }
 
     /// The bytes of the material uniform.
@@ -215,7 +192,7 @@ pub fn renderer_source(material: &RenderMaterial<'_>) -> Result<String> {
     Ok(format!(
         "{}\n{RENDER_WGSL}\nconst BVH_STACK_SIZE: u32 = {}u;\n{SAMPLING_WGSL}\n{ENVIRONMENT_BINDINGS}{BRDF_SAMPLING_WGSL}\n{ENVIRONMENT_WGSL}",
         material.shading_wgsl()?,
-        Bvh::STACK_SIZE
+        brdfx_render::bvh::Bvh::STACK_SIZE
     ))
 }
 
@@ -494,22 +471,6 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
 }
 ";
 
-/// Per-vertex data of the expanded (non-indexed) mesh: position, normal, tangent, face normal.
-fn vertex_data(mesh: &Mesh) -> Vec<f32> {
-    let mut data = Vec::with_capacity(mesh.triangles.len() * 36);
-    for tri in &mesh.triangles {
-        let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
-        let face = (b - a).cross(c - a).normalize_or_zero();
-        for &i in tri {
-            let i = i as usize;
-            for v in [mesh.positions[i], mesh.normals[i], mesh.tangents[i], face] {
-                data.extend_from_slice(&v.to_array());
-            }
-        }
-    }
-    data
-}
-
 /// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`), 8 floats a light.
 fn light_data(scene: &Scene) -> Vec<f32> {
     let mut data = Vec::new();
@@ -540,48 +501,6 @@ fn light_data(scene: &Scene) -> Vec<f32> {
         }
     }
     data
-}
-
-/// The storage-buffer contents of the shadow hierarchy (see the WGSL `BvhNode` and
-/// `bvh_triangles`): `(nodes, triangles, node count)`, built only if some light casts shadows,
-/// else one unused placeholder of each and a count of 0.
-fn bvh_data(scene: &Scene, mesh: &Mesh) -> (Vec<u32>, Vec<f32>, u32) {
-    let any_shadows = scene
-        .lights
-        .iter()
-        .any(|l| l.casts_shadows(scene.output.shadows))
-        || environment_shadows(scene);
-    let bvh = any_shadows.then(|| Bvh::build(mesh));
-    let (nodes, triangles) = bvh
-        .as_ref()
-        .map_or((&[][..], &[][..]), |b| (b.nodes(), b.triangles()));
-    let mut node_data = Vec::with_capacity(8 * nodes.len().max(1));
-    for node in nodes {
-        node_data.extend(node.min.to_array().map(f32::to_bits));
-        node_data.push(node.start_or_right);
-        node_data.extend(node.max.to_array().map(f32::to_bits));
-        node_data.push(node.count);
-    }
-    let mut triangle_data = Vec::with_capacity(12 * triangles.len().max(1));
-    for corner in triangles.iter().flatten() {
-        triangle_data.extend_from_slice(&corner.extend(0.0).to_array());
-    }
-    let count = nodes.len() as u32;
-    if node_data.is_empty() {
-        node_data.resize(8, 0);
-    }
-    if triangle_data.is_empty() {
-        triangle_data.resize(4, 0.0);
-    }
-    (node_data, triangle_data, count)
-}
-
-/// Whether the scene's environment light (if any) is shadowed by the mesh.
-fn environment_shadows(scene: &Scene) -> bool {
-    scene
-        .environment
-        .as_ref()
-        .is_some_and(|e| e.shadows.unwrap_or(scene.output.shadows))
 }
 
 /// Near and far planes that enclose the mesh as seen from the camera.
@@ -623,7 +542,20 @@ pub fn render_gpu_with_options(
     material: &RenderMaterial<'_>,
     options: GpuRenderOptions,
 ) -> Result<Frame> {
-    render_chunked_with(ctx, scene, material, Chunking::for_device(ctx), options)
+    render_gpu_cached(ctx, &mut RenderCache::default(), scene, material, options)
+}
+
+/// [`render_gpu_with_options`] keeping the geometry, environment and material resources in
+/// `cache` for the next render (a viewer's next frame), the same image as without it.
+pub fn render_gpu_cached(
+    ctx: &GpuContext,
+    cache: &mut RenderCache,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+    options: GpuRenderOptions,
+) -> Result<Frame> {
+    let chunking = Chunking::for_device(ctx);
+    render_chunked_with(ctx, cache, scene, material, chunking, options)
 }
 
 /// Compiles the renderer's WGSL `source` into its pipeline and bind-group layout.
@@ -736,12 +668,14 @@ pub(crate) fn render_chunked(
     material: &RenderMaterial<'_>,
     chunking: Chunking,
 ) -> Result<Frame> {
-    render_chunked_with(ctx, scene, material, chunking, GpuRenderOptions::default())
+    let cache = &mut RenderCache::default();
+    render_chunked_with(ctx, cache, scene, material, chunking, Default::default())
 }
 
-/// [`render_chunked`] with the environment's sampling options.
+/// [`render_chunked`] with the environment's sampling options, keeping resources in `cache`.
 pub(crate) fn render_chunked_with(
     ctx: &GpuContext,
+    cache: &mut RenderCache,
     scene: &Scene,
     material: &RenderMaterial<'_>,
     chunking: Chunking,
@@ -749,12 +683,6 @@ pub(crate) fn render_chunked_with(
 ) -> Result<Frame> {
     scene
         .validate()
-        .map_err(|e| GpuError::Render(e.to_string()))?;
-    let environment_map = scene
-        .environment
-        .as_ref()
-        .map(|e| e.build())
-        .transpose()
         .map_err(|e| GpuError::Render(e.to_string()))?;
     let camera = &scene.camera;
     if let brdfx_render::Projection::Perspective { fov_y_degrees } = camera.projection
@@ -764,66 +692,31 @@ pub(crate) fn render_chunked_with(
             "camera.fov_y_degrees = {fov_y_degrees} is narrower than {MIN_FOV_DEGREES}°, the narrowest the GPU rasteriser resolves (render it on the CPU)"
         )));
     }
+    let environment_map = cache.environment_map(scene)?;
+    let environment_map = environment_map.as_ref().as_ref();
     let (width, height) = (camera.width, camera.height);
     let tile_side = chunking.tile.max(1);
     // Check what depends only on the scene before building anything.
     ctx.check_texture("colour target", tile_side.min(width), tile_side.min(height))?;
     let label = material.label();
     let material_bytes = material.uniform_bytes()?;
-    // The plan only serves the environment light: without one, a tabulated model's table
-    // (Beard-Maxwell's, a measured material's) is not built.
-    let model = if environment_map.is_some() {
-        material.model()?
-    } else {
-        None
-    };
-    let follow_tangents = material.follows_tangents();
-    let table_buffer = material.table_buffer(ctx)?;
     ctx.check_buffer(
         "material parameter block",
         material_bytes.len() as u64,
         wgpu::BufferUsages::UNIFORM,
     )?;
-    let (mesh, _) = scene
-        .object
-        .build_mesh()
-        .map_err(|e| GpuError::Render(e.to_string()))?;
-    let (bvh_nodes, bvh_triangles, bvh_node_count) = bvh_data(scene, &mesh);
-    let storage = wgpu::BufferUsages::STORAGE;
-    let shadows_hint = "(set shadows = false in [output] or render on the CPU)";
-    let node_bytes = 4 * bvh_nodes.len() as u64;
-    let bvh_triangle_bytes = 4 * bvh_triangles.len() as u64;
-    for (what, bytes) in [
-        ("shadow hierarchy's node buffer", node_bytes),
-        ("shadow hierarchy's triangle buffer", bvh_triangle_bytes),
-    ] {
-        ctx.check_buffer(what, bytes, storage).map_err(|e| {
-            GpuError::Limit(format!(
-                "{} {shadows_hint}",
-                e.to_string().trim_start_matches("GPU: ")
-            ))
-        })?;
-    }
+    // The plan only serves the environment light: without one, a tabulated model's table
+    // (Beard-Maxwell's, a measured material's) is not built.
+    let resources = cache.material(ctx, material, environment_map.is_some())?;
+    let follow_tangents = material.follows_tangents();
+    let geometry = cache.geometry(ctx, scene, chunking)?;
+    let mesh = &geometry.mesh;
+    let (mesh_chunks, bvh_node_count) = (&geometry.chunks, geometry.bvh_node_count);
     let source = renderer_source(material)?;
     let device = &ctx.device;
 
-    // Mesh chunks: each its own vertex buffer, bound as vertices and as storage.
-    let vertices = vertex_data(&mesh);
-    let triangles_per_chunk = chunking.triangles.max(1);
-    let floats_per_chunk = triangles_per_chunk * 36;
-    let mut mesh_chunks = Vec::new();
-    for chunk in vertices.chunks(floats_per_chunk) {
-        let count = u32::try_from(chunk.len() / 12)
-            .map_err(|_| GpuError::Render("a mesh chunk has too many vertices".to_string()))?;
-        let buffer = ctx.buffer_init(
-            "mesh chunk",
-            bytemuck::cast_slice(chunk),
-            wgpu::BufferUsages::VERTEX | storage,
-        )?;
-        mesh_chunks.push((buffer, count));
-    }
-    drop(vertices);
     // Light chunks: each its own storage buffer (a placeholder light where there is none).
+    let storage = wgpu::BufferUsages::STORAGE;
     let lights = light_data(scene);
     let mut light_chunks = Vec::new();
     for chunk in lights.chunks(8 * chunking.lights.max(1)) {
@@ -834,30 +727,18 @@ pub(crate) fn render_chunked_with(
         let buffer = ctx.buffer_init("light buffer", &[0u8; LIGHT_BYTES as usize], storage)?;
         light_chunks.push((buffer, 0));
     }
+    let environment = cache.environment(
+        ctx,
+        scene,
+        material,
+        environment_map,
+        &resources,
+        environment_shadows(scene),
+    )?;
     let material = ctx.buffer_init(
         "material parameter block",
         &material_bytes,
         wgpu::BufferUsages::UNIFORM,
-    )?;
-    let node_buffer = ctx.buffer_init(
-        "shadow hierarchy's node buffer",
-        bytemuck::cast_slice(&bvh_nodes),
-        storage,
-    )?;
-    let triangle_buffer = ctx.buffer_init(
-        "shadow hierarchy's triangle buffer",
-        bytemuck::cast_slice(&bvh_triangles),
-        storage,
-    )?;
-    let plan = model
-        .as_ref()
-        .map_or(SamplingPlan::DIFFUSE, |m| m.sampling_plan());
-    let environment = EnvironmentBuffers::new(
-        ctx,
-        environment_map.as_ref(),
-        &plan,
-        environment_shadows(scene),
-        options,
     )?;
     let globals = ctx.buffer(
         "render globals",
@@ -873,7 +754,7 @@ pub(crate) fn render_chunked_with(
     let mut bind_groups = Vec::with_capacity(light_chunks.len());
     for (light_buffer, _) in &light_chunks {
         let mut row = Vec::with_capacity(mesh_chunks.len());
-        for (vertex_buffer, _) in &mesh_chunks {
+        for (vertex_buffer, _) in mesh_chunks {
             row.push(ctx.validated("render bind group", || {
                 device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some("brdfx render"),
@@ -897,11 +778,11 @@ pub(crate) fn render_chunked_with(
                         },
                         wgpu::BindGroupEntry {
                             binding: 4,
-                            resource: node_buffer.as_entire_binding(),
+                            resource: geometry.bvh_nodes.as_entire_binding(),
                         },
                         wgpu::BindGroupEntry {
                             binding: 5,
-                            resource: triangle_buffer.as_entire_binding(),
+                            resource: geometry.bvh_triangles.as_entire_binding(),
                         },
                         wgpu::BindGroupEntry {
                             binding: 6,
@@ -921,7 +802,7 @@ pub(crate) fn render_chunked_with(
                         },
                         wgpu::BindGroupEntry {
                             binding: 10,
-                            resource: table_buffer.as_entire_binding(),
+                            resource: resources.table.as_entire_binding(),
                         },
                     ],
                 })
@@ -969,11 +850,11 @@ pub(crate) fn render_chunked_with(
         wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
     )?;
 
-    let (near, far) = depth_range(scene, &mesh);
+    let (near, far) = depth_range(scene, mesh);
     let view_proj = camera.projection_matrix(near, far) * camera.view_matrix();
     let perspective = camera.ray_generator().is_perspective();
     let towards_camera = -camera.basis().forward;
-    let offset = shadow_offset(&mesh);
+    let offset = shadow_offset(mesh);
     let spp = scene.samples_per_pixel.max(1);
     let rays = camera.ray_generator();
     let mut frame = Frame::black(width, height);
@@ -996,7 +877,7 @@ pub(crate) fn render_chunked_with(
                 {
                     // The environment is shaded (and the background seen) in the first pass.
                     let first_pass = chunk == 0;
-                    environment.write_pass(ctx, first_pass, sample, (x0, y0), width);
+                    environment.write_pass(ctx, options, first_pass, sample, (x0, y0), width);
                     let mut uniform: Vec<f32> = matrix.to_cols_array().to_vec();
                     uniform.extend_from_slice(&[
                         camera.position.x,
@@ -1087,7 +968,7 @@ pub(crate) fn render_chunked_with(
                         let pixels = &mut frame.pixels[start..start + w as usize];
                         for (x, pixel) in pixels.iter_mut().enumerate() {
                             let mut value = [row[4 * x], row[4 * x + 1], row[4 * x + 2]];
-                            if let Some(map) = environment_map.as_ref()
+                            if let Some(map) = environment_map
                                 && first_pass
                                 && row[4 * x + 3] == 0.0
                             {

@@ -45,10 +45,10 @@ pub(crate) struct EnvironmentBuffers {
     pub uniform: wgpu::Buffer,
     pub brdf_sampling: wgpu::Buffer,
     size: (u32, u32),
-    strategy: u32,
+    /// Whether there is a map (without one, the environment is off in every pass).
+    present: bool,
     shadows: bool,
     turn: (f32, f32),
-    seed: u32,
 }
 
 /// Bytes of the `Environment` uniform block.
@@ -62,7 +62,6 @@ impl EnvironmentBuffers {
         map: Option<&EnvironmentMap>,
         plan: &SamplingPlan<'_>,
         shadows: bool,
-        options: GpuRenderOptions,
     ) -> Result<Self> {
         let storage = wgpu::BufferUsages::STORAGE;
         let (texels, mut table, size) = match map {
@@ -88,11 +87,6 @@ impl EnvironmentBuffers {
             table_bytes.len() as u64,
             storage,
         )?;
-        let strategy = match options.sampling {
-            Sampling::Brdf => 1,
-            Sampling::Light => 2,
-            Sampling::Mis => 3,
-        };
         let turn = map.map_or((0.0, 1.0), |m| m.rotation().sin_cos());
         Ok(Self {
             texels: ctx.buffer_init("environment map", texel_bytes, storage)?,
@@ -108,25 +102,30 @@ impl EnvironmentBuffers {
                 wgpu::BufferUsages::UNIFORM,
             )?,
             size,
-            strategy: if map.is_some() { strategy } else { 0 },
+            present: map.is_some(),
             shadows,
             turn,
-            seed: options.seed,
         })
     }
 
     /// The uniform of one pass: sample `sample` of the tile at `(x0, y0)` of an image `width`
-    /// pixels wide; `active` false turns the environment off (every light pass after the
-    /// first, so that it is added once).
+    /// pixels wide, sampled and seeded as `options` say; `active` false turns the environment
+    /// off (every light pass after the first, so that it is added once).
     pub fn write_pass(
         &self,
         ctx: &GpuContext,
+        options: GpuRenderOptions,
         active: bool,
         sample: u32,
         tile: (u32, u32),
         width: u32,
     ) {
-        let strategy = if active { self.strategy } else { 0 };
+        let strategy = match options.sampling {
+            _ if !(active && self.present) => 0,
+            Sampling::Brdf => 1,
+            Sampling::Light => 2,
+            Sampling::Mis => 3,
+        };
         let mut bytes = Vec::with_capacity(UNIFORM_BYTES as usize);
         for word in [self.size.0, self.size.1, strategy, u32::from(self.shadows)] {
             bytes.extend_from_slice(&word.to_le_bytes());
@@ -134,7 +133,7 @@ impl EnvironmentBuffers {
         for x in [self.turn.0, self.turn.1, 0.0, 0.0] {
             bytes.extend_from_slice(&x.to_le_bytes());
         }
-        for word in [sample, tile.0, tile.1, width, self.seed, 0, 0, 0] {
+        for word in [sample, tile.0, tile.1, width, options.seed, 0, 0, 0] {
             bytes.extend_from_slice(&word.to_le_bytes());
         }
         ctx.queue.write_buffer(&self.uniform, 0, &bytes);

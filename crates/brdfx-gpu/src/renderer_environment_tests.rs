@@ -184,3 +184,40 @@ fn measured_data_render_on_the_gpu_as_on_the_cpu() {
         );
     }
 }
+
+#[test]
+fn a_cached_render_is_the_uncached_render_whatever_changed_between_renders() {
+    let Some(ctx) = test_context() else {
+        return;
+    };
+    let sky = "[[light]]\nkind = \"sky\"";
+    let point =
+        "[[light]]\nkind = \"point\"\nposition = [2.0, 2.0, 3.0]\nintensity = [9.0, 9.0, 9.0]";
+    let ggx = "specular_model = \"ggx\"\nparams = { alpha = 0.3 }";
+    // Each step changes one thing the cache keys on: the seed, a value, the model, the light,
+    // the strategy, and back to the first scene.
+    let steps = [
+        (ggx, sky, Sampling::Mis, 1),
+        (ggx, sky, Sampling::Mis, 2),
+        (
+            "specular_model = \"ggx\"\nparams = { alpha = 0.6 }",
+            sky,
+            Sampling::Mis,
+            2,
+        ),
+        ("specular_model = \"beard_maxwell\"", sky, Sampling::Brdf, 2),
+        (ggx, point, Sampling::Mis, 2),
+        (ggx, sky, Sampling::Light, 2),
+        (ggx, sky, Sampling::Mis, 1),
+    ];
+    let mut cache = RenderCache::default();
+    for (k, (material_lines, light, sampling, seed)) in steps.into_iter().enumerate() {
+        let scene = sphere_scene(material_lines, light, 16, 2);
+        let material = RenderMaterial::Builtin(scene.material.model(), scene.material.values());
+        let options = GpuRenderOptions { sampling, seed };
+        let cached = render_gpu_cached(ctx, &mut cache, &scene, &material, options).unwrap();
+        let fresh = render_gpu_with_options(ctx, &scene, &material, options).unwrap();
+        assert_eq!(cached.pixels, fresh.pixels, "step {k}");
+        assert!(cached.pixels.iter().flatten().any(|&x| x > 0.0), "step {k}");
+    }
+}
