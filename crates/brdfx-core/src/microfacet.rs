@@ -47,6 +47,18 @@ pub fn ggx_smith_g(cos_l: f32, cos_v: f32, alpha: f32) -> f32 {
     1.0 / (1.0 + ggx_lambda(cos_l, alpha) + ggx_lambda(cos_v, alpha))
 }
 
+/// `4 (N·L)(N·V) / G(L, V)` for [`ggx_smith_g`], without a division:
+/// `2 ((N·V) √(α² + (1 − α²)(N·L)²) + (N·L) √(α² + (1 − α²)(N·V)²))`, since
+/// `1 + Λ(θ) = √(α² + (1 − α²) cos²θ) / (2 cos θ) + ½` sums to that over `4 (N·L)(N·V)`
+/// (Heitz 2014, eq. 99; the "visibility" form of Lagarde & de Rousiers 2014). The cosines are
+/// positive; `cos²θ` is capped at 1 as [`ggx_lambda`] caps `tan²θ` at 0.
+#[inline]
+pub fn ggx_smith_denominator(cos_l: f32, cos_v: f32, alpha: f32) -> f32 {
+    let a2 = alpha * alpha;
+    let root = |c: f32| (a2 + (1.0 - a2) * (c * c).min(1.0)).sqrt();
+    2.0 * (cos_v * root(cos_l) + cos_l * root(cos_v))
+}
+
 /// The V-groove shadowing-masking of Torrance & Sparrow (1967) as Blinn (1977) and Cook &
 /// Torrance (1982) write it: `min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H))`.
 #[inline]
@@ -137,6 +149,19 @@ mod tests {
             }
         }
         (sum * f64::from(PI / 2.0 / nt as f32) * f64::from(2.0 * PI / np as f32)) as f32
+    }
+
+    #[test]
+    fn smith_denominator_is_four_cosines_over_g() {
+        for alpha in [0.01, 0.2, 0.7, 1.0] {
+            for cos_l in [1e-3, 0.1, 0.5, 0.9, 1.0] {
+                for cos_v in [1e-3, 0.3, 0.8, 1.0] {
+                    let want = 4.0 * cos_l * cos_v / ggx_smith_g(cos_l, cos_v, alpha);
+                    let got = ggx_smith_denominator(cos_l, cos_v, alpha);
+                    assert!((got - want).abs() <= 2e-6 * want, "{alpha} {cos_l} {cos_v}");
+                }
+            }
+        }
     }
 
     #[test]
