@@ -90,9 +90,15 @@ impl RgbColumns {
     }
 }
 
-/// The loop body for any vector width: `eval(l, v)` on unit `l`, `v`, with `Brdf::f`'s guards.
+/// The loop for any vector width: `out[i] = eval(L_i, V_i)` over the pairs both hold, with
+/// [`crate::Brdf::f`]'s guards around `eval` when `GUARDED` (see [`eval_columns`]), `eval`
+/// alone on the pairs as given otherwise (see [`eval_columns_unguarded`]).
 #[inline(always)]
-fn eval_portable(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3, Vec3) -> Vec3) {
+fn eval_portable<const GUARDED: bool>(
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+) {
     let n = pairs.len().min(out.len());
     let [lx, ly, lz] = &pairs.l;
     let [vx, vy, vz] = &pairs.v;
@@ -102,17 +108,10 @@ fn eval_portable(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3,
     for i in 0..n {
         let l = Vec3::new(lx[i], ly[i], lz[i]);
         let v = Vec3::new(vx[i], vy[i], vz[i]);
-        // glam's `try_normalize`, without its branch.
-        let (rl, rv) = (l.length_recip(), v.length_recip());
-        let (l, v) = (l * rl, v * rv);
-        let valid = rl.is_finite() & (rl > 0.0) & rv.is_finite() & (rv > 0.0);
-        let above = (l.z > 0.0) & (v.z > 0.0);
-        let value = eval(l, v);
-        let keep = valid & above & value.is_finite();
-        let value = if keep {
-            value.max(Vec3::ZERO)
+        let value = if GUARDED {
+            guarded(l, v, eval)
         } else {
-            Vec3::ZERO
+            eval(l, v)
         };
         r[i] = value.x;
         g[i] = value.y;
@@ -120,18 +119,65 @@ fn eval_portable(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3,
     }
 }
 
+/// [`crate::Brdf::f`] of a model whose `eval_local` is `eval`, without a branch.
+#[inline(always)]
+fn guarded(l: Vec3, v: Vec3, eval: &impl Fn(Vec3, Vec3) -> Vec3) -> Vec3 {
+    // glam's `try_normalize`, without its branch.
+    let (rl, rv) = (l.length_recip(), v.length_recip());
+    let (l, v) = (l * rl, v * rv);
+    let valid = rl.is_finite() & (rl > 0.0) & rv.is_finite() & (rv > 0.0);
+    let above = (l.z > 0.0) & (v.z > 0.0);
+    let value = eval(l, v);
+    let keep = valid & above & value.is_finite();
+    if keep {
+        value.max(Vec3::ZERO)
+    } else {
+        Vec3::ZERO
+    }
+}
+
 /// The same loop compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn eval_avx2(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3, Vec3) -> Vec3) {
-    eval_portable(pairs, out, eval);
+fn eval_avx2<const GUARDED: bool>(
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+) {
+    eval_portable::<GUARDED>(pairs, out, eval);
 }
 
 /// The same loop compiled for AVX-512.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn eval_avx512(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3, Vec3) -> Vec3) {
-    eval_portable(pairs, out, eval);
+fn eval_avx512<const GUARDED: bool>(
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+) {
+    eval_portable::<GUARDED>(pairs, out, eval);
+}
+
+/// The loop compiled for the widest vector unit this CPU has.
+#[inline(always)]
+fn eval_dispatch<const GUARDED: bool>(
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+    eval: impl Fn(Vec3, Vec3) -> Vec3,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU supports AVX-512F, checked just above.
+        unsafe { eval_avx512::<GUARDED>(pairs, out, &eval) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        unsafe { eval_avx2::<GUARDED>(pairs, out, &eval) };
+        return;
+    }
+    eval_portable::<GUARDED>(pairs, out, &eval);
 }
 
 /// `out[i] = f(L_i, V_i)` for a model whose `eval_local` is `eval` (unit directions strictly
@@ -141,19 +187,21 @@ fn eval_avx512(pairs: &PairColumns, out: &mut RgbColumns, eval: &impl Fn(Vec3, V
 /// left alone.
 #[inline(always)]
 pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl Fn(Vec3, Vec3) -> Vec3) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the CPU supports AVX-512F, checked just above.
-        unsafe { eval_avx512(pairs, out, &eval) };
-        return;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2, checked just above.
-        unsafe { eval_avx2(pairs, out, &eval) };
-        return;
-    }
-    eval_portable(pairs, out, &eval);
+    eval_dispatch::<true>(pairs, out, eval);
+}
+
+/// `out[i] = eval(L_i, V_i)` in [`eval_columns`]' loop, compiled alike, but with the pairs
+/// passed as they are: no normalisation, no horizon or finiteness guard, no clamp. For pairs
+/// already unit and strictly above the horizon (anything else gives `eval`'s value there,
+/// NaN included); [`crate::Brdf::eval_local_columns`] runs it to time a model's arithmetic
+/// alone. Pairs beyond the shorter of the two lengths are left alone.
+#[inline(always)]
+pub fn eval_columns_unguarded(
+    pairs: &PairColumns,
+    out: &mut RgbColumns,
+    eval: impl Fn(Vec3, Vec3) -> Vec3,
+) {
+    eval_dispatch::<false>(pairs, out, eval);
 }
 
 /// [`crate::Brdf::f`] pair by pair into columns: for models whose formula calls `powf`, `exp`,
@@ -230,6 +278,30 @@ mod tests {
         }
     }
 
+    /// The unguarded loop passes the pairs as they are: a model's own `eval_local` on unit
+    /// pairs above the horizon, bit for bit.
+    #[test]
+    fn every_models_local_columns_equal_eval_local() {
+        let pairs: Vec<(Vec3, Vec3)> = pairs()
+            .into_iter()
+            .filter_map(|(l, v)| {
+                let above = |d: Vec3| d.try_normalize().filter(|d| d.z > 0.0);
+                Some((above(l)?, above(v)?))
+            })
+            .collect();
+        let columns = PairColumns::from_pairs(&pairs);
+        for info in REGISTRY {
+            let model = info.default_model();
+            let mut out = RgbColumns::zeros(pairs.len());
+            model.eval_local_columns(&columns, &mut out);
+            for (i, &(l, v)) in pairs.iter().enumerate() {
+                let (want, got) = (model.eval_local(l, v), out.get(i));
+                let equal = got.to_array().map(f32::to_bits) == want.to_array().map(f32::to_bits);
+                assert!(equal, "{} at l={l} v={v}: {got} vs {want}", info.id);
+            }
+        }
+    }
+
     #[test]
     fn mismatched_lengths_touch_only_the_common_pairs() {
         let mut columns = PairColumns::from_pairs(&[(Vec3::Z, Vec3::Z); 4]);
@@ -238,6 +310,10 @@ mod tests {
         out.rgb[0][4] = 7.0;
         eval_columns(&columns, &mut out, |_, _| Vec3::ONE);
         assert_eq!(out.get(2), Vec3::ONE);
+        assert_eq!(out.get(3), Vec3::ZERO);
+        assert_eq!(out.rgb[0][4], 7.0);
+        eval_columns_unguarded(&columns, &mut out, |l, v| l + v);
+        assert_eq!(out.get(2), Vec3::new(0.0, 0.0, 2.0));
         assert_eq!(out.get(3), Vec3::ZERO);
         assert_eq!(out.rgb[0][4], 7.0);
         assert!(PairColumns::default().is_empty() && RgbColumns::default().is_empty());

@@ -5,7 +5,7 @@
 //! vectors point away from the surface), returns linear RGB in sr⁻¹, and does **not** include the
 //! cosine factor `N·L`.
 
-use crate::columns::{PairColumns, RgbColumns, eval_columns};
+use crate::columns::{PairColumns, RgbColumns, eval_columns, eval_columns_unguarded};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
@@ -59,6 +59,17 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// are left alone.
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
         eval_columns(pairs, out, |l, v| self.eval_local(l, v));
+    }
+
+    /// [`Brdf::eval_local`] over pairs that are already unit and strictly above the horizon,
+    /// in the same vectorised loop as the default [`Brdf::f_columns`] but without its
+    /// normalisation, guards and clamp ([`eval_columns_unguarded`]): the cost of the model's
+    /// lobe and geometry arithmetic alone, the floor [`crate::timing::BrdfTiming`] sets
+    /// `f_columns` against. A trait method only so that the loop is compiled for each concrete
+    /// model; no model overrides it. Other inputs give whatever `eval_local` gives (NaN
+    /// included).
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns_unguarded(pairs, out, |l, v| self.eval_local(l, v));
     }
 
     /// This model's sampler as data ([`SamplingPlan`]): the strategy of its one-sample

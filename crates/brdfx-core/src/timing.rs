@@ -123,7 +123,7 @@ pub fn direction_pairs(count: usize) -> Vec<(glam::Vec3, glam::Vec3)> {
         .collect()
 }
 
-/// Nanoseconds per evaluation of a model three ways (medians of `repeats` runs).
+/// Nanoseconds per evaluation of a model four ways (medians of `repeats` runs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BrdfTiming {
     /// One dynamic call of [`crate::Brdf::f`] per pair.
@@ -132,6 +132,21 @@ pub struct BrdfTiming {
     pub batch_ns: f64,
     /// [`crate::Brdf::f_columns`] over all pairs (structure of arrays, vectorised).
     pub columns_ns: f64,
+    /// The arithmetic floor: [`crate::Brdf::eval_local_columns`] over the same pairs normalised
+    /// beforehand (outside the timed region), i.e. the model's `eval_local` alone in the
+    /// columns path's vectorised loop, with no normalisation, no horizon or finiteness check
+    /// and no clamp: the lobe-plus-geometry arithmetic that `columns_ns` is measured against.
+    pub arithmetic_ns: f64,
+}
+
+impl BrdfTiming {
+    /// `columns_ns / arithmetic_ns`: what the columns path pays on top of the model's own
+    /// arithmetic (normalisation, guards, and for a model that goes pair by pair, the lost
+    /// vectorisation); below 1 where `f_columns` runs a faster form than `eval_local`
+    /// (the two-piece lobes' branch-free batch form).
+    pub fn columns_over_arithmetic(&self) -> f64 {
+        self.columns_ns / self.arithmetic_ns
+    }
 }
 
 /// [`BrdfTiming`] of `model` over `pairs`.
@@ -140,6 +155,7 @@ pub fn time_brdf(
     pairs: &[(glam::Vec3, glam::Vec3)],
     repeats: usize,
 ) -> BrdfTiming {
+    use crate::columns::{PairColumns, RgbColumns};
     use std::hint::black_box;
     let count = pairs.len().max(1) as f64;
     let scalar = median_seconds(2, repeats, || {
@@ -154,17 +170,34 @@ pub fn time_brdf(
         model.f_batch(black_box(pairs), &mut out);
         black_box(&out);
     });
-    let columns = crate::columns::PairColumns::from_pairs(pairs);
-    let mut rgb = crate::columns::RgbColumns::zeros(pairs.len());
-    let by_columns = median_seconds(2, repeats, || {
-        model.f_columns(black_box(&columns), &mut rgb);
-        black_box(&rgb);
+    let mut rgb = RgbColumns::zeros(pairs.len());
+    let mut time_columns = |columns: &PairColumns, run: &dyn Fn(&PairColumns, &mut RgbColumns)| {
+        median_seconds(2, repeats, || {
+            run(black_box(columns), &mut rgb);
+            black_box(&rgb);
+        })
+    };
+    let by_columns = time_columns(&PairColumns::from_pairs(pairs), &|p, o| {
+        model.f_columns(p, o)
     });
+    let unit = pairs
+        .iter()
+        .map(|&(l, v)| (unit_above_or_normal(l), unit_above_or_normal(v)));
+    let arithmetic = time_columns(&unit.collect(), &|p, o| model.eval_local_columns(p, o));
     BrdfTiming {
         scalar_ns: scalar * 1e9 / count,
         batch_ns: batched * 1e9 / count,
         columns_ns: by_columns * 1e9 / count,
+        arithmetic_ns: arithmetic * 1e9 / count,
     }
+}
+
+/// `d` normalised if that is a direction strictly above the horizon, the normal `+Z` otherwise:
+/// an input that `eval_local` accepts.
+fn unit_above_or_normal(d: glam::Vec3) -> glam::Vec3 {
+    d.try_normalize()
+        .filter(|d| d.z > 0.0)
+        .unwrap_or(glam::Vec3::Z)
 }
 
 /// Nanoseconds per call of [`crate::Brdf::sample`] (scalar, one dynamic call per draw) over
