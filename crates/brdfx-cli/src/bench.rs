@@ -69,7 +69,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         let model_rows: Vec<_> = models
             .iter()
             .zip(&samplers)
-            .map(|((id, t), sample)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "sample_ns": sample}))
+            .map(|((id, t), sample)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample}))
             .collect();
         let half_vector_rows: Vec<_> = half_vectors
             .iter()
@@ -130,22 +130,29 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         "and Brdf::sample at {} views × {draws} draws, median of {sample_repeats} runs (ns per sample)",
         views.len()
     );
-    say!("(columns: Brdf::f_columns, structure of arrays, vectorised; one core)");
+    say!("(columns: Brdf::f_columns, structure of arrays, vectorised; one core;");
     say!(
-        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>9}",
+        " arith: eval_local alone in the same loop on pre-normalised pairs, the model's arithmetic)"
+    );
+    say!(
+        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9}",
         "model",
         "scalar",
         "batched",
         "columns",
+        "arith",
+        "cols/arith",
         "sample",
         "sample/f"
     );
     for ((id, t), sample) in models.iter().zip(&samplers) {
         say!(
-            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {sample:>8.2} {:>9.2}",
+            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2}",
             t.scalar_ns,
             t.batch_ns,
             t.columns_ns,
+            t.arithmetic_ns,
+            t.columns_over_arithmetic(),
             sample / t.scalar_ns
         );
     }
