@@ -204,6 +204,29 @@ pub fn eval_columns_unguarded(
     eval_dispatch::<false>(pairs, out, eval);
 }
 
+/// Which loop over columns runs a model's formula: the one with [`crate::Brdf::f`]'s guards
+/// ([`eval_columns`]), or the one that passes the pairs as they are ([`eval_columns_unguarded`],
+/// the arithmetic floor); for code that builds the same formula for both
+/// ([`crate::model::HalfVectorLobe::diffuse_plus_columns`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Guards {
+    /// [`eval_columns`]: normalisation, horizon and finiteness guards, clamp.
+    Brdf,
+    /// [`eval_columns_unguarded`]: none of them, for unit pairs above the horizon.
+    None,
+}
+
+impl Guards {
+    /// `eval` over `pairs` into `out` in this loop.
+    #[inline(always)]
+    pub fn run(self, pairs: &PairColumns, out: &mut RgbColumns, eval: impl Fn(Vec3, Vec3) -> Vec3) {
+        match self {
+            Guards::Brdf => eval_columns(pairs, out, eval),
+            Guards::None => eval_columns_unguarded(pairs, out, eval),
+        }
+    }
+}
+
 /// [`crate::Brdf::f`] pair by pair into columns: for models whose formula calls `powf`, `exp`,
 /// `acos` or `atan2`, or branches on values known only at run time, where the vectorised loop
 /// would be slower than this one (their `f_columns` says so).
@@ -256,6 +279,15 @@ mod tests {
 
     /// Bit for bit, but for the two-piece lobes (`f416`, `fab`), whose columns run `batch`'s
     /// branch-free form: within float rounding there.
+    fn agrees(id: &str, columns: Vec3, f: Vec3) -> bool {
+        if matches!(id, "f416" | "fab") {
+            (columns - f).abs().max_element() <= 1e-6 * f.max_element() + 1e-7
+        } else {
+            columns.to_array().map(f32::to_bits) == f.to_array().map(f32::to_bits)
+        }
+    }
+
+    /// Columns agree with `f` ([`agrees`]).
     #[test]
     fn every_models_columns_equal_f() {
         let pairs = pairs();
@@ -265,21 +297,19 @@ mod tests {
             let model = info.default_model();
             let mut out = RgbColumns::zeros(pairs.len());
             model.f_columns(&columns, &mut out);
-            let two_piece = matches!(info.id, "f416" | "fab");
             for (i, &(l, v)) in pairs.iter().enumerate() {
                 let (f, c) = (model.f(l, v), out.get(i));
-                let equal = if two_piece {
-                    (c - f).abs().max_element() <= 1e-6 * f.max_element() + 1e-7
-                } else {
-                    c.to_array().map(f32::to_bits) == f.to_array().map(f32::to_bits)
-                };
-                assert!(equal, "{} at l={l} v={v}: columns {c} vs f {f}", info.id);
+                assert!(
+                    agrees(info.id, c, f),
+                    "{} at l={l} v={v}: columns {c} vs f {f}",
+                    info.id
+                );
             }
         }
     }
 
     /// The unguarded loop passes the pairs as they are: a model's own `eval_local` on unit
-    /// pairs above the horizon, bit for bit.
+    /// pairs above the horizon ([`agrees`]).
     #[test]
     fn every_models_local_columns_equal_eval_local() {
         let pairs: Vec<(Vec3, Vec3)> = pairs()
@@ -296,8 +326,11 @@ mod tests {
             model.eval_local_columns(&columns, &mut out);
             for (i, &(l, v)) in pairs.iter().enumerate() {
                 let (want, got) = (model.eval_local(l, v), out.get(i));
-                let equal = got.to_array().map(f32::to_bits) == want.to_array().map(f32::to_bits);
-                assert!(equal, "{} at l={l} v={v}: {got} vs {want}", info.id);
+                assert!(
+                    agrees(info.id, got, want),
+                    "{} at l={l} v={v}: {got} vs {want}",
+                    info.id
+                );
             }
         }
     }

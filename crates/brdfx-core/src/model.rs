@@ -5,7 +5,7 @@
 //! vectors point away from the surface), returns linear RGB in sr⁻¹, and does **not** include the
 //! cosine factor `N·L`.
 
-use crate::columns::{PairColumns, RgbColumns, eval_columns, eval_columns_unguarded};
+use crate::columns::{Guards, PairColumns, RgbColumns, eval_columns, eval_columns_unguarded};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
@@ -65,8 +65,9 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// in the same vectorised loop as the default [`Brdf::f_columns`] but without its
     /// normalisation, guards and clamp ([`eval_columns_unguarded`]): the cost of the model's
     /// lobe and geometry arithmetic alone, the floor [`crate::timing::BrdfTiming`] sets
-    /// `f_columns` against. A trait method only so that the loop is compiled for each concrete
-    /// model; no model overrides it. Other inputs give whatever `eval_local` gives (NaN
+    /// `f_columns` against. A trait method so that the loop is compiled for each concrete
+    /// model; a model whose `f_columns` runs another form of its formula overrides it with
+    /// that form ([`DiffusePlusLobe`]). Other inputs give whatever the formula gives (NaN
     /// included).
     fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
         eval_columns_unguarded(pairs, out, |l, v| self.eval_local(l, v));
@@ -219,17 +220,19 @@ pub fn lambert_term(diffuse: Vec3) -> Vec3 {
 pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
     fn eval(&self, c: f32) -> f32;
 
-    /// [`Brdf::f_columns`] of `diffuse/π + specular · lobe(N·H)`. The default runs the lobe's
-    /// `eval` in [`eval_columns`]'s one vectorised loop (bit for bit `f`'s values); a lobe
-    /// whose `eval` does not vectorise overrides it.
+    /// [`Brdf::f_columns`] of `diffuse/π + specular · lobe(N·H)` (with [`Guards::Brdf`]), or
+    /// [`Brdf::eval_local_columns`] (with [`Guards::None`]). The default runs the lobe's
+    /// `eval` in the one vectorised loop (with `Guards::Brdf` bit for bit `f`'s values); a
+    /// lobe whose `eval` does not vectorise overrides it.
     fn diffuse_plus_columns(
         &self,
         diffuse: Vec3,
         specular: Vec3,
         pairs: &PairColumns,
         out: &mut RgbColumns,
+        guards: Guards,
     ) {
-        eval_columns(pairs, out, |l, v| {
+        guards.run(pairs, out, |l, v| {
             lambert_term(diffuse) + specular * self.eval((l + v).normalize().z)
         });
     }
@@ -288,10 +291,17 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
     }
 
-    /// [`HalfVectorLobe::diffuse_plus_columns`].
+    /// [`HalfVectorLobe::diffuse_plus_columns`] with [`Guards::Brdf`].
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
         self.lobe
-            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out);
+            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out, Guards::Brdf);
+    }
+
+    /// [`HalfVectorLobe::diffuse_plus_columns`] with [`Guards::None`]: the same form of the
+    /// lobe as `f_columns`.
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        self.lobe
+            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out, Guards::None);
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {

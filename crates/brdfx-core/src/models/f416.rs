@@ -7,7 +7,7 @@
 //! pieces' integrals ([`crate::sampling::cosine_power`], which states the derivation).
 
 use crate::batch::{dispatch_two_piece, two_piece_at};
-use crate::columns::{PairColumns, RgbColumns, eval_columns};
+use crate::columns::{Guards, PairColumns, RgbColumns};
 use crate::join::JoinRule;
 use crate::lobe::{TwoPieceLobe, lobe_x};
 use crate::model::{
@@ -25,9 +25,10 @@ fn two_piece_columns<const NEAR: u32, const FAR: u32>(
     specular: Vec3,
     pairs: &PairColumns,
     out: &mut RgbColumns,
+    guards: Guards,
 ) {
     let (n, x_merge) = (lobe.n, lobe.x_merge);
-    eval_columns(pairs, out, |l, v| {
+    guards.run(pairs, out, |l, v| {
         let x = lobe_x((l + v).normalize().z, n);
         lambert_term(diffuse) + specular * two_piece_at::<NEAR, FAR>(x, x_merge)
     });
@@ -43,8 +44,18 @@ impl HalfVectorLobe for TwoPieceLobe {
         specular: Vec3,
         pairs: &PairColumns,
         out: &mut RgbColumns,
+        guards: Guards,
     ) {
-        dispatch_two_piece!(two_piece_columns, self, self, diffuse, specular, pairs, out);
+        dispatch_two_piece!(
+            two_piece_columns,
+            self,
+            self,
+            diffuse,
+            specular,
+            pairs,
+            out,
+            guards
+        );
     }
 
     #[inline]
