@@ -11,7 +11,9 @@
 //! vector unit the CPU has, chosen at run time, as the lobes' batch kernels are
 //! ([`crate::batch`]). No operation is fused or reordered, so the values equal `f`'s bit for
 //! bit (tested for every model). Models whose formula does not vectorise evaluate pair by pair
-//! instead ([`by_pairs`]), which is never slower than `f` itself.
+//! instead ([`by_pairs`]), which is never slower than `f` itself. [`eval_columns_unguarded`]
+//! runs the same loop without the normalisation, guards and clamp, so that a model's own
+//! arithmetic can be timed alone ([`crate::timing::BrdfTiming::arithmetic_ns`]).
 
 use glam::Vec3;
 
