@@ -229,35 +229,56 @@ pub fn map_elements_split<T: Float, U: Float, const N: usize>(
     split: Split,
     kernel: impl Fn([&[T]; N], &mut [U]) + Sync,
 ) -> PyResult<Vec<U>> {
+    map_element_chunks(py, inputs, out_width, split, |elements, out| {
+        for (element, o) in elements.iter().zip(out.chunks_exact_mut(out_width)) {
+            kernel(*element, o);
+        }
+    })
+}
+
+/// [`map_elements_split`] for kernels that take a chunk of elements at once (the vectorised
+/// `Brdf::f_columns`): `kernel` gets up to `split.chunk` consecutive elements and their
+/// output rows. A chunk holding a non-finite input is not passed to the kernel (the call
+/// raises `ValueError` for the first such element).
+pub fn map_element_chunks<T: Float, U: Float, const N: usize>(
+    py: Python<'_>,
+    inputs: &Inputs<'_, T, N>,
+    out_width: usize,
+    split: Split,
+    kernel: impl Fn(&[[&[T]; N]], &mut [U]) + Sync,
+) -> PyResult<Vec<U>> {
     let count = inputs.count();
     let slices = inputs.slices();
     let widths = inputs.widths.map(|w| w.max(1));
     let first_bad = AtomicUsize::new(usize::MAX);
     let run_chunk = |start: usize, out: &mut [U]| {
-        for (k, o) in out.chunks_exact_mut(out_width).enumerate() {
-            let i = start + k;
-            let element: [&[T]; N] =
-                std::array::from_fn(|j| &slices[j][i * widths[j]..(i + 1) * widths[j]]);
-            if element
+        let elements: Vec<[&[T]; N]> = (start..start + out.len() / out_width)
+            .map(|i| std::array::from_fn(|j| &slices[j][i * widths[j]..(i + 1) * widths[j]]))
+            .collect();
+        let bad = elements.iter().position(|element| {
+            !element
                 .iter()
                 .all(|e| e.iter().all(|x| x.is_finite_value()))
-            {
-                kernel(element, o);
-            } else {
-                first_bad.fetch_min(i, Ordering::Relaxed);
+        });
+        match bad {
+            Some(k) => {
+                first_bad.fetch_min(start + k, Ordering::Relaxed);
             }
+            None => kernel(&elements, out),
         }
     };
     let mut out = vec![U::default(); count * out_width];
+    let chunk = split.chunk.max(1);
     if count >= split.parallel_min {
-        let chunk = split.chunk.max(1);
         py.detach(|| {
             out.par_chunks_mut(chunk * out_width)
                 .enumerate()
                 .for_each(|(c, part)| run_chunk(c * chunk, part));
         });
     } else {
-        run_chunk(0, &mut out);
+        out.chunks_mut(chunk * out_width)
+            .enumerate()
+            .for_each(|(c, part)| run_chunk(c * chunk, part));
     }
     match first_bad.into_inner() {
         usize::MAX => Ok(out),

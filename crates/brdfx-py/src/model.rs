@@ -3,10 +3,12 @@
 //! integrated over NumPy arrays.
 
 use crate::arrays::{
-    Inputs, Split, columns, float_array, map_elements, map_elements_split, to_numpy,
+    Inputs, Split, columns, float_array, map_element_chunks, map_elements, map_elements_split,
+    to_numpy,
 };
 use crate::gpu::{context, direction_pairs, rgb_array};
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
+use brdfx_core::columns::{PairColumns, RgbColumns};
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
 use brdfx_core::measured::Measured;
@@ -265,8 +267,8 @@ impl Model {
 
     /// ``f(l, v)`` for arrays of shape ``(..., 3)`` that broadcast against each other
     /// (float32 or float64; computed in float32). Returns float32 of shape ``(..., 3)``:
-    /// linear RGB in sr⁻¹, no cosine factor. Large arrays are evaluated in parallel with the
-    /// GIL released. Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
+    /// linear RGB in sr⁻¹, no cosine factor, evaluated by the vectorised ``Brdf::f_columns``
+    /// (``f``'s values). Large arrays are evaluated in parallel with the GIL released. Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
     /// With ``gpu=True`` the model's WGSL runs on the GPU instead (``brdfx eval --gpu``;
     /// ``RuntimeError`` without an adapter; built-in models only).
     #[pyo3(signature = (l, v, *, gpu = false))]
@@ -289,8 +291,13 @@ impl Model {
         let (l, v) = (float_array::<f32>(l, "l")?, float_array::<f32>(v, "v")?);
         let inputs = Self::vectors(&l, &v, ["l", "v"])?;
         let brdf = &*self.brdf;
-        let out = map_elements(py, &inputs, 3, |[l, v], out: &mut [f32]| {
-            out.copy_from_slice(&brdf.f(vec3(l), vec3(v)).to_array());
+        let out = map_element_chunks(py, &inputs, 3, Split::CHEAP, |elements, out: &mut [f32]| {
+            let pairs: PairColumns = elements.iter().map(|[l, v]| (vec3(l), vec3(v))).collect();
+            let mut f = RgbColumns::zeros(elements.len());
+            brdf.f_columns(&pairs, &mut f);
+            for (k, rgb) in out.chunks_exact_mut(3).enumerate() {
+                rgb.copy_from_slice(&f.get(k).to_array());
+            }
         })?;
         to_numpy(py, out, &inputs.shape, 3)
     }
