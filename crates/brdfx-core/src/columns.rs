@@ -49,7 +49,11 @@ impl PairColumns {
 
 impl FromIterator<(Vec3, Vec3)> for PairColumns {
     fn from_iter<I: IntoIterator<Item = (Vec3, Vec3)>>(pairs: I) -> Self {
+        let pairs = pairs.into_iter();
         let mut columns = Self::default();
+        for column in columns.l.iter_mut().chain(&mut columns.v) {
+            column.reserve(pairs.size_hint().0);
+        }
         for (l, v) in pairs {
             for (column, x) in columns.l.iter_mut().zip(l.to_array()) {
                 column.push(x);
