@@ -96,6 +96,32 @@ impl RgbColumns {
     }
 }
 
+/// A formula over unit pairs above the horizon, as the loops here call it: any
+/// `Fn(Vec3, Vec3) -> Vec3`, or a model's own `eval_local` through [`EvalLocal`].
+pub trait PairFormula {
+    fn eval(&self, l: Vec3, v: Vec3) -> Vec3;
+}
+
+impl<F: Fn(Vec3, Vec3) -> Vec3> PairFormula for F {
+    #[inline(always)]
+    fn eval(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self(l, v)
+    }
+}
+
+/// A model's [`crate::Brdf::eval_local`] as a [`PairFormula`], with no closure in between: a
+/// model that marks its `eval_local` `#[inline(always)]` is then inlined into the loop, and
+/// vectorised, however long its formula (a closure's body is inlined only when LLVM finds it
+/// short).
+pub struct EvalLocal<'a, B: ?Sized>(pub &'a B);
+
+impl<B: crate::Brdf + ?Sized> PairFormula for EvalLocal<'_, B> {
+    #[inline(always)]
+    fn eval(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self.0.eval_local(l, v)
+    }
+}
+
 /// The loop for any vector width: `out[i] = eval(L_i, V_i)` over the pairs both hold, with
 /// [`crate::Brdf::f`]'s guards around `eval` when `GUARDED` (see [`eval_columns`]), `eval`
 /// alone on the pairs as given otherwise (see [`eval_columns_unguarded`]).
@@ -103,7 +129,7 @@ impl RgbColumns {
 fn eval_portable<const GUARDED: bool>(
     pairs: &PairColumns,
     out: &mut RgbColumns,
-    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+    eval: &impl PairFormula,
 ) {
     let n = pairs.len().min(out.len());
     let [lx, ly, lz] = &pairs.l;
@@ -117,7 +143,7 @@ fn eval_portable<const GUARDED: bool>(
         let value = if GUARDED {
             guarded(l, v, eval)
         } else {
-            eval(l, v)
+            eval.eval(l, v)
         };
         r[i] = value.x;
         g[i] = value.y;
@@ -127,13 +153,13 @@ fn eval_portable<const GUARDED: bool>(
 
 /// [`crate::Brdf::f`] of a model whose `eval_local` is `eval`, without a branch.
 #[inline(always)]
-fn guarded(l: Vec3, v: Vec3, eval: &impl Fn(Vec3, Vec3) -> Vec3) -> Vec3 {
+fn guarded(l: Vec3, v: Vec3, eval: &impl PairFormula) -> Vec3 {
     // glam's `try_normalize`, without its branch.
     let (rl, rv) = (l.length_recip(), v.length_recip());
     let (l, v) = (l * rl, v * rv);
     let valid = rl.is_finite() & (rl > 0.0) & rv.is_finite() & (rv > 0.0);
     let above = (l.z > 0.0) & (v.z > 0.0);
-    let value = eval(l, v);
+    let value = eval.eval(l, v);
     let keep = valid & above & value.is_finite();
     if keep {
         value.max(Vec3::ZERO)
@@ -148,7 +174,7 @@ fn guarded(l: Vec3, v: Vec3, eval: &impl Fn(Vec3, Vec3) -> Vec3) -> Vec3 {
 fn eval_avx2<const GUARDED: bool>(
     pairs: &PairColumns,
     out: &mut RgbColumns,
-    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+    eval: &impl PairFormula,
 ) {
     eval_portable::<GUARDED>(pairs, out, eval);
 }
@@ -159,7 +185,7 @@ fn eval_avx2<const GUARDED: bool>(
 fn eval_avx512<const GUARDED: bool>(
     pairs: &PairColumns,
     out: &mut RgbColumns,
-    eval: &impl Fn(Vec3, Vec3) -> Vec3,
+    eval: &impl PairFormula,
 ) {
     eval_portable::<GUARDED>(pairs, out, eval);
 }
@@ -169,7 +195,7 @@ fn eval_avx512<const GUARDED: bool>(
 fn eval_dispatch<const GUARDED: bool>(
     pairs: &PairColumns,
     out: &mut RgbColumns,
-    eval: impl Fn(Vec3, Vec3) -> Vec3,
+    eval: impl PairFormula,
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
@@ -192,7 +218,7 @@ fn eval_dispatch<const GUARDED: bool>(
 /// clamped, exactly as [`crate::Brdf::f`]. Pairs beyond the shorter of the two lengths are
 /// left alone.
 #[inline(always)]
-pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl Fn(Vec3, Vec3) -> Vec3) {
+pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
     eval_dispatch::<true>(pairs, out, eval);
 }
 
@@ -202,11 +228,7 @@ pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl Fn(Vec
 /// NaN included); [`crate::Brdf::eval_local_columns`] runs it to time a model's arithmetic
 /// alone. Pairs beyond the shorter of the two lengths are left alone.
 #[inline(always)]
-pub fn eval_columns_unguarded(
-    pairs: &PairColumns,
-    out: &mut RgbColumns,
-    eval: impl Fn(Vec3, Vec3) -> Vec3,
-) {
+pub fn eval_columns_unguarded(pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
     eval_dispatch::<false>(pairs, out, eval);
 }
 
@@ -225,7 +247,7 @@ pub enum Guards {
 impl Guards {
     /// `eval` over `pairs` into `out` in this loop.
     #[inline(always)]
-    pub fn run(self, pairs: &PairColumns, out: &mut RgbColumns, eval: impl Fn(Vec3, Vec3) -> Vec3) {
+    pub fn run(self, pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
         match self {
             Guards::Brdf => eval_columns(pairs, out, eval),
             Guards::None => eval_columns_unguarded(pairs, out, eval),
@@ -347,11 +369,11 @@ mod tests {
         columns.v[2].truncate(3);
         let mut out = RgbColumns::zeros(5);
         out.rgb[0][4] = 7.0;
-        eval_columns(&columns, &mut out, |_, _| Vec3::ONE);
+        eval_columns(&columns, &mut out, |_: Vec3, _: Vec3| Vec3::ONE);
         assert_eq!(out.get(2), Vec3::ONE);
         assert_eq!(out.get(3), Vec3::ZERO);
         assert_eq!(out.rgb[0][4], 7.0);
-        eval_columns_unguarded(&columns, &mut out, |l, v| l + v);
+        eval_columns_unguarded(&columns, &mut out, |l: Vec3, v: Vec3| l + v);
         assert_eq!(out.get(2), Vec3::new(0.0, 0.0, 2.0));
         assert_eq!(out.get(3), Vec3::ZERO);
         assert_eq!(out.rgb[0][4], 7.0);

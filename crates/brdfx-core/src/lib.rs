@@ -16,7 +16,8 @@
 //! * [`measured`]: MERL measured BRDFs (the `.binary` format, tabulation of any model, a
 //!   table as a [`Brdf`]);
 //! * [`albedo`]: directional albedo by quasi-Monte Carlo;
-//! * [`timing`]: a small harness for medians of repeated timings.
+//! * [`timing`]: a small harness for medians of repeated timings;
+//! * [`vector_math`]: `exp` and `atan2` in plain arithmetic, so that loops calling them vectorise.
 //!
 //! Conventions: the normal is `+Z`; `L` and `V` point away from the surface; angles are radians;
 //! `f` is in sr⁻¹ and excludes the cosine factor.
@@ -36,6 +37,7 @@ pub mod params;
 pub mod real;
 pub mod sampling;
 pub mod timing;
+pub mod vector_math;
 
 pub use glam;
 pub use model::{Brdf, ModelInfo};

@@ -3,19 +3,21 @@
 //!
 //! Distributions are normalised so that `∫ D(h) (N·H) dω_h = 1` (Walter et al. 2007).
 
+use crate::vector_math::exp;
 use glam::Vec3;
 use std::f32::consts::PI;
 
 /// Beckmann's distribution, anisotropic: `exp(−tan²θh (cos²φh/αx² + sin²φh/αy²)) / (π αx αy cos⁴θh)`
-/// (Beckmann & Spizzichino 1963; as in Walter et al. 2007).
-#[inline]
+/// (Beckmann & Spizzichino 1963; as in Walter et al. 2007); the exponential is
+/// [`crate::vector_math::exp`], so that loops over pairs vectorise it.
+#[inline(always)]
 pub fn beckmann(h: Vec3, alpha_x: f32, alpha_y: f32) -> f32 {
     let cos2 = h.z * h.z;
     if cos2 <= 0.0 {
         return 0.0;
     }
     let exponent = ((h.x / alpha_x).powi(2) + (h.y / alpha_y).powi(2)) / cos2;
-    (-exponent).exp() / (PI * alpha_x * alpha_y * cos2 * cos2)
+    exp(-exponent) / (PI * alpha_x * alpha_y * cos2 * cos2)
 }
 
 /// Gaussian distribution in the angle, `exp(−(θh/m)²) / (π m²)` (Cook & Torrance 1982's

@@ -5,7 +5,9 @@
 //! vectors point away from the surface), returns linear RGB in sr⁻¹, and does **not** include the
 //! cosine factor `N·L`.
 
-use crate::columns::{Guards, PairColumns, RgbColumns, eval_columns, eval_columns_unguarded};
+use crate::columns::{
+    EvalLocal, Guards, PairColumns, RgbColumns, eval_columns, eval_columns_unguarded,
+};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
 use crate::sampling::half_vector::HalfVectorDensity;
@@ -58,7 +60,7 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// evaluate many pairs (fits, plots, tables). Pairs beyond the shorter of `pairs` and `out`
     /// are left alone.
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns(pairs, out, |l, v| self.eval_local(l, v));
+        eval_columns(pairs, out, EvalLocal(self));
     }
 
     /// [`Brdf::eval_local`] over pairs that are already unit and strictly above the horizon,
@@ -70,7 +72,7 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// that form ([`DiffusePlusLobe`]). Other inputs give whatever the formula gives (NaN
     /// included).
     fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns_unguarded(pairs, out, |l, v| self.eval_local(l, v));
+        eval_columns_unguarded(pairs, out, EvalLocal(self));
     }
 
     /// This model's sampler as data ([`SamplingPlan`]): the strategy of its one-sample
@@ -232,7 +234,7 @@ pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
         out: &mut RgbColumns,
         guards: Guards,
     ) {
-        guards.run(pairs, out, |l, v| {
+        guards.run(pairs, out, |l: Vec3, v: Vec3| {
             lambert_term(diffuse) + specular * self.eval((l + v).normalize().z)
         });
     }

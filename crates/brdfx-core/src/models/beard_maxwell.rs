@@ -17,14 +17,14 @@
 //! ([`TabulatedSampler`], 16 view bins × 64 × 64 cells of `mean(f) cos θ`, see its module),
 //! built on first use and shared by clones of the material.
 
-use crate::columns::{PairColumns, RgbColumns, by_pairs};
-use crate::geometry::angle_between;
+use crate::columns::{EvalLocal, PairColumns, RgbColumns, eval_columns};
 use crate::microfacet::fresnel_conductor;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy};
 use crate::sampling::tabulated::{TableResolution, TabulatedSampler};
+use crate::vector_math::{angle_between, exp};
 use glam::Vec3;
 use std::sync::{Arc, OnceLock};
 
@@ -44,18 +44,20 @@ pub struct BeardMaxwell {
 }
 
 /// The shadowing/obscuration function `SO(θN, β; τ, Ω)`, all angles in radians.
+#[inline(always)]
 pub fn shadowing_obscuration(theta_n: f32, beta: f32, tau: f32, omega: f32) -> f32 {
     let t = theta_n / omega;
-    (1.0 + t * (-2.0 * beta / tau).exp()) / (1.0 + t)
+    (1.0 + t * exp(-2.0 * beta / tau)) / (1.0 + t)
 }
 
 impl Brdf for BeardMaxwell {
-    /// Pair by pair: the formula calls `atan2`, `exp` and a complex Fresnel, which does not vectorise.
+    /// Vectorised: the angles and exponentials are [`crate::vector_math`]'s, in plain arithmetic.
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        by_pairs(self, pairs, out);
+        eval_columns(pairs, out, EvalLocal(self));
     }
 
-    #[inline]
+    /// Always inlined, so that the loop of `f_columns` vectorises it.
+    #[inline(always)]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let cos_n = h.z.clamp(-1.0, 1.0);
@@ -66,7 +68,7 @@ impl Brdf for BeardMaxwell {
         let cos_beta = (0.5 * (l + v).length()).min(1.0);
         let fresnel_ratio = fresnel_conductor(cos_beta, self.n, self.k)
             / fresnel_conductor(1.0, self.n, self.k).max(1e-8);
-        let rho_fs = self.b * (-(theta_n / self.s).powi(2)).exp();
+        let rho_fs = self.b * exp(-(theta_n / self.s).powi(2));
         let first_surface = fresnel_ratio * rho_fs * cos_n * cos_n / (l.z * v.z)
             * shadowing_obscuration(theta_n, beta, self.tau, self.omega);
         self.specular * first_surface

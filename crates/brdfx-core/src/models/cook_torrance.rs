@@ -11,7 +11,7 @@
 //! density in `θh` ([`HalfVectorDensity::Rayleigh`] with `n = 2/m²`). Albedo estimates:
 //! `A_d = mean(diffuse)`, `A_s = mean(specular) · F(N·V)`.
 
-use crate::columns::{PairColumns, RgbColumns, by_pairs};
+use crate::columns::{PairColumns, PairFormula, RgbColumns, by_pairs, eval_columns};
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
 };
@@ -45,21 +45,22 @@ pub struct CookTorrance {
 }
 
 impl Brdf for CookTorrance {
-    /// Pair by pair: the formula calls `exp` (Beckmann) or `acos` (Gaussian facets), which does not vectorise.
+    /// Vectorised with Beckmann's distribution (its exponential is
+    /// [`crate::vector_math::exp`]); pair by pair with Gaussian facets, whose `acos` does not
+    /// vectorise.
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        by_pairs(self, pairs, out);
+        match self.distribution {
+            Distribution::Beckmann => eval_columns(pairs, out, BeckmannFacets(self)),
+            Distribution::Gaussian => by_pairs(self, pairs, out),
+        }
     }
 
-    #[inline]
+    #[inline(always)]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        let h = (l + v).normalize();
-        let d = match self.distribution {
-            Distribution::Beckmann => beckmann(h, self.roughness, self.roughness),
-            Distribution::Gaussian => gaussian_angle(h, self.roughness),
-        };
-        let f = self.fresnel(v.dot(h));
-        let g = v_groove_g(l, v, h);
-        lambert_term(self.diffuse) + self.specular * (d * f * g / (4.0 * l.z * v.z))
+        match self.distribution {
+            Distribution::Beckmann => BeckmannFacets(self).eval(l, v),
+            Distribution::Gaussian => self.with_facets(l, v, |h| gaussian_angle(h, self.roughness)),
+        }
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {
@@ -84,7 +85,30 @@ impl Brdf for CookTorrance {
     }
 }
 
+/// The model with Beckmann's facets, as the loop of `f_columns` calls it: without the other
+/// distribution's `acos` in the loop's body, which would keep it from vectorising.
+struct BeckmannFacets<'a>(&'a CookTorrance);
+
+impl PairFormula for BeckmannFacets<'_> {
+    #[inline(always)]
+    fn eval(&self, l: Vec3, v: Vec3) -> Vec3 {
+        let m = self.0.roughness;
+        self.0.with_facets(l, v, |h| beckmann(h, m, m))
+    }
+}
+
 impl CookTorrance {
+    /// `diffuse/π + specular · D F G / (4 (N·L)(N·V))` with `D = facets(H)`.
+    #[inline(always)]
+    fn with_facets(&self, l: Vec3, v: Vec3, facets: impl Fn(Vec3) -> f32) -> Vec3 {
+        let h = (l + v).normalize();
+        let d = facets(h);
+        let f = self.fresnel(v.dot(h));
+        let g = v_groove_g(l, v, h);
+        lambert_term(self.diffuse) + self.specular * (d * f * g / (4.0 * l.z * v.z))
+    }
+
+    #[inline(always)]
     fn fresnel(&self, cos: f32) -> f32 {
         match self.fresnel {
             Fresnel::Schlick => fresnel_schlick(Vec3::splat(f0_from_ior(self.ior)), cos).x,

@@ -28,7 +28,7 @@ fn two_piece_columns<const NEAR: u32, const FAR: u32>(
     guards: Guards,
 ) {
     let (n, x_merge) = (lobe.n, lobe.x_merge);
-    guards.run(pairs, out, |l, v| {
+    guards.run(pairs, out, |l: Vec3, v: Vec3| {
         let x = lobe_x((l + v).normalize().z, n);
         lambert_term(diffuse) + specular * two_piece_at::<NEAR, FAR>(x, x_merge)
     });

@@ -13,6 +13,7 @@ use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
+use crate::vector_math::exp;
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -25,12 +26,12 @@ pub struct Ward {
 }
 
 impl Brdf for Ward {
-    #[inline]
+    /// The exponential is [`crate::vector_math::exp`], so that `f_columns` vectorises.
+    #[inline(always)]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = l + v; // unnormalised: the exponent is a ratio
         let exponent = ((h.x / self.alpha_x).powi(2) + (h.y / self.alpha_y).powi(2)) / (h.z * h.z);
-        let lobe =
-            (-exponent).exp() / (4.0 * PI * self.alpha_x * self.alpha_y * (l.z * v.z).sqrt());
+        let lobe = exp(-exponent) / (4.0 * PI * self.alpha_x * self.alpha_y * (l.z * v.z).sqrt());
         lambert_term(self.diffuse) + self.specular * lobe
     }
 

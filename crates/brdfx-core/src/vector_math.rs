@@ -1,0 +1,148 @@
+//! `exp` and `atan2` in plain `f32` arithmetic (no call, no table, no branch), so that a loop
+//! calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form gives the same
+//! bits ([`crate::Brdf::f`]).
+//!
+//! The polynomials are those of Cephes' `expf.c` and `atanf.c` (S. L. Moshier, Cephes Math
+//! Library 2.2, 1992): `exp` by `x = n ln 2 + r`, `|r| ≤ ln 2 / 2`, with a degree-5 polynomial
+//! for `e^r`; `atan` reduced to `|t| ≤ tan(π/8)` with a degree-4 polynomial in `t²`. Measured
+//! against `f64` here (tests): `exp` within 2 ulp of the correctly rounded value over
+//! `[−87, 88]`, `atan2` within 3 · 10⁻⁷ radians. They replace `libm`'s `expf` and `atan2f`
+//! where a model's formula would otherwise be evaluated pair by pair.
+
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, LOG2_E, PI};
+
+/// `1.5 · 2²³`: adding and subtracting it rounds an `f32` of magnitude below `2²²` to the
+/// nearest integer (ties to even), without `round`'s call on targets without SSE4.1.
+const ROUND: f32 = 12_582_912.0;
+
+/// `e^x`: `0` below `ln(2⁻¹²⁶)` ≈ −87.34 (no subnormals), `+∞` above `ln(f32::MAX)` ≈ 88.72, NaN
+/// for NaN.
+#[inline(always)]
+pub fn exp(x: f32) -> f32 {
+    // ln 2 split so that n · LN_2_HI is exact for |n| < 2⁹ (Cody & Waite).
+    const LN_2_HI: f32 = 0.693_359_4;
+    const LN_2_LO: f32 = -2.121_944_4e-4;
+    let clamped = x.clamp(-87.0, 88.0);
+    let n = (clamped * LOG2_E + ROUND) - ROUND;
+    let r = (clamped - n * LN_2_HI) - n * LN_2_LO;
+    let mut p = 1.987_569_1e-4_f32;
+    p = p * r + 1.398_199_9e-3;
+    p = p * r + 8.333_452e-3;
+    p = p * r + 4.166_579_6e-2;
+    p = p * r + 1.666_666_5e-1;
+    // Cephes writes 5.0000001201e-1, which is 0.5 in f32.
+    p = p * r + 0.5;
+    let e_r = p * r * r + r + 1.0;
+    let scale = f32::from_bits(((n as i32 + 127) as u32) << 23);
+    let value = e_r * scale;
+    // The clamp keeps `scale` a normal number; the ends are set here.
+    let value = if x < -87.336_54 { 0.0 } else { value };
+    let value = if x > 88.722_84 { f32::INFINITY } else { value };
+    if x.is_nan() { x } else { value }
+}
+
+/// The angle of `(x, y)` from the `+x` axis, in `[−π, π]`, as `f32::atan2`; `0` at the origin.
+/// One division.
+#[inline(always)]
+pub fn atan2(y: f32, x: f32) -> f32 {
+    let (ay, ax) = (y.abs(), x.abs());
+    // atan(small / large) ∈ [0, π/4], reduced again about π/8.
+    let swap = ay > ax;
+    let (small, large) = if swap { (ax, ay) } else { (ay, ax) };
+    let reduce = small > 0.414_213_57 * large;
+    let numerator = if reduce { small - large } else { small };
+    let denominator = if reduce { small + large } else { large };
+    let t = numerator / if denominator == 0.0 { 1.0 } else { denominator };
+    let z = t * t;
+    let poly =
+        (((8.053_744_5e-2 * z - 1.387_768_6e-1) * z + 1.997_771_1e-1) * z - 3.333_295e-1) * z * t
+            + t;
+    let mut angle = if reduce { FRAC_PI_4 + poly } else { poly };
+    if swap {
+        angle = FRAC_PI_2 - angle;
+    }
+    if x.is_sign_negative() {
+        angle = PI - angle;
+    }
+    let angle = angle.copysign(y);
+    if x.is_nan() || y.is_nan() {
+        f32::NAN
+    } else {
+        angle
+    }
+}
+
+/// The angle between `a` and `b` (any lengths), in `[0, π]`, by [`atan2`] of `|a × b|` and
+/// `a · b` (accurate at both ends, unlike `acos`).
+#[inline(always)]
+pub fn angle_between(a: glam::Vec3, b: glam::Vec3) -> f32 {
+    atan2(a.cross(b).length(), a.dot(b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance in units in the last place of the `f32` nearest to `want`.
+    fn ulps(got: f32, want: f64) -> f64 {
+        let nearest = want as f32;
+        let ulp = (f32::from_bits(nearest.to_bits() + 1) - nearest) as f64;
+        (got as f64 - want).abs() / ulp
+    }
+
+    #[test]
+    fn exp_is_within_two_ulp_over_its_range() {
+        let mut worst = 0.0f64;
+        let steps = 400_000;
+        for i in 0..=steps {
+            let x = -87.0 + 175.0 * i as f32 / steps as f32;
+            let err = ulps(exp(x), (x as f64).exp());
+            worst = worst.max(err);
+        }
+        assert!(worst <= 2.0, "worst {worst} ulp");
+        for x in [0.0f32, 1.0, -1.0, 1e-8, -1e-8, 0.5, -0.5] {
+            assert!(ulps(exp(x), (x as f64).exp()) <= 1.0, "{x}");
+        }
+    }
+
+    #[test]
+    fn exp_has_its_ends_and_propagates_nan() {
+        assert_eq!(exp(-100.0), 0.0);
+        assert_eq!(exp(f32::NEG_INFINITY), 0.0);
+        assert_eq!(exp(100.0), f32::INFINITY);
+        assert_eq!(exp(f32::INFINITY), f32::INFINITY);
+        assert!(exp(f32::NAN).is_nan());
+        assert_eq!(exp(0.0), 1.0);
+    }
+
+    #[test]
+    fn atan2_is_within_3e_7_radians_everywhere() {
+        let mut worst = 0.0f64;
+        let n = 720;
+        for i in 0..n {
+            let phi = (i as f64 + 0.37) / n as f64 * std::f64::consts::TAU - std::f64::consts::PI;
+            for r in [1e-30f64, 1e-3, 1.0, 7.5, 1e20] {
+                let (y, x) = ((r * phi.sin()) as f32, (r * phi.cos()) as f32);
+                let want = (y as f64).atan2(x as f64);
+                worst = worst.max((atan2(y, x) as f64 - want).abs());
+            }
+        }
+        assert!(worst <= 3e-7, "worst {worst} rad");
+        // The axes, the origin and NaN.
+        assert_eq!(atan2(0.0, 1.0), 0.0);
+        assert!((atan2(1.0, 0.0) - FRAC_PI_2).abs() <= 1e-7);
+        assert!((atan2(0.0, -1.0) - PI).abs() <= 1e-7);
+        assert!((atan2(-1.0, 0.0) + FRAC_PI_2).abs() <= 1e-7);
+        assert_eq!(atan2(0.0, 0.0), 0.0);
+        assert!(atan2(f32::NAN, 1.0).is_nan() && atan2(1.0, f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn angle_between_matches_the_f64_angle() {
+        let a = glam::Vec3::new(0.3, -0.2, 0.9);
+        for b in [a, -a, glam::Vec3::X, glam::Vec3::new(0.31, -0.2, 0.9)] {
+            let want = (a.as_dvec3().angle_between(b.as_dvec3())) as f32;
+            assert!((angle_between(a, b) - want).abs() <= 3e-7, "{b}");
+        }
+    }
+}
