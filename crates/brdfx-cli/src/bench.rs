@@ -212,8 +212,14 @@ fn bench_gpu(args: &BenchArgs) -> CliResult {
 
 /// `brdfx bench --fit`: the fitting pipeline's timings (medians of one run).
 fn bench_fit(args: &BenchArgs) -> CliResult {
-    let b = brdfx_fit::bench::run(args.quick);
     let threads = rayon_threads();
+    if !args.json {
+        say!("fitting, {threads} threads (medians of one run)");
+    }
+    let b = brdfx_fit::bench::run(args.quick, &mut |material, seconds| {
+        // Progress goes to stderr, so that `--json` output stays one object.
+        eprintln!("  fit --all: {material} done in {seconds:.1} s");
+    });
     if args.json {
         let out = json!({
             "threads": threads,
@@ -223,11 +229,17 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
             "fit_seconds": b.fit_seconds,
             "fit_iterations": b.fit_iterations,
             "fit_evaluations": b.fit_evaluations,
-            "fit_all": {"materials": b.all_materials, "models": b.all_models, "seconds": b.all_seconds},
+            "fit_all": {
+                "materials": b.all_materials,
+                "models": b.all_models,
+                "seconds": b.all_seconds,
+                "per_material": b.per_material.iter()
+                    .map(|(m, s)| json!({"material": m, "seconds": s}))
+                    .collect::<Vec<_>>(),
+            },
         });
         say!("{out}");
     } else {
-        say!("fitting, {threads} threads (medians of one run)");
         say!(
             "  every metric, GGX, 90x90x180 grid ({} pairs): {:.1} ms",
             b.report_pairs,
@@ -245,10 +257,11 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
             b.fit_evaluations
         );
         say!(
-            "  fit --all, {} materials x {} models:            {:.1} s",
+            "  fit --all, {} materials x {} models:            {:.1} s ({:.1} s per material)",
             b.all_materials,
             b.all_models,
-            b.all_seconds
+            b.all_seconds,
+            b.all_seconds / b.all_materials.max(1) as f64
         );
     }
     Ok(())

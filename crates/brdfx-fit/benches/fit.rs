@@ -4,7 +4,9 @@
 
 fn main() {
     let quick = std::env::var("BRDFX_BENCH_QUICK").is_ok_and(|v| v == "1");
-    let b = brdfx_fit::bench::run(quick);
+    let b = brdfx_fit::bench::run(quick, &mut |material, seconds| {
+        eprintln!("  {material}: {seconds:.1} s")
+    });
     println!("{b:#?}");
     println!(
         "one metric's residuals: {:.1} ns per pair",

@@ -32,6 +32,8 @@ pub struct FitBenchmark {
     pub all_materials: usize,
     pub all_models: usize,
     pub all_seconds: f64,
+    /// Each material of that run (its model and values) and its seconds, in order.
+    pub per_material: Vec<(String, f64)>,
 }
 
 /// The ten materials: `(model, --set assignments)`.
@@ -77,8 +79,19 @@ fn reference(data: &Measured, grid: &Grid) -> Reference {
     Reference::measured(data, grid).expect("the benchmark's tables are measured")
 }
 
-/// Runs the benchmark; `quick` takes 2 materials and 3 models and fewer repeats.
-pub fn run(quick: bool) -> FitBenchmark {
+/// A benchmark material's label: its model and values, `ggx alpha=0.05 diffuse=0.05`.
+fn label(id: &str, assignments: &[(&str, &str)]) -> String {
+    let values: Vec<String> = assignments
+        .iter()
+        .map(|(k, v)| format!(" {k}={v}"))
+        .collect();
+    format!("{id}{}", values.concat())
+}
+
+/// Runs the benchmark; `quick` takes 2 materials and 3 models and fewer repeats. `on_material`
+/// hears each material of the `fit --all` part as it finishes (label, seconds), so that a long
+/// run shows its progress.
+pub fn run(quick: bool, on_material: &mut dyn FnMut(&str, f64)) -> FitBenchmark {
     let ggx = material("ggx", MATERIALS[1].1);
     let report = reference(&ggx, &Grid::REPORT);
     let model = lookup("ggx").unwrap().default_model();
@@ -116,7 +129,9 @@ pub fn run(quick: bool) -> FitBenchmark {
         (&MATERIALS[..], REGISTRY.to_vec())
     };
     let started = Instant::now();
+    let mut per_material = Vec::new();
     for (id, assignments) in materials {
+        let material_started = Instant::now();
         let data = material(id, assignments);
         let (rows, _) = fit_material(
             id,
@@ -126,6 +141,10 @@ pub fn run(quick: bool) -> FitBenchmark {
             &FitOptions::default(),
         );
         std::hint::black_box(rows);
+        let seconds = material_started.elapsed().as_secs_f64();
+        let label = label(id, assignments);
+        on_material(&label, seconds);
+        per_material.push((label, seconds));
     }
     FitBenchmark {
         report_pairs: report.len(),
@@ -137,5 +156,6 @@ pub fn run(quick: bool) -> FitBenchmark {
         all_materials: materials.len(),
         all_models: models.len(),
         all_seconds: started.elapsed().as_secs_f64(),
+        per_material,
     }
 }

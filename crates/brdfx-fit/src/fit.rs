@@ -3,13 +3,15 @@
 //! theory", 1978) on the residuals of [`crate::metric`], in the bounded coordinates of
 //! [`crate::space`], from several starts run in parallel; the best start wins.
 //!
-//! The Jacobian is taken by central differences (step [`STEP`] in the unbounded coordinates).
+//! The Jacobian is taken by central differences (step [`STEP`] in the unbounded coordinates) and
+//! handed to LM as the equivalent `n + 1`-row system of [`crate::compact`].
 //! The models evaluate in `f32`, so the tolerances are set at `f32` resolution.
 
+use crate::compact;
 use crate::grid::Reference;
-use crate::metric::{Errors, Metric};
+use crate::metric::{CHUNK, Errors, Metric};
 use crate::space::ParameterSpace;
-use brdfx_core::{ModelInfo, ParamValues};
+use brdfx_core::{Brdf, ModelInfo, ParamValues};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use rayon::prelude::*;
@@ -18,6 +20,11 @@ use std::time::Instant;
 
 /// Central-difference step in the unbounded coordinates.
 pub const STEP: f64 = 1e-4;
+
+/// The default [`FitOptions::max_iterations`]. Every model but one converges in 6–15 iterations
+/// on the benchmark's materials; Beard–Maxwell (15 free parameters) can wander for 80 and more,
+/// each iteration costing 30 evaluations of its scalar formula.
+pub const MAX_ITERATIONS: usize = 40;
 
 /// How a fit is run.
 #[derive(Clone, Debug)]
@@ -31,6 +38,9 @@ pub struct FitOptions {
     pub start_fractions: Vec<f64>,
     /// LM's limit on evaluations is `patience · (free parameters + 1)`.
     pub patience: usize,
+    /// The most iterations (Jacobians) a start may take; a start that reaches it keeps the best
+    /// values it accepted ("stopped at the iteration limit").
+    pub max_iterations: usize,
 }
 
 impl Default for FitOptions {
@@ -40,6 +50,7 @@ impl Default for FitOptions {
             fixed: Vec::new(),
             start_fractions: vec![0.2, 0.5, 0.8],
             patience: 40,
+            max_iterations: MAX_ITERATIONS,
         }
     }
 }
@@ -86,15 +97,18 @@ impl Fit {
     }
 }
 
-/// The least-squares problem LM sees: coordinates in, residuals out.
+/// The least-squares problem LM sees: coordinates in, the residuals' compact system
+/// ([`crate::compact`]) out.
 struct Problem<'a> {
     space: &'a ParameterSpace,
     reference: &'a Reference,
     metric: Metric,
     x: DVector<f64>,
-    residuals: Option<DVector<f64>>,
+    /// All residuals at `x`, or `None` where `x` gives no valid model.
+    residuals: Option<Vec<f64>>,
     evaluations: usize,
     jacobians: AtomicUsize,
+    max_iterations: usize,
 }
 
 /// The outcome of one start.
@@ -113,6 +127,7 @@ fn termination_text(reason: &TerminationReason) -> String {
         TerminationReason::Orthogonal => "converged (gradient)".to_string(),
         TerminationReason::ResidualsZero => "exact".to_string(),
         TerminationReason::LostPatience => "stopped at the evaluation limit".to_string(),
+        TerminationReason::User("jacobian") => "stopped at the iteration limit".to_string(),
         TerminationReason::NoImprovementPossible(_) => {
             "no further improvement at f32 resolution".to_string()
         }
@@ -121,13 +136,53 @@ fn termination_text(reason: &TerminationReason) -> String {
 }
 
 impl Problem<'_> {
-    fn residuals_at(&self, x: &[f64]) -> Option<DVector<f64>> {
+    fn model_at(&self, x: &[f64]) -> Option<Box<dyn Brdf>> {
         let values = self.space.values(x).ok()?;
-        let model = self.space.info().instantiate(&values).ok()?;
-        let mut out = DVector::zeros(3 * self.reference.len());
+        self.space.info().instantiate(&values).ok()
+    }
+
+    fn residuals_at(&self, x: &[f64]) -> Option<Vec<f64>> {
+        let model = self.model_at(x)?;
+        let mut out = vec![0.0; 3 * self.reference.len()];
         self.reference
-            .residuals(model.as_ref(), self.metric, out.as_mut_slice());
+            .residuals(model.as_ref(), self.metric, &mut out);
         Some(out)
+    }
+
+    /// `JᵀJ` and `Jᵀr` at `x` by central differences, chunk by chunk over the grid, in parallel.
+    fn normal_equations(&self, r: &[f64]) -> Option<(DMatrix<f64>, DVector<f64>)> {
+        let n = self.x.len();
+        let perturbed = |j: usize, step: f64| {
+            let mut x = self.x.as_slice().to_vec();
+            x[j] += step;
+            self.model_at(&x)
+        };
+        let models: Vec<(Box<dyn Brdf>, Box<dyn Brdf>)> = (0..n)
+            .map(|j| Some((perturbed(j, STEP)?, perturbed(j, -STEP)?)))
+            .collect::<Option<_>>()?;
+        let zero = || (DMatrix::zeros(n, n), DVector::zeros(n));
+        let sums = self
+            .reference
+            .columns()
+            .par_iter()
+            .zip(r.par_chunks(3 * CHUNK))
+            .map(|(columns, r)| {
+                let m = r.len();
+                let mut rows = vec![0.0; n * m];
+                let mut minus = vec![0.0; m];
+                for (column, (plus, minus_model)) in rows.chunks_exact_mut(m).zip(&models) {
+                    columns.residuals(plus.as_ref(), self.metric, column);
+                    columns.residuals(minus_model.as_ref(), self.metric, &mut minus);
+                    for (c, m) in column.iter_mut().zip(&minus) {
+                        *c = (*c - m) / (2.0 * STEP);
+                    }
+                }
+                let (mut jtj, mut jtr) = zero();
+                compact::accumulate(&rows, r, &mut jtj, &mut jtr);
+                (jtj, jtr)
+            })
+            .reduce(zero, |a, b| (a.0 + b.0, a.1 + b.1));
+        Some(sums)
     }
 }
 
@@ -147,26 +202,26 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     fn residuals(&self) -> Option<DVector<f64>> {
-        self.residuals.clone()
+        let r = self.residuals.as_ref()?;
+        Some(compact::residuals(norm(r), self.x.len()))
     }
 
     fn jacobian(&self) -> Option<DMatrix<f64>> {
-        let n = self.x.len();
+        // LM asks for a Jacobian after each accepted step, so refusing one ends the start at
+        // the values it accepted last.
+        if self.jacobians.load(Ordering::Relaxed) >= self.max_iterations {
+            return None;
+        }
         self.jacobians.fetch_add(1, Ordering::Relaxed);
-        let columns: Vec<Option<DVector<f64>>> = (0..n)
-            .into_par_iter()
-            .map(|j| {
-                let mut x = self.x.as_slice().to_vec();
-                x[j] = self.x[j] + STEP;
-                let plus = self.residuals_at(&x)?;
-                x[j] = self.x[j] - STEP;
-                let minus = self.residuals_at(&x)?;
-                Some((plus - minus) / (2.0 * STEP))
-            })
-            .collect();
-        let columns: Option<Vec<DVector<f64>>> = columns.into_iter().collect();
-        Some(DMatrix::from_columns(&columns?))
+        let r = self.residuals.as_ref()?;
+        let (jtj, jtr) = self.normal_equations(r)?;
+        Some(compact::jacobian(&jtj, &jtr, norm(r)))
     }
+}
+
+/// `‖r‖`.
+fn norm(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// Fits `info` to `reference`: free parameters are all but `options.fixed`, which keep their
@@ -205,13 +260,14 @@ pub fn fit(
                 residuals: None,
                 evaluations: 0,
                 jacobians: AtomicUsize::new(0),
+                max_iterations: options.max_iterations,
             };
             problem.set_params(&DVector::from_vec(start));
             let (problem, report) = solver.minimize(problem);
             // The error at the returned coordinates, whatever LM tried last.
             let error = problem
                 .residuals_at(problem.x.as_slice())
-                .map_or(f64::INFINITY, |r| r.norm());
+                .map_or(f64::INFINITY, |r| norm(&r));
             let jacobians = problem.jacobians.load(Ordering::Relaxed);
             Run {
                 x: problem.x.as_slice().to_vec(),

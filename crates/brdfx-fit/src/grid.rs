@@ -7,6 +7,7 @@
 //! measurements beyond 80° (default [`Grid::DEFAULT_CUTOFF_DEGREES`]); so are points whose data
 //! bin is unmeasured.
 
+use crate::metric::{CHUNK, MetricColumns};
 use brdfx_core::Brdf;
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
@@ -107,11 +108,14 @@ pub struct Pair {
     pub cell: f32,
 }
 
-/// Reference values on a grid: the pairs where the data are measured and `f_ref` there (sr⁻¹).
+/// Reference values on a grid: the pairs where the data are measured and `f_ref` there (sr⁻¹),
+/// with the same points in the metrics' columns ([`MetricColumns`]), made once here because every
+/// residual evaluation of a fit reads them.
 #[derive(Clone, Debug)]
 pub struct Reference {
-    pub pairs: Vec<Pair>,
-    pub values: Vec<Vec3>,
+    pairs: Vec<Pair>,
+    values: Vec<Vec3>,
+    columns: Vec<MetricColumns>,
 }
 
 impl Reference {
@@ -127,7 +131,45 @@ impl Reference {
             .filter(|p| measured(p.l, p.v))
             .map(|p| (p, data.f(p.l, p.v)))
             .unzip();
-        Self { pairs, values }
+        Self::new(pairs, values)
+    }
+
+    /// The reference of `values` (sr⁻¹) at `pairs`; the two are zipped, the longer cut.
+    pub fn new(mut pairs: Vec<Pair>, mut values: Vec<Vec3>) -> Self {
+        let n = pairs.len().min(values.len());
+        pairs.truncate(n);
+        values.truncate(n);
+        // `1/W` of the relative metric (crate::metric).
+        let total: f64 = pairs
+            .iter()
+            .map(|p| (p.sin_i * p.sin_o * p.cell) as f64)
+            .sum();
+        let relative_weight = (1.0 / (3.0 * total)) as f32;
+        let columns = pairs
+            .par_chunks(CHUNK)
+            .zip(values.par_chunks(CHUNK))
+            .map(|(pairs, values)| MetricColumns::new(pairs, values, relative_weight))
+            .collect();
+        Self {
+            pairs,
+            values,
+            columns,
+        }
+    }
+
+    /// The grid points, below the cut-off and measured.
+    pub fn pairs(&self) -> &[Pair] {
+        &self.pairs
+    }
+
+    /// The data at [`Self::pairs`] (sr⁻¹).
+    pub fn values(&self) -> &[Vec3] {
+        &self.values
+    }
+
+    /// The points in [`CHUNK`]-long columns, in order.
+    pub(crate) fn columns(&self) -> &[MetricColumns] {
+        &self.columns
     }
 
     /// The measured bins of `data` on `grid`, or an error when none is.

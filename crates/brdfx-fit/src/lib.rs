@@ -8,7 +8,8 @@
 //! * [`metric`]: the error metrics of Ngan et al. 2005 and Löw et al. 2012 and a relative L2,
 //!   each with its formula and unit;
 //! * [`space`]: free parameters as unbounded coordinates mapped into the declared ranges;
-//! * [`fit`](mod@fit): Levenberg–Marquardt from several starts;
+//! * [`fit`](mod@fit): Levenberg–Marquardt from several starts, on the equivalent
+//!   `n + 1`-row system of [`compact`];
 //! * [`table`]: every model fitted to each material, ranked, as CSV and Markdown;
 //! * [`report`]: a fit as a `--set` line and as TOML;
 //! * [`bench`]: timings for `brdfx bench --fit`.
@@ -16,6 +17,7 @@
 //! Conventions as in `brdfx-core`: `f` in sr⁻¹ without the cosine, angles in radians.
 
 pub mod bench;
+pub mod compact;
 pub mod fit;
 pub mod grid;
 pub mod metric;

@@ -33,8 +33,8 @@ pub enum Metric {
 /// The floor of the denominator of the relative metric, sr⁻¹.
 pub const RELATIVE_FLOOR: f32 = 1e-3;
 
-/// Pairs per parallel chunk.
-const CHUNK: usize = 2048;
+/// Grid points per [`MetricColumns`], the unit of parallel work.
+pub(crate) const CHUNK: usize = 2048;
 
 impl Metric {
     pub const ALL: [Metric; 4] = [
@@ -64,88 +64,133 @@ impl Metric {
                 format!("unknown metric '{name}' (known: {})", names.join(", "))
             })
     }
+}
 
-    /// The residual of one channel at one pair; `relative_weight` is `1/W`.
-    #[inline]
-    fn residual(self, f: f32, g: f32, pair: &Pair, relative_weight: f32) -> f64 {
-        let r = match self {
-            Metric::Ngan => (f - g) * pair.cos_i * (pair.sin_i * pair.sin_o * pair.cell).sqrt(),
-            Metric::LowL2 => (f - g) * pair.cos_i * (pair.sin_i * pair.cell).sqrt(),
-            Metric::LowLog => {
-                ((f * pair.cos_i).ln_1p() - (g * pair.cos_i).ln_1p())
-                    * (pair.sin_i * pair.cell).sqrt()
-            }
-            Metric::Relative => {
-                (f - g) / g.max(RELATIVE_FLOOR)
-                    * (pair.sin_i * pair.sin_o * pair.cell * relative_weight).sqrt()
-            }
+/// Up to [`CHUNK`] grid points of a [`Reference`] in the columns the metrics' loops read: the
+/// directions, the data, and every factor of the residuals that does not depend on the model,
+/// computed once when the reference is made. A residual is then one subtraction and one
+/// multiplication (a logarithm more for [`Metric::LowLog`]), in a loop the compiler vectorises.
+#[derive(Clone, Debug)]
+pub(crate) struct MetricColumns {
+    pairs: PairColumns,
+    /// `g`, per channel.
+    data: [Vec<f32>; 3],
+    cos_i: Vec<f32>,
+    /// `cos θi · √(sin θi sin θo Δ)`.
+    ngan: Vec<f32>,
+    /// `cos θi · √(sin θi Δ)`.
+    low_l2: Vec<f32>,
+    /// `√(sin θi Δ)`.
+    low_log: Vec<f32>,
+    /// `ln(1 + g cos θi)`, per channel.
+    log_data: [Vec<f32>; 3],
+    /// `√(sin θi sin θo Δ / W) / max(g, 10⁻³)`, per channel.
+    relative: [Vec<f32>; 3],
+}
+
+impl MetricColumns {
+    /// The columns of `pairs` and their data `values`; `relative_weight` is `1/W`.
+    pub(crate) fn new(pairs: &[Pair], values: &[Vec3], relative_weight: f32) -> Self {
+        let channel = |f: &dyn Fn(&Pair, f32) -> f32| -> [Vec<f32>; 3] {
+            std::array::from_fn(|k| pairs.iter().zip(values).map(|(p, g)| f(p, g[k])).collect())
         };
-        r as f64
+        let column = |f: &dyn Fn(&Pair) -> f32| -> Vec<f32> { pairs.iter().map(f).collect() };
+        Self {
+            pairs: pairs.iter().map(|p| (p.l, p.v)).collect(),
+            data: channel(&|_, g| g),
+            cos_i: column(&|p| p.cos_i),
+            ngan: column(&|p| p.cos_i * (p.sin_i * p.sin_o * p.cell).sqrt()),
+            low_l2: column(&|p| p.cos_i * (p.sin_i * p.cell).sqrt()),
+            low_log: column(&|p| (p.sin_i * p.cell).sqrt()),
+            log_data: channel(&|p, g| (g * p.cos_i).ln_1p()),
+            relative: channel(&|p, g| {
+                (p.sin_i * p.sin_o * p.cell * relative_weight).sqrt() / g.max(RELATIVE_FLOOR)
+            }),
+        }
+    }
+
+    /// `model`'s values at these points (sr⁻¹), by its vectorised structure-of-arrays path
+    /// ([`Brdf::f_columns`], `f`'s values).
+    fn model_values(&self, model: &dyn Brdf) -> RgbColumns {
+        let mut values = RgbColumns::zeros(self.len());
+        model.f_columns(&self.pairs, &mut values);
+        values
+    }
+
+    /// The number of points.
+    pub(crate) fn len(&self) -> usize {
+        self.cos_i.len()
+    }
+
+    /// The residuals of `model` under `metric` at these points, three per point (R, G, B), into
+    /// `out` (`3 · self.len()` long).
+    pub(crate) fn residuals(&self, model: &dyn Brdf, metric: Metric, out: &mut [f64]) {
+        let fs = self.model_values(model);
+        for (k, f) in fs.rgb.iter().enumerate() {
+            self.channel_residuals(metric, k, f, |i, r| out[3 * i + k] = r as f64);
+        }
+    }
+
+    /// `put(i, r)` for the residual `r` of channel `k` at point `i` under `metric`, where the
+    /// model's values of that channel are `f`.
+    #[inline(always)]
+    fn channel_residuals(
+        &self,
+        metric: Metric,
+        k: usize,
+        f: &[f32],
+        mut put: impl FnMut(usize, f32),
+    ) {
+        let g = &self.data[k];
+        match metric {
+            Metric::Ngan => weighted_differences(f, g, &self.ngan, put),
+            Metric::LowL2 => weighted_differences(f, g, &self.low_l2, put),
+            Metric::Relative => weighted_differences(f, g, &self.relative[k], put),
+            Metric::LowLog => {
+                let points = f
+                    .iter()
+                    .zip(&self.cos_i)
+                    .zip(&self.log_data[k])
+                    .zip(&self.low_log);
+                for (i, (((&f, &cos_i), &log_g), &w)) in points.enumerate() {
+                    put(i, ((f * cos_i).ln_1p() - log_g) * w);
+                }
+            }
+        }
     }
 }
 
-/// `model`'s values at `pairs` (sr⁻¹), by its vectorised structure-of-arrays path
-/// ([`Brdf::f_columns`], `f`'s values).
-fn values_at(model: &dyn Brdf, pairs: &[Pair]) -> RgbColumns {
-    let columns: PairColumns = pairs.iter().map(|p| (p.l, p.v)).collect();
-    let mut values = RgbColumns::zeros(pairs.len());
-    model.f_columns(&columns, &mut values);
-    values
+/// `put(i, (f_i − g_i) · w_i)` for every `i` the three hold.
+#[inline(always)]
+fn weighted_differences(f: &[f32], g: &[f32], w: &[f32], mut put: impl FnMut(usize, f32)) {
+    for (i, ((&f, &g), &w)) in f.iter().zip(g).zip(w).enumerate() {
+        put(i, (f - g) * w);
+    }
 }
 
 impl Reference {
-    /// `1/W` of the relative metric.
-    fn relative_weight(&self) -> f32 {
-        let total: f64 = self
-            .pairs
-            .iter()
-            .map(|p| (p.sin_i * p.sin_o * p.cell) as f64)
-            .sum();
-        (1.0 / (3.0 * total)) as f32
-    }
-
     /// The residuals of `model` under `metric`, three per pair (R, G, B), into `out`
     /// (`3 · self.len()` long).
     pub fn residuals(&self, model: &dyn Brdf, metric: Metric, out: &mut [f64]) {
-        let relative_weight = self.relative_weight();
         out.par_chunks_mut(3 * CHUNK)
-            .zip(
-                self.pairs
-                    .par_chunks(CHUNK)
-                    .zip(self.values.par_chunks(CHUNK)),
-            )
-            .for_each(|(out, (pairs, values))| {
-                let fs = values_at(model, pairs);
-                for (i, ((r, pair), g)) in
-                    out.chunks_exact_mut(3).zip(pairs).zip(values).enumerate()
-                {
-                    let f = fs.get(i);
-                    for k in 0..3 {
-                        r[k] = metric.residual(f[k], g[k], pair, relative_weight);
-                    }
-                }
-            });
+            .zip(self.columns().par_iter())
+            .for_each(|(out, columns)| columns.residuals(model, metric, out));
     }
 
     /// `model`'s error under every metric, in one pass over the grid.
     pub fn errors(&self, model: &dyn Brdf) -> Errors {
-        let relative_weight = self.relative_weight();
         let sums = self
-            .pairs
-            .par_chunks(CHUNK)
-            .zip(self.values.par_chunks(CHUNK))
-            .map(|(pairs, values)| {
-                let mut sums = [0.0f64; 4];
-                let fs = values_at(model, pairs);
-                for (i, (pair, g)) in pairs.iter().zip(values).enumerate() {
-                    let f: Vec3 = fs.get(i);
-                    for (sum, metric) in sums.iter_mut().zip(Metric::ALL) {
-                        for k in 0..3 {
-                            *sum += metric.residual(f[k], g[k], pair, relative_weight).powi(2);
-                        }
+            .columns()
+            .par_iter()
+            .map(|columns| {
+                let fs = columns.model_values(model);
+                Metric::ALL.map(|metric| {
+                    let mut sum = 0.0f64;
+                    for (k, f) in fs.rgb.iter().enumerate() {
+                        columns.channel_residuals(metric, k, f, |_, r| sum += (r as f64).powi(2));
                     }
-                }
-                sums
+                    sum
+                })
             })
             .reduce(
                 || [0.0; 4],

@@ -59,7 +59,7 @@ fn reference(data: &Measured) -> Reference {
 /// Ngan's `E` written out directly from its definition, evaluating both BRDFs afresh.
 fn ngan_error(model: &dyn Brdf, data: &Measured, reference: &Reference) -> f64 {
     let mut sum = 0.0f64;
-    for pair in &reference.pairs {
+    for pair in reference.pairs() {
         let (f, g) = (model.f(pair.l, pair.v), data.f(pair.l, pair.v));
         let weight = pair.sin_i as f64 * pair.sin_o as f64 * pair.cell as f64;
         for k in 0..3 {
