@@ -11,7 +11,9 @@
 //! density in `θh` ([`HalfVectorDensity::Rayleigh`] with `n = 2/m²`). Albedo estimates:
 //! `A_d = mean(diffuse)`, `A_s = mean(specular) · F(N·V)`.
 
-use crate::columns::{PairColumns, PairFormula, RgbColumns, by_pairs, eval_columns};
+use crate::columns::{
+    EvalLocal, PairColumns, PairFormula, RgbColumns, by_pairs, eval_columns, eval_columns_unguarded,
+};
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
 };
@@ -52,6 +54,14 @@ impl Brdf for CookTorrance {
         match self.distribution {
             Distribution::Beckmann => eval_columns(pairs, out, BeckmannFacets(self)),
             Distribution::Gaussian => by_pairs(self, pairs, out),
+        }
+    }
+
+    /// The same two forms as `f_columns`, in the unguarded loop.
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        match self.distribution {
+            Distribution::Beckmann => eval_columns_unguarded(pairs, out, BeckmannFacets(self)),
+            Distribution::Gaussian => eval_columns_unguarded(pairs, out, EvalLocal(self)),
         }
     }
 
