@@ -31,6 +31,20 @@ impl PairColumns {
         pairs.iter().copied().collect()
     }
 
+    /// The columns of pairs given as two arrays of `x, y, z` triples, one triple per pair
+    /// (NumPy's `(N, 3)` layout); a trailing partial triple is left out, and so are the pairs
+    /// beyond the shorter array.
+    pub fn from_xyz(l: &[f32], v: &[f32]) -> Self {
+        let n = (l.len() / 3).min(v.len() / 3);
+        let column = |xyz: &[f32], k: usize| -> Vec<f32> {
+            xyz[..3 * n].chunks_exact(3).map(|p| p[k]).collect()
+        };
+        Self {
+            l: std::array::from_fn(|k| column(l, k)),
+            v: std::array::from_fn(|k| column(v, k)),
+        }
+    }
+
     /// The number of pairs (the shortest column's length).
     pub fn len(&self) -> usize {
         self.l
@@ -77,6 +91,15 @@ impl RgbColumns {
     pub fn zeros(n: usize) -> Self {
         Self {
             rgb: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+        }
+    }
+
+    /// The values as `r, g, b` triples into `out` (NumPy's `(N, 3)` layout), as many as both
+    /// hold.
+    pub fn write_rgb(&self, out: &mut [f32]) {
+        let [r, g, b] = &self.rgb;
+        for (((o, &r), &g), &b) in out.chunks_exact_mut(3).zip(r).zip(g).zip(b) {
+            o.copy_from_slice(&[r, g, b]);
         }
     }
 
@@ -361,6 +384,29 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn xyz_triples_go_in_and_rgb_triples_come_out() {
+        let pairs = [
+            (Vec3::new(1.0, 2.0, 3.0), Vec3::new(4.0, 5.0, 6.0)),
+            (Vec3::new(7.0, 8.0, 9.0), Vec3::new(10.0, 11.0, 12.0)),
+        ];
+        let flat = |d: &dyn Fn(&(Vec3, Vec3)) -> Vec3| -> Vec<f32> {
+            pairs.iter().flat_map(|p| d(p).to_array()).collect()
+        };
+        let (l, v) = (flat(&|p| p.0), flat(&|p| p.1));
+        assert_eq!(
+            PairColumns::from_xyz(&l, &v),
+            PairColumns::from_pairs(&pairs)
+        );
+        // A partial triple and a longer array are cut to the common whole pairs.
+        assert_eq!(PairColumns::from_xyz(&l[..5], &v).len(), 1);
+        let mut values = RgbColumns::zeros(2);
+        values.rgb = [vec![1.0, 4.0], vec![2.0, 5.0], vec![3.0, 6.0]];
+        let mut out = [0.0; 7];
+        values.write_rgb(&mut out);
+        assert_eq!(out, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 0.0]);
     }
 
     #[test]

@@ -229,42 +229,50 @@ pub fn map_elements_split<T: Float, U: Float, const N: usize>(
     split: Split,
     kernel: impl Fn([&[T]; N], &mut [U]) + Sync,
 ) -> PyResult<Vec<U>> {
-    map_element_chunks(py, inputs, out_width, split, |elements, out| {
-        for (element, o) in elements.iter().zip(out.chunks_exact_mut(out_width)) {
-            kernel(*element, o);
+    let widths = inputs.widths.map(|w| w.max(1));
+    map_element_chunks(py, inputs, out_width, split, |chunk, out| {
+        for (i, o) in out.chunks_exact_mut(out_width).enumerate() {
+            kernel(
+                std::array::from_fn(|j| &chunk[j][i * widths[j]..(i + 1) * widths[j]]),
+                o,
+            );
         }
     })
 }
 
 /// [`map_elements_split`] for kernels that take a chunk of elements at once (the vectorised
-/// `Brdf::f_columns`): `kernel` gets up to `split.chunk` consecutive elements and their
-/// output rows. A chunk holding a non-finite input is not passed to the kernel (the call
-/// raises `ValueError` for the first such element).
+/// `Brdf::f_columns`): `kernel` gets, for up to `split.chunk` consecutive elements, each
+/// input's numbers as one flat slice (input `j`: its width in numbers per element, one element
+/// after another), and the elements' output rows. A chunk holding a non-finite input is not
+/// passed to the kernel (the call raises `ValueError` for the first such element).
 pub fn map_element_chunks<T: Float, U: Float, const N: usize>(
     py: Python<'_>,
     inputs: &Inputs<'_, T, N>,
     out_width: usize,
     split: Split,
-    kernel: impl Fn(&[[&[T]; N]], &mut [U]) + Sync,
+    kernel: impl Fn([&[T]; N], &mut [U]) + Sync,
 ) -> PyResult<Vec<U>> {
     let count = inputs.count();
     let slices = inputs.slices();
     let widths = inputs.widths.map(|w| w.max(1));
     let first_bad = AtomicUsize::new(usize::MAX);
     let run_chunk = |start: usize, out: &mut [U]| {
-        let elements: Vec<[&[T]; N]> = (start..start + out.len() / out_width)
-            .map(|i| std::array::from_fn(|j| &slices[j][i * widths[j]..(i + 1) * widths[j]]))
-            .collect();
-        let bad = elements.iter().position(|element| {
-            !element
-                .iter()
-                .all(|e| e.iter().all(|x| x.is_finite_value()))
-        });
+        let end = start + out.len() / out_width;
+        let chunk: [&[T]; N] =
+            std::array::from_fn(|j| &slices[j][start * widths[j]..end * widths[j]]);
+        let bad = chunk
+            .iter()
+            .zip(widths)
+            .filter_map(|(numbers, w)| {
+                let k = numbers.iter().position(|x| !x.is_finite_value())?;
+                Some(k / w)
+            })
+            .min();
         match bad {
             Some(k) => {
                 first_bad.fetch_min(start + k, Ordering::Relaxed);
             }
-            None => kernel(&elements, out),
+            None => kernel(chunk, out),
         }
     };
     let mut out = vec![U::default(); count * out_width];

@@ -291,13 +291,11 @@ impl Model {
         let (l, v) = (float_array::<f32>(l, "l")?, float_array::<f32>(v, "v")?);
         let inputs = Self::vectors(&l, &v, ["l", "v"])?;
         let brdf = &*self.brdf;
-        let out = map_element_chunks(py, &inputs, 3, Split::CHEAP, |elements, out: &mut [f32]| {
-            let pairs: PairColumns = elements.iter().map(|[l, v]| (vec3(l), vec3(v))).collect();
-            let mut f = RgbColumns::zeros(elements.len());
+        let out = map_element_chunks(py, &inputs, 3, Split::CHEAP, |[l, v], out: &mut [f32]| {
+            let pairs = PairColumns::from_xyz(l, v);
+            let mut f = RgbColumns::zeros(pairs.len());
             brdf.f_columns(&pairs, &mut f);
-            for (k, rgb) in out.chunks_exact_mut(3).enumerate() {
-                rgb.copy_from_slice(&f.get(k).to_array());
-            }
+            f.write_rgb(out);
         })?;
         to_numpy(py, out, &inputs.shape, 3)
     }
