@@ -249,3 +249,48 @@ fn every_metric_is_zero_for_the_data_itself_and_grows_with_the_error() {
     let relative = errors.get(Metric::Relative);
     assert!(relative > 0.0 && relative < 0.1, "{relative}");
 }
+
+/// A start that reaches `max_iterations` stops there, says so, and keeps values whose error is
+/// the reported one (recomputed here) and no worse than the start's.
+#[test]
+fn the_iteration_limit_stops_a_fit_at_its_last_accepted_values() {
+    let truth = values("ggx", &[("alpha", "0.2"), ("diffuse", "0.1")]);
+    let data = noisy_measurement(&truth);
+    let reference = reference(&data);
+    let info = lookup("ggx").unwrap();
+    let start = info.defaults();
+    let start_error = ngan_error(
+        info.instantiate(&start).unwrap().as_ref(),
+        &data,
+        &reference,
+    );
+    let options = FitOptions {
+        start_fractions: Vec::new(),
+        max_iterations: 2,
+        ..FitOptions::default()
+    };
+    let found = fit(info, &start, &start, &reference, &options).unwrap();
+    assert_eq!(found.iterations, 2);
+    assert_eq!(found.termination, "stopped at the iteration limit");
+    let model = info.instantiate(&found.values).unwrap();
+    let recomputed = ngan_error(model.as_ref(), &data, &reference);
+    assert!((recomputed - found.error).abs() <= 1e-5 * recomputed);
+    assert!(
+        found.error < start_error,
+        "{} vs {start_error}",
+        found.error
+    );
+    // Unlimited, the same start converges further.
+    let full = fit(
+        info,
+        &start,
+        &start,
+        &reference,
+        &FitOptions {
+            start_fractions: Vec::new(),
+            ..FitOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(full.iterations > 2 && full.error <= found.error);
+}
