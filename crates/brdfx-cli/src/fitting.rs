@@ -168,23 +168,43 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
         ..FitOptions::default()
     };
     let started = std::time::Instant::now();
+    let csv_path = out.join("fits.csv");
+    let md_path = out.join("fits.md");
     let mut rows = Vec::new();
+    let mut skipped = Vec::new();
     for data in &args.inputs {
-        let measured = load_measured(data)?;
-        let name = material_name(data);
-        let (mut material_rows, failures) = fit_material(
-            &name,
-            &Reference::measured(&measured, fit_grid)?,
-            &Reference::measured(&measured, report_grid)?,
-            &models,
-            &options,
-        );
+        // A file that cannot be read or fitted is named and skipped, so that one bad file in a
+        // long run costs only itself.
+        let fitted = load_measured(data).and_then(|measured| {
+            let name = material_name(data);
+            Ok(fit_material(
+                &name,
+                &Reference::measured(&measured, fit_grid)?,
+                &Reference::measured(&measured, report_grid)?,
+                &models,
+                &options,
+            ))
+        });
+        let (mut material_rows, failures) = match fitted {
+            Ok(fitted) => fitted,
+            Err(e) => {
+                let reason = if e.contains(data.as_str()) {
+                    e
+                } else {
+                    format!("{data}: {e}")
+                };
+                eprintln!("brdfx: warning: skipped {reason}");
+                skipped.push(data.clone());
+                continue;
+            }
+        };
         for failure in failures {
             eprintln!("brdfx: warning: {failure}");
         }
         if let Some(best) = material_rows.first() {
             say!(
-                "{name}: best {} ({} {:.4e}), {:.1} s so far",
+                "{}: best {} ({} {:.4e}), {:.1} s so far",
+                best.material,
                 best.model,
                 metric.name(),
                 best.errors.get(metric),
@@ -192,18 +212,31 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
             );
         }
         rows.append(&mut material_rows);
+        // The table so far, after every material: a run stopped midway keeps what it did.
+        write_file(&csv_path, csv(&rows).as_bytes())?;
+        write_file(&md_path, markdown(&rows, metric).as_bytes())?;
     }
-    let csv_path = out.join("fits.csv");
-    let md_path = out.join("fits.md");
-    write_file(&csv_path, csv(&rows).as_bytes())?;
-    write_file(&md_path, markdown(&rows, metric).as_bytes())?;
+    let fitted = args.inputs.len() - skipped.len();
+    if fitted == 0 {
+        return Err(format!(
+            "no file could be fitted ({} skipped, reasons above)",
+            skipped.len()
+        ));
+    }
     say!(
-        "{} materials × {} models in {:.1} s: wrote {} and {}",
-        args.inputs.len(),
+        "{fitted} materials × {} models in {:.1} s: wrote {} and {}",
         models.len(),
         started.elapsed().as_secs_f64(),
         csv_path.display(),
         md_path.display()
     );
+    if !skipped.is_empty() {
+        return Err(format!(
+            "the table leaves out {} of {} files, which could not be fitted: {}",
+            skipped.len(),
+            args.inputs.len(),
+            skipped.join(", ")
+        ));
+    }
     Ok(())
 }

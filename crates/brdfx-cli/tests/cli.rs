@@ -669,6 +669,33 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
             .contains("| model | mean rank")
     );
 
+    // A bad file among good ones is named and skipped; the table keeps the good ones, and the
+    // exit status says the table is incomplete.
+    let truncated = dir.join("truncated.binary");
+    std::fs::write(&truncated, &std::fs::read(path).unwrap()[..1000]).unwrap();
+    let partial = dir.join("partial");
+    let o = brdfx(&[
+        "fit",
+        "--all",
+        truncated.to_str().unwrap(),
+        path,
+        "--grid",
+        "8x16",
+        "--starts",
+        "1",
+        "--out",
+        partial.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert!(
+        err.contains("skipped") && err.contains("truncated.binary") && err.contains("1 of 2"),
+        "{err}"
+    );
+    let csv = std::fs::read_to_string(partial.join("fits.csv")).unwrap();
+    assert!(csv.lines().any(|l| l.starts_with("blinn,blinn,")), "{csv}");
+    assert!(!csv.contains("truncated"), "{csv}");
+
     let image = dir.join("measured.png");
     let o = brdfx(&[
         "render",
