@@ -161,7 +161,9 @@ impl Problem<'_> {
             .map(|j| Some((perturbed(j, STEP)?, perturbed(j, -STEP)?)))
             .collect::<Option<_>>()?;
         let zero = || (DMatrix::zeros(n, n), DVector::zeros(n));
-        let sums = self
+        // Each chunk's sums in parallel, then added in the grid's order, so that a fit gives the
+        // same numbers on every run (a parallel reduction's order depends on the scheduling).
+        let chunks: Vec<(DMatrix<f64>, DVector<f64>)> = self
             .reference
             .columns()
             .par_iter()
@@ -181,8 +183,12 @@ impl Problem<'_> {
                 compact::accumulate(&rows, r, &mut jtj, &mut jtr);
                 (jtj, jtr)
             })
-            .reduce(zero, |a, b| (a.0 + b.0, a.1 + b.1));
-        Some(sums)
+            .collect();
+        Some(
+            chunks
+                .into_iter()
+                .fold(zero(), |a, b| (a.0 + b.0, a.1 + b.1)),
+        )
     }
 }
 

@@ -177,9 +177,10 @@ impl Reference {
             .for_each(|(out, columns)| columns.residuals(model, metric, out));
     }
 
-    /// `model`'s error under every metric, in one pass over the grid.
+    /// `model`'s error under every metric, in one pass over the grid; the chunks' sums are
+    /// added in the grid's order, so the result does not depend on the scheduling.
     pub fn errors(&self, model: &dyn Brdf) -> Errors {
-        let sums = self
+        let chunks: Vec<[f64; 4]> = self
             .columns()
             .par_iter()
             .map(|columns| {
@@ -192,10 +193,10 @@ impl Reference {
                     sum
                 })
             })
-            .reduce(
-                || [0.0; 4],
-                |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]],
-            );
+            .collect();
+        let sums = chunks
+            .into_iter()
+            .fold([0.0; 4], |a, b| std::array::from_fn(|k| a[k] + b[k]));
         Errors(sums.map(f64::sqrt))
     }
 }

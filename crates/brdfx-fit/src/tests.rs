@@ -294,3 +294,29 @@ fn the_iteration_limit_stops_a_fit_at_its_last_accepted_values() {
     .unwrap();
     assert!(full.iterations > 2 && full.error <= found.error);
 }
+
+/// The same fit twice gives the same numbers, bit for bit: the parallel sums are added in the
+/// grid's order, whatever the scheduling.
+#[test]
+fn a_fit_is_reproducible() {
+    let truth = values("ward", &[("alpha", "0.15"), ("diffuse", "0.1")]);
+    let data = noisy_measurement(&truth);
+    let reference = reference(&data);
+    let info = lookup("ward").unwrap();
+    let run = || {
+        let found = fit(
+            info,
+            &info.defaults(),
+            &info.defaults(),
+            &reference,
+            &FitOptions::default(),
+        )
+        .unwrap();
+        let errors = found.errors(&reference);
+        (format!("{:?}", found.values), found.error.to_bits(), errors)
+    };
+    let first = run();
+    for _ in 0..2 {
+        assert_eq!(run(), first);
+    }
+}
