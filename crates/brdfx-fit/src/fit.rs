@@ -21,9 +21,10 @@ use std::time::Instant;
 /// Central-difference step in the unbounded coordinates.
 pub const STEP: f64 = 1e-4;
 
-/// The default [`FitOptions::max_iterations`]. Every model but one converges in 6–15 iterations
-/// on the benchmark's materials; Beard–Maxwell (15 free parameters) can wander for 80 and more,
-/// each iteration costing 30 evaluations of its scalar formula.
+/// The default [`FitOptions::max_iterations`]. Every model but one converges in 6–17 iterations
+/// on the benchmark's materials; Beard–Maxwell (15 free parameters, 30 evaluations an iteration)
+/// took about 37, and 82 on one material in an earlier form of the fit: the limit bounds such
+/// starts.
 pub const MAX_ITERATIONS: usize = 40;
 
 /// How a fit is run.
