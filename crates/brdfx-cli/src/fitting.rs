@@ -175,24 +175,21 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
     for data in &args.inputs {
         // A file that cannot be read or fitted is named and skipped, so that one bad file in a
         // long run costs only itself.
-        let fitted = load_measured(data).and_then(|measured| {
-            let name = material_name(data);
+        // Every reason names the file: `load_measured`'s do already.
+        let result = load_measured(data).and_then(|measured| {
+            let reference =
+                |grid| Reference::measured(&measured, grid).map_err(|e| format!("{data}: {e}"));
             Ok(fit_material(
-                &name,
-                &Reference::measured(&measured, fit_grid)?,
-                &Reference::measured(&measured, report_grid)?,
+                &material_name(data),
+                &reference(fit_grid)?,
+                &reference(report_grid)?,
                 &models,
                 &options,
             ))
         });
-        let (mut material_rows, failures) = match fitted {
+        let (mut material_rows, failures) = match result {
             Ok(fitted) => fitted,
-            Err(e) => {
-                let reason = if e.contains(data.as_str()) {
-                    e
-                } else {
-                    format!("{data}: {e}")
-                };
+            Err(reason) => {
                 eprintln!("brdfx: warning: skipped {reason}");
                 skipped.push(data.clone());
                 continue;
