@@ -647,18 +647,22 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
         "{written}"
     );
 
+    // `fit --all` on a coarse grid, one start, into `out`.
+    let fit_all = |inputs: &[&str], out: &std::path::Path| {
+        let mut args = vec!["fit", "--all"];
+        args.extend(inputs);
+        args.extend([
+            "--grid",
+            "8x16",
+            "--starts",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        brdfx(&args)
+    };
     let all = dir.join("all");
-    let o = brdfx(&[
-        "fit",
-        "--all",
-        path,
-        "--grid",
-        "8x16",
-        "--starts",
-        "1",
-        "--out",
-        all.to_str().unwrap(),
-    ]);
+    let o = fit_all(&[path], &all);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(all.join("fits.csv")).unwrap();
     assert!(csv.starts_with("material,model,rank,ngan"), "{csv}");
@@ -674,18 +678,7 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
     let truncated = dir.join("truncated.binary");
     std::fs::write(&truncated, &std::fs::read(path).unwrap()[..1000]).unwrap();
     let partial = dir.join("partial");
-    let o = brdfx(&[
-        "fit",
-        "--all",
-        truncated.to_str().unwrap(),
-        path,
-        "--grid",
-        "8x16",
-        "--starts",
-        "1",
-        "--out",
-        partial.to_str().unwrap(),
-    ]);
+    let o = fit_all(&[truncated.to_str().unwrap(), path], &partial);
     assert!(!o.status.success());
     let err = stderr(&o);
     assert!(

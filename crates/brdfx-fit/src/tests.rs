@@ -4,12 +4,12 @@
 
 use crate::grid::{Grid, Reference};
 use crate::metric::Metric;
-use crate::{FitOptions, fit};
+use crate::{Fit, FitOptions, fit};
 use brdfx_core::measured::{Bin, Interpolation, Measured, tabulate};
 use brdfx_core::models::lookup;
 use brdfx_core::params::ParamValue;
 use brdfx_core::sampling::random::uniform_pair;
-use brdfx_core::{Brdf, ParamValues};
+use brdfx_core::{Brdf, ModelInfo, ParamValues};
 use std::sync::Arc;
 
 /// A coarser grid than the default fitting grid, to keep the tests short: 24 × 24 × 48 cells
@@ -54,6 +54,12 @@ fn noisy_measurement(truth: &ParamValues) -> Measured {
 
 fn reference(data: &Measured) -> Reference {
     Reference::measured(data, &TEST_GRID).expect("the test data are measured")
+}
+
+/// `info` fitted to `reference` under `options`, every parameter free, from its defaults.
+fn fit_from_defaults(info: &'static ModelInfo, reference: &Reference, options: &FitOptions) -> Fit {
+    let defaults = info.defaults();
+    fit(info, &defaults, &defaults, reference, options).unwrap()
 }
 
 /// Ngan's `E` written out directly from its definition, evaluating both BRDFs afresh.
@@ -194,14 +200,7 @@ fn recovers_blinn_and_reports_f416_beside_it() {
     let data = noisy_measurement(&truth);
     let reference = reference(&data);
     let info = lookup("f416").unwrap();
-    let found = fit(
-        info,
-        &info.defaults(),
-        &info.defaults(),
-        &reference,
-        &FitOptions::default(),
-    )
-    .unwrap();
+    let found = fit_from_defaults(info, &reference, &FitOptions::default());
     let model = info.instantiate(&found.values).unwrap();
     let recomputed = ngan_error(model.as_ref(), &data, &reference);
     assert!((recomputed - found.error).abs() <= 1e-5 * recomputed);
@@ -269,7 +268,7 @@ fn the_iteration_limit_stops_a_fit_at_its_last_accepted_values() {
         max_iterations: 2,
         ..FitOptions::default()
     };
-    let found = fit(info, &start, &start, &reference, &options).unwrap();
+    let found = fit_from_defaults(info, &reference, &options);
     assert_eq!(found.iterations, 2);
     assert_eq!(found.termination, "stopped at the iteration limit");
     let model = info.instantiate(&found.values).unwrap();
@@ -281,17 +280,14 @@ fn the_iteration_limit_stops_a_fit_at_its_last_accepted_values() {
         found.error
     );
     // Unlimited, the same start converges further.
-    let full = fit(
+    let full = fit_from_defaults(
         info,
-        &start,
-        &start,
         &reference,
         &FitOptions {
             start_fractions: Vec::new(),
             ..FitOptions::default()
         },
-    )
-    .unwrap();
+    );
     assert!(full.iterations > 2 && full.error <= found.error);
 }
 
@@ -304,14 +300,7 @@ fn a_fit_is_reproducible() {
     let reference = reference(&data);
     let info = lookup("ward").unwrap();
     let run = || {
-        let found = fit(
-            info,
-            &info.defaults(),
-            &info.defaults(),
-            &reference,
-            &FitOptions::default(),
-        )
-        .unwrap();
+        let found = fit_from_defaults(info, &reference, &FitOptions::default());
         let errors = found.errors(&reference);
         (format!("{:?}", found.values), found.error.to_bits(), errors)
     };
