@@ -44,6 +44,7 @@ pub mod shader_docs;
 pub mod shaders;
 pub mod skips;
 pub mod spirv_cost;
+mod tile_targets;
 pub mod wgsl_subset;
 
 pub use brdf_export::export_brdf;

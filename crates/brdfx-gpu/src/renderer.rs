@@ -49,15 +49,13 @@ pub use crate::renderer_environment::GpuRenderOptions;
 use crate::renderer_environment::background;
 use crate::sampling::SAMPLING_WGSL;
 use crate::shaders::{BlockLayout, function_name, library_prelude, pack_params, shader_source};
+use crate::tile_targets::{COLOUR_FORMAT, DEPTH_FORMAT, TEXEL_BYTES, TileTargets};
 use brdfx_core::glam::{Mat4, Vec3};
 use brdfx_core::measured::Measured;
 use brdfx_core::{ModelInfo, ParamValues};
 use brdfx_render::render::sample_offset;
 use brdfx_render::shade::shadow_offset;
 use brdfx_render::{Frame, Light, Mesh, Scene};
-
-const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// The largest side of a tile, in pixels (a 2048² tile's colour target, depth buffer and
 /// read-back buffer take 64, 16 and 32 MiB).
@@ -74,8 +72,6 @@ pub const MIN_FOV_DEGREES: f32 = 1e-4;
 const TRIANGLE_BYTES: u64 = 3 * 12 * 4;
 /// Bytes per light in the light buffer (two `vec4<f32>`).
 const LIGHT_BYTES: u64 = 32;
-/// Bytes per texel of the colour target.
-const TEXEL_BYTES: u32 = 16;
 
 /// How a render is split: tile side, lights per pass, triangles per mesh chunk.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -207,269 +203,9 @@ fn distribution_value(i: u32) -> f32 { return distribution_table[i]; }
 @group(0) @binding(9) var<uniform> brdf_sampling: BrdfSampling;
 ";
 
-const RENDER_WGSL: &str = "
-struct Globals {
-    view_proj: mat4x4<f32>,
-    // xyz: the pinhole's position; w: 1 for a pinhole, 0 for an orthographic camera.
-    eye: vec4<f32>,
-    // xyz: unit direction towards an orthographic camera.
-    towards_camera: vec4<f32>,
-    // x: lights in this pass's light buffer; y: BVH nodes (0 when no light casts shadows);
-    // z: 1 if the shading frame's tangent follows the mesh (anisotropic models), else 0.
-    counts: vec4<u32>,
-    // x: how far off the surface shadow rays start (brdfx_render::shade::shadow_offset).
-    shadow: vec4<f32>,
-};
-
-struct GpuLight {
-    // xyz: a point light's position or a directional light's unit direction towards it;
-    // w: 0 for a point light, 1 for a directional one.
-    where_: vec4<f32>,
-    // xyz: radiant intensity (W/sr) or irradiance (W/m^2); w: 1 if it casts shadows, else 0.
-    power: vec4<f32>,
-};
-
-// brdfx_render::bvh::BvhNode.
-struct BvhNode {
-    min: vec3<f32>,
-    start_or_right: u32,
-    max: vec3<f32>,
-    count: u32,
-};
-
-// The largest f32: the shadow ray's length towards a directional light (infinite on the CPU;
-// no decision differs for a finite ray this long).
-const FAR: f32 = 3.40282347e38;
-
-@group(0) @binding(0) var<uniform> globals: Globals;
-@group(0) @binding(2) var<storage, read> lights: array<GpuLight>;
-// The vertex buffer of the mesh chunk being drawn: 12 floats a vertex (position, normal,
-// tangent, face normal), three vertices a triangle.
-@group(0) @binding(3) var<storage, read> mesh: array<f32>;
-@group(0) @binding(4) var<storage, read> bvh_nodes: array<BvhNode>;
-// Three a triangle: a, b - a, c - a.
-@group(0) @binding(5) var<storage, read> bvh_triangles: array<vec4<f32>>;
-
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) tangent: vec3<f32>,
-    @location(3) face_normal: vec3<f32>,
-};
-
-struct VertexOut {
-    @builtin(position) clip: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) tangent: vec3<f32>,
-    @location(3) @interpolate(flat) face_normal: vec3<f32>,
-    @location(4) @interpolate(flat) triangle: u32,
-    // The weights (u, v) of the triangle's second and third corners.
-    @location(5) barycentric: vec2<f32>,
-};
-
-@vertex
-fn vs_main(v: VertexIn, @builtin(vertex_index) index: u32) -> VertexOut {
-    var out: VertexOut;
-    out.clip = globals.view_proj * vec4<f32>(v.position, 1.0);
-    out.world = v.position;
-    out.normal = v.normal;
-    out.tangent = v.tangent;
-    out.face_normal = v.face_normal;
-    out.triangle = index / 3u;
-    let corner = index % 3u;
-    out.barycentric = vec2<f32>(select(0.0, 1.0, corner == 1u), select(0.0, 1.0, corner == 2u));
-    return out;
-}
-
-fn mesh_vec3(at: u32) -> vec3<f32> {
-    return vec3<f32>(mesh[at], mesh[at + 1u], mesh[at + 2u]);
-}
-
-// brdfx-render's `Shader::shadow_origin`: p lifted onto the smooth surface (Hanika 2021),
-// kept only on the side ng faces; `weights` are the corners' (1 - u - v, u, v).
-fn shadow_origin(triangle: u32, weights: vec3<f32>, p: vec3<f32>, ng: vec3<f32>) -> vec3<f32> {
-    var lifted = vec3<f32>(0.0);
-    for (var j = 0u; j < 3u; j++) {
-        let at = 12u * (3u * triangle + j);
-        let q = mesh_vec3(at);
-        let n = mesh_vec3(at + 3u);
-        lifted = lifted + weights[j] * (p - n * dot3(p - q, n));
-    }
-    if (dot3(lifted - p, ng) > 0.0) {
-        return lifted;
-    }
-    return p;
-}
-
-// brdfx-render's `slab_hit`.
-fn slab_hit(node: BvhNode, origin: vec3<f32>, inv: vec3<f32>, t_max: f32) -> bool {
-    let t0 = (node.min - origin) * inv;
-    let t1 = (node.max - origin) * inv;
-    let lo = min(t0, t1);
-    let hi = max(t0, t1);
-    let near = max(max(lo.x, max(lo.y, lo.z)), 0.0);
-    let far = min(min(hi.x, min(hi.y, hi.z)), t_max);
-    return near <= far;
-}
-
-// brdfx-render's `segment_hits_triangle` (Moller-Trumbore), t in (0, t_max).
-fn segment_hits_triangle(index: u32, origin: vec3<f32>, direction: vec3<f32>, t_max: f32) -> bool {
-    let a = bvh_triangles[3u * index].xyz;
-    let e1 = bvh_triangles[3u * index + 1u].xyz;
-    let e2 = bvh_triangles[3u * index + 2u].xyz;
-    let p = cross3(direction, e2);
-    let det = dot3(e1, p);
-    if (abs(det) < 1e-20) {
-        return false;
-    }
-    let inv = 1.0 / det;
-    let tvec = origin - a;
-    let u = dot3(tvec, p) * inv;
-    if (!(u >= 0.0 && u <= 1.0)) {
-        return false;
-    }
-    let q = cross3(tvec, e1);
-    let v = dot3(direction, q) * inv;
-    if (v < 0.0 || u + v > 1.0) {
-        return false;
-    }
-    let t = dot3(e2, q) * inv;
-    return t > 0.0 && t < t_max;
-}
-
-// brdfx-render's `Bvh::occluded`: whether any triangle meets origin + t direction, t in
-// (0, t_max).
-fn occluded(origin: vec3<f32>, direction: vec3<f32>, t_max: f32) -> bool {
-    if (globals.counts.y == 0u) {
-        return false;
-    }
-    let inv = 1.0 / direction;
-    var stack: array<u32, BVH_STACK_SIZE>;
-    stack[0] = 0u;
-    var top = 1u;
-    while (top > 0u) {
-        top -= 1u;
-        let index = stack[top];
-        let node = bvh_nodes[index];
-        if (!slab_hit(node, origin, inv, t_max)) {
-            continue;
-        }
-        if (node.count > 0u) {
-            for (var k = node.start_or_right; k < node.start_or_right + node.count; k++) {
-                if (segment_hits_triangle(k, origin, direction, t_max)) {
-                    return true;
-                }
-            }
-        } else if (top + 2u <= BVH_STACK_SIZE) {
-            stack[top] = node.start_or_right;
-            stack[top + 1u] = index + 1u;
-            top += 2u;
-        }
-    }
-    return false;
-}
-
-// brdfx-render's `orthogonal_tangent(n, X)`: X projected off n, else the least aligned axis.
-fn orthogonal_tangent(n: vec3<f32>) -> vec3<f32> {
-    let preferred = vec3<f32>(1.0, 0.0, 0.0);
-    let t = try_normalize(preferred - n * dot3(n, preferred));
-    if (t.w != 0.0) {
-        return t.xyz;
-    }
-    let a = abs(n);
-    var axis = vec3<f32>(0.0, 0.0, 1.0);
-    if (a.x <= a.y && a.x <= a.z) {
-        axis = vec3<f32>(1.0, 0.0, 0.0);
-    } else if (a.y <= a.z) {
-        axis = vec3<f32>(0.0, 1.0, 0.0);
-    }
-    let u = try_normalize(axis - n * dot3(n, axis));
-    if (u.w != 0.0) {
-        return u.xyz;
-    }
-    return vec3<f32>(1.0, 0.0, 0.0);
-}
-
-@fragment
-fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    let p = in.world;
-    let normal = try_normalize(in.normal);
-    var n = normal.xyz;
-    var view = globals.towards_camera.xyz;
-    if (globals.eye.w != 0.0) {
-        view = try_normalize(globals.eye.xyz - p).xyz;
-    }
-    var ng = in.face_normal;
-    if (normal.w == 0.0) {
-        n = ng;
-    }
-    if (dot3(ng, n) < 0.0) {
-        ng = -ng;
-    }
-    if (dot3(ng, view) < 0.0) {
-        n = -n;
-        ng = -ng;
-    }
-    var t = vec3<f32>(0.0);
-    var b = vec3<f32>(0.0);
-    if (globals.counts.z != 0u) {
-        let projected = try_normalize(in.tangent - n * dot3(n, in.tangent));
-        t = projected.xyz;
-        if (projected.w == 0.0) {
-            t = orthogonal_tangent(n);
-        }
-        b = cross3(n, t);
-    } else {
-        // The CPU renderer's frame for isotropic models (brdf_sampling.wgsl).
-        let frame = orthonormal_pair(n);
-        t = frame[0];
-        b = frame[1];
-    }
-    let v_local = vec3<f32>(dot3(view, t), dot3(view, b), dot3(view, n));
-    var radiance = vec3<f32>(0.0);
-    let offset = globals.shadow.x;
-    let weights = vec3<f32>(1.0 - in.barycentric.x - in.barycentric.y, in.barycentric);
-    for (var k = 0u; k < globals.counts.x; k++) {
-        let light = lights[k];
-        var towards = light.where_.xyz;
-        var irradiance = light.power.xyz;
-        var distance = FAR;
-        if (light.where_.w == 0.0) {
-            let d = light.where_.xyz - p;
-            let d2 = dot3(d, d);
-            if (d2 <= 0.0) {
-                continue;
-            }
-            distance = sqrt(d2);
-            let inv_dist = 1.0 / distance;
-            towards = d * inv_dist;
-            irradiance = light.power.xyz * (inv_dist * inv_dist);
-        }
-        let cos_l = dot3(n, towards);
-        if (cos_l <= 0.0 || v_local.z <= 0.0) {
-            continue;
-        }
-        if (light.power.w != 0.0) {
-            let side = select(-ng, ng, dot3(ng, towards) >= 0.0);
-            let origin = shadow_origin(in.triangle, weights, p, ng) + side * offset;
-            if (occluded(origin, towards, distance - 2.0 * offset)) {
-                continue;
-            }
-        }
-        let l_local = vec3<f32>(dot3(towards, t), dot3(towards, b), dot3(towards, n));
-        let f = shade_brdf(l_local, v_local);
-        radiance += f * irradiance * cos_l;
-    }
-    if (environment.size.z != 0u && v_local.z > 0.0) {
-        let info = environment.pass_info;
-        let pixel = (u32(in.clip.y) + info.z) * info.w + u32(in.clip.x) + info.y;
-        let base = shadow_origin(in.triangle, weights, p, ng);
-        radiance += env_estimate(v_local, t, b, n, base, ng, offset, pixel);
-    }
-    return vec4<f32>(radiance, 1.0);
-}
-";
+/// The vertex and fragment shaders: bindings 0–5, `vs_main` and `fs_main` (see the module
+/// documentation).
+const RENDER_WGSL: &str = include_str!("../shaders/render.wgsl");
 
 /// `[where, power]` pairs of the scene's lights (see the WGSL `GpuLight`), 8 floats a light.
 fn light_data(scene: &Scene) -> Vec<f32> {
@@ -681,17 +417,8 @@ pub(crate) fn render_chunked_with(
     chunking: Chunking,
     options: GpuRenderOptions,
 ) -> Result<Frame> {
-    scene
-        .validate()
-        .map_err(|e| GpuError::Render(e.to_string()))?;
+    check_scene(scene)?;
     let camera = &scene.camera;
-    if let brdfx_render::Projection::Perspective { fov_y_degrees } = camera.projection
-        && fov_y_degrees.is_nan() | (fov_y_degrees < MIN_FOV_DEGREES)
-    {
-        return Err(GpuError::Render(format!(
-            "camera.fov_y_degrees = {fov_y_degrees} is narrower than {MIN_FOV_DEGREES}°, the narrowest the GPU rasteriser resolves (render it on the CPU)"
-        )));
-    }
     let environment_map = cache.environment_map(scene)?;
     let environment_map = environment_map.as_ref().as_ref();
     let (width, height) = (camera.width, camera.height);
@@ -708,25 +435,9 @@ pub(crate) fn render_chunked_with(
     // The plan only serves the environment light: without one, a tabulated model's table
     // (Beard-Maxwell's, a measured material's) is not built.
     let resources = cache.material(ctx, material, environment_map.is_some())?;
-    let follow_tangents = material.follows_tangents();
     let geometry = cache.geometry(ctx, scene, chunking)?;
-    let mesh = &geometry.mesh;
-    let (mesh_chunks, bvh_node_count) = (&geometry.chunks, geometry.bvh_node_count);
     let source = renderer_source(material)?;
-    let device = &ctx.device;
-
-    // Light chunks: each its own storage buffer (a placeholder light where there is none).
-    let storage = wgpu::BufferUsages::STORAGE;
-    let lights = light_data(scene);
-    let mut light_chunks = Vec::new();
-    for chunk in lights.chunks(8 * chunking.lights.max(1)) {
-        let buffer = ctx.buffer_init("light buffer", bytemuck::cast_slice(chunk), storage)?;
-        light_chunks.push((buffer, (chunk.len() / 8) as u32));
-    }
-    if light_chunks.is_empty() {
-        let buffer = ctx.buffer_init("light buffer", &[0u8; LIGHT_BYTES as usize], storage)?;
-        light_chunks.push((buffer, 0));
-    }
+    let light_chunks = light_buffers(ctx, scene, chunking.lights)?;
     let environment = cache.environment(
         ctx,
         scene,
@@ -735,7 +446,7 @@ pub(crate) fn render_chunked_with(
         &resources,
         environment_shadows(scene),
     )?;
-    let material = ctx.buffer_init(
+    let material_buffer = ctx.buffer_init(
         "material parameter block",
         &material_bytes,
         wgpu::BufferUsages::UNIFORM,
@@ -745,116 +456,37 @@ pub(crate) fn render_chunked_with(
         128,
         wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
     )?;
-
     let (pipeline, layout) = ctx.pipeline(&source, || {
         crate::shaders::parse_wgsl(label, &source)?;
         build_render_pipeline(ctx, label, &source)
     })?;
-    // One bind group per light chunk and mesh chunk.
+    // One bind group per light chunk and mesh chunk, the buffers in binding order (see
+    // `render_layout`).
     let mut bind_groups = Vec::with_capacity(light_chunks.len());
     for (light_buffer, _) in &light_chunks {
-        let mut row = Vec::with_capacity(mesh_chunks.len());
-        for (vertex_buffer, _) in mesh_chunks {
-            row.push(ctx.validated("render bind group", || {
-                device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("brdfx render"),
-                    layout: &layout,
-                    entries: &[
-                        wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: globals.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 1,
-                            resource: material.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 2,
-                            resource: light_buffer.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 3,
-                            resource: vertex_buffer.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 4,
-                            resource: geometry.bvh_nodes.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 5,
-                            resource: geometry.bvh_triangles.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 6,
-                            resource: environment.texels.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 7,
-                            resource: environment.distribution.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 8,
-                            resource: environment.uniform.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 9,
-                            resource: environment.brdf_sampling.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 10,
-                            resource: resources.table.as_entire_binding(),
-                        },
-                    ],
-                })
-            })?);
+        let mut row = Vec::with_capacity(geometry.chunks.len());
+        for (vertex_buffer, _) in &geometry.chunks {
+            let buffers = [
+                &globals,
+                &material_buffer,
+                light_buffer,
+                vertex_buffer,
+                &geometry.bvh_nodes,
+                &geometry.bvh_triangles,
+                &environment.texels,
+                &environment.distribution,
+                &environment.uniform,
+                &environment.brdf_sampling,
+                &resources.table,
+            ];
+            row.push(bind_group(ctx, &layout, &buffers)?);
         }
         bind_groups.push(row);
     }
-    // Tile targets, sized for the largest tile and reused.
     let (tile_w, tile_h) = (tile_side.min(width), tile_side.min(height));
-    let size = wgpu::Extent3d {
-        width: tile_w,
-        height: tile_h,
-        depth_or_array_layers: 1,
-    };
-    let target = |format, usage, what: &str| {
-        ctx.validated(what, || {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(what),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        })
-    };
-    let colour = target(
-        COLOUR_FORMAT,
-        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        "colour target",
-    )?;
-    let depth = target(
-        DEPTH_FORMAT,
-        wgpu::TextureUsages::RENDER_ATTACHMENT,
-        "depth buffer",
-    )?;
-    let colour_view = colour.create_view(&Default::default());
-    let depth_view = depth.create_view(&Default::default());
-    let row_bytes = (TEXEL_BYTES * tile_w).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let readback = ctx.buffer(
-        "colour read-back buffer",
-        u64::from(row_bytes) * u64::from(tile_h),
-        wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
-    )?;
+    let targets = TileTargets::new(ctx, tile_w, tile_h)?;
 
-    let (near, far) = depth_range(scene, mesh);
-    let view_proj = camera.projection_matrix(near, far) * camera.view_matrix();
-    let perspective = camera.ray_generator().is_perspective();
-    let towards_camera = -camera.basis().forward;
-    let offset = shadow_offset(mesh);
+    let pass_globals = PassGlobals::new(scene, &geometry.mesh, material, geometry.bvh_node_count);
     let spp = scene.samples_per_pixel.max(1);
     let rays = camera.ray_generator();
     let mut frame = Frame::black(width, height);
@@ -871,106 +503,29 @@ pub(crate) fn render_chunked_with(
                     -(0.5 - oy) * 2.0 / height as f32,
                     0.0,
                 ));
-                let matrix = to_tile * jitter * view_proj;
+                let matrix = to_tile * jitter * pass_globals.view_proj;
                 for (chunk, ((_, light_count), groups)) in
                     light_chunks.iter().zip(&bind_groups).enumerate()
                 {
                     // The environment is shaded (and the background seen) in the first pass.
                     let first_pass = chunk == 0;
                     environment.write_pass(ctx, options, first_pass, sample, (x0, y0), width);
-                    let mut uniform: Vec<f32> = matrix.to_cols_array().to_vec();
-                    uniform.extend_from_slice(&[
-                        camera.position.x,
-                        camera.position.y,
-                        camera.position.z,
-                        if perspective { 1.0 } else { 0.0 },
-                    ]);
-                    uniform.extend_from_slice(&[
-                        towards_camera.x,
-                        towards_camera.y,
-                        towards_camera.z,
-                        0.0,
-                    ]);
-                    let mut bytes: Vec<u8> = bytemuck::cast_slice(&uniform).to_vec();
-                    bytes.extend_from_slice(bytemuck::cast_slice(&[
-                        *light_count,
-                        bvh_node_count,
-                        u32::from(follow_tangents),
-                        0,
-                    ]));
-                    bytes.extend_from_slice(bytemuck::cast_slice(&[offset, 0.0, 0.0, 0.0]));
-                    ctx.queue.write_buffer(&globals, 0, &bytes);
-                    let mut encoder = device.create_command_encoder(&Default::default());
-                    {
-                        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                            label: Some("brdfx render"),
-                            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                                view: &colour_view,
-                                depth_slice: None,
-                                resolve_target: None,
-                                ops: wgpu::Operations {
-                                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                                    store: wgpu::StoreOp::Store,
-                                },
-                            })],
-                            depth_stencil_attachment: Some(
-                                wgpu::RenderPassDepthStencilAttachment {
-                                    view: &depth_view,
-                                    depth_ops: Some(wgpu::Operations {
-                                        load: wgpu::LoadOp::Clear(1.0),
-                                        store: wgpu::StoreOp::Store,
-                                    }),
-                                    stencil_ops: None,
-                                },
-                            ),
-                            timestamp_writes: None,
-                            occlusion_query_set: None,
-                            multiview_mask: None,
-                        });
-                        pass.set_pipeline(&pipeline);
-                        pass.set_viewport(0.0, 0.0, w as f32, h as f32, 0.0, 1.0);
-                        pass.set_scissor_rect(0, 0, w, h);
-                        for ((vertex_buffer, count), group) in mesh_chunks.iter().zip(groups) {
-                            pass.set_bind_group(0, group, &[]);
-                            pass.set_vertex_buffer(0, vertex_buffer.slice(..));
-                            pass.draw(0..*count, 0..1);
-                        }
-                    }
-                    encoder.copy_texture_to_buffer(
-                        wgpu::TexelCopyTextureInfo {
-                            texture: &colour,
-                            mip_level: 0,
-                            origin: wgpu::Origin3d::ZERO,
-                            aspect: wgpu::TextureAspect::All,
-                        },
-                        wgpu::TexelCopyBufferInfo {
-                            buffer: &readback,
-                            layout: wgpu::TexelCopyBufferLayout {
-                                offset: 0,
-                                bytes_per_row: Some(row_bytes),
-                                rows_per_image: Some(tile_h),
-                            },
-                        },
-                        wgpu::Extent3d {
-                            width: w,
-                            height: h,
-                            depth_or_array_layers: 1,
-                        },
-                    );
-                    ctx.submit("render pass", encoder)?;
-                    let data = ctx.read_buffer(&readback, u64::from(row_bytes) * u64::from(h))?;
-                    let stride = row_bytes as usize;
-                    for y in 0..h as usize {
-                        let row: &[f32] = bytemuck::cast_slice(
-                            &data[y * stride..y * stride + (TEXEL_BYTES * w) as usize],
-                        );
+                    ctx.queue
+                        .write_buffer(&globals, 0, &pass_globals.bytes(matrix, *light_count));
+                    let draws = geometry
+                        .chunks
+                        .iter()
+                        .zip(groups)
+                        .map(|((buffer, count), group)| (buffer, *count, group));
+                    targets.draw(ctx, &pipeline, draws, (w, h))?;
+                    targets.read(ctx, (w, h), |y, row| {
                         let start = (y0 as usize + y) * width as usize + x0 as usize;
                         let pixels = &mut frame.pixels[start..start + w as usize];
-                        for (x, pixel) in pixels.iter_mut().enumerate() {
-                            let mut value = [row[4 * x], row[4 * x + 1], row[4 * x + 2]];
+                        for (x, (pixel, rgba)) in pixels.iter_mut().zip(row.chunks(4)).enumerate() {
+                            let mut value = [rgba[0], rgba[1], rgba[2]];
                             if let Some(map) = environment_map
                                 && first_pass
-                                && row[4 * x + 3] == 0.0
+                                && rgba[3] == 0.0
                             {
                                 let seen = background(
                                     map,
@@ -984,12 +539,124 @@ pub(crate) fn render_chunked_with(
                                 pixel[c] += value[c] / spp as f32;
                             }
                         }
-                    }
+                    })?;
                 }
             }
         }
     }
     Ok(frame)
+}
+
+/// The scene's own checks, and the narrowest field of view the GPU resolves.
+fn check_scene(scene: &Scene) -> Result<()> {
+    scene
+        .validate()
+        .map_err(|e| GpuError::Render(e.to_string()))?;
+    if let brdfx_render::Projection::Perspective { fov_y_degrees } = scene.camera.projection
+        && fov_y_degrees.is_nan() | (fov_y_degrees < MIN_FOV_DEGREES)
+    {
+        return Err(GpuError::Render(format!(
+            "camera.fov_y_degrees = {fov_y_degrees} is narrower than {MIN_FOV_DEGREES}°, the narrowest the GPU rasteriser resolves (render it on the CPU)"
+        )));
+    }
+    Ok(())
+}
+
+/// The scene's lights in chunks of at most `per_pass`, each its own storage buffer with its
+/// light count (one placeholder buffer, count 0, where there is no light).
+fn light_buffers(
+    ctx: &GpuContext,
+    scene: &Scene,
+    per_pass: usize,
+) -> Result<Vec<(wgpu::Buffer, u32)>> {
+    let storage = wgpu::BufferUsages::STORAGE;
+    let lights = light_data(scene);
+    let mut chunks = Vec::new();
+    for chunk in lights.chunks(8 * per_pass.max(1)) {
+        let buffer = ctx.buffer_init("light buffer", bytemuck::cast_slice(chunk), storage)?;
+        chunks.push((buffer, (chunk.len() / 8) as u32));
+    }
+    if chunks.is_empty() {
+        let buffer = ctx.buffer_init("light buffer", &[0u8; LIGHT_BYTES as usize], storage)?;
+        chunks.push((buffer, 0));
+    }
+    Ok(chunks)
+}
+
+/// A bind group of the render layout with `buffers[i]` at binding `i`.
+fn bind_group(
+    ctx: &GpuContext,
+    layout: &wgpu::BindGroupLayout,
+    buffers: &[&wgpu::Buffer],
+) -> Result<wgpu::BindGroup> {
+    let entries: Vec<wgpu::BindGroupEntry<'_>> = (0u32..)
+        .zip(buffers)
+        .map(|(binding, buffer)| wgpu::BindGroupEntry {
+            binding,
+            resource: buffer.as_entire_binding(),
+        })
+        .collect();
+    ctx.validated("render bind group", || {
+        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("brdfx render"),
+            layout,
+            entries: &entries,
+        })
+    })
+}
+
+/// What the WGSL `Globals` uniform holds that stays the same for a whole render.
+struct PassGlobals {
+    view_proj: Mat4,
+    eye: Vec3,
+    perspective: bool,
+    towards_camera: Vec3,
+    bvh_node_count: u32,
+    follow_tangents: bool,
+    shadow_offset: f32,
+}
+
+impl PassGlobals {
+    fn new(
+        scene: &Scene,
+        mesh: &Mesh,
+        material: &RenderMaterial<'_>,
+        bvh_node_count: u32,
+    ) -> PassGlobals {
+        let camera = &scene.camera;
+        let (near, far) = depth_range(scene, mesh);
+        PassGlobals {
+            view_proj: camera.projection_matrix(near, far) * camera.view_matrix(),
+            eye: camera.position,
+            perspective: camera.ray_generator().is_perspective(),
+            towards_camera: -camera.basis().forward,
+            bvh_node_count,
+            follow_tangents: material.follows_tangents(),
+            shadow_offset: shadow_offset(mesh),
+        }
+    }
+
+    /// The uniform's bytes for a pass drawn with `matrix` (the tile's jittered projection)
+    /// shading `light_count` lights.
+    fn bytes(&self, matrix: Mat4, light_count: u32) -> Vec<u8> {
+        let mut floats: Vec<f32> = matrix.to_cols_array().to_vec();
+        floats.extend_from_slice(
+            &self
+                .eye
+                .extend(f32::from(u8::from(self.perspective)))
+                .to_array(),
+        );
+        floats.extend_from_slice(&self.towards_camera.extend(0.0).to_array());
+        let mut bytes: Vec<u8> = bytemuck::cast_slice(&floats).to_vec();
+        bytes.extend_from_slice(bytemuck::cast_slice(&[
+            light_count,
+            self.bvh_node_count,
+            u32::from(self.follow_tangents),
+            0,
+        ]));
+        bytes.extend_from_slice(bytemuck::cast_slice(&[self.shadow_offset, 0.0, 0.0, 0.0]));
+        bytes
+    }
 }
 
 #[cfg(test)]
