@@ -7,10 +7,12 @@
 //! `f32` columns (normalise with glam's `length_recip`, evaluate the model's `eval_local`
 //! on every lane, then keep the value only where both directions were valid and the value is
 //! finite), so the compiler vectorises the loop wherever the model's formula allows it (no
-//! calls to `powf`, `exp` or `acos`, which stay scalar). The loop is compiled for the widest
+//! calls to libm's `powf`, `expf` or `acosf`, which stay scalar: [`crate::vector_math`] has
+//! forms that vectorise). The loop is compiled for the widest
 //! vector unit the CPU has, chosen at run time, as the lobes' batch kernels are
 //! ([`crate::batch`]). No operation is fused or reordered, so the values equal `f`'s bit for
-//! bit (tested for every model). Models whose formula does not vectorise evaluate pair by pair
+//! bit (tested for every model), but where a model's columns run another form of its formula
+//! ([`PowerFormula`]'s models, the two-piece lobes): within float rounding there. Models whose formula does not vectorise evaluate pair by pair
 //! instead ([`by_pairs`]), which is never slower than `f` itself. [`eval_columns_unguarded`]
 //! runs the same loop without the normalisation, guards and clamp, so that a model's own
 //! arithmetic can be timed alone ([`crate::timing::BrdfTiming::arithmetic_ns`]).
@@ -142,6 +144,53 @@ impl<B: crate::Brdf + ?Sized> PairFormula for EvalLocal<'_, B> {
     #[inline(always)]
     fn eval(&self, l: Vec3, v: Vec3) -> Vec3 {
         self.0.eval_local(l, v)
+    }
+}
+
+/// A power function `x^y` (`x ≥ 0`) for a [`PowerFormula`]: [`LibmPow`] or [`VectorPow`]. A
+/// type rather than a function value, so that the loops here inline it (a function passed as
+/// an `Fn` value reached them through a call, and the loop stayed scalar).
+pub trait Power {
+    fn pow(x: f32, y: f32) -> f32;
+}
+
+/// libm's `powf`: correctly rounded and fast one value at a time; calls do not vectorise.
+pub struct LibmPow;
+
+impl Power for LibmPow {
+    #[inline(always)]
+    fn pow(x: f32, y: f32) -> f32 {
+        x.powf(y)
+    }
+}
+
+/// [`crate::vector_math::pow`]: within `(2 + |y ln x|)` ulp, and vectorises.
+pub struct VectorPow;
+
+impl Power for VectorPow {
+    #[inline(always)]
+    fn pow(x: f32, y: f32) -> f32 {
+        crate::vector_math::pow(x, y)
+    }
+}
+
+/// A model formula written once over its power function, for the models whose lobe is a
+/// cosine raised to a parameter (Phong, Lafortune, Ashikhmin-Shirley): their pair-by-pair
+/// `eval_local` uses [`LibmPow`], and their columns [`VectorPow`] through [`WithVectorPow`].
+/// The two agree within `pow`'s error, `(2 + |y ln x|)` ulp (tested for every such model), not
+/// bit for bit: with the vector form, Phong's `f` took 1.5 to 1.7 times as long per pair.
+pub trait PowerFormula {
+    fn eval_with_pow<P: Power>(&self, l: Vec3, v: Vec3) -> Vec3;
+}
+
+/// A [`PowerFormula`] with [`VectorPow`], as a [`PairFormula`] for the loops here (inlined as
+/// [`EvalLocal`] is).
+pub struct WithVectorPow<'a, B: ?Sized>(pub &'a B);
+
+impl<B: PowerFormula + ?Sized> PairFormula for WithVectorPow<'_, B> {
+    #[inline(always)]
+    fn eval(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self.0.eval_with_pow::<VectorPow>(l, v)
     }
 }
 
@@ -329,10 +378,15 @@ mod tests {
     }
 
     /// Bit for bit, but for the two-piece lobes (`f416`, `fab`), whose columns run `batch`'s
-    /// branch-free form: within float rounding there.
+    /// branch-free form, and the [`PowerFormula`] models, whose columns run
+    /// [`crate::vector_math::pow`]: within float rounding there. `pow`'s error is at most
+    /// `(2 + |y ln x|)` ulp, and `|y ln x| ≤ 87.3` where `x^y` is a normal float: 90 ulp, or
+    /// `1.1 · 10⁻⁵` of the value.
     fn agrees(id: &str, columns: Vec3, f: Vec3) -> bool {
         if matches!(id, "f416" | "fab") {
             (columns - f).abs().max_element() <= 1e-6 * f.max_element() + 1e-7
+        } else if matches!(id, "phong" | "lafortune" | "ashikhmin_shirley") {
+            (columns - f).abs().max_element() <= 1.1e-5 * f.max_element() + 1e-30
         } else {
             columns.to_array().map(f32::to_bits) == f.to_array().map(f32::to_bits)
         }

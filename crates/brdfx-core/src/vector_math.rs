@@ -1,13 +1,22 @@
-//! `exp` and `atan2` in plain `f32` arithmetic (no call, no table, no branch), so that a loop
-//! calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form gives the same
-//! bits ([`crate::Brdf::f`]).
+//! `exp`, `ln`, `pow` and `atan2` in plain `f32` arithmetic (no call, no table, no branch), so
+//! that a loop calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form
+//! gives the same bits ([`crate::Brdf::f`]).
 //!
-//! The polynomials are those of Cephes' `expf.c` and `atanf.c` (S. L. Moshier, Cephes Math
-//! Library 2.2, 1992): `exp` by `x = n ln 2 + r`, `|r| ≤ ln 2 / 2`, with a degree-5 polynomial
-//! for `e^r`; `atan` reduced to `|t| ≤ tan(π/8)` with a degree-4 polynomial in `t²`. Measured
-//! against `f64` here (tests): `exp` within 2 ulp of the correctly rounded value over
-//! `[−87, 88]`, `atan2` within 3 · 10⁻⁷ radians. They replace `libm`'s `expf` and `atan2f`
-//! where a model's formula would otherwise be evaluated pair by pair.
+//! The polynomials are those of Cephes' `expf.c`, `logf.c` and `atanf.c` (S. L. Moshier, Cephes
+//! Math Library 2.2, 1992): `exp` by `x = n ln 2 + r`, `|r| ≤ ln 2 / 2`, with a degree-5
+//! polynomial for `e^r`; `ln` by `x = m · 2^e`, `m ∈ [√½, √2)`, with a degree-8 polynomial in
+//! `m − 1`; `atan` reduced to `|t| ≤ tan(π/8)` with a degree-4 polynomial in `t²`. Measured
+//! against `f64` here (tests): `exp` and `ln` within 2 ulp of the correctly rounded value (over
+//! `[−87, 88]`, and from `10⁻⁴⁴` to `10³⁸`), `atan2` within 3 · 10⁻⁷ radians. They replace
+//! `libm`'s `expf`, `logf`, `powf` and `atan2f` where a model's formula would otherwise be
+//! evaluated pair by pair. `pow` serves only the columns of the models whose lobe is a cosine
+//! raised to a parameter ([`crate::columns::PowerFormula`]): their `f` keeps libm's `powf`,
+//! which is faster one value at a time.
+//!
+//! `exp` and `ln` evaluate their polynomials by Estrin's scheme (pairs of terms combined with
+//! powers of the argument) rather than Horner's: the same operations to within two, but a chain
+//! of dependent operations half as long, which a scalar caller ([`crate::Brdf::f`], one pair at
+//! a time) waits on.
 
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, LOG2_E, PI};
 
@@ -23,17 +32,21 @@ pub fn exp(x: f32) -> f32 {
     const LN_2_HI: f32 = 0.693_359_4;
     const LN_2_LO: f32 = -2.121_944_4e-4;
     let clamped = x.clamp(-87.0, 88.0);
-    let n = (clamped * LOG2_E + ROUND) - ROUND;
+    // The nearest integer to x / ln 2, held in the low bits of `shifted`'s mantissa.
+    let shifted = clamped * LOG2_E + ROUND;
+    let n = shifted - ROUND;
     let r = (clamped - n * LN_2_HI) - n * LN_2_LO;
-    let mut p = 1.987_569_1e-4_f32;
-    p = p * r + 1.398_199_9e-3;
-    p = p * r + 8.333_452e-3;
-    p = p * r + 4.166_579_6e-2;
-    p = p * r + 1.666_666_5e-1;
-    // Cephes writes 5.0000001201e-1, which is 0.5 in f32.
-    p = p * r + 0.5;
-    let e_r = p * r * r + r + 1.0;
-    let scale = f32::from_bits(((n as i32 + 127) as u32) << 23);
+    // Cephes' polynomial, by Estrin's scheme (see the module documentation). Cephes writes
+    // 5.0000001201e-1 for the constant term, which is 0.5 in f32.
+    let r2 = r * r;
+    let p01 = 1.666_666_5e-1 * r + 0.5;
+    let p23 = 8.333_452e-3 * r + 4.166_579_6e-2;
+    let p45 = 1.987_569_1e-4 * r + 1.398_199_9e-3;
+    let p = (p45 * r2 + p23) * r2 + p01;
+    let e_r = p * r2 + r + 1.0;
+    // 2ⁿ from those bits, with no float-to-integer conversion.
+    let n_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    let scale = f32::from_bits(n_bits.wrapping_add(127) << 23);
     let value = e_r * scale;
     // The clamp keeps `scale` a normal number; the ends are set here.
     let value = if x < -87.336_54 { 0.0 } else { value };
@@ -70,6 +83,49 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     } else {
         angle
     }
+}
+
+/// `ln x`: `−∞` at `0`, NaN below `0` and for NaN, `+∞` at `+∞`; subnormal `x` are scaled up
+/// first. Cephes' `logf`: `x = m · 2^e` with `m ∈ [√½, √2)`, a degree-8 polynomial in `m − 1`.
+#[inline(always)]
+pub fn ln(x: f32) -> f32 {
+    let subnormal = x < f32::MIN_POSITIVE;
+    let scaled = if subnormal { x * 8_388_608.0 } else { x };
+    let bits = scaled.to_bits();
+    let e = ((bits >> 23) & 0xff) as i32 - 126 - if subnormal { 23 } else { 0 };
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f00_0000);
+    let below = m < std::f32::consts::FRAC_1_SQRT_2;
+    let fe = (e - i32::from(below)) as f32;
+    let m = if below { m + m } else { m } - 1.0;
+    let z = m * m;
+    // Cephes' degree-8 polynomial, by Estrin's scheme (see the module documentation).
+    let z2 = z * z;
+    let p01 = -2.499_999_4e-1 * m + 3.333_333e-1;
+    let p23 = -1.666_805_8e-1 * m + 2.000_071_4e-1;
+    let p45 = -1.242_014_1e-1 * m + 1.424_932_3e-1;
+    let p67 = -1.151_461e-1 * m + 1.167_699_9e-1;
+    let p = (p23 * z + p01) + (p67 * z + p45) * z2 + 7.037_683_6e-2 * (z2 * z2);
+    let mut y = p * m * z;
+    y += -2.121_944_4e-4 * fe;
+    y += -0.5 * z;
+    let value = m + y + 0.693_359_4 * fe;
+    let value = if x == 0.0 { f32::NEG_INFINITY } else { value };
+    let value = if x == f32::INFINITY { x } else { value };
+    if x < 0.0 || x.is_nan() {
+        f32::NAN
+    } else {
+        value
+    }
+}
+
+/// `x^y` for `x ≥ 0` as `e^(y ln x)` ([`exp`], [`ln`]): `1` for `y = 0`, `0` for `x = 0` and
+/// `y > 0`. Its relative error grows with `|y ln x|` (about `(2 + |y ln x|)` ulp), unlike
+/// `powf`'s; for lobes of a few hundred and values above `10⁻³⁰` that is within `10⁻⁵`.
+#[inline(always)]
+pub fn pow(x: f32, y: f32) -> f32 {
+    let value = exp(y * ln(x));
+    let value = if x == 0.0 && y > 0.0 { 0.0 } else { value };
+    if y == 0.0 { 1.0 } else { value }
 }
 
 /// The angle between `a` and `b` (any lengths), in `[0, π]`, by [`atan2`] of `|a × b|` and
@@ -113,6 +169,49 @@ mod tests {
         assert_eq!(exp(f32::INFINITY), f32::INFINITY);
         assert!(exp(f32::NAN).is_nan());
         assert_eq!(exp(0.0), 1.0);
+    }
+
+    #[test]
+    fn ln_is_within_two_ulp_and_has_its_ends() {
+        let mut worst = 0.0f64;
+        for i in 0..200_000 {
+            // x from 1e-44 (subnormal) to 1e38, log-uniformly.
+            let x = (10.0f64).powf(-44.0 + 82.0 * i as f64 / 200_000.0) as f32;
+            let want = (x as f64).ln();
+            let ulp = if want.abs() < 1e-30 {
+                f64::MIN_POSITIVE
+            } else {
+                ulps(ln(x), want)
+            };
+            worst = worst.max(ulp);
+        }
+        assert!(worst <= 2.0, "worst {worst} ulp");
+        assert_eq!(ln(1.0), 0.0);
+        assert_eq!(ln(0.0), f32::NEG_INFINITY);
+        assert_eq!(ln(f32::INFINITY), f32::INFINITY);
+        assert!(ln(-1.0).is_nan() && ln(f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn pow_error_grows_only_with_its_logarithm() {
+        let mut worst = 0.0f64;
+        for i in 1..=400 {
+            let x = i as f32 / 400.0;
+            for y in [0.5f32, 1.0, 4.0, 16.0, 100.0, 1000.0, 10_000.0] {
+                let want = (x as f64).powf(y as f64);
+                if want < 1e-30 {
+                    continue;
+                }
+                let bound = (2.0 + (y as f64 * (x as f64).ln()).abs()) * 1.2e-7;
+                let err = (pow(x, y) as f64 - want).abs() / want;
+                worst = worst.max(err / bound);
+            }
+        }
+        assert!(worst <= 1.0, "worst {worst} of the bound");
+        assert_eq!(pow(0.0, 3.0), 0.0);
+        assert_eq!(pow(0.0, 0.0), 1.0);
+        assert_eq!(pow(0.7, 0.0), 1.0);
+        assert_eq!(pow(1.0, 500.0), 1.0);
     }
 
     #[test]

@@ -9,7 +9,10 @@
 //! paper's own anisotropic half-vector sampling (Ashikhmin & Shirley 2000, eq. 9 and §5), with
 //! albedo estimates `A_d = mean(Rd (1 − Rs))`, `A_s = mean(F(N·V))`.
 
-use crate::columns::{PairColumns, RgbColumns, by_pairs};
+use crate::columns::{
+    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
+    eval_columns_unguarded,
+};
 use crate::microfacet::fresnel_schlick;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR};
 use crate::params::{ParamError, ParamSpec, ParamValue, ParamValues};
@@ -26,18 +29,14 @@ pub struct AshikhminShirley {
     pub rs: Vec3,
 }
 
+#[inline(always)]
 fn pow5(x: f32) -> f32 {
     x * x * x * x * x
 }
 
-impl Brdf for AshikhminShirley {
-    /// Pair by pair: the formula calls `powf` with a per-pair exponent, which does not vectorise.
-    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        by_pairs(self, pairs, out);
-    }
-
-    #[inline]
-    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+impl PowerFormula for AshikhminShirley {
+    #[inline(always)]
+    fn eval_with_pow<P: Power>(&self, l: Vec3, v: Vec3) -> Vec3 {
         let h = (l + v).normalize();
         let sin2 = h.x * h.x + h.y * h.y;
         let exponent = if sin2 > 1e-12 {
@@ -47,7 +46,7 @@ impl Brdf for AshikhminShirley {
         };
         let hl = h.dot(l).max(1e-6);
         let norm = ((self.nu + 1.0) * (self.nv + 1.0)).sqrt() / (8.0 * PI);
-        let lobe = norm * h.z.powf(exponent) / (hl * l.z.max(v.z));
+        let lobe = norm * P::pow(h.z, exponent) / (hl * l.z.max(v.z));
         let specular = fresnel_schlick(self.rs, hl) * lobe;
         let diffuse = self.rd
             * (Vec3::ONE - self.rs)
@@ -55,6 +54,23 @@ impl Brdf for AshikhminShirley {
             * (1.0 - pow5(1.0 - 0.5 * l.z))
             * (1.0 - pow5(1.0 - 0.5 * v.z));
         specular + diffuse
+    }
+}
+
+impl Brdf for AshikhminShirley {
+    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns(pairs, out, WithVectorPow(self));
+    }
+
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns_unguarded(pairs, out, WithVectorPow(self));
+    }
+
+    /// With libm's `powf` ([`LibmPow`]).
+    #[inline]
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self.eval_with_pow::<LibmPow>(l, v)
     }
 
     /// `mean(F(N·V))` is Schlick's Fresnel of `mean(Rs)` (the formula is affine in `Rs`).

@@ -5,7 +5,10 @@
 //! the normalisation `(n+2)/(2π)`.
 
 use super::phong::{PARAMS, Phong, mirror_lobe, read};
-use crate::columns::{PairColumns, RgbColumns, by_pairs};
+use crate::columns::{
+    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
+    eval_columns_unguarded,
+};
 use crate::model::{Brdf, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamValues};
 use crate::sampling::plan::SamplingPlan;
@@ -15,17 +18,29 @@ use std::f32::consts::PI;
 #[derive(Clone, Copy, Debug)]
 pub struct Lafortune(pub Phong);
 
-impl Brdf for Lafortune {
-    /// Pair by pair: the formula calls `powf` of the mirror cosine, which does not vectorise.
-    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        by_pairs(self, pairs, out);
-    }
-
-    #[inline]
-    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+impl PowerFormula for Lafortune {
+    #[inline(always)]
+    fn eval_with_pow<P: Power>(&self, l: Vec3, v: Vec3) -> Vec3 {
         let p = &self.0;
         let norm = self.scale();
-        lambert_term(p.diffuse) + p.specular * (norm * mirror_lobe(l, v, p.n))
+        lambert_term(p.diffuse) + p.specular * (norm * mirror_lobe::<P>(l, v, p.n))
+    }
+}
+
+impl Brdf for Lafortune {
+    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
+    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns(pairs, out, WithVectorPow(self));
+    }
+
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns_unguarded(pairs, out, WithVectorPow(self));
+    }
+
+    /// With libm's `powf` ([`LibmPow`]).
+    #[inline]
+    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+        self.eval_with_pow::<LibmPow>(l, v)
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {
@@ -35,6 +50,7 @@ impl Brdf for Lafortune {
 
 impl Lafortune {
     /// The lobe's normalisation `(n+2)/(2π)`.
+    #[inline(always)]
     fn scale(&self) -> f32 {
         (self.0.n + 2.0) / (2.0 * PI)
     }

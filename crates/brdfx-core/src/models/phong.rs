@@ -8,7 +8,10 @@
 //! `A_s = mean(specular) · k · min(2π/(n+1) · N·V, π)` with `k` the lobe's scale (1 here,
 //! `(n+2)/(2π)` for Lafortune): `∫ (R·L)^n cos θ_L dω ≈ cos θ_R · 2π/(n+1)` for a narrow lobe.
 
-use crate::columns::{PairColumns, RgbColumns, by_pairs};
+use crate::columns::{
+    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
+    eval_columns_unguarded,
+};
 use crate::geometry::mirror;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
@@ -16,9 +19,11 @@ use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use glam::Vec3;
 
-/// `max(0, R·V)^n`: the cosine of the angle between `V` and the mirror direction of `L`, powered.
-pub fn mirror_lobe(l: Vec3, v: Vec3, n: f32) -> f32 {
-    mirror(l).dot(v).clamp(0.0, 1.0).powf(n)
+/// `max(0, R·V)^n`: the cosine of the angle between `V` and the mirror direction of `L`, powered
+/// by `P` (see [`PowerFormula`]).
+#[inline]
+pub fn mirror_lobe<P: Power>(l: Vec3, v: Vec3, n: f32) -> f32 {
+    P::pow(mirror(l).dot(v).clamp(0.0, 1.0), n)
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -28,15 +33,27 @@ pub struct Phong {
     pub specular: Vec3,
 }
 
+impl PowerFormula for Phong {
+    #[inline(always)]
+    fn eval_with_pow<P: Power>(&self, l: Vec3, v: Vec3) -> Vec3 {
+        lambert_term(self.diffuse) + self.specular * mirror_lobe::<P>(l, v, self.n)
+    }
+}
+
 impl Brdf for Phong {
-    /// Pair by pair: the formula calls `powf` of the mirror cosine, which does not vectorise.
+    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        by_pairs(self, pairs, out);
+        eval_columns(pairs, out, WithVectorPow(self));
     }
 
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        eval_columns_unguarded(pairs, out, WithVectorPow(self));
+    }
+
+    /// With libm's `powf` ([`LibmPow`]).
     #[inline]
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        lambert_term(self.diffuse) + self.specular * mirror_lobe(l, v, self.n)
+        self.eval_with_pow::<LibmPow>(l, v)
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {
