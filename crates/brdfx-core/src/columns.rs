@@ -194,6 +194,37 @@ impl<B: PowerFormula + ?Sized> PairFormula for WithVectorPow<'_, B> {
     }
 }
 
+/// The evaluation methods of a `Brdf` whose formula is a [`PowerFormula`], written inside its
+/// `impl Brdf` block: `eval_local` with [`LibmPow`], `f_columns` and `eval_local_columns` with
+/// [`VectorPow`] (through [`WithVectorPow`]).
+macro_rules! power_formula_evaluation {
+    () => {
+        /// With libm's `powf` ([`crate::columns::LibmPow`]).
+        #[inline]
+        fn eval_local(&self, l: glam::Vec3, v: glam::Vec3) -> glam::Vec3 {
+            crate::columns::PowerFormula::eval_with_pow::<crate::columns::LibmPow>(self, l, v)
+        }
+
+        /// With [`crate::vector_math::pow`], which vectorises ([`crate::columns::VectorPow`]).
+        fn f_columns(
+            &self,
+            pairs: &crate::columns::PairColumns,
+            out: &mut crate::columns::RgbColumns,
+        ) {
+            crate::columns::eval_columns(pairs, out, crate::columns::WithVectorPow(self));
+        }
+
+        fn eval_local_columns(
+            &self,
+            pairs: &crate::columns::PairColumns,
+            out: &mut crate::columns::RgbColumns,
+        ) {
+            crate::columns::eval_columns_unguarded(pairs, out, crate::columns::WithVectorPow(self));
+        }
+    };
+}
+pub(crate) use power_formula_evaluation;
+
 /// The loop for any vector width: `out[i] = eval(L_i, V_i)` over the pairs both hold, with
 /// [`crate::Brdf::f`]'s guards around `eval` when `GUARDED` (see [`eval_columns`]), `eval`
 /// alone on the pairs as given otherwise (see [`eval_columns_unguarded`]).

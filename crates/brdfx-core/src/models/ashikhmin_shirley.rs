@@ -9,10 +9,7 @@
 //! paper's own anisotropic half-vector sampling (Ashikhmin & Shirley 2000, eq. 9 and §5), with
 //! albedo estimates `A_d = mean(Rd (1 − Rs))`, `A_s = mean(F(N·V))`.
 
-use crate::columns::{
-    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
-    eval_columns_unguarded,
-};
+use crate::columns::{Power, PowerFormula, power_formula_evaluation};
 use crate::microfacet::fresnel_schlick;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SPECULAR};
 use crate::params::{ParamError, ParamSpec, ParamValue, ParamValues};
@@ -58,20 +55,7 @@ impl PowerFormula for AshikhminShirley {
 }
 
 impl Brdf for AshikhminShirley {
-    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
-    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns(pairs, out, WithVectorPow(self));
-    }
-
-    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns_unguarded(pairs, out, WithVectorPow(self));
-    }
-
-    /// With libm's `powf` ([`LibmPow`]).
-    #[inline]
-    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        self.eval_with_pow::<LibmPow>(l, v)
-    }
+    power_formula_evaluation!();
 
     /// `mean(F(N·V))` is Schlick's Fresnel of `mean(Rs)` (the formula is affine in `Rs`).
     fn sampling_plan(&self) -> SamplingPlan<'_> {

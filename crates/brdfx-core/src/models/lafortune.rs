@@ -5,10 +5,7 @@
 //! the normalisation `(n+2)/(2π)`.
 
 use super::phong::{PARAMS, Phong, mirror_lobe, read};
-use crate::columns::{
-    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
-    eval_columns_unguarded,
-};
+use crate::columns::{Power, PowerFormula, power_formula_evaluation};
 use crate::model::{Brdf, ModelInfo, lambert_term};
 use crate::params::{ParamError, ParamValues};
 use crate::sampling::plan::SamplingPlan;
@@ -28,20 +25,7 @@ impl PowerFormula for Lafortune {
 }
 
 impl Brdf for Lafortune {
-    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
-    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns(pairs, out, WithVectorPow(self));
-    }
-
-    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns_unguarded(pairs, out, WithVectorPow(self));
-    }
-
-    /// With libm's `powf` ([`LibmPow`]).
-    #[inline]
-    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        self.eval_with_pow::<LibmPow>(l, v)
-    }
+    power_formula_evaluation!();
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {
         self.0.plan(self.scale())

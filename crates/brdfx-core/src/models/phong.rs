@@ -8,10 +8,7 @@
 //! `A_s = mean(specular) · k · min(2π/(n+1) · N·V, π)` with `k` the lobe's scale (1 here,
 //! `(n+2)/(2π)` for Lafortune): `∫ (R·L)^n cos θ_L dω ≈ cos θ_R · 2π/(n+1)` for a narrow lobe.
 
-use crate::columns::{
-    LibmPow, PairColumns, Power, PowerFormula, RgbColumns, WithVectorPow, eval_columns,
-    eval_columns_unguarded,
-};
+use crate::columns::{Power, PowerFormula, power_formula_evaluation};
 use crate::geometry::mirror;
 use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
@@ -41,20 +38,7 @@ impl PowerFormula for Phong {
 }
 
 impl Brdf for Phong {
-    /// With [`crate::vector_math::pow`], which vectorises ([`VectorPow`]).
-    fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns(pairs, out, WithVectorPow(self));
-    }
-
-    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
-        eval_columns_unguarded(pairs, out, WithVectorPow(self));
-    }
-
-    /// With libm's `powf` ([`LibmPow`]).
-    #[inline]
-    fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        self.eval_with_pow::<LibmPow>(l, v)
-    }
+    power_formula_evaluation!();
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {
         self.plan(1.0)
