@@ -220,8 +220,10 @@ mod tests {
             let b = HalfDiffAngles::from_directions(l, v).unwrap();
             prop_assert!((a.theta_h - b.theta_h as f64).abs() < 2e-3);
             prop_assert!((a.theta_d - b.theta_d as f64).abs() < 2e-3);
+            // φd is ill-conditioned near θh = 0 (see `round_trips_through_directions`).
             let dphi = (a.phi_d - fold_phi(b.phi_d as f64)).abs();
-            prop_assert!(dphi < 2e-3 || (PI - dphi) < 2e-3, "{} {}", a.phi_d, b.phi_d);
+            let tolerance = 2e-3 + 2e-7 / a.theta_h.sin();
+            prop_assert!(dphi < tolerance || (PI - dphi) < tolerance, "{} {}", a.phi_d, b.phi_d);
         }
 
         #[test]
@@ -231,9 +233,12 @@ mod tests {
             let b = MerlAngles::from_directions(l, v).unwrap();
             prop_assert!((a.theta_h - b.theta_h).abs() < 1e-5);
             prop_assert!((a.theta_d - b.theta_d).abs() < 1e-5);
-            // φd is undefined at θd = 0.
+            // φd is undefined at θd = 0. Near θh = 0 it is ill-conditioned: φd is measured from
+            // φh = atan2(h.y, h.x), and the f32 directions' rounding (~6e-8) moves φh by about
+            // 6e-8 / sin θh (a case proptest found: θh = 1.4e-5 moved φd by 7e-4).
             let dphi = (a.phi_d - b.phi_d).abs();
-            prop_assert!(td < 1e-2 || dphi < 1e-4 || (PI - dphi) < 1e-4);
+            let tolerance = 1e-4 + 2e-7 / th.sin();
+            prop_assert!(td < 1e-2 || dphi < tolerance || (PI - dphi) < tolerance);
         }
     }
 }
