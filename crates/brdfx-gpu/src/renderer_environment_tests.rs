@@ -15,13 +15,13 @@ fn sphere_scene(model_lines: &str, light: &str, size: u32, spp: u32) -> Scene {
     .unwrap()
 }
 
-/// The covered pixels' mean difference `gpu − cpu` (red channel) and its standard error.
+/// The mean difference `gpu − cpu` over every pixel and channel, and its standard error.
 fn mean_difference(gpu: &Frame, cpu: &Frame) -> (f64, f64, usize) {
     let d: Vec<f64> = gpu
         .pixels
         .iter()
         .zip(&cpu.pixels)
-        .map(|(g, c)| f64::from(g[0]) - f64::from(c[0]))
+        .flat_map(|(g, c)| (0..3).map(move |k| f64::from(g[k]) - f64::from(c[k])))
         .collect();
     let n = d.len() as f64;
     let mean = d.iter().sum::<f64>() / n;
@@ -29,8 +29,17 @@ fn mean_difference(gpu: &Frame, cpu: &Frame) -> (f64, f64, usize) {
     (mean, (variance / n).sqrt(), d.len())
 }
 
+/// A pixel agrees when each of its three channels is within 0.5 % of the CPU's (or 5e-5
+/// absolute, for a channel darker than 0.01).
+const PIXEL_TOLERANCE: f32 = 5e-3;
+
+/// At most one pixel in this many inside the rim may differ by more than [`PIXEL_TOLERANCE`]
+/// (the README's figure; measured on lavapipe: at most 1 of the 216 pixels, for each model
+/// and strategy).
+const DIFFERING_PIXELS_ONE_IN: usize = 100;
+
 /// The pixels of a `size`² image within `radius` pixels of its centre, and how many of them
-/// differ (red channel) by more than 0.5 % (or 5e-5 absolute).
+/// differ in any channel by more than [`PIXEL_TOLERANCE`].
 fn interior_agreement(gpu: &Frame, cpu: &Frame, size: usize, radius: f32) -> (usize, usize) {
     let centre = size as f32 / 2.0;
     let mut inside = 0;
@@ -39,7 +48,9 @@ fn interior_agreement(gpu: &Frame, cpu: &Frame, size: usize, radius: f32) -> (us
         let (x, y) = ((i % size) as f32 + 0.5, (i / size) as f32 + 0.5);
         if (x - centre).hypot(y - centre) < radius {
             inside += 1;
-            differing += usize::from((g[0] - c[0]).abs() > 5e-3 * c[0].abs().max(0.01));
+            let differs =
+                (0..3).any(|k| (g[k] - c[k]).abs() > PIXEL_TOLERANCE * c[k].abs().max(0.01));
+            differing += usize::from(differs);
         }
     }
     (inside, differing)
@@ -121,11 +132,11 @@ fn environment_lighting_matches_the_cpu_renderer_pixel_for_pixel() {
             // The same random numbers drive the same estimator: pixel for pixel inside the
             // sphere's rim (on the rim the rasteriser's and the ray tracer's shading points
             // differ, whatever the strategy), but for a rare pixel where a rounding difference
-            // turns one of 256 draws into the sun or out of it.
+            // turns one of 256 draws into the sun or out of it (in any of the three channels).
             let (inside, differing) = interior_agreement(&gpu, &cpu, 24, 8.5);
             assert!(
-                differing * 33 <= inside,
-                "{label} {sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 %"
+                differing * DIFFERING_PIXELS_ONE_IN <= inside,
+                "{label} {sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 % in a channel"
             );
         }
     }
@@ -179,8 +190,8 @@ fn measured_data_render_on_the_gpu_as_on_the_cpu() {
         );
         let (inside, differing) = interior_agreement(&gpu, &cpu, 24, 8.5);
         assert!(
-            differing * 33 <= inside,
-            "{sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 %"
+            differing * DIFFERING_PIXELS_ONE_IN <= inside,
+            "{sampling}: {differing} of {inside} pixels inside the rim differ by more than 0.5 % in a channel"
         );
     }
 }
