@@ -33,9 +33,10 @@ pub type CliResult = Result<(), String>;
 const FAILURE: u8 = 1;
 
 fn main() -> ExitCode {
-    // Before any thread starts: no window-system probe on a headless machine (no stray
-    // "error: XDG_RUNTIME_DIR" lines from libwayland on a successful run).
-    brdfx_gpu::context::quiet_headless_window_probe();
+    // No window-system probe on a headless machine (no stray "error: XDG_RUNTIME_DIR" lines
+    // from libwayland on a successful run).
+    // SAFETY: the first statement of `main`, before any thread is started.
+    unsafe { brdfx_gpu::context::quiet_headless_window_probe() };
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -18,8 +18,11 @@
 //! **Headless machines.** Mesa's Vulkan device-selection layer connects to a Wayland
 //! compositor whenever an instance enables `VK_KHR_wayland_surface`, and libwayland prints
 //! `error: XDG_RUNTIME_DIR is invalid or not set` where there is none. brdfx never presents
-//! to a window, so where no Wayland connection is possible (see
-//! [`quiet_headless_window_probe`]) the layer is skipped before the first instance is made.
+//! to a window, so where no Wayland connection is possible a program may skip the layer with
+//! [`quiet_headless_window_probe`], which changes the process environment and so must run
+//! before any other thread exists: the CLI's `main` calls it first thing. Library code never
+//! calls it (a Python interpreter, the explorer or a test harness has other threads reading
+//! the environment); there set `NODEVICE_SELECT=1` in the environment that starts the process.
 
 use crate::error::{GpuError, Result};
 use std::collections::HashMap;
@@ -76,6 +79,7 @@ pub fn one_line(error: &(dyn std::error::Error + 'static)) -> String {
 /// Whether a Wayland connection is impossible in this process's environment: no
 /// `WAYLAND_SOCKET`, and `WAYLAND_DISPLAY` is not an absolute path while `XDG_RUNTIME_DIR` is
 /// unset or not a directory (libwayland then fails, after printing an `error:` line).
+#[cfg(not(target_arch = "wasm32"))]
 fn wayland_unreachable() -> bool {
     let set = |name: &str| std::env::var_os(name).is_some_and(|v| !v.is_empty());
     if set("WAYLAND_SOCKET") {
@@ -92,18 +96,23 @@ fn wayland_unreachable() -> bool {
 /// Wayland display where none can be reached, by setting its documented off switch
 /// `NODEVICE_SELECT=1` — unless the user set it, or asked that layer for a device
 /// (`MESA_VK_DEVICE_SELECT`, `DRI_PRIME`). The layer only reorders adapters, which brdfx picks
-/// by power preference anyway. Runs once per process; call it before other threads read the
-/// environment (the CLI calls it first thing; [`GpuContext::new`] calls it too).
-pub fn quiet_headless_window_probe() {
+/// by power preference anyway; the Vulkan loader reads the switch when an instance is created.
+/// Runs once per process. Not on wasm32, which has no process environment to set.
+///
+/// # Safety
+///
+/// Call it before any other thread of the process exists (first thing in `main`): it calls
+/// [`std::env::set_var`], which is undefined behaviour while another thread may read or write
+/// the environment.
+#[cfg(not(target_arch = "wasm32"))]
+pub unsafe fn quiet_headless_window_probe() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let wanted = ["NODEVICE_SELECT", "MESA_VK_DEVICE_SELECT", "DRI_PRIME"]
             .iter()
             .any(|name| std::env::var_os(name).is_some());
         if !wanted && wayland_unreachable() {
-            // SAFETY: called once, from `main` before any thread is started in the CLI; the
-            // only other readers are the Vulkan loader and Mesa, which read the environment
-            // when the instance is created, after this returns.
+            // SAFETY: the caller guarantees that no other thread exists yet.
             unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
         }
     });
@@ -113,7 +122,6 @@ impl GpuContext {
     /// The first adapter wgpu offers (high-performance preference), or `None` when there is
     /// none. Timestamp queries are enabled when the adapter has them.
     pub fn new() -> Result<Option<GpuContext>> {
-        quiet_headless_window_probe();
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
         let options = wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
