@@ -38,11 +38,12 @@
 //! so a loop whose condition is constant (`while (true)`, `for (;;)`, `do … while (true)`) is
 //! reported as a warning; results of files with such loops are not trustworthy.
 
+use crate::brdf_declarations::{declaration, interned_id, interned_specs};
 use crate::context::GpuContext;
 use crate::error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 use crate::evaluator::{EvalKernel, WORKGROUP_SIZE};
 use brdfx_core::glam::Vec3;
-use brdfx_core::{ParamKind, ParamSpec, ParamValue, ParamValues};
+use brdfx_core::{ParamError, ParamSpec, ParamValue, ParamValues};
 use std::collections::HashSet;
 use std::io::Read;
 
@@ -137,7 +138,7 @@ pub struct BrdfFile {
     pub is_func: Option<String>,
     /// Warnings (unknown sections).
     pub warnings: Vec<String>,
-    /// The parameters as core declarations (leaked once per file, so that
+    /// The parameters as core declarations (interned, [`crate::brdf_declarations`], so that
     /// [`ParamValues`] and `--set NAME=VALUE` work as for built-in models).
     specs: &'static [ParamSpec],
     id: &'static str,
@@ -332,13 +333,16 @@ impl BrdfFile {
                 format!("section '{name}' is never closed with '::end {name}'"),
             ));
         }
-        let specs = leak_specs(&params);
-        for (spec, &line) in specs.iter().zip(&param_lines) {
+        for (param, &line) in params.iter().zip(&param_lines) {
+            let spec = declaration(param, "");
             spec.validate(spec.default).map_err(|e| {
                 error(
                     line,
                     BrdfErrorKind::Parameter,
-                    format!("the default is refused, as --set would refuse it: {e}"),
+                    format!(
+                        "the default is refused, as --set would refuse it: {}",
+                        named(e, param.name())
+                    ),
                 )
             })?;
         }
@@ -358,8 +362,8 @@ impl BrdfFile {
             .map_or("brdf".to_string(), |s| s.to_string_lossy().into_owned());
         Ok(BrdfFile {
             path: path.to_string(),
-            specs,
-            id: Box::leak(stem.into_boxed_str()),
+            specs: interned_specs(&params),
+            id: interned_id(&stem),
             params,
             shader: shader_text,
             shader_lines,
@@ -1029,38 +1033,20 @@ fn parse_parameter(line: &str) -> std::result::Result<BrdfParam, String> {
     }
 }
 
-/// Core declarations for a file's parameters, leaked (a handful of bytes per loaded file).
-fn leak_specs(params: &[BrdfParam]) -> &'static [ParamSpec] {
-    let leak = |s: &str| -> &'static str { Box::leak(s.to_string().into_boxed_str()) };
-    let specs: Vec<ParamSpec> = params
-        .iter()
-        .map(|p| match p {
-            BrdfParam::Float {
-                name,
-                min,
-                max,
-                default,
-            } => ParamSpec {
-                name: leak(name),
-                description: "float parameter of a .brdf file",
-                kind: ParamKind::Float {
-                    min: *min,
-                    max: *max,
-                },
-                default: ParamValue::Float(*default),
-            },
-            BrdfParam::Bool { name, default } => {
-                ParamSpec::boolean(leak(name), "bool parameter of a .brdf file", *default)
-            }
-            BrdfParam::Colour { name, default } => ParamSpec {
-                name: leak(name),
-                description: "color parameter of a .brdf file (linear RGB)",
-                kind: ParamKind::Colour { max: f32::MAX },
-                default: ParamValue::Colour(*default),
-            },
-        })
-        .collect();
-    Box::leak(specs.into_boxed_slice())
+/// `error` about the parameter `name` (a declaration checked before it is interned has an
+/// empty name).
+fn named(error: ParamError, name: &str) -> ParamError {
+    match error {
+        ParamError::OutOfRange { reason, .. } => ParamError::OutOfRange {
+            name: name.to_string(),
+            reason,
+        },
+        ParamError::WrongKind { expected, .. } => ParamError::WrongKind {
+            name: name.to_string(),
+            expected,
+        },
+        other => other,
+    }
 }
 
 #[cfg(test)]

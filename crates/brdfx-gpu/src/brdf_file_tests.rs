@@ -362,3 +362,33 @@ fn unbounded_loops_are_reported() {
         assert!(file.warnings.is_empty(), "{body}: {:?}", file.warnings);
     }
 }
+
+#[test]
+fn parsing_a_file_again_allocates_no_new_declarations() {
+    let text = brdf_text(
+        "float reparsed_k 0 1 0.5\ncolor reparsed_albedo 0.5 0.5 0.5\n",
+        "    return reparsed_albedo * reparsed_k;",
+    );
+    let first = BrdfFile::parse("reparsed.brdf", &text).unwrap();
+    let again = BrdfFile::parse("reparsed.brdf", &text).unwrap();
+    assert!(std::ptr::eq(first.param_specs(), again.param_specs()));
+    assert!(std::ptr::eq(first.id(), again.id()));
+    assert_eq!(first.param_specs()[1].name, "reparsed_albedo");
+}
+
+#[test]
+fn a_refused_file_interns_nothing() {
+    let default_out_of_range = brdf_text(
+        "float refused_k_range 0 1 5\n",
+        "    return vec3(refused_k_range);",
+    );
+    let err = BrdfFile::parse("refused_stem_only.brdf", &default_out_of_range).unwrap_err();
+    assert!(err.message.contains("parameter 'refused_k_range'"), "{err}");
+    assert!(!crate::brdf_declarations::is_interned("refused_k_range"));
+    let no_brdf_function = "analytic\n::begin parameters\nfloat refused_k_shader 0 1 0.5\n\
+                            ::end parameters\n::begin shader\nfloat f() { return 1.0; }\n\
+                            ::end shader\n";
+    assert!(BrdfFile::parse("refused_stem_only.brdf", no_brdf_function).is_err());
+    assert!(!crate::brdf_declarations::is_interned("refused_k_shader"));
+    assert!(!crate::brdf_declarations::is_interned("refused_stem_only"));
+}

@@ -26,6 +26,7 @@
 //! failure.
 
 pub mod bench;
+mod brdf_declarations;
 pub mod brdf_export;
 pub mod brdf_file;
 pub mod brdf_sampling;
