@@ -21,8 +21,9 @@
 //! guards of `Brdf::f`). Errors name the file, the line of the `.brdf` file (naga's span mapped
 //! back through the dropped lines) and naga's message.
 //!
-//! **Hostile input.** A file is read through [`Read::take`] up to [`MAX_FILE_BYTES`]; a
-//! leading UTF-8 byte-order mark is skipped. Every pass of ours is linear in the file (the
+//! **Hostile input.** A file is read through [`brdfx_io::read_text_capped`] up to
+//! [`MAX_FILE_BYTES`] (a directory, device or binary file refused); a leading UTF-8
+//! byte-order mark is skipped. Every pass of ours is linear in the file (the
 //! duplicate check is a hash set, the shader lines are mapped back by one index). Before naga
 //! sees the shader, brdfx checks in the user's terms, with the file's line: the parameters
 //! fit one uniform block of [`MAX_UNIFORM_BYTES`] (the size every WebGPU device binds); every
@@ -45,7 +46,6 @@ use crate::evaluator::{EvalKernel, WORKGROUP_SIZE};
 use brdfx_core::glam::Vec3;
 use brdfx_core::{ParamError, ParamSpec, ParamValue, ParamValues};
 use std::collections::HashSet;
-use std::io::Read;
 
 /// The largest `.brdf` file read (Disney's files are a few KiB; 50 000 shader lines fit).
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
@@ -162,34 +162,13 @@ fn is_identifier(name: &str) -> bool {
 }
 
 impl BrdfFile {
-    /// Reads and parses a file.
-    /// Reads and parses a file of at most [`MAX_FILE_BYTES`] (read through [`Read::take`], so
-    /// a device or a huge file is refused after that many bytes).
+    /// Reads and parses a file of at most [`MAX_FILE_BYTES`], through
+    /// [`brdfx_io::read_text_capped`]: a directory or device is refused before anything is read,
+    /// binary data and a larger file with one line.
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<BrdfFile> {
         let path = path.as_ref();
-        let name = path.display().to_string();
-        let io = |message: String| GpuError::Io {
-            path: name.clone(),
-            message,
-        };
-        let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
-        let mut bytes = Vec::new();
-        file.take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| io(e.to_string()))?;
-        if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(io(format!(
-                "larger than {} MiB, the most a .brdf file may have",
-                MAX_FILE_BYTES >> 20
-            )));
-        }
-        let text = String::from_utf8(bytes).map_err(|e| {
-            let at = e.utf8_error().valid_up_to();
-            io(format!(
-                "not UTF-8 text (invalid byte at offset {at}); is it a .brdf file?"
-            ))
-        })?;
-        Ok(Self::parse(&name, &text)?)
+        let text = brdfx_io::read_text_capped(path, MAX_FILE_BYTES, ".brdf file")?;
+        Ok(Self::parse(&path.display().to_string(), &text)?)
     }
 
     /// Parses the text of a file; `path` is used in messages and for the model's id.

@@ -282,12 +282,50 @@ fn long_shaders_are_bounded_per_function_and_compile_in_linear_time() {
 
 #[cfg(unix)]
 #[test]
-fn reading_a_device_stops_at_the_cap() {
+fn a_device_is_refused_before_it_is_read() {
     let start = std::time::Instant::now();
     let err = BrdfFile::load("/dev/zero").expect_err("/dev/zero is no .brdf file");
     let message = err.to_string();
-    assert!(message.contains("larger than 16 MiB"), "{message}");
-    assert!(!message.contains('\n') && start.elapsed().as_secs_f64() < 10.0);
+    assert!(message.contains("a device, not a file"), "{message}");
+    assert!(!message.contains('\n') && start.elapsed().as_secs_f64() < 1.0);
+}
+
+#[test]
+fn loading_a_directory_gives_one_line() {
+    let dir = std::env::temp_dir();
+    let err = BrdfFile::load(&dir).expect_err("a directory is no .brdf file");
+    assert!(matches!(err, GpuError::Io { .. }), "{err:?}");
+    let message = err.to_string();
+    assert_eq!(
+        message,
+        format!(
+            "cannot read .brdf file '{}': it is a directory, not a file",
+            dir.display()
+        )
+    );
+}
+
+#[test]
+fn a_file_over_the_cap_or_binary_is_refused_on_one_line() {
+    let dir = std::env::temp_dir().join(format!("brdfx-gpu-load-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let large = dir.join("large.brdf");
+    std::fs::File::create(&large)
+        .and_then(|f| f.set_len(MAX_FILE_BYTES + 1))
+        .unwrap();
+    let binary = dir.join("binary.brdf");
+    std::fs::write(&binary, b"analytic\n\0\x89PNG").unwrap();
+    for (path, expected) in [
+        (&large, "larger than 16 MiB"),
+        (&binary, "line 2 is not UTF-8 text"),
+    ] {
+        let message = BrdfFile::load(path).expect_err("refused").to_string();
+        assert!(
+            message.contains(expected) && !message.contains('\n'),
+            "{message}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -23,7 +23,8 @@ pub enum GpuError {
     /// The work needs more than a limit of the device allows (see [`crate::context`]): one
     /// line naming the limit, the value asked for and the device's maximum.
     Limit(String),
-    /// Reading or writing a file failed.
+    /// Reading or writing a file failed: `message` is one line that names the file (through
+    /// [`brdfx_io`]'s errors, converted by `From`).
     Io { path: String, message: String },
     /// The scene cannot be rendered (invalid, or asks for what the GPU renderer lacks).
     Render(String),
@@ -70,13 +71,31 @@ impl fmt::Display for GpuError {
             GpuError::Shader { what, message } => write!(f, "shader {what}: {message}"),
             GpuError::BrdfFile(e) => e.fmt(f),
             GpuError::Device(message) | GpuError::Limit(message) => write!(f, "GPU: {message}"),
-            GpuError::Io { path, message } => write!(f, "{path}: {message}"),
+            GpuError::Io { message, .. } => write!(f, "{message}"),
             GpuError::Render(message) => write!(f, "GPU render: {message}"),
         }
     }
 }
 
 impl std::error::Error for GpuError {}
+
+impl From<brdfx_io::ReadError> for GpuError {
+    fn from(e: brdfx_io::ReadError) -> Self {
+        GpuError::Io {
+            path: e.path.display().to_string(),
+            message: e.to_string(),
+        }
+    }
+}
+
+impl From<brdfx_io::WriteError> for GpuError {
+    fn from(e: brdfx_io::WriteError) -> Self {
+        GpuError::Io {
+            path: e.path.display().to_string(),
+            message: e.to_string(),
+        }
+    }
+}
 
 impl From<UnknownModel> for GpuError {
     fn from(e: UnknownModel) -> Self {

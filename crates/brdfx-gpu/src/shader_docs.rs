@@ -44,16 +44,16 @@ pub fn files() -> Result<Vec<(String, String)>> {
     Ok(files)
 }
 
-/// Writes [`files`] into `dir` (created if missing); returns how many.
+/// Writes [`files`] into `dir` (created if missing), each atomically
+/// ([`brdfx_io::write_atomic`]); returns how many.
 pub fn write(dir: &Path) -> Result<usize> {
-    let io = |e: std::io::Error| GpuError::Io {
+    std::fs::create_dir_all(dir).map_err(|e| GpuError::Io {
         path: dir.display().to_string(),
-        message: e.to_string(),
-    };
-    std::fs::create_dir_all(dir).map_err(io)?;
+        message: format!("cannot create the folder '{}': {e}", dir.display()),
+    })?;
     let files = files()?;
     for (name, text) in &files {
-        std::fs::write(dir.join(name), text).map_err(io)?;
+        brdfx_io::write_atomic(&dir.join(name), text.as_bytes())?;
     }
     Ok(files.len())
 }
