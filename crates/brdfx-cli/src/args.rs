@@ -252,9 +252,13 @@ pub struct BenchArgs {
 /// Shader languages `brdfx shader` writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum ShaderLang {
+    /// Compiled by naga in every stage in the tests.
     Wgsl,
+    /// Compiled by naga and glslang in the tests.
     Glsl,
+    /// Not compiled by any test (no HLSL compiler in CI): check it with dxc before use.
     Hlsl,
+    /// Not compiled by any test (no Metal compiler in CI): check it with Xcode before use.
     Msl,
 }
 
@@ -298,7 +302,7 @@ pub struct ShaderArgs {
     /// Inline the parameter values as literals (no parameter struct).
     #[arg(long)]
     pub bake: bool,
-    /// Target language.
+    /// Target language. WGSL and GLSL are compiled in the tests; HLSL and MSL are not.
     #[arg(long, value_enum, default_value = "wgsl")]
     pub lang: ShaderLang,
     /// `function` (default): the function alone, for any stage; `module`: a whole shader.

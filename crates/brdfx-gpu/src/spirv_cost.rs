@@ -9,99 +9,72 @@
 //! GPU executes when the lanes of one warp fall on both sides of the join, or when a compiler
 //! turns the branch into a select. [`LobeCost::path_cost`] gives the one-sided paths.
 //!
-//! Opcodes from the SPIR-V 1.0 specification; extended instructions from GLSL.std.450.
+//! Opcodes and extended-instruction numbers are the `spirv` crate's ([`spirv::Op`],
+//! [`spirv::GlslStd450Op`], generated from Khronos's SPIR-V grammar), named as in the SPIR-V
+//! specification (`OpFMul`, `OpExtInst Pow`).
 
 use crate::error::{GpuError, Result};
 use crate::shaders::{library_prelude, parse_wgsl};
+use spirv::{GlslStd450Op, Op};
 use std::collections::BTreeMap;
 
-const OP_EXT_INST: u16 = 12;
-const OP_NAME: u16 = 5;
-const OP_FUNCTION: u16 = 54;
-const OP_FUNCTION_END: u16 = 56;
-const OP_FUNCTION_CALL: u16 = 57;
+/// The core instructions this module counts (arithmetic, comparison, select, conversion and
+/// branch); bookkeeping instructions (loads, stores, composites, labels, …) are not counted.
+const COUNTED: &[Op] = &[
+    Op::ConvertFToU,
+    Op::ConvertFToS,
+    Op::ConvertSToF,
+    Op::ConvertUToF,
+    Op::Bitcast,
+    Op::FNegate,
+    Op::IAdd,
+    Op::FAdd,
+    Op::ISub,
+    Op::FSub,
+    Op::IMul,
+    Op::FMul,
+    Op::UDiv,
+    Op::FDiv,
+    Op::UMod,
+    Op::FMod,
+    Op::VectorTimesScalar,
+    Op::Dot,
+    Op::LogicalEqual,
+    Op::LogicalOr,
+    Op::LogicalAnd,
+    Op::LogicalNot,
+    Op::Select,
+    Op::IEqual,
+    Op::INotEqual,
+    Op::UGreaterThan,
+    Op::UGreaterThanEqual,
+    Op::ULessThan,
+    Op::ULessThanEqual,
+    Op::FOrdEqual,
+    Op::FOrdNotEqual,
+    Op::FOrdLessThan,
+    Op::FOrdGreaterThan,
+    Op::FOrdLessThanEqual,
+    Op::FOrdGreaterThanEqual,
+    Op::ShiftRightLogical,
+    Op::ShiftLeftLogical,
+    Op::BitwiseAnd,
+    Op::BranchConditional,
+    Op::Switch,
+];
 
-/// The name of a core opcode this module classifies, or `None` for bookkeeping instructions
-/// (loads, stores, composites, labels, …) that are not counted as arithmetic.
-fn core_opcode_name(opcode: u16) -> Option<&'static str> {
-    Some(match opcode {
-        109 => "OpConvertFToU",
-        110 => "OpConvertFToS",
-        111 => "OpConvertSToF",
-        112 => "OpConvertUToF",
-        124 => "OpBitcast",
-        127 => "OpFNegate",
-        128 => "OpIAdd",
-        129 => "OpFAdd",
-        130 => "OpISub",
-        131 => "OpFSub",
-        132 => "OpIMul",
-        133 => "OpFMul",
-        134 => "OpUDiv",
-        136 => "OpFDiv",
-        137 => "OpUMod",
-        141 => "OpFMod",
-        142 => "OpVectorTimesScalar",
-        148 => "OpDot",
-        164 => "OpLogicalEqual",
-        166 => "OpLogicalOr",
-        167 => "OpLogicalAnd",
-        168 => "OpLogicalNot",
-        169 => "OpSelect",
-        170 => "OpIEqual",
-        171 => "OpINotEqual",
-        172 => "OpUGreaterThan",
-        174 => "OpUGreaterThanEqual",
-        176 => "OpULessThan",
-        178 => "OpULessThanEqual",
-        180 => "OpFOrdEqual",
-        182 => "OpFOrdNotEqual",
-        184 => "OpFOrdLessThan",
-        186 => "OpFOrdGreaterThan",
-        188 => "OpFOrdLessThanEqual",
-        190 => "OpFOrdGreaterThanEqual",
-        194 => "OpShiftRightLogical",
-        196 => "OpShiftLeftLogical",
-        199 => "OpBitwiseAnd",
-        250 => "OpBranchConditional",
-        251 => "OpSwitch",
-        _ => return None,
-    })
+/// The name of a counted core instruction (`OpFMul`), or `None` for one not counted.
+fn counted_opcode_name(op: Op) -> Option<String> {
+    COUNTED.contains(&op).then(|| format!("Op{op:?}"))
 }
 
-/// The name of a GLSL.std.450 extended instruction.
+/// The name of a GLSL.std.450 extended instruction (`OpExtInst Pow`; `OpExtInst #n` for a
+/// number the grammar does not know).
 fn glsl_std_450_name(instruction: u32) -> String {
-    let name = match instruction {
-        4 => "FAbs",
-        8 => "Floor",
-        13 => "Sin",
-        14 => "Cos",
-        17 => "Acos",
-        25 => "Atan2",
-        26 => "Pow",
-        27 => "Exp",
-        28 => "Log",
-        29 => "Exp2",
-        30 => "Log2",
-        31 => "Sqrt",
-        32 => "InverseSqrt",
-        37 => "FMin",
-        38 => "UMin",
-        40 => "FMax",
-        41 => "UMax",
-        43 => "FClamp",
-        44 => "UClamp",
-        46 => "FMix",
-        50 => "Fma",
-        66 => "Length",
-        68 => "Cross",
-        69 => "Normalize",
-        79 => "NMin",
-        80 => "NMax",
-        81 => "NClamp",
-        other => return format!("OpExtInst #{other}"),
-    };
-    format!("OpExtInst {name}")
+    match GlslStd450Op::from_u32(instruction) {
+        Some(op) => format!("OpExtInst {op:?}"),
+        None => format!("OpExtInst #{instruction}"),
+    }
 }
 
 /// Instruction counts of one function, by opcode name.
@@ -194,34 +167,35 @@ impl SpirvCosts {
         let mut at = 5;
         while at < words.len() {
             let count = (words[at] >> 16) as usize;
-            let opcode = (words[at] & 0xffff) as u16;
             if count == 0 || at + count > words.len() {
                 return Err(bad("truncated instruction"));
             }
+            // An opcode the grammar does not know is not counted.
+            let op = Op::from_u32(words[at] & 0xffff);
             let operands = &words[at + 1..at + count];
-            match opcode {
-                OP_NAME if !operands.is_empty() => {
+            match op {
+                Some(Op::Name) if !operands.is_empty() => {
                     names.insert(operands[0], literal_string(&operands[1..]));
                 }
-                OP_FUNCTION if operands.len() >= 2 => {
+                Some(Op::Function) if operands.len() >= 2 => {
                     current = Some((operands[1], OpcodeCounts::default(), Vec::new()));
                 }
-                OP_FUNCTION_END => bodies.extend(current.take()),
-                OP_FUNCTION_CALL if operands.len() >= 3 => {
+                Some(Op::FunctionEnd) => bodies.extend(current.take()),
+                Some(Op::FunctionCall) if operands.len() >= 3 => {
                     if let Some((_, _, calls)) = current.as_mut() {
                         calls.push(operands[2]);
                     }
                 }
-                OP_EXT_INST if operands.len() >= 4 => {
+                Some(Op::ExtInst) if operands.len() >= 4 => {
                     if let Some((_, counts, _)) = current.as_mut() {
                         *counts.0.entry(glsl_std_450_name(operands[3])).or_default() += 1;
                     }
                 }
                 _ => {
                     if let (Some((_, counts, _)), Some(name)) =
-                        (current.as_mut(), core_opcode_name(opcode))
+                        (current.as_mut(), op.and_then(counted_opcode_name))
                     {
-                        *counts.0.entry(name.to_string()).or_default() += 1;
+                        *counts.0.entry(name).or_default() += 1;
                     }
                 }
             }
