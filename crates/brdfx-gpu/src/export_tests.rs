@@ -1,5 +1,5 @@
-//! Every model × language × stage compiles (naga; glslang where installed), the exported
-//! function matches the CPU model on the GPU, and the GLSL stays short.
+//! Every model × language × stage compiles (naga; glslang, a counted skip where it is
+//! missing), the exported function matches the CPU model on the GPU, and the GLSL stays short.
 
 use super::*;
 use crate::context::test_context;
@@ -77,15 +77,11 @@ fn wgsl_and_glsl_modules_pass_naga_in_every_stage() {
 }
 
 /// Compiles `files` (`(name with glslang's stage extension, source)`) in one
-/// `glslangValidator` run and panics with its report on a failure. Skips, saying so, where
-/// glslang-tools is not installed.
+/// `glslangValidator` run and panics with its report on a failure. Where glslang-tools is not
+/// installed the test skips, counted and reported at exit, or fails under
+/// [`crate::context::REQUIRE_GPU_ENV`] ([`crate::skips::tool_available`]).
 pub(crate) fn assert_glslang_compiles(files: &[(String, String)]) {
-    let available = std::process::Command::new("glslangValidator")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !available {
-        eprintln!("skipping: glslangValidator is not installed");
+    if !crate::skips::tool_available("glslangValidator", "glslang-tools") {
         return;
     }
     let dir = std::env::temp_dir().join(format!(
