@@ -127,11 +127,11 @@ pub(crate) fn pairs_then_table(pairs: &[(Vec3, Vec3)], table: &[f32]) -> Vec<(Ve
     all
 }
 
-/// Compares GPU values with the CPU model: below the horizon both must be exactly zero; where
-/// the CPU value exceeds [`FLOOR`] the GPU must agree to [`RELATIVE`] (plus the
-/// [`transcendental_allowance`]) plus twice the CPU's
-/// own [`conditioning_spread`]; elsewhere the GPU value must stay at most [`FLOOR`] (plus the
-/// spread). Returns descriptions of the mismatches, worst last.
+/// Compares GPU values with the CPU model: below the horizon both must be exactly zero;
+/// elsewhere every channel must agree to [`RELATIVE`] (plus the [`transcendental_allowance`])
+/// of `max(|cpu|, FLOOR)`, plus twice the CPU's own [`conditioning_spread`]. This is the
+/// tolerance README.md states for the evaluator and the exported WGSL. Returns descriptions
+/// of the mismatches, worst last.
 pub(crate) fn mismatches(
     info: &ModelInfo,
     values: &ParamValues,
