@@ -4,18 +4,52 @@ use brdfx_core::models::REGISTRY;
 
 /// Mean and 99.9th percentile of the absolute 8-bit differences of two frames' sRGB images.
 fn image_difference(a: &Frame, b: &Frame, exposure: f32) -> (f64, u8) {
+    let all: Vec<usize> = (0..a.pixels.len()).collect();
+    difference_over(a, b, exposure, &all)
+}
+
+/// Mean and 99.9th percentile of the absolute 8-bit differences of two frames' sRGB images
+/// over the channels of `pixels`.
+fn difference_over(a: &Frame, b: &Frame, exposure: f32, pixels: &[usize]) -> (f64, u8) {
     let (a, b) = (a.to_srgb8(exposure), b.to_srgb8(exposure));
-    let mut differences: Vec<u8> = a
-        .as_raw()
+    let (a, b) = (a.as_raw(), b.as_raw());
+    let mut differences: Vec<u8> = pixels
         .iter()
-        .zip(b.as_raw())
-        .map(|(x, y)| x.abs_diff(*y))
+        .flat_map(|&i| 3 * i..3 * i + 3)
+        .map(|k| a[k].abs_diff(b[k]))
         .collect();
+    assert!(!differences.is_empty(), "no pixels to compare");
     let mean = differences.iter().map(|&d| f64::from(d)).sum::<f64>() / differences.len() as f64;
     differences.sort_unstable();
     let p999 = differences[(differences.len() as f64 * 0.999) as usize];
     (mean, p999)
 }
+
+/// The CPU renderer's image of `scene` and its silhouette: the pixels the object covers
+/// (any sample, from the renderer's coverage buffer).
+fn cpu_render_and_silhouette(scene: &Scene) -> (Frame, Vec<usize>) {
+    let options = brdfx_render::RenderOptions {
+        aux: true,
+        ..Default::default()
+    };
+    let frame = brdfx_render::render_with(scene, options, &|_| {}).unwrap();
+    let coverage = &frame
+        .aux
+        .as_ref()
+        .expect("aux buffers were asked for")
+        .coverage;
+    let silhouette = (0..coverage.len()).filter(|&i| coverage[i] > 0.0).collect();
+    (frame, silhouette)
+}
+
+/// The figures README.md publishes for `brdfx render --gpu` against the CPU image on lavapipe,
+/// over the object's silhouette (the black background would dilute a regression): the mean
+/// absolute 8-bit sRGB difference, in 1/255, of the teapot at 512² for every model (measured
+/// at most 0.00020), of the shadowed teapot at 256² (measured at most 0.00358), and the 99.9th
+/// percentile of both (measured 0).
+const TEAPOT_MEAN: f64 = 0.0003;
+const SHADOWED_TEAPOT_MEAN: f64 = 0.004;
+const SILHOUETTE_P999: u8 = 0;
 
 /// The pixels that shadows darken: those whose 8-bit sRGB value in `shadowed` is more than
 /// 8/255 below `unshadowed` in some channel.
@@ -54,9 +88,9 @@ fn teapot_matches_the_cpu_renderer_for_every_model() {
         let mut scene = Scene::default_teapot();
         scene.set_model(info.id).unwrap();
         assert_eq!((scene.camera.width, scene.camera.height), (512, 512));
-        let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+        let (cpu, silhouette) = cpu_render_and_silhouette(&scene);
         let gpu = render_gpu(ctx, &scene).unwrap_or_else(|e| panic!("{}: {e}", info.id));
-        let (mean, p999) = image_difference(&cpu, &gpu, scene.output.exposure);
+        let (mean, p999) = difference_over(&cpu, &gpu, scene.output.exposure, &silhouette);
         let image = gpu.to_srgb8(scene.output.exposure);
         let lit = image
             .as_raw()
@@ -64,12 +98,12 @@ fn teapot_matches_the_cpu_renderer_for_every_model() {
             .filter(|p| p.iter().any(|&c| c > 8))
             .count();
         assert!(lit > 2_000, "{}: only {lit} lit pixels", info.id);
-        eprintln!("{}: {lit} lit pixels; ", info.id);
         eprintln!(
-            "{}: mean {mean:.4}/255, 99.9th percentile {p999}/255",
-            info.id
+            "{}: {lit} lit pixels; over the {} silhouette pixels mean {mean:.5}/255, 99.9th percentile {p999}/255",
+            info.id,
+            silhouette.len()
         );
-        if mean >= 0.5 || p999 >= 2 {
+        if mean > TEAPOT_MEAN || p999 > SILHOUETTE_P999 {
             failures.push(format!("{}: mean {mean:.4}, p99.9 {p999}", info.id));
         }
     }
@@ -88,19 +122,23 @@ fn shadowed_teapot_matches_the_cpu_renderer() {
         scene.set_size(256, 256).unwrap();
         let unshadowed = brdfx_render::render(&scene, &|_| {}).unwrap();
         scene.output.shadows = true;
-        let cpu = brdfx_render::render(&scene, &|_| {}).unwrap();
+        let (cpu, silhouette) = cpu_render_and_silhouette(&scene);
         let gpu = render_gpu(ctx, &scene).unwrap_or_else(|e| panic!("{id}: {e}"));
         let exposure = scene.output.exposure;
-        let (mean, p999) = image_difference(&cpu, &gpu, exposure);
-        // The whole-image statistics would hide a wrong shadow this small: check its pixels.
+        let (mean, p999) = difference_over(&cpu, &gpu, exposure, &silhouette);
+        // The silhouette's statistics would hide a wrong shadow this small: check its pixels.
         let darkened = darkened_pixels(&cpu, &unshadowed, exposure);
         let agreeing = agreeing_pixels(&cpu, &gpu, exposure, &darkened);
         eprintln!(
-            "{id} with shadows: mean {mean:.4}/255, 99.9th percentile {p999}/255; \
-             {agreeing} of {} shadowed pixels agree",
+            "{id} with shadows: over the {} silhouette pixels mean {mean:.5}/255, 99.9th \
+             percentile {p999}/255; {agreeing} of {} shadowed pixels agree",
+            silhouette.len(),
             darkened.len()
         );
-        if mean >= 0.5 || p999 >= 2 || darkened.len() < 100 || agreeing * 100 < darkened.len() * 99
+        if mean > SHADOWED_TEAPOT_MEAN
+            || p999 > SILHOUETTE_P999
+            || darkened.len() < 100
+            || agreeing * 100 < darkened.len() * 99
         {
             failures.push(format!(
                 "{id}: mean {mean:.4}, p99.9 {p999}, {agreeing} of {} shadowed pixels agree",
