@@ -21,8 +21,9 @@
 //! guards of `Brdf::f`). Errors name the file, the line of the `.brdf` file (naga's span mapped
 //! back through the dropped lines) and naga's message.
 //!
-//! **Hostile input.** A file is read through [`Read::take`] up to [`MAX_FILE_BYTES`]; a
-//! leading UTF-8 byte-order mark is skipped. Every pass of ours is linear in the file (the
+//! **Hostile input.** A file is read through [`brdfx_io::read_text_capped`] up to
+//! [`MAX_FILE_BYTES`] (a directory, device or binary file refused); a leading UTF-8
+//! byte-order mark is skipped. Every pass of ours is linear in the file (the
 //! duplicate check is a hash set, the shader lines are mapped back by one index). Before naga
 //! sees the shader, brdfx checks in the user's terms, with the file's line: the parameters
 //! fit one uniform block of [`MAX_UNIFORM_BYTES`] (the size every WebGPU device binds); every
@@ -38,13 +39,13 @@
 //! so a loop whose condition is constant (`while (true)`, `for (;;)`, `do … while (true)`) is
 //! reported as a warning; results of files with such loops are not trustworthy.
 
+use crate::brdf_declarations::{declaration, interned_id, interned_specs};
 use crate::context::GpuContext;
 use crate::error::{BrdfErrorKind, BrdfFileError, GpuError, Result};
 use crate::evaluator::{EvalKernel, WORKGROUP_SIZE};
 use brdfx_core::glam::Vec3;
-use brdfx_core::{ParamKind, ParamSpec, ParamValue, ParamValues};
+use brdfx_core::{ParamError, ParamSpec, ParamValue, ParamValues};
 use std::collections::HashSet;
-use std::io::Read;
 
 /// The largest `.brdf` file read (Disney's files are a few KiB; 50 000 shader lines fit).
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
@@ -137,7 +138,7 @@ pub struct BrdfFile {
     pub is_func: Option<String>,
     /// Warnings (unknown sections).
     pub warnings: Vec<String>,
-    /// The parameters as core declarations (leaked once per file, so that
+    /// The parameters as core declarations (interned, [`crate::brdf_declarations`], so that
     /// [`ParamValues`] and `--set NAME=VALUE` work as for built-in models).
     specs: &'static [ParamSpec],
     id: &'static str,
@@ -161,34 +162,13 @@ fn is_identifier(name: &str) -> bool {
 }
 
 impl BrdfFile {
-    /// Reads and parses a file.
-    /// Reads and parses a file of at most [`MAX_FILE_BYTES`] (read through [`Read::take`], so
-    /// a device or a huge file is refused after that many bytes).
+    /// Reads and parses a file of at most [`MAX_FILE_BYTES`], through
+    /// [`brdfx_io::read_text_capped`]: a directory or device is refused before anything is read,
+    /// binary data and a larger file with one line.
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<BrdfFile> {
         let path = path.as_ref();
-        let name = path.display().to_string();
-        let io = |message: String| GpuError::Io {
-            path: name.clone(),
-            message,
-        };
-        let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
-        let mut bytes = Vec::new();
-        file.take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| io(e.to_string()))?;
-        if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(io(format!(
-                "larger than {} MiB, the most a .brdf file may have",
-                MAX_FILE_BYTES >> 20
-            )));
-        }
-        let text = String::from_utf8(bytes).map_err(|e| {
-            let at = e.utf8_error().valid_up_to();
-            io(format!(
-                "not UTF-8 text (invalid byte at offset {at}); is it a .brdf file?"
-            ))
-        })?;
-        Ok(Self::parse(&name, &text)?)
+        let text = brdfx_io::read_text_capped(path, MAX_FILE_BYTES, ".brdf file")?;
+        Ok(Self::parse(&path.display().to_string(), &text)?)
     }
 
     /// Parses the text of a file; `path` is used in messages and for the model's id.
@@ -332,13 +312,16 @@ impl BrdfFile {
                 format!("section '{name}' is never closed with '::end {name}'"),
             ));
         }
-        let specs = leak_specs(&params);
-        for (spec, &line) in specs.iter().zip(&param_lines) {
+        for (param, &line) in params.iter().zip(&param_lines) {
+            let spec = declaration(param, "");
             spec.validate(spec.default).map_err(|e| {
                 error(
                     line,
                     BrdfErrorKind::Parameter,
-                    format!("the default is refused, as --set would refuse it: {e}"),
+                    format!(
+                        "the default is refused, as --set would refuse it: {}",
+                        named(e, param.name())
+                    ),
                 )
             })?;
         }
@@ -358,8 +341,8 @@ impl BrdfFile {
             .map_or("brdf".to_string(), |s| s.to_string_lossy().into_owned());
         Ok(BrdfFile {
             path: path.to_string(),
-            specs,
-            id: Box::leak(stem.into_boxed_str()),
+            specs: interned_specs(&params),
+            id: interned_id(&stem),
             params,
             shader: shader_text,
             shader_lines,
@@ -1029,38 +1012,20 @@ fn parse_parameter(line: &str) -> std::result::Result<BrdfParam, String> {
     }
 }
 
-/// Core declarations for a file's parameters, leaked (a handful of bytes per loaded file).
-fn leak_specs(params: &[BrdfParam]) -> &'static [ParamSpec] {
-    let leak = |s: &str| -> &'static str { Box::leak(s.to_string().into_boxed_str()) };
-    let specs: Vec<ParamSpec> = params
-        .iter()
-        .map(|p| match p {
-            BrdfParam::Float {
-                name,
-                min,
-                max,
-                default,
-            } => ParamSpec {
-                name: leak(name),
-                description: "float parameter of a .brdf file",
-                kind: ParamKind::Float {
-                    min: *min,
-                    max: *max,
-                },
-                default: ParamValue::Float(*default),
-            },
-            BrdfParam::Bool { name, default } => {
-                ParamSpec::boolean(leak(name), "bool parameter of a .brdf file", *default)
-            }
-            BrdfParam::Colour { name, default } => ParamSpec {
-                name: leak(name),
-                description: "color parameter of a .brdf file (linear RGB)",
-                kind: ParamKind::Colour { max: f32::MAX },
-                default: ParamValue::Colour(*default),
-            },
-        })
-        .collect();
-    Box::leak(specs.into_boxed_slice())
+/// `error` about the parameter `name` (a declaration checked before it is interned has an
+/// empty name).
+fn named(error: ParamError, name: &str) -> ParamError {
+    match error {
+        ParamError::OutOfRange { reason, .. } => ParamError::OutOfRange {
+            name: name.to_string(),
+            reason,
+        },
+        ParamError::WrongKind { expected, .. } => ParamError::WrongKind {
+            name: name.to_string(),
+            expected,
+        },
+        other => other,
+    }
 }
 
 #[cfg(test)]

@@ -282,12 +282,50 @@ fn long_shaders_are_bounded_per_function_and_compile_in_linear_time() {
 
 #[cfg(unix)]
 #[test]
-fn reading_a_device_stops_at_the_cap() {
+fn a_device_is_refused_before_it_is_read() {
     let start = std::time::Instant::now();
     let err = BrdfFile::load("/dev/zero").expect_err("/dev/zero is no .brdf file");
     let message = err.to_string();
-    assert!(message.contains("larger than 16 MiB"), "{message}");
-    assert!(!message.contains('\n') && start.elapsed().as_secs_f64() < 10.0);
+    assert!(message.contains("a device, not a file"), "{message}");
+    assert!(!message.contains('\n') && start.elapsed().as_secs_f64() < 1.0);
+}
+
+#[test]
+fn loading_a_directory_gives_one_line() {
+    let dir = std::env::temp_dir();
+    let err = BrdfFile::load(&dir).expect_err("a directory is no .brdf file");
+    assert!(matches!(err, GpuError::Io { .. }), "{err:?}");
+    let message = err.to_string();
+    assert_eq!(
+        message,
+        format!(
+            "cannot read .brdf file '{}': it is a directory, not a file",
+            dir.display()
+        )
+    );
+}
+
+#[test]
+fn a_file_over_the_cap_or_binary_is_refused_on_one_line() {
+    let dir = std::env::temp_dir().join(format!("brdfx-gpu-load-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let large = dir.join("large.brdf");
+    std::fs::File::create(&large)
+        .and_then(|f| f.set_len(MAX_FILE_BYTES + 1))
+        .unwrap();
+    let binary = dir.join("binary.brdf");
+    std::fs::write(&binary, b"analytic\n\0\x89PNG").unwrap();
+    for (path, expected) in [
+        (&large, "larger than 16 MiB"),
+        (&binary, "line 2 is not UTF-8 text"),
+    ] {
+        let message = BrdfFile::load(path).expect_err("refused").to_string();
+        assert!(
+            message.contains(expected) && !message.contains('\n'),
+            "{message}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -361,4 +399,34 @@ fn unbounded_loops_are_reported() {
         let file = BrdfFile::parse("loop.brdf", &brdf_text("", body)).unwrap();
         assert!(file.warnings.is_empty(), "{body}: {:?}", file.warnings);
     }
+}
+
+#[test]
+fn parsing_a_file_again_allocates_no_new_declarations() {
+    let text = brdf_text(
+        "float reparsed_k 0 1 0.5\ncolor reparsed_albedo 0.5 0.5 0.5\n",
+        "    return reparsed_albedo * reparsed_k;",
+    );
+    let first = BrdfFile::parse("reparsed.brdf", &text).unwrap();
+    let again = BrdfFile::parse("reparsed.brdf", &text).unwrap();
+    assert!(std::ptr::eq(first.param_specs(), again.param_specs()));
+    assert!(std::ptr::eq(first.id(), again.id()));
+    assert_eq!(first.param_specs()[1].name, "reparsed_albedo");
+}
+
+#[test]
+fn a_refused_file_interns_nothing() {
+    let default_out_of_range = brdf_text(
+        "float refused_k_range 0 1 5\n",
+        "    return vec3(refused_k_range);",
+    );
+    let err = BrdfFile::parse("refused_stem_only.brdf", &default_out_of_range).unwrap_err();
+    assert!(err.message.contains("parameter 'refused_k_range'"), "{err}");
+    assert!(!crate::brdf_declarations::is_interned("refused_k_range"));
+    let no_brdf_function = "analytic\n::begin parameters\nfloat refused_k_shader 0 1 0.5\n\
+                            ::end parameters\n::begin shader\nfloat f() { return 1.0; }\n\
+                            ::end shader\n";
+    assert!(BrdfFile::parse("refused_stem_only.brdf", no_brdf_function).is_err());
+    assert!(!crate::brdf_declarations::is_interned("refused_k_shader"));
+    assert!(!crate::brdf_declarations::is_interned("refused_stem_only"));
 }
