@@ -6,8 +6,9 @@
 //! negative value marks a bin that was not measured. See `docs/merl-format.md`.
 //!
 //! [`MerlTable::parse`] checks everything before it accepts a file: the length against the
-//! header, the dimensions against the grid, every value finite; [`MerlTable::to_bytes`] writes
-//! the same layout back.
+//! header, the dimensions against the grid, every value finite in `f64` and, once scaled, within
+//! `f32`'s range (the table holds `f32`, so a stored value above about `3.4e38 · 1500` would
+//! otherwise become infinity); [`MerlTable::to_bytes`] writes the same layout back.
 
 use super::grid::{BIN_COUNT, Bin, PHI_D_BINS, THETA_D_BINS, THETA_H_BINS};
 use std::fmt;
@@ -40,6 +41,12 @@ pub enum MerlError {
     Length { bytes: usize },
     /// A value is NaN or infinite.
     NotFinite {
+        channel: usize,
+        bin: Bin,
+        value: f64,
+    },
+    /// A finite value that, scaled to sr⁻¹, exceeds `f32::MAX` (the table's precision).
+    OutOfRange {
         channel: usize,
         bin: Bin,
         value: f64,
@@ -78,6 +85,15 @@ impl fmt::Display for MerlError {
             } => write!(
                 f,
                 "MERL file holds {value} in the {} channel at bin (θh {}, θd {}, φd {})",
+                CHANNELS[*channel], bin.theta_h, bin.theta_d, bin.phi_d
+            ),
+            MerlError::OutOfRange {
+                channel,
+                bin,
+                value,
+            } => write!(
+                f,
+                "MERL file holds {value:e} in the {} channel at bin (θh {}, θd {}, φd {}), beyond the f32 range of a table once scaled",
                 CHANNELS[*channel], bin.theta_h, bin.theta_d, bin.phi_d
             ),
             MerlError::NothingMeasured => {
@@ -129,11 +145,19 @@ impl MerlTable {
                         value,
                     });
                 }
-                values[index][channel] = if value < 0.0 {
+                let scaled = if value < 0.0 {
                     UNMEASURED as f32
                 } else {
                     (value * CHANNEL_SCALES[channel]) as f32
                 };
+                if !scaled.is_finite() {
+                    return Err(MerlError::OutOfRange {
+                        channel,
+                        bin: Bin::from_index(index),
+                        value,
+                    });
+                }
+                values[index][channel] = scaled;
             }
         }
         let table = Self { values };

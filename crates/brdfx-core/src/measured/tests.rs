@@ -238,6 +238,26 @@ fn bad_files_are_refused_with_their_reason() {
             "{message}"
         );
     }
+    // Finite in f64, but beyond f32::MAX once scaled (blue: 1.66/1500): refused, not infinity.
+    // The largest value that still fits is accepted and reads back as a finite f32.
+    let huge_at = HEADER_BYTES + 8 * (2 * BIN_COUNT + Bin::from_index(4242).index());
+    for huge in [1e42, 1e300, f64::MAX] {
+        let mut file = bytes.clone();
+        file[huge_at..huge_at + 8].copy_from_slice(&huge.to_le_bytes());
+        let message = refusal(&file);
+        assert!(
+            message.contains("beyond the f32 range") && message.contains("blue"),
+            "{message}"
+        );
+        assert!(!message.contains('\n'), "{message}");
+    }
+    let largest = f32::MAX as f64 / CHANNEL_SCALES[2];
+    let mut file = bytes.clone();
+    file[huge_at..huge_at + 8].copy_from_slice(&largest.to_le_bytes());
+    let read = MerlTable::parse(&file).unwrap();
+    let blue = read.values()[Bin::from_index(4242).index()][2];
+    assert!(blue.is_finite() && blue > 3.0e38, "{blue}");
+
     let mut nan_filled = bytes[..HEADER_BYTES].to_vec();
     nan_filled.resize(FILE_BYTES, 0xff);
     assert!(
