@@ -377,6 +377,7 @@ pub fn by_pairs<B: crate::Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &m
 mod tests {
     use super::*;
     use crate::models::REGISTRY;
+    use crate::models::parameter_sweep::sweep;
     use crate::sampling::random::uniform_pair;
 
     /// Pairs over the sphere (half of them below the horizon), plus zero, huge, tiny and
@@ -423,29 +424,31 @@ mod tests {
         }
     }
 
-    /// Columns agree with `f` ([`agrees`]).
+    /// Columns agree with `f` ([`agrees`]) for every parameter set of the models' sweep
+    /// (`models::parameter_sweep`: every choice jointly, each float over its range).
     #[test]
     fn every_models_columns_equal_f() {
         let pairs = pairs();
         let columns = PairColumns::from_pairs(&pairs);
         assert_eq!(columns.len(), pairs.len());
         for info in REGISTRY {
-            let model = info.default_model();
-            let mut out = RgbColumns::zeros(pairs.len());
-            model.f_columns(&columns, &mut out);
-            for (i, &(l, v)) in pairs.iter().enumerate() {
-                let (f, c) = (model.f(l, v), out.get(i));
-                assert!(
-                    agrees(info.id, c, f),
-                    "{} at l={l} v={v}: columns {c} vs f {f}",
-                    info.id
-                );
+            for (params, model) in sweep(info).models {
+                let mut out = RgbColumns::zeros(pairs.len());
+                model.f_columns(&columns, &mut out);
+                for (i, &(l, v)) in pairs.iter().enumerate() {
+                    let (f, c) = (model.f(l, v), out.get(i));
+                    assert!(
+                        agrees(info.id, c, f),
+                        "{} {params:?} at l={l} v={v}: columns {c} vs f {f}",
+                        info.id
+                    );
+                }
             }
         }
     }
 
     /// The unguarded loop passes the pairs as they are: a model's own `eval_local` on unit
-    /// pairs above the horizon ([`agrees`]).
+    /// pairs above the horizon ([`agrees`]), over the same sweep.
     #[test]
     fn every_models_local_columns_equal_eval_local() {
         let pairs: Vec<(Vec3, Vec3)> = pairs()
@@ -457,16 +460,17 @@ mod tests {
             .collect();
         let columns = PairColumns::from_pairs(&pairs);
         for info in REGISTRY {
-            let model = info.default_model();
-            let mut out = RgbColumns::zeros(pairs.len());
-            model.eval_local_columns(&columns, &mut out);
-            for (i, &(l, v)) in pairs.iter().enumerate() {
-                let (want, got) = (model.eval_local(l, v), out.get(i));
-                assert!(
-                    agrees(info.id, got, want),
-                    "{} at l={l} v={v}: {got} vs {want}",
-                    info.id
-                );
+            for (params, model) in sweep(info).models {
+                let mut out = RgbColumns::zeros(pairs.len());
+                model.eval_local_columns(&columns, &mut out);
+                for (i, &(l, v)) in pairs.iter().enumerate() {
+                    let (want, got) = (model.eval_local(l, v), out.get(i));
+                    assert!(
+                        agrees(info.id, got, want),
+                        "{} {params:?} at l={l} v={v}: {got} vs {want}",
+                        info.id
+                    );
+                }
             }
         }
     }

@@ -71,6 +71,9 @@ impl std::fmt::Display for UnknownModel {
 impl std::error::Error for UnknownModel {}
 
 #[cfg(test)]
+pub(crate) mod parameter_sweep;
+
+#[cfg(test)]
 mod tests;
 
 #[cfg(test)]

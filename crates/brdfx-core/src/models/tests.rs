@@ -1,38 +1,17 @@
 //! Invariants every registered model must satisfy, checked for all of them at once.
 
 use super::REGISTRY;
+use super::parameter_sweep::sweep;
 use crate::albedo::directional_albedo;
 use crate::geometry::direction_from_spherical;
-use crate::model::ModelInfo;
-use crate::params::{ParamKind, ParamValue, ParamValues};
+use crate::params::ParamValue;
 use glam::Vec3;
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 
 /// A direction from a (θ, φ) pair where θ may run past the horizon.
 fn dir(theta: f32, phi: f32) -> Vec3 {
     direction_from_spherical(theta, phi)
-}
-
-/// Parameter sets that sweep each float over its range (low, default, high).
-fn parameter_sweep(info: &ModelInfo) -> Vec<ParamValues> {
-    let mut sets = vec![info.defaults()];
-    for spec in info.params {
-        if let ParamKind::Float { min, max } = spec.kind {
-            for x in [min, max, min + 0.1 * (max - min)] {
-                let mut p = info.defaults();
-                p.set(spec.name, ParamValue::Float(x)).unwrap();
-                sets.push(p);
-            }
-        }
-        if let ParamKind::Choice { options } = spec.kind {
-            for i in 0..options.len() {
-                let mut p = info.defaults();
-                p.set(spec.name, ParamValue::Choice(i)).unwrap();
-                sets.push(p);
-            }
-        }
-    }
-    sets
 }
 
 #[test]
@@ -56,6 +35,41 @@ fn ids_are_unique_and_defaults_build() {
     }
 }
 
+/// `f` is finite, non-negative and zero below the horizon at one pair, for every model over
+/// its parameter sweep.
+fn finite_non_negative_at(l: Vec3, v: Vec3) -> Result<(), TestCaseError> {
+    for info in REGISTRY {
+        for (params, model) in sweep(info).models {
+            let f = model.f(l, v);
+            prop_assert!(
+                f.is_finite() && f.min_element() >= 0.0,
+                "{} {params:?}: {f}",
+                info.id
+            );
+            if l.z <= 0.0 || v.z <= 0.0 {
+                prop_assert_eq!(f, Vec3::ZERO, "{} below the horizon", info.id);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `f(L, V) = f(V, L)` at one pair for every model that claims reciprocity, over its sweep.
+fn reciprocal_at(l: Vec3, v: Vec3) -> Result<(), TestCaseError> {
+    for info in REGISTRY.iter().filter(|m| m.reciprocal) {
+        for (params, model) in sweep(info).models {
+            let (a, b) = (model.f(l, v), model.f(v, l));
+            let tolerance = 1e-4 * a.max(b).max_element().max(1.0);
+            prop_assert!(
+                (a - b).abs().max_element() <= tolerance,
+                "{} {params:?}: f(L,V) = {a}, f(V,L) = {b}",
+                info.id
+            );
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
 
@@ -63,32 +77,54 @@ proptest! {
     fn finite_non_negative_and_zero_below_the_horizon(
         tl in 0.0f32..std::f32::consts::PI, pl in -3.2f32..3.2, tv in 0.0f32..std::f32::consts::PI, pv in -3.2f32..3.2,
     ) {
-        let (l, v) = (dir(tl, pl), dir(tv, pv));
-        for info in REGISTRY {
-            for params in parameter_sweep(info) {
-                let Ok(model) = info.instantiate(&params) else { continue };
-                let f = model.f(l, v);
-                prop_assert!(f.is_finite() && f.min_element() >= 0.0, "{} {params:?}: {f}", info.id);
-                if l.z <= 0.0 || v.z <= 0.0 {
-                    prop_assert_eq!(f, Vec3::ZERO, "{} below the horizon", info.id);
-                }
-            }
-        }
+        finite_non_negative_at(dir(tl, pl), dir(tv, pv))?;
     }
 
     #[test]
     fn reciprocal_where_claimed(
         tl in 0.01f32..1.56, pl in -3.2f32..3.2, tv in 0.01f32..1.56, pv in -3.2f32..3.2,
     ) {
-        let (l, v) = (dir(tl, pl), dir(tv, pv));
-        for info in REGISTRY.iter().filter(|m| m.reciprocal) {
-            for params in parameter_sweep(info) {
-                let Ok(model) = info.instantiate(&params) else { continue };
-                let (a, b) = (model.f(l, v), model.f(v, l));
-                let tolerance = 1e-4 * a.max(b).max_element().max(1.0);
-                prop_assert!((a - b).abs().max_element() <= tolerance,
-                    "{} {params:?}: f(L,V) = {a}, f(V,L) = {b}", info.id);
+        reciprocal_at(dir(tl, pl), dir(tv, pv))?;
+    }
+}
+
+/// The pairs random draws almost never reach: `L = V` (θd = 0), mirror pairs (θh = 0), the
+/// normal itself, in-plane pairs, and directions at and just above and below the horizon.
+fn edge_pairs() -> Vec<(Vec3, Vec3)> {
+    use std::f32::consts::{FRAC_PI_2, PI};
+    let mut pairs = Vec::new();
+    for theta in [
+        0.0,
+        1e-6,
+        0.7,
+        1.5,
+        FRAC_PI_2 - 1e-6,
+        FRAC_PI_2,
+        FRAC_PI_2 + 1e-6,
+    ] {
+        for phi in [0.0, 0.3] {
+            let l = dir(theta, phi);
+            for tiny in [0.0, 1e-6] {
+                pairs.push((l, dir(theta + tiny, phi)));
+                pairs.push((l, dir(theta + tiny, phi + PI)));
+                pairs.push((l, dir(0.5 * theta + tiny, phi)));
             }
+            pairs.push((l, Vec3::Z));
+        }
+    }
+    pairs
+}
+
+/// Finite and non-negative at every edge pair; reciprocal where `H` is well-conditioned. Where
+/// `|L + V| < 10⁻³` (a mirror pair at the horizon) the f32 rounding of `L + V` (~6e-8) turns `H`
+/// by more than 6e-5 rad, and a model that uses `V·H` where `L·H` is equal only in exact
+/// arithmetic is not reciprocal there (Cook-Torrance at θ = π/2 − 10⁻⁶: 2.3e12 against 1.4e8).
+#[test]
+fn invariants_hold_at_the_ill_conditioned_edges() {
+    for (l, v) in edge_pairs() {
+        finite_non_negative_at(l, v).unwrap_or_else(|e| panic!("l={l} v={v}: {e}"));
+        if l.z > 0.0 && v.z > 0.0 && (l + v).length() >= 1e-3 {
+            reciprocal_at(l, v).unwrap_or_else(|e| panic!("l={l} v={v}: {e}"));
         }
     }
 }
@@ -121,7 +157,7 @@ fn degenerate_inputs_give_zero() {
 #[test]
 fn albedo_is_at_most_one_where_normalised() {
     for info in REGISTRY.iter().filter(|m| m.energy_normalised) {
-        for mut params in parameter_sweep(info) {
+        for (mut params, _) in sweep(info).models {
             // Split the budget: diffuse 0.3 and specular 0.7 where the model has both.
             let has_diffuse = params.has("diffuse");
             let has_specular = params.has("specular");
@@ -138,9 +174,7 @@ fn albedo_is_at_most_one_where_normalised() {
                     .unwrap(),
                 (false, false) => {}
             }
-            let Ok(model) = info.instantiate(&params) else {
-                continue;
-            };
+            let model = info.instantiate(&params).unwrap();
             for theta in [0.0f32, 0.5, 1.0, 1.3, 1.5] {
                 let v = dir(theta, 0.4);
                 let albedo = directional_albedo(model.as_ref(), v, 200_000).max_element();
