@@ -272,6 +272,48 @@ mod tests {
         }
     }
 
+    /// The ends the random draws reach only by chance: the peak `c = 1` (γ = 0) and just
+    /// below it, `c = 0` (γ = π/2) and just above it, `c` past ±1, and `n` at its extremes and
+    /// at the join's piece boundaries.
+    #[test]
+    fn lobes_are_finite_and_bounded_at_the_edges() {
+        let cs = [
+            -2.0f32,
+            -1.0,
+            -1e-30,
+            0.0,
+            1e-30,
+            1e-7,
+            0.5,
+            1.0 - 6e-8,
+            1.0,
+            1.0 + 1e-7,
+            2.0,
+        ];
+        for n in [1.0f32, 1.0 + 1e-6, 8.0, 16.0, 30.0, 150.0, 1000.0, 10000.0] {
+            for c in cs {
+                for join in JoinRule::ALL {
+                    let lobe = TwoPieceLobe::f416(n, join);
+                    assert!(
+                        lobe.x_merge.is_finite() && lobe.x_merge >= 0.0,
+                        "{join:?} {n}"
+                    );
+                    let v = lobe.eval(c);
+                    assert!(
+                        v.is_finite() && (0.0..=1.0).contains(&v),
+                        "{join:?} n {n} c {c}: {v}"
+                    );
+                }
+                for v in [blinn(c, n), f4(c, n), f16(c, n), schlick(c, n), gauss(c, n)] {
+                    assert!(
+                        v.is_finite() && (0.0..=1.0).contains(&v),
+                        "n {n} c {c}: {v}"
+                    );
+                }
+            }
+        }
+    }
+
     proptest! {
         #[test]
         fn lobes_are_finite_and_bounded(c in -2.0f32..2.0, n in 1.0f32..10000.0) {

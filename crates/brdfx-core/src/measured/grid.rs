@@ -148,6 +148,7 @@ mod tests {
     use super::*;
     use crate::geometry::{HalfDiffAngles, direction_from_spherical};
     use proptest::prelude::*;
+    use proptest::test_runner::TestCaseError;
 
     #[test]
     fn index_follows_the_reference_layout() {
@@ -211,34 +212,99 @@ mod tests {
         assert_eq!(fold_phi(PI), 0.0);
     }
 
+    /// How far f32 rounding of the directions (~6e-8 per component) can move φd: φd is measured
+    /// from φh = atan2(h.y, h.x), and `H = (L + V)/|L + V|` moves by about 6e-8 / |L + V| =
+    /// 6e-8 / (2 cos θd), which turns φh by that over sin θh; and d's own azimuth moves by about
+    /// 6e-8 / sin θd. Both blow up at the edges (θh → 0, θd → 0, θd → π/2); the factor 2e-7
+    /// covers a few roundings.
+    fn phi_d_conditioning(theta_h: f64, theta_d: f64) -> f64 {
+        2e-7 / (theta_h.sin() * theta_d.cos()) + 2e-7 / theta_d.sin()
+    }
+
+    /// The checks of `agrees_with_the_f32_geometry` at one pair, with φd's tolerance widened by
+    /// [`phi_d_conditioning`].
+    fn agrees_with_f32(l: Vec3, v: Vec3) -> Result<(), TestCaseError> {
+        let a = MerlAngles::from_directions(l, v).unwrap();
+        let b = HalfDiffAngles::from_directions(l, v).unwrap();
+        prop_assert!((a.theta_h - b.theta_h as f64).abs() < 2e-3);
+        prop_assert!((a.theta_d - b.theta_d as f64).abs() < 2e-3);
+        let dphi = (a.phi_d - fold_phi(b.phi_d as f64)).abs();
+        let tolerance = 2e-3 + phi_d_conditioning(a.theta_h, a.theta_d);
+        prop_assert!(
+            dphi < tolerance || (PI - dphi) < tolerance,
+            "{} {}",
+            a.phi_d,
+            b.phi_d
+        );
+        Ok(())
+    }
+
+    /// The checks of `round_trips_through_directions` at one set of angles. φd is undefined
+    /// at θd = 0 and ill-conditioned at the edges of [`phi_d_conditioning`] (a case proptest
+    /// found: θh = 1.4e-5 moved φd by 7e-4).
+    fn round_trips(th: f64, td: f64, pd: f64) -> Result<(), TestCaseError> {
+        let a = MerlAngles {
+            theta_h: th,
+            theta_d: td,
+            phi_d: pd,
+        };
+        let (l, v) = a.to_directions();
+        let b = MerlAngles::from_directions(l, v).unwrap();
+        prop_assert!((a.theta_h - b.theta_h).abs() < 1e-5, "{a:?} {b:?}");
+        prop_assert!((a.theta_d - b.theta_d).abs() < 1e-5, "{a:?} {b:?}");
+        let dphi = (a.phi_d - b.phi_d).abs();
+        let tolerance = 1e-4 + phi_d_conditioning(th, td);
+        prop_assert!(
+            td < 1e-2 || dphi < tolerance || (PI - dphi) < tolerance,
+            "{a:?} {b:?}"
+        );
+        Ok(())
+    }
+
+    /// The edges the random draws almost never reach: θh and θd at and near 0 (mirror pairs,
+    /// `L = V`), φd at the fold (0 and π, in the plane of incidence) and θ near the horizon.
+    #[test]
+    fn angle_properties_hold_at_the_ill_conditioned_edges() {
+        let small = [0.0, 1e-9, 1e-7, 1e-5, 1e-3];
+        for th in small.into_iter().chain([0.5, 1.5]) {
+            for td in small.into_iter().chain([0.5, 1.5]) {
+                for pd in [0.0, 1e-9, 1e-4, FRAC_PI_2, PI - 1e-4, PI - 1e-9] {
+                    round_trips(th, td, pd).unwrap();
+                }
+            }
+        }
+        let d = direction_from_spherical;
+        for theta in [0.05f32, 0.7, 1.5] {
+            for tiny in [0.0f32, 1e-6, 1e-4] {
+                for phi in [0.0f32, 0.3, -3.1] {
+                    let l = d(theta, phi);
+                    for v in [
+                        // θh → 0: V mirrors L about the normal, up to `tiny`.
+                        d(theta + tiny, phi + PI as f32),
+                        // θd → 0: V = L up to `tiny`.
+                        d(theta + tiny, phi),
+                        // In the plane of incidence, on one side: φd at the fold.
+                        d(0.5 * theta + tiny, phi),
+                    ] {
+                        agrees_with_f32(l, v)
+                            .unwrap_or_else(|e| panic!("θ {theta} φ {phi} +{tiny}: {e}"));
+                    }
+                }
+            }
+        }
+    }
+
     proptest! {
         #[test]
         fn agrees_with_the_f32_geometry(t1 in 0.05f32..1.5, p1 in -3.1f32..3.1, t2 in 0.05f32..1.5, p2 in -3.1f32..3.1) {
             let (l, v) = (direction_from_spherical(t1, p1), direction_from_spherical(t2, p2));
             prop_assume!((l + v).length() > 0.1);
-            let a = MerlAngles::from_directions(l, v).unwrap();
-            let b = HalfDiffAngles::from_directions(l, v).unwrap();
-            prop_assert!((a.theta_h - b.theta_h as f64).abs() < 2e-3);
-            prop_assert!((a.theta_d - b.theta_d as f64).abs() < 2e-3);
-            // φd is ill-conditioned near θh = 0 (see `round_trips_through_directions`).
-            let dphi = (a.phi_d - fold_phi(b.phi_d as f64)).abs();
-            let tolerance = 2e-3 + 2e-7 / a.theta_h.sin();
-            prop_assert!(dphi < tolerance || (PI - dphi) < tolerance, "{} {}", a.phi_d, b.phi_d);
+            agrees_with_f32(l, v)?;
         }
 
         #[test]
         fn round_trips_through_directions(th in 0.0f64..1.5, td in 0.0f64..1.5, pd in 0.0f64..3.1) {
-            let a = MerlAngles { theta_h: th, theta_d: td, phi_d: pd };
-            let (l, v) = a.to_directions();
-            let b = MerlAngles::from_directions(l, v).unwrap();
-            prop_assert!((a.theta_h - b.theta_h).abs() < 1e-5);
-            prop_assert!((a.theta_d - b.theta_d).abs() < 1e-5);
-            // φd is undefined at θd = 0. Near θh = 0 it is ill-conditioned: φd is measured from
-            // φh = atan2(h.y, h.x), and the f32 directions' rounding (~6e-8) moves φh by about
-            // 6e-8 / sin θh (a case proptest found: θh = 1.4e-5 moved φd by 7e-4).
-            let dphi = (a.phi_d - b.phi_d).abs();
-            let tolerance = 1e-4 + 2e-7 / th.sin();
-            prop_assert!(td < 1e-2 || dphi < tolerance || (PI - dphi) < tolerance);
+            round_trips(th, td, pd)?;
         }
     }
 }

@@ -8,6 +8,7 @@ use crate::model::Brdf;
 use crate::models;
 use glam::Vec3;
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use std::sync::{Arc, OnceLock};
 
 /// Blinn, n = 120, diffuse 0.2,0.3,0.4, specular 0.6: a sharp coloured lobe.
@@ -283,15 +284,44 @@ fn tabulated_bins_below_the_horizon_are_unmeasured() {
     }
 }
 
+/// The lookup at one pair is finite, non-negative and exactly reciprocal, with either
+/// interpolation.
+fn reciprocal_and_finite_at(l: Vec3, v: Vec3) -> Result<(), TestCaseError> {
+    for interpolation in [Interpolation::Nearest, Interpolation::Trilinear] {
+        let m = measured(interpolation);
+        let f = m.f(l, v);
+        prop_assert!(f.is_finite() && f.min_element() >= 0.0, "l={l} v={v}: {f}");
+        prop_assert_eq!(f, m.f(v, l), "l={} v={} {:?}", l, v, interpolation);
+    }
+    Ok(())
+}
+
 proptest! {
     #[test]
     fn measured_is_reciprocal_and_finite(t1 in 0.0f32..1.6, p1 in -3.2f32..3.2, t2 in 0.0f32..1.6, p2 in -3.2f32..3.2) {
-        let (l, v) = (direction_from_spherical(t1, p1), direction_from_spherical(t2, p2));
-        for interpolation in [Interpolation::Nearest, Interpolation::Trilinear] {
-            let m = measured(interpolation);
-            let f = m.f(l, v);
-            prop_assert!(f.is_finite() && f.min_element() >= 0.0);
-            prop_assert_eq!(f, m.f(v, l));
+        reciprocal_and_finite_at(direction_from_spherical(t1, p1), direction_from_spherical(t2, p2))?;
+    }
+}
+
+/// Where the angles are ill-conditioned: `L = V` (θd = 0, φd undefined), mirror pairs (θh = 0,
+/// φh undefined), and pairs in the plane of incidence, whose φd lies on the fold (0 or π), where
+/// `L` and `V` swapped land on either side of it.
+#[test]
+fn measured_is_reciprocal_at_the_ill_conditioned_edges() {
+    use std::f32::consts::PI;
+    let d = direction_from_spherical;
+    for theta in [0.0f32, 1e-6, 0.3, 0.7, 1.2, 1.55] {
+        for phi in [0.0f32, 0.4, -2.9] {
+            for tiny in [0.0f32, 1e-6, 1e-3] {
+                for (l, v) in [
+                    (d(theta, phi), d(theta + tiny, phi)),
+                    (d(theta, phi), d(theta + tiny, phi + PI)),
+                    (d(theta, phi), d(0.5 * theta + tiny, phi)),
+                    (d(theta, phi), d(0.5 * theta + tiny, phi + PI)),
+                ] {
+                    reciprocal_and_finite_at(l, v).unwrap_or_else(|e| panic!("{e}"));
+                }
+            }
         }
     }
 }
