@@ -18,8 +18,40 @@ fn scene_error(e: SceneError) -> PyErr {
     }
 }
 
+/// How deep a scene dict may nest (tables and arrays together). The schema nests three levels
+/// (`[[lights]]` → a light → its `colour` array); anything deeper than this is refused rather
+/// than recursed into without bound.
+pub const MAX_SCENE_DEPTH: usize = 32;
+
+/// The containers (dicts, lists, tuples) being converted, outermost first, for
+/// [`toml_value`]'s cycle and depth checks.
+type Ancestors = Vec<usize>;
+
+/// Enters `value` as a container at `key`: a `ValueError` when it is one of its own ancestors
+/// (a cycle) or lies deeper than [`MAX_SCENE_DEPTH`].
+fn enter(value: &Bound<'_, PyAny>, key: &str, ancestors: &mut Ancestors) -> PyResult<()> {
+    let id = value.as_ptr() as usize;
+    if ancestors.contains(&id) {
+        return Err(PyValueError::new_err(format!(
+            "scene key '{key}': the {} contains itself (a cycle cannot be written as TOML)",
+            value.get_type().name()?
+        )));
+    }
+    if ancestors.len() >= MAX_SCENE_DEPTH {
+        return Err(PyValueError::new_err(format!(
+            "scene key '{key}': nested deeper than {MAX_SCENE_DEPTH} levels"
+        )));
+    }
+    ancestors.push(id);
+    Ok(())
+}
+
 /// A Python value of a scene dict as TOML; `key` is its dotted path for errors.
-fn toml_value(value: &Bound<'_, PyAny>, key: &str) -> PyResult<toml::Value> {
+fn toml_value(
+    value: &Bound<'_, PyAny>,
+    key: &str,
+    ancestors: &mut Ancestors,
+) -> PyResult<toml::Value> {
     if let Ok(b) = value.extract::<bool>() {
         return Ok(toml::Value::Boolean(b));
     }
@@ -33,19 +65,22 @@ fn toml_value(value: &Bound<'_, PyAny>, key: &str) -> PyResult<toml::Value> {
         return Ok(toml::Value::String(s.to_cow()?.into_owned()));
     }
     if let Ok(d) = value.cast::<PyDict>() {
-        return toml_table(d, key).map(toml::Value::Table);
+        return toml_table(d, key, ancestors).map(toml::Value::Table);
     }
     if value.is_instance_of::<PyList>()
         || value.is_instance_of::<PyTuple>()
         || value.hasattr("__array__")?
     {
+        enter(value, key, ancestors)?;
         let items: Vec<Bound<'_, PyAny>> = value.try_iter()?.collect::<PyResult<_>>()?;
-        return items
+        let array = items
             .iter()
             .enumerate()
-            .map(|(i, item)| toml_value(item, &format!("{key}[{i}]")))
+            .map(|(i, item)| toml_value(item, &format!("{key}[{i}]"), ancestors))
             .collect::<PyResult<_>>()
             .map(toml::Value::Array);
+        ancestors.pop();
+        return array;
     }
     Err(PyTypeError::new_err(format!(
         "scene key '{key}': cannot write a {} as TOML",
@@ -53,7 +88,12 @@ fn toml_value(value: &Bound<'_, PyAny>, key: &str) -> PyResult<toml::Value> {
     )))
 }
 
-fn toml_table(dict: &Bound<'_, PyDict>, prefix: &str) -> PyResult<toml::Table> {
+fn toml_table(
+    dict: &Bound<'_, PyDict>,
+    prefix: &str,
+    ancestors: &mut Ancestors,
+) -> PyResult<toml::Table> {
+    enter(dict.as_any(), prefix, ancestors)?;
     let mut table = toml::Table::new();
     for (k, v) in dict.iter() {
         let k: String = k.extract().map_err(|_| {
@@ -64,9 +104,16 @@ fn toml_table(dict: &Bound<'_, PyDict>, prefix: &str) -> PyResult<toml::Table> {
         } else {
             format!("{prefix}.{k}")
         };
-        table.insert(k, toml_value(&v, &path)?);
+        table.insert(k, toml_value(&v, &path, ancestors)?);
     }
+    ancestors.pop();
     Ok(table)
+}
+
+/// A scene dict as TOML text (the `ValueError`s of [`toml_value`] for cycles and depth).
+fn scene_dict_toml(dict: &Bound<'_, PyDict>) -> PyResult<String> {
+    toml::to_string(&toml_table(dict, "", &mut Ancestors::new())?)
+        .map_err(|e| PyValueError::new_err(format!("scene dict: {e}")))
 }
 
 /// The scene `scene` names: `None` the paper's teapot; a path (`str` without a newline, `=`
@@ -76,9 +123,7 @@ fn load_scene(scene: Option<&Bound<'_, PyAny>>) -> PyResult<Scene> {
         return Ok(Scene::default_teapot());
     };
     if let Ok(d) = scene.cast::<PyDict>() {
-        let text = toml::to_string(&toml_table(d, "")?)
-            .map_err(|e| PyValueError::new_err(format!("scene dict: {e}")))?;
-        return Scene::from_toml_str(&text).map_err(scene_error);
+        return Scene::from_toml_str(&scene_dict_toml(d)?).map_err(scene_error);
     }
     if let Ok(s) = scene.cast::<PyString>() {
         let s = s.to_cow()?.into_owned();
@@ -191,4 +236,90 @@ pub fn render<'py>(
     let (w, h) = (frame.width as usize, frame.height as usize);
     let data: Vec<f32> = frame.pixels.into_iter().flatten().collect();
     crate::arrays::to_numpy(py, data, &[h, w], 3)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The message of the error a scene dict built by `build` raises.
+    fn refusal(build: impl for<'py> FnOnce(Python<'py>) -> Bound<'py, PyDict>) -> String {
+        Python::initialize();
+        Python::attach(|py| {
+            let err = scene_dict_toml(&build(py)).unwrap_err();
+            assert!(err.is_instance_of::<pyo3::exceptions::PyValueError>(py));
+            err.value(py).to_string()
+        })
+    }
+
+    #[test]
+    fn a_dict_that_contains_itself_is_refused() {
+        let message = refusal(|py| {
+            let camera = PyDict::new(py);
+            camera.set_item("fov", 40.0).unwrap();
+            camera.set_item("again", &camera).unwrap();
+            let scene = PyDict::new(py);
+            scene.set_item("camera", camera).unwrap();
+            scene
+        });
+        assert_eq!(
+            message,
+            "scene key 'camera.again': the dict contains itself (a cycle cannot be written as TOML)"
+        );
+    }
+
+    #[test]
+    fn a_list_that_contains_itself_is_refused() {
+        let message = refusal(|py| {
+            let lights = PyList::empty(py);
+            lights.append(1.0).unwrap();
+            lights.append(&lights).unwrap();
+            let scene = PyDict::new(py);
+            scene.set_item("lights", lights).unwrap();
+            scene
+        });
+        assert_eq!(
+            message,
+            "scene key 'lights[1]': the list contains itself (a cycle cannot be written as TOML)"
+        );
+    }
+
+    #[test]
+    fn deep_nesting_is_refused_and_shared_values_are_not_cycles() {
+        let message = refusal(|py| {
+            let scene = PyDict::new(py);
+            let mut inner = scene.clone();
+            for _ in 0..10_000 {
+                let next = PyDict::new(py);
+                inner.set_item("a", &next).unwrap();
+                inner = next;
+            }
+            scene
+        });
+        assert!(
+            message.ends_with("nested deeper than 32 levels"),
+            "{message}"
+        );
+        assert!(!message.contains('\n'));
+
+        Python::initialize();
+        Python::attach(|py| {
+            let colour = PyList::new(py, [1.0, 0.5, 0.25]).unwrap();
+            let light = |py| {
+                let light = PyDict::new(py);
+                light.set_item("colour", &colour).unwrap();
+                light
+            };
+            let scene = PyDict::new(py);
+            scene
+                .set_item("lights", PyList::new(py, [light(py), light(py)]).unwrap())
+                .unwrap();
+            let text = scene_dict_toml(&scene).unwrap();
+            assert_eq!(
+                text.matches("colour = [1.0, 0.5, 0.25]").count(),
+                2,
+                "{text}"
+            );
+        });
+    }
 }

@@ -101,3 +101,20 @@ def test_scene_errors():
         brdfx.render("[camera]\nwidth = 'wide'\n")
     with pytest.raises(TypeError, match="scene must be"):
         brdfx.render(3)
+
+
+def test_cyclic_or_deep_scene_dicts_are_refused():
+    camera = {"width": 8, "height": 8}
+    camera["again"] = camera
+    with pytest.raises(ValueError, match=r"'camera.again': the dict contains itself"):
+        brdfx.render({"camera": camera})
+    lights = [{"colour": [1.0, 1.0, 1.0]}]
+    lights.append(lights)
+    with pytest.raises(ValueError, match=r"'lights\[1\]': the list contains itself"):
+        brdfx.render({"lights": lights})
+    deep = inner = {}
+    for _ in range(100_000):
+        inner["a"] = {}
+        inner = inner["a"]
+    with pytest.raises(ValueError, match="nested deeper than 32 levels"):
+        brdfx.render(deep)
