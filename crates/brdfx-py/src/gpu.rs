@@ -33,6 +33,14 @@ pub fn context(py: Python<'_>, purpose: &str) -> PyResult<&'static GpuContext> {
         .map_err(|e| PyRuntimeError::new_err(format!("{purpose}: {e}")))
 }
 
+/// Whether the environment demands a GPU adapter: ``BRDFX_REQUIRE_GPU`` set, non-empty and not
+/// ``0``, read by ``brdfx-gpu``'s own rule (`brdfx_gpu::context::gpu_required`) so that the
+/// Python tests skip and fail exactly where the Rust ones do.
+#[pyfunction]
+pub fn gpu_required() -> bool {
+    brdfx_gpu::context::gpu_required()
+}
+
 /// Direction pairs `(l, v)` in order, and the leading shape they broadcast to.
 pub type Pairs = (Vec<(Vec3, Vec3)>, Vec<usize>);
 

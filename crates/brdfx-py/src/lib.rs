@@ -32,6 +32,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<gpu::BrdfFileModel>()?;
     m.add_function(wrap_pyfunction!(render::render, m)?)?;
     m.add_function(wrap_pyfunction!(gpu::read_brdf, m)?)?;
+    m.add_function(wrap_pyfunction!(gpu::gpu_required, m)?)?;
     m.add_function(wrap_pyfunction!(measured::read_merl, m)?)?;
     m.add_function(wrap_pyfunction!(measured::tabulate, m)?)?;
     m.add_function(wrap_pyfunction!(measured::fit, m)?)?;

@@ -1,7 +1,6 @@
 """The GPU from Python: ``read_brdf``, ``Model.eval(gpu=True)`` and ``render(gpu=True)``,
-against the CLI. Skipped only where no adapter exists and ``BRDFX_REQUIRE_GPU`` is unset."""
-
-import os
+against the CLI. Skipped only where no adapter exists and ``BRDFX_REQUIRE_GPU`` does not demand
+one (set, non-empty and not ``0``: ``_native.gpu_required``, the Rust tests' own rule)."""
 
 import numpy as np
 import pytest
@@ -30,13 +29,24 @@ vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)
 
 @pytest.fixture(scope="module")
 def gpu():
-    """Skips the module when there is no adapter, unless ``BRDFX_REQUIRE_GPU`` is set."""
+    """Skips the module when there is no adapter, unless ``BRDFX_REQUIRE_GPU`` demands one."""
     try:
         brdfx.Model("lambert").eval([0, 0, 1], [0, 0, 1], gpu=True)
     except RuntimeError as e:
-        if os.environ.get("BRDFX_REQUIRE_GPU"):
+        if brdfx._native.gpu_required():
             raise
         pytest.skip(f"no GPU: {e}")
+
+
+@pytest.mark.parametrize(
+    "value, required", [(None, False), ("", False), ("0", False), ("1", True), ("yes", True)]
+)
+def test_require_gpu_reads_as_in_rust(monkeypatch, value, required):
+    if value is None:
+        monkeypatch.delenv("BRDFX_REQUIRE_GPU", raising=False)
+    else:
+        monkeypatch.setenv("BRDFX_REQUIRE_GPU", value)
+    assert brdfx._native.gpu_required() is required
 
 
 @pytest.fixture

@@ -107,6 +107,10 @@ def read_brdf(path: Union[str, os.PathLike[str]]) -> BrdfFile:
     """Reads a ``.brdf`` file (``brdfx.read_brdf`` also takes ``.binary``); ``OSError`` if
     unreadable, ``ValueError`` (with the line) if invalid."""
 
+def gpu_required() -> bool:
+    """Whether ``BRDFX_REQUIRE_GPU`` demands a GPU adapter (set, non-empty and not ``0``), as the
+    Rust tests read it."""
+
 def read_merl(path: Union[str, os.PathLike[str]], *, interpolation: str = "trilinear") -> Model:
     """A MERL ``.binary`` table as a :class:`Model` (no parameters; ``id == "merl"``)."""
 
