@@ -79,7 +79,9 @@ impl GlobalControls {
     /// The incident direction `L` in the local frame.
     pub fn incident(&self) -> glam::Vec3 {
         brdfx_core::geometry::direction_from_spherical(
-            self.theta_i_deg.clamp(0.0, 90.0).to_radians(),
+            crate::ranges::THETA_I_DEG
+                .clamp(self.theta_i_deg)
+                .to_radians(),
             self.phi_i_deg.to_radians(),
         )
     }

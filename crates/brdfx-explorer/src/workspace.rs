@@ -25,9 +25,14 @@
 //! channel = "red"              # optional: this BRDF's own channel
 //! params = { alpha = "0.3", diffuse = "0.5,0.5,0.5" }   # as --set takes them
 //! ```
-//! Written atomically; a file that does not parse is refused whole, with its reason.
+//! Written atomically; a file that does not parse is refused whole, with its reason. Every
+//! number of `[globals]` and `[view.settings]` is checked against the range of its control
+//! ([`crate::ranges`]): a value outside it (NaN, infinities and `albedo_samples = 4e9`
+//! included) refuses the file with one line naming the key and the range. Refusing rather
+//! than clamping keeps a file from silently showing something other than what it says.
 
 use crate::entry::BrdfEntry;
+use crate::ranges::{self, Range};
 use crate::state::{AppState, Channel, GlobalControls, ViewSettings};
 use brdfx_core::{ParamKind, ParamSpec, ParamValue};
 use serde::{Deserialize, Serialize};
@@ -180,9 +185,10 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
         channel: channel(&g.channel)?,
         log_plot: g.log_plot,
         multiply_n_dot_l: g.multiply_n_dot_l,
-        theta_i_deg: finite_in(g.theta_i_deg, 0.0, 90.0, "theta_i_deg")?,
-        phi_i_deg: finite_in(g.phi_i_deg, 0.0, 360.0, "phi_i_deg")?,
+        theta_i_deg: ranges::THETA_I_DEG.check("theta_i_deg", g.theta_i_deg)?,
+        phi_i_deg: ranges::AZIMUTH_DEG.check("phi_i_deg", g.phi_i_deg)?,
     };
+    check_settings(&file.view.settings)?;
     let mut state = AppState {
         globals,
         settings: file.view.settings,
@@ -224,12 +230,51 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
     Ok((state, problems))
 }
 
-fn finite_in(x: f32, min: f32, max: f32, name: &str) -> Result<f32, String> {
-    if x.is_finite() && (min..=max).contains(&x) {
-        Ok(x)
-    } else {
-        Err(format!("{name} = {x} is outside [{min}, {max}]"))
+/// Every number of the view settings with its workspace key and its control's range
+/// (`albedo_samples`, the one integer with a range, is checked by [`check_settings`]).
+fn ranged_settings(s: &ViewSettings) -> [(&'static str, f32, Range<f32>); 18] {
+    use ranges::*;
+    [
+        ("theta_v_phi_deg", s.theta_v_phi_deg, AZIMUTH_DEG),
+        (
+            "theta_h_theta_d_deg",
+            s.theta_h_theta_d_deg,
+            FIXED_THETA_DEG,
+        ),
+        ("theta_h_phi_d_deg", s.theta_h_phi_d_deg, PHI_D_DEG),
+        (
+            "theta_d_theta_h_deg",
+            s.theta_d_theta_h_deg,
+            FIXED_THETA_DEG,
+        ),
+        ("theta_d_phi_d_deg", s.theta_d_phi_d_deg, PHI_D_DEG),
+        ("slice_phi_d_deg", s.slice_phi_d_deg, PHI_D_DEG),
+        ("slice_exposure", s.slice_exposure, EXPOSURE),
+        ("slice_gamma", s.slice_gamma, GAMMA),
+        ("lit_exposure", s.lit_exposure, EXPOSURE),
+        ("lit_gamma", s.lit_gamma, GAMMA),
+        (
+            "sphere_light_theta_deg",
+            s.sphere_light_theta_deg,
+            SPHERE_LIGHT_THETA_DEG,
+        ),
+        ("sphere_light_phi_deg", s.sphere_light_phi_deg, AZIMUTH_DEG),
+        ("lobe_yaw_deg", s.lobe_yaw_deg, AZIMUTH_DEG),
+        ("lobe_pitch_deg", s.lobe_pitch_deg, PITCH_DEG),
+        ("lobe_zoom", s.lobe_zoom, LOBE_ZOOM),
+        ("object_yaw_deg", s.object_yaw_deg, AZIMUTH_DEG),
+        ("object_pitch_deg", s.object_pitch_deg, PITCH_DEG),
+        ("object_zoom", s.object_zoom, OBJECT_ZOOM),
+    ]
+}
+
+/// The view settings' numbers inside their controls' ranges, or the first that is not.
+fn check_settings(s: &ViewSettings) -> Result<(), String> {
+    ranges::ALBEDO_SAMPLES.check("albedo_samples", s.albedo_samples)?;
+    for (key, value, range) in ranged_settings(s) {
+        range.check(key, value)?;
     }
+    Ok(())
 }
 
 /// Serde for the enums of the settings, by their names.
@@ -330,6 +375,75 @@ mod tests {
             );
             assert_eq!(a.label, b.label);
         }
+    }
+
+    /// Every numeric setting (key, the slider's or drag's range, as the controls declare it in
+    /// the views) is refused below, above and at NaN, and taken at both ends.
+    #[test]
+    fn every_numeric_setting_is_checked_against_its_control() {
+        let cases: [(&str, f64, f64); 20] = [
+            ("globals.theta_i_deg", 0.0, 90.0),
+            ("globals.phi_i_deg", 0.0, 360.0),
+            ("theta_v_phi_deg", 0.0, 360.0),
+            ("theta_h_theta_d_deg", 0.0, 90.0),
+            ("theta_h_phi_d_deg", 0.0, 180.0),
+            ("theta_d_theta_h_deg", 0.0, 90.0),
+            ("theta_d_phi_d_deg", 0.0, 180.0),
+            ("slice_phi_d_deg", 0.0, 180.0),
+            ("slice_exposure", -10.0, 10.0),
+            ("slice_gamma", 1.0, 3.0),
+            ("lit_exposure", -10.0, 10.0),
+            ("lit_gamma", 1.0, 3.0),
+            ("sphere_light_theta_deg", 0.0, 180.0),
+            ("sphere_light_phi_deg", 0.0, 360.0),
+            ("lobe_yaw_deg", 0.0, 360.0),
+            ("lobe_pitch_deg", -89.0, 89.0),
+            ("lobe_zoom", 0.1, 10.0),
+            ("object_yaw_deg", 0.0, 360.0),
+            ("object_pitch_deg", -89.0, 89.0),
+            ("object_zoom", 0.2, 5.0),
+        ];
+        let text = |key: &str, value: &str| match key.strip_prefix("globals.") {
+            Some(g) => format!("[globals]\n{g} = {value}\n"),
+            None => format!("[view.settings]\n{key} = {value}\n"),
+        };
+        for (key, min, max) in cases {
+            let name = key.trim_start_matches("globals.");
+            for ok in [min, max] {
+                let result = from_toml(&text(key, &format!("{ok:?}")));
+                assert!(result.is_ok(), "{key} = {ok}: {:?}", result.err());
+            }
+            let below = min - 0.01 * (max - min);
+            let above = max + 0.01 * (max - min);
+            for bad in [
+                format!("{below:?}"),
+                format!("{above:?}"),
+                "nan".into(),
+                "inf".into(),
+            ] {
+                let e = from_toml(&text(key, &bad)).unwrap_err();
+                assert!(
+                    e.contains(name) && e.contains("outside"),
+                    "{key} = {bad}: {e}"
+                );
+                assert!(!e.contains('\n'), "{e}");
+            }
+        }
+        for ok in ["2", "1000000"] {
+            assert!(from_toml(&text("albedo_samples", ok)).is_ok(), "{ok}");
+        }
+        for bad in ["0", "1", "1000001", "4000000000"] {
+            let e = from_toml(&text("albedo_samples", bad)).unwrap_err();
+            assert!(
+                e.contains("albedo_samples = ") && e.contains("outside"),
+                "{bad}: {e}"
+            );
+        }
+        for refused_by_its_type in ["-1", "5000000000", "nan"] {
+            assert!(from_toml(&text("albedo_samples", refused_by_its_type)).is_err());
+        }
+        // The seed has no range: any u32.
+        assert!(from_toml(&text("albedo_seed", "4294967295")).is_ok());
     }
 
     #[test]

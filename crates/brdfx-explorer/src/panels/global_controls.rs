@@ -1,5 +1,6 @@
 //! Disney's global controls: channel, log plot, multiply by N·L, incident θ and φ.
 
+use crate::ranges;
 use crate::state::{Channel, GlobalControls};
 
 /// Draws the global controls; returns whether any changed.
@@ -20,14 +21,14 @@ pub fn ui(ui: &mut egui::Ui, globals: &mut GlobalControls) -> bool {
     });
     changed |= ui
         .add(
-            egui::Slider::new(&mut globals.theta_i_deg, 0.0..=90.0)
+            egui::Slider::new(&mut globals.theta_i_deg, ranges::THETA_I_DEG.inclusive())
                 .text("incident θ")
                 .suffix("°"),
         )
         .changed();
     changed |= ui
         .add(
-            egui::Slider::new(&mut globals.phi_i_deg, 0.0..=360.0)
+            egui::Slider::new(&mut globals.phi_i_deg, ranges::AZIMUTH_DEG.inclusive())
                 .text("incident φ")
                 .suffix("°"),
         )

@@ -7,6 +7,7 @@
 
 use super::{View, ViewContext};
 use crate::albedo_curve::ProgressiveAlbedo;
+use crate::ranges::ALBEDO_SAMPLES;
 use crate::reflectance::Reflectance;
 use crate::state::Channel;
 use brdfx_core::albedo::AlbedoStrategy;
@@ -51,13 +52,13 @@ impl View for AlbedoView {
                     }
                 });
             let label = ui.label("samples");
-            ui.add(egui::DragValue::new(&mut s.albedo_samples).range(2..=1_000_000))
+            ui.add(egui::DragValue::new(&mut s.albedo_samples).range(ALBEDO_SAMPLES.inclusive()))
                 .labelled_by(label.id);
             if ui.button("resample").clicked() {
                 s.albedo_seed = s.albedo_seed.wrapping_add(1);
             }
             if ui.button("×10 samples").clicked() {
-                s.albedo_samples = (s.albedo_samples.saturating_mul(10)).min(1_000_000);
+                s.albedo_samples = (s.albedo_samples.saturating_mul(10)).min(ALBEDO_SAMPLES.max);
             }
         });
         let key = format!(

@@ -5,6 +5,7 @@
 use super::plot::{self, PlotStyle};
 use super::{View, ViewContext};
 use crate::curves::{theta_d, theta_h};
+use crate::ranges::{FIXED_THETA_DEG, PHI_D_DEG};
 
 /// Which half/difference angle runs along the x axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,8 +66,8 @@ impl View for HalfDiffView {
             ),
         };
         ui.horizontal(|ui| {
-            plot::degrees(ui, fixed_label, fixed, 0.0, 90.0);
-            plot::degrees(ui, "φD", phi_d, 0.0, 180.0);
+            plot::degrees(ui, fixed_label, fixed, FIXED_THETA_DEG);
+            plot::degrees(ui, "φD", phi_d, PHI_D_DEG);
         });
         let abscissae = self.abscissae(ctx);
         let curves = plot::curves(ctx, &abscissae);

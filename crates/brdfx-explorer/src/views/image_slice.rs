@@ -3,6 +3,7 @@
 
 use super::{View, ViewContext};
 use crate::curves::{SLICE_SIDE, image_slice, slice_pairs};
+use crate::ranges;
 
 /// Pixels per bin on screen.
 const ZOOM: f32 = 3.0;
@@ -35,11 +36,14 @@ impl View for ImageSliceView {
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         let s = &mut ctx.state.settings;
         ui.horizontal(|ui| {
-            super::plot::degrees(ui, "φD", &mut s.slice_phi_d_deg, 0.0, 180.0);
+            super::plot::degrees(ui, "φD", &mut s.slice_phi_d_deg, ranges::PHI_D_DEG);
             ui.checkbox(&mut s.slice_theta_h_squared, "θH squared");
             ui.checkbox(&mut s.slice_chroma, "chroma");
-            ui.add(egui::Slider::new(&mut s.slice_exposure, -10.0..=10.0).text("exposure"));
-            ui.add(egui::Slider::new(&mut s.slice_gamma, 1.0..=3.0).text("gamma"));
+            ui.add(
+                egui::Slider::new(&mut s.slice_exposure, ranges::EXPOSURE.inclusive())
+                    .text("exposure"),
+            );
+            ui.add(egui::Slider::new(&mut s.slice_gamma, ranges::GAMMA.inclusive()).text("gamma"));
         });
         let Some(index) = self.target.choose(ui, ctx) else {
             ui.label("No BRDF to draw: add one in the list.");

@@ -4,6 +4,7 @@
 use super::ViewContext;
 use crate::entry::{BrdfEntry, Source};
 use crate::lit::{Device, LitImage, MAX_FRAMES};
+use crate::ranges;
 use crate::zone_overlay::{ZoneClassifier, overlay_image, zone_map};
 use brdfx_render::Scene;
 
@@ -47,8 +48,11 @@ impl LitTarget {
 pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
     let s = &mut ctx.state.settings;
     ui.horizontal(|ui| {
-        ui.add(egui::Slider::new(&mut s.lit_exposure, -10.0..=10.0).text("exposure (stops)"));
-        ui.add(egui::Slider::new(&mut s.lit_gamma, 1.0..=3.0).text("gamma"));
+        ui.add(
+            egui::Slider::new(&mut s.lit_exposure, ranges::EXPOSURE.inclusive())
+                .text("exposure (stops)"),
+        );
+        ui.add(egui::Slider::new(&mut s.lit_gamma, ranges::GAMMA.inclusive()).text("gamma"));
         ui.checkbox(&mut s.lit_zones, "zones").on_hover_text(
             "f416 and fab: shade the epicentre, outline the merge and the cut (θH of the light)",
         );

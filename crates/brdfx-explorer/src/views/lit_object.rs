@@ -5,6 +5,7 @@
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
+use crate::ranges::{OBJECT_ZOOM, PITCH_DEG};
 use crate::state::{Lighting, ObjectMesh, ViewSettings};
 use brdfx_render::{Environment, EnvironmentSource, Light, MeshSource, Sampling, Scene, Sky};
 use glam::Vec3;
@@ -28,10 +29,10 @@ pub fn object_scene(settings: &ViewSettings, width: u32, height: u32) -> Scene {
         ObjectMesh::Teapot => MeshSource::Teapot,
         other => MeshSource::parse(other.scene_name(), None),
     };
-    let distance = 4.8 / settings.object_zoom.clamp(0.1, 10.0);
+    let distance = 4.8 / OBJECT_ZOOM.clamp(settings.object_zoom);
     let (yaw, pitch) = (
         settings.object_yaw_deg.to_radians(),
-        settings.object_pitch_deg.clamp(-89.0, 89.0).to_radians(),
+        PITCH_DEG.clamp(settings.object_pitch_deg).to_radians(),
     );
     scene.camera.position = distance
         * Vec3::new(
@@ -137,10 +138,10 @@ impl View for LitObjectView {
             let s = &mut ctx.state.settings;
             let drag = response.drag_delta();
             s.object_yaw_deg = (s.object_yaw_deg - drag.x * 0.5).rem_euclid(360.0);
-            s.object_pitch_deg = (s.object_pitch_deg + drag.y * 0.5).clamp(-89.0, 89.0);
+            s.object_pitch_deg = PITCH_DEG.clamp(s.object_pitch_deg + drag.y * 0.5);
             if response.hovered() {
                 let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-                s.object_zoom = (s.object_zoom * (scroll * 0.002).exp()).clamp(0.2, 5.0);
+                s.object_zoom = OBJECT_ZOOM.clamp(s.object_zoom * (scroll * 0.002).exp());
             }
         }
     }

@@ -4,6 +4,7 @@
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
+use crate::ranges::SPHERE_LIGHT_THETA_DEG;
 use brdfx_render::{Light, MeshSource, Projection, Scene};
 use glam::Vec3;
 
@@ -76,11 +77,11 @@ impl View for LitSphereView {
             let d = Vec3::new(x, y, z).normalize_or(Vec3::Z);
             let s = &mut ctx.state.settings;
             let theta = d.z.clamp(-1.0, 1.0).acos().to_degrees();
-            s.sphere_light_theta_deg = if s.sphere_double_theta {
-                (2.0 * theta).min(180.0)
+            s.sphere_light_theta_deg = SPHERE_LIGHT_THETA_DEG.clamp(if s.sphere_double_theta {
+                2.0 * theta
             } else {
                 theta
-            };
+            });
             s.sphere_light_phi_deg = d.y.atan2(d.x).to_degrees().rem_euclid(360.0);
         }
     }

@@ -5,6 +5,7 @@
 
 use super::{View, ViewContext};
 use crate::curves::{curve, lobe_grid};
+use crate::ranges::{LOBE_ZOOM, PITCH_DEG};
 use crate::state::ViewSettings;
 use egui::{Color32, Pos2, Stroke};
 use glam::{Mat3, Vec3};
@@ -43,7 +44,7 @@ impl View for Lobe3dView {
         let s = &mut ctx.state.settings;
         ui.horizontal(|ui| {
             ui.add(
-                egui::Slider::new(&mut s.lobe_zoom, 0.1..=10.0)
+                egui::Slider::new(&mut s.lobe_zoom, LOBE_ZOOM.inclusive())
                     .logarithmic(true)
                     .text("zoom"),
             );
@@ -82,10 +83,10 @@ impl View for Lobe3dView {
         let s = &mut ctx.state.settings;
         let drag = response.drag_delta();
         s.lobe_yaw_deg = (s.lobe_yaw_deg + drag.x * 0.5).rem_euclid(360.0);
-        s.lobe_pitch_deg = (s.lobe_pitch_deg + drag.y * 0.5).clamp(-89.0, 89.0);
+        s.lobe_pitch_deg = PITCH_DEG.clamp(s.lobe_pitch_deg + drag.y * 0.5);
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            s.lobe_zoom = (s.lobe_zoom * (scroll * 0.002).exp()).clamp(0.1, 10.0);
+            s.lobe_zoom = LOBE_ZOOM.clamp(s.lobe_zoom * (scroll * 0.002).exp());
         }
         let project = projector(s, response.rect, reach);
         painter.rect_filled(response.rect, 0.0, ui.visuals().extreme_bg_color);

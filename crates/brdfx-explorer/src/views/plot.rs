@@ -2,6 +2,7 @@
 
 use super::{Plotted, ViewContext};
 use crate::curves::{Abscissae, curve};
+use crate::ranges::Range;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 /// Axis labels and shape of a line plot.
@@ -186,10 +187,14 @@ pub fn value_label(ctx: &ViewContext<'_>) -> &'static str {
     }
 }
 
-/// A slider over degrees, `[min, max]`, with a typed entry.
-pub fn degrees(ui: &mut egui::Ui, label: &str, value: &mut f32, min: f32, max: f32) -> bool {
-    ui.add(egui::Slider::new(value, min..=max).text(label).suffix("°"))
-        .changed()
+/// A slider over degrees, over `range`, with a typed entry.
+pub fn degrees(ui: &mut egui::Ui, label: &str, value: &mut f32, range: Range<f32>) -> bool {
+    ui.add(
+        egui::Slider::new(value, range.inclusive())
+            .text(label)
+            .suffix("°"),
+    )
+    .changed()
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@
 use super::plot::{self, PlotStyle};
 use super::{View, ViewContext};
 use crate::curves::{theta_v, theta_v_azimuth};
+use crate::ranges::AZIMUTH_DEG;
 
 pub struct ThetaVView;
 
@@ -27,7 +28,7 @@ impl View for ThetaVView {
         ui.horizontal(|ui| {
             ui.checkbox(&mut settings.theta_v_lock_phi, "lock φV to φi + 180°");
             ui.add_enabled_ui(!settings.theta_v_lock_phi, |ui| {
-                plot::degrees(ui, "φV", &mut settings.theta_v_phi_deg, 0.0, 360.0);
+                plot::degrees(ui, "φV", &mut settings.theta_v_phi_deg, AZIMUTH_DEG);
             });
         });
         let phi_v = theta_v_azimuth(&ctx.state.globals, &ctx.state.settings);
