@@ -6,6 +6,7 @@ use crate::albedo_curve::{ProgressiveAlbedo, albedo_curve};
 use crate::curves;
 use crate::reflectance::Reflectance;
 use crate::state::{Channel, GlobalControls, ViewSettings};
+use brdfx_core::timing::median;
 use std::time::Instant;
 
 /// The four BRDFs of the benchmark: the paper's pair and two microfacet models.
@@ -17,11 +18,6 @@ pub struct PlotTiming {
     pub plot: &'static str,
     pub median_ms: f64,
     pub runs: usize,
-}
-
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
 }
 
 /// Times each plot's data for [`MODELS`] with default settings, `runs` times each.
@@ -98,7 +94,7 @@ pub fn plot_timings(runs: usize) -> Result<Vec<PlotTiming>, String> {
         }
         out.push(PlotTiming {
             plot,
-            median_ms: median(times),
+            median_ms: median(&mut times),
             runs: runs.max(1),
         });
     }
@@ -113,11 +109,15 @@ pub struct FrameTiming {
     pub frames: usize,
 }
 
-/// The 99th percentile of `xs` (nearest rank).
-fn percentile_99(mut xs: Vec<f64>) -> f64 {
+/// The 99th percentile of `xs` (nearest rank; sorts them); NaN for none, as
+/// [`brdfx_core::timing::median`].
+fn percentile_99(xs: &mut [f64]) -> f64 {
     xs.sort_by(f64::total_cmp);
     let rank = ((xs.len() as f64) * 0.99).ceil() as usize;
-    xs[rank.clamp(1, xs.len()) - 1]
+    rank.checked_sub(1)
+        .and_then(|k| xs.get(k))
+        .copied()
+        .unwrap_or(f64::NAN)
 }
 
 /// Times `frames` frames of the whole explorer at 1280 × 800 showing `view` (and `beside`
@@ -149,14 +149,24 @@ pub fn frame_timings(
         times.push(start.elapsed().as_secs_f64() * 1e3);
     }
     Ok(FrameTiming {
-        median_ms: median(times.clone()),
-        p99_ms: percentile_99(times),
+        median_ms: median(&mut times),
+        p99_ms: percentile_99(&mut times),
         frames: frames.max(1),
     })
 }
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn an_empty_list_of_times_is_nan_not_a_panic() {
+        assert!(super::percentile_99(&mut []).is_nan());
+        assert!(brdfx_core::timing::median(&mut []).is_nan());
+        // Nearest rank: the 99th of 1..=100 is 99, of one time that time.
+        let mut hundred: Vec<f64> = (1..=100).rev().map(f64::from).collect();
+        assert_eq!(super::percentile_99(&mut hundred), 99.0);
+        assert_eq!(super::percentile_99(&mut [7.0]), 7.0);
+    }
+
     #[test]
     fn every_plot_is_timed() {
         let timings = super::plot_timings(1).unwrap();
