@@ -23,8 +23,7 @@ fn spread(image: &image::RgbaImage) -> f64 {
         .pixels()
         .map(|p| f64::from(p[0]) + f64::from(p[1]) + f64::from(p[2]))
         .collect();
-    let mean = grey.iter().sum::<f64>() / grey.len() as f64;
-    (grey.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / grey.len() as f64).sqrt()
+    standard_deviation(&grey)
 }
 
 /// The golden screenshots, one per view: `f416` and `ggx` at 640 × 420, made on Mesa's
@@ -50,9 +49,30 @@ fn differing_pixels(image: &image::RgbaImage, golden: &image::RgbaImage) -> usiz
         .count()
 }
 
+/// Whether `adapter` (its description) is Mesa's lavapipe, where the goldens were drawn.
+fn is_lavapipe(adapter: &str) -> bool {
+    adapter.contains("llvmpipe")
+}
+
+/// Says on standard error, past the test harness's capture (as `brdfx_gpu::skips` does), that
+/// `count` golden comparisons were skipped on `adapter`.
+fn report_skipped_comparisons(count: usize, adapter: &str) {
+    use std::io::Write;
+    let _ = writeln!(
+        std::io::stderr(),
+        "brdfx: {count} golden screenshot comparison(s) SKIPPED: the adapter is '{adapter}', \
+         not lavapipe (llvmpipe), on which the goldens were drawn; each view was still \
+         checked to be a picture"
+    );
+}
+
 /// Every view, drawn headless, is a picture (not blank) and, on lavapipe, the picture of its
 /// golden screenshot: a change that moves a control, a curve or the lit image fails here.
-/// `BRDFX_UPDATE_SNAPSHOTS=1` writes the goldens again (look at them before committing).
+/// On lavapipe (what CI has) the comparison cannot be skipped; on any other adapter the
+/// pictures differ in rasterisation and text rendering, so the comparisons are skipped,
+/// counted and reported on standard error, and the test passes, `BRDFX_REQUIRE_GPU=1`
+/// included (a GPU was found). `BRDFX_UPDATE_SNAPSHOTS=1` writes the goldens again (look at
+/// them before committing).
 #[test]
 fn every_view_renders_its_golden_picture_headless() {
     if !gpu_or_skip() {
@@ -62,10 +82,11 @@ fn every_view_renders_its_golden_picture_headless() {
         .context()
         .map(|c| c.adapter_description())
         .unwrap_or_default();
-    let on_lavapipe = adapter.contains("llvmpipe");
+    let on_lavapipe = is_lavapipe(&adapter);
     let update = std::env::var_os("BRDFX_UPDATE_SNAPSHOTS").is_some();
     let dir = tempfile::tempdir().unwrap();
     let mut failures = Vec::new();
+    let mut skipped = 0;
     for view in view_names() {
         let app = ExplorerApp::new(&["f416".to_string(), "ggx".to_string()]);
         let image = render_view(app, view, 640, 420).unwrap_or_else(|e| panic!("{view}: {e}"));
@@ -79,6 +100,7 @@ fn every_view_renders_its_golden_picture_headless() {
             continue;
         }
         if !on_lavapipe {
+            skipped += 1;
             continue;
         }
         let golden = image::open(&golden_path)
@@ -95,6 +117,9 @@ fn every_view_renders_its_golden_picture_headless() {
                 golden_path.display()
             ));
         }
+    }
+    if skipped > 0 {
+        report_skipped_comparisons(skipped, &adapter);
     }
     if !failures.is_empty() {
         let kept = dir.keep();
@@ -171,24 +196,56 @@ fn the_lit_sphere_on_the_gpu_matches_the_cpu_renderer() {
             &|_| {},
         );
         let cpu_pixels = cpu.to_srgb8(0.0);
-        let total: f64 = gpu_pixels
-            .as_raw()
+        let inside = inside_silhouette(&cpu_pixels);
+        let differences: Vec<f64> = inside
             .iter()
-            .zip(cpu_pixels.as_raw())
-            .map(|(a, b)| (f64::from(*a) - f64::from(*b)).abs())
-            .sum();
-        let mean = total / gpu_pixels.as_raw().len() as f64;
-        assert!(mean < 1.0, "{model}: mean difference {mean}/255");
+            .flat_map(|&(x, y)| {
+                let (a, b) = (gpu_pixels.get_pixel(x, y).0, cpu_pixels.get_pixel(x, y).0);
+                (0..3).map(move |c| (f64::from(a[c]) - f64::from(b[c])).abs())
+            })
+            .collect();
+        let mean = differences.iter().sum::<f64>() / differences.len() as f64;
         assert!(
-            spread_rgb(&cpu_pixels) > 5.0,
+            mean < 1.0,
+            "{model}: mean difference {mean}/255 inside the sphere"
+        );
+        let grey: Vec<f64> = inside
+            .iter()
+            .map(|&(x, y)| {
+                cpu_pixels
+                    .get_pixel(x, y)
+                    .0
+                    .iter()
+                    .map(|&c| f64::from(c))
+                    .sum()
+            })
+            .collect();
+        assert!(
+            standard_deviation(&grey) > 5.0,
             "{model}: the sphere is not lit"
         );
     }
 }
 
-fn spread_rgb(image: &image::RgbImage) -> f64 {
-    let rgba = image::DynamicImage::ImageRgb8(image.clone()).to_rgba8();
-    spread(&rgba)
+/// The pixels of a [`sphere_scene`] image (unit sphere, orthographic, 2.2 units high) whose
+/// centres lie within 0.95 of the sphere's radius: inside its silhouette, clear of the
+/// tessellated rim and the pixels it cuts.
+fn inside_silhouette(image: &image::RgbImage) -> Vec<(u32, u32)> {
+    let (width, height) = image.dimensions();
+    let to_scene = |i: u32, side: u32| ((i as f64 + 0.5) / side as f64 - 0.5) * 2.2;
+    let inside: Vec<(u32, u32)> = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x, y)))
+        .filter(|&(x, y)| to_scene(x, width).hypot(to_scene(y, height)) < 0.95)
+        .collect();
+    // π 0.95² / 2.2² of the image: 58.6 %.
+    let share = inside.len() as f64 / f64::from(width * height);
+    assert!((share - 0.586).abs() < 0.01, "{share}");
+    inside
+}
+
+fn standard_deviation(xs: &[f64]) -> f64 {
+    let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+    (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64).sqrt()
 }
 
 #[test]
