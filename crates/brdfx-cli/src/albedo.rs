@@ -54,8 +54,7 @@ pub fn albedo(args: &AlbedoArgs) -> CliResult {
         .expect("writing to a String cannot fail");
     }
     match &args.output {
-        Some(path) => brdfx_io::write_atomic(path, csv.as_bytes())
-            .map_err(|e| format!("cannot write '{}': {e}", path.display())),
+        Some(path) => crate::output::write_file(path, csv.as_bytes()),
         None => {
             for line in csv.lines() {
                 say!("{line}");

@@ -126,7 +126,7 @@ pub fn converge(args: &ConvergeArgs) -> CliResult {
         }
     }
     let csv_path = args.out.join("converge.csv");
-    brdfx_io::write_atomic(&csv_path, csv.as_bytes()).map_err(|e| e.to_string())?;
+    crate::output::write_file(&csv_path, csv.as_bytes())?;
     let written = brdfx_paper::plot::log_log_chart(
         "Environment lighting: RMSE against a reference",
         "samples per pixel",

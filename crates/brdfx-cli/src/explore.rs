@@ -7,14 +7,14 @@ use brdfx_explorer::ExplorerApp;
 
 pub fn explore(args: &ExploreArgs) -> CliResult {
     if args.bench {
-        println!("plot,median_ms_for_4_brdfs,runs");
+        say!("plot,median_ms_for_4_brdfs,runs");
         for t in brdfx_explorer::bench::plot_timings(31)? {
-            println!("{},{:.3},{}", t.plot, t.median_ms, t.runs);
+            say!("{},{:.3},{}", t.plot, t.median_ms, t.runs);
         }
         let adapter = brdfx_explorer::gpu::SharedGpu::default()
             .context()
             .map_or_else(|e| e, |c| c.adapter_description());
-        println!("window 1280x800 on {adapter}: views,median_frame_ms,p99_frame_ms,frames");
+        say!("window 1280x800 on {adapter}: views,median_frame_ms,p99_frame_ms,frames");
         for (view, beside, frames) in [
             ("polar", None, 60),
             ("lit-sphere", None, 20),
@@ -23,7 +23,7 @@ pub fn explore(args: &ExploreArgs) -> CliResult {
         ] {
             let t = brdfx_explorer::bench::frame_timings(view, beside, frames)?;
             let views = beside.map_or(view.to_string(), |b| format!("{view}+{b}"));
-            println!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
+            say!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
         }
         return Ok(());
     }
@@ -39,6 +39,6 @@ pub fn explore(args: &ExploreArgs) -> CliResult {
         return Err(problem.clone());
     }
     brdfx_explorer::screenshot::save_view(app, view, width, height, &args.output)?;
-    println!("wrote {}", args.output.display());
+    say!("wrote {}", args.output.display());
     Ok(())
 }

@@ -4,6 +4,7 @@
 use crate::CliResult;
 use crate::args::{FitArgs, TabulateArgs};
 use crate::evaluate::parameters;
+use crate::output::write_file;
 use brdfx_core::measured::merl::READ_CAP_BYTES;
 use brdfx_core::measured::{Interpolation, Measured, tabulate};
 use brdfx_core::models::{REGISTRY, lookup};
@@ -29,15 +30,6 @@ fn material_name(path: &str) -> String {
     Path::new(path)
         .file_stem()
         .map_or(path.to_string(), |s| s.to_string_lossy().into_owned())
-}
-
-/// Writes `bytes` to `path` atomically, creating its folder first.
-fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    brdfx_io::write_atomic(path, bytes).map_err(|e| e.to_string())
 }
 
 fn check_binary_output(path: &Path) -> Result<(), String> {

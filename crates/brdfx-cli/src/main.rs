@@ -1,5 +1,9 @@
 //! `brdfx`: the command-line front end. It parses arguments and calls the libraries; every
 //! computation lives in the `brdfx-*` crates.
+//!
+//! Standard output is written only through `say!` (`output::line`), never `println!`
+//! (which panics on a closed pipe); clippy's `print_stdout` holds every command to that.
+#![deny(clippy::print_stdout)]
 
 /// `println!` that ends the program quietly when standard output is closed (piped into `head`).
 macro_rules! say {

@@ -146,10 +146,7 @@ pub fn render(args: &RenderArgs) -> CliResult {
     };
     let elapsed = start.elapsed();
     frame.check_finite().map_err(|e| e.to_string())?;
-    if let Some(dir) = args.output.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
+    crate::output::create_parent(&args.output)?;
     frame
         .save(&args.output, scene.output.exposure)
         .map_err(|e| e.to_string())?;

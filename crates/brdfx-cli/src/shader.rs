@@ -41,7 +41,7 @@ fn export_options(args: &ShaderArgs) -> ExportOptions {
 fn emit(text: &str, output: Option<&std::path::Path>) -> CliResult {
     match output {
         Some(path) => {
-            brdfx_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
+            crate::output::write_file(path, text.as_bytes())?;
             say!("wrote {}", path.display());
         }
         None => say!("{}", text.trim_end()),

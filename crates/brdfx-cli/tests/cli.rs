@@ -400,8 +400,7 @@ fn gpu_commands_on_a_headless_machine_print_no_error_line() {
 
 /// A scene file with `body` in a fresh folder, and the folder.
 fn scene_file(name: &str, body: &str) -> (std::path::PathBuf, std::path::PathBuf) {
-    let dir = std::env::temp_dir().join(format!("brdfx-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = tempfile_dir(name);
     let path = dir.join(format!("{name}.toml"));
     std::fs::write(&path, body).unwrap();
     (dir, path)
@@ -745,4 +744,90 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
         assert!(std::fs::metadata(&on_gpu).unwrap().len() > 0);
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `-o FILE` in a folder that does not exist yet: every command makes the folder (one helper,
+/// `output::create_parent`, for all of them) and writes the file.
+#[test]
+fn every_output_file_may_be_in_a_new_folder() {
+    let dir = tempfile_dir("new-folders");
+    let commands: [(&[&str], &str); 4] = [
+        (
+            &["albedo", "lambert", "--theta", "0:0:1", "--samples", "8"],
+            "albedo.csv",
+        ),
+        (&["shader", "f416", "--lang", "glsl"], "f416.glsl"),
+        (&["export-brdf", "ggx"], "ggx.brdf"),
+        (&["render", "--size", "8x8", "--spp", "1"], "teapot.png"),
+    ];
+    for (k, (args, name)) in commands.iter().enumerate() {
+        let output = dir.join(format!("new-{k}/deeper")).join(name);
+        let o = brdfx(&[*args, &["-o", output.to_str().unwrap()][..]].concat());
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        assert!(
+            std::fs::metadata(&output).unwrap().len() > 0,
+            "{args:?} wrote nothing"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A fresh folder for one test, named after it and this process.
+fn tempfile_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("brdfx-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `brdfx ARGS` with standard output into a pipe, reads its first line and closes the
+/// pipe (as `brdfx ARGS | head -1` does); the program must then end by itself, within a
+/// minute, with status 0 and no panic.
+fn assert_quiet_on_a_closed_pipe(args: &[&str]) {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_brdfx"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the brdfx binary runs");
+    let mut first = String::new();
+    let mut reader = std::io::BufReader::new(child.stdout.take().unwrap());
+    reader.read_line(&mut first).unwrap();
+    assert!(!first.is_empty(), "{args:?} printed nothing");
+    drop(reader);
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > std::time::Duration::from_secs(60) {
+            child.kill().ok();
+            panic!("{args:?} went on for a minute after its pipe closed");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let mut err = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut err).unwrap();
+    assert_eq!(status.code(), Some(0), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+}
+
+#[test]
+fn explore_bench_ends_quietly_on_a_closed_pipe() {
+    // The first line is the header; the pipe is closed before the plots' timings, whose
+    // line then finds it closed (the window's frame timings never start).
+    assert_quiet_on_a_closed_pipe(&["explore", "--bench"]);
+}
+
+#[test]
+fn commands_that_print_a_lot_end_quietly_on_a_closed_pipe() {
+    assert_quiet_on_a_closed_pipe(&["sample", "f416", "-n", "100000000"]);
+    assert_quiet_on_a_closed_pipe(&[
+        "albedo",
+        "lambert",
+        "--theta",
+        "0:90:0.01",
+        "--samples",
+        "4",
+    ]);
 }
