@@ -33,6 +33,11 @@ pub fn median(values: &mut [f64]) -> f64 {
     }
 }
 
+/// [`median`] of the values without reordering them (it sorts a copy); NaN for none.
+pub fn median_of(values: &[f64]) -> f64 {
+    median(&mut values.to_vec())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -42,6 +47,14 @@ mod tests {
         assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
         assert_eq!(median(&mut [4.0, 1.0, 2.0, 3.0]), 2.5);
         assert!(median(&mut []).is_nan());
+    }
+
+    #[test]
+    fn median_of_leaves_its_input_alone() {
+        let values = [3.0, 1.0, 4.0, 2.0];
+        assert_eq!(median_of(&values), 2.5);
+        assert_eq!(values, [3.0, 1.0, 4.0, 2.0]);
+        assert!(median_of(&[]).is_nan());
     }
 }
 

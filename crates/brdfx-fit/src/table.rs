@@ -6,6 +6,8 @@ use crate::grid::Reference;
 use crate::metric::{Errors, Metric};
 use crate::report::set_line;
 use brdfx_core::ModelInfo;
+use brdfx_core::timing::median;
+use brdfx_io::csv::record;
 use rayon::prelude::*;
 
 /// One model fitted to one material.
@@ -67,42 +69,29 @@ pub fn fit_material(
     (rows, failures)
 }
 
-/// One line per row: `material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,values`.
+/// One line per row: `material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,values`
+/// (records quoted as [`brdfx_io::csv`] writes them).
 pub fn csv(rows: &[Row]) -> String {
-    let mut out = String::from("material,model,rank");
-    for metric in Metric::ALL {
-        out.push(',');
-        out.push_str(metric.name());
-    }
-    out.push_str(",iterations,evaluations,seconds,values\n");
+    let mut header = vec!["material", "model", "rank"];
+    header.extend(Metric::ALL.iter().map(|metric| metric.name()));
+    header.extend(["iterations", "evaluations", "seconds", "values"]);
+    let mut out = record(header);
     for row in rows {
-        out.push_str(&format!(
-            "{},{},{}",
-            csv_field(&row.material),
-            row.model,
-            row.rank
-        ));
-        for e in row.errors.0 {
-            out.push_str(&format!(",{e:.6e}"));
-        }
-        out.push_str(&format!(
-            ",{},{},{:.3},{}\n",
-            row.iterations,
-            row.evaluations,
-            row.seconds,
-            csv_field(&row.values)
-        ));
+        let mut fields = vec![
+            row.material.clone(),
+            row.model.to_string(),
+            row.rank.to_string(),
+        ];
+        fields.extend(row.errors.0.iter().map(|e| format!("{e:.6e}")));
+        fields.extend([
+            row.iterations.to_string(),
+            row.evaluations.to_string(),
+            format!("{:.3}", row.seconds),
+            row.values.clone(),
+        ]);
+        out.push_str(&record(fields));
     }
     out
-}
-
-/// A CSV field, quoted when it holds a comma or a quote.
-fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
 }
 
 /// The models ranked over all materials: mean rank, wins, median error under `metric`, and for
@@ -118,8 +107,7 @@ pub fn markdown(rows: &[Row], metric: Metric) -> String {
             let mean_rank = mine.iter().map(|r| r.rank as f64).sum::<f64>() / mine.len() as f64;
             let wins = mine.iter().filter(|r| r.rank == 1).count();
             let mut errors: Vec<f64> = mine.iter().map(|r| r.errors.get(metric)).collect();
-            errors.sort_by(f64::total_cmp);
-            (model, mean_rank, wins, errors[errors.len() / 2], mine.len())
+            (model, mean_rank, wins, median(&mut errors), mine.len())
         })
         .collect();
     summary.sort_by(|a, b| a.1.total_cmp(&b.1));
@@ -154,4 +142,34 @@ pub fn markdown(rows: &[Row], metric: Metric) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_quotes_a_material_or_values_with_commas() {
+        let row = Row {
+            material: "gold, metallic \"paint\".binary".to_string(),
+            model: "blinn",
+            rank: 1,
+            errors: Errors([0.5, 0.25, 0.125, 1.0]),
+            values: "n=120 diffuse=0.1,0.1,0.1".to_string(),
+            iterations: 7,
+            evaluations: 90,
+            seconds: 1.23456,
+        };
+        let text = csv(&[row]);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(
+            lines[0],
+            "material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,values"
+        );
+        assert_eq!(
+            lines[1],
+            "\"gold, metallic \"\"paint\"\".binary\",blinn,1,5.000000e-1,2.500000e-1,1.250000e-1,\
+             1.000000e0,7,90,1.235,\"n=120 diffuse=0.1,0.1,0.1\""
+        );
+    }
 }

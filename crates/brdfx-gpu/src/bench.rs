@@ -187,8 +187,7 @@ fn median_dispatch_seconds(
             samples.push(seconds);
         }
     }
-    samples.sort_by(f64::total_cmp);
-    Ok(samples[samples.len() / 2])
+    Ok(brdfx_core::timing::median(&mut samples))
 }
 
 /// Throughput of the lobe kernel of `function` for one workload, lobe evaluations per second.

@@ -7,8 +7,10 @@
 //!   and (for text) a binary file, each with one line that names the file;
 //! * [`write`]: [`write_atomic`] writes to a temporary file in the destination's folder and
 //!   renames it over the destination, so a failed write (a full disk, a killed process) leaves
-//!   the old file as it was and never a truncated one.
+//!   the old file as it was and never a truncated one;
+//! * [`csv`]: CSV records with RFC 4180 quoting, for every CSV file brdfx writes.
 
+pub mod csv;
 pub mod read;
 pub mod write;
 

@@ -1,31 +1,23 @@
-//! Plain CSV output: a header row, then one row of numbers per line.
+//! CSV output: a header row, then one row per line, through [`brdfx_io::csv::record`].
 
 use crate::error::PaperError;
-use std::fmt::Write as _;
+use brdfx_io::csv::record;
 use std::path::{Path, PathBuf};
 
 /// Writes `header` and `rows` to `path` as comma-separated values. Numbers are written in
-/// Rust's shortest round-trip form (`4` for an integer-valued `4.0`); text cells are written
-/// as given and must not contain commas.
+/// Rust's shortest round-trip form (`4` for an integer-valued `4.0`); a text cell that holds a
+/// comma, a quote or a line break is quoted (RFC 4180, [`brdfx_io::csv`]).
 pub fn write_csv<R: AsRef<[Cell]>>(
     path: &Path,
     header: &[&str],
     rows: impl IntoIterator<Item = R>,
 ) -> Result<PathBuf, PaperError> {
-    let mut out = header.join(",");
-    out.push('\n');
+    let mut out = record(header);
     for row in rows {
-        for (i, cell) in row.as_ref().iter().enumerate() {
-            if i > 0 {
-                out.push(',');
-            }
-            match cell {
-                Cell::Number(v) => write!(out, "{v}"),
-                Cell::Text(t) => write!(out, "{t}"),
-            }
-            .expect("writing to a String cannot fail");
-        }
-        out.push('\n');
+        out.push_str(&record(row.as_ref().iter().map(|cell| match cell {
+            Cell::Number(v) => v.to_string(),
+            Cell::Text(t) => t.clone(),
+        })));
     }
     crate::error::write_file(path, out.as_bytes())?;
     Ok(path.to_path_buf())
@@ -74,10 +66,14 @@ mod tests {
             [
                 numbers([4.0, 0.5]),
                 vec![Cell::from(5u32), Cell::from("x".to_string())],
+                vec![Cell::from(6u32), Cell::from("a, \"b\"".to_string())],
             ],
         )
         .unwrap();
-        assert_eq!(std::fs::read_to_string(&path).unwrap(), "n,v\n4,0.5\n5,x\n");
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "n,v\n4,0.5\n5,x\n6,\"a, \"\"b\"\"\"\n"
+        );
         std::fs::remove_file(path).unwrap();
     }
 }

@@ -9,7 +9,8 @@
 //! once per `n` and shared by every lobe.
 
 use crate::lobes::LobeKind;
-use crate::sampling::{linspace, median};
+use crate::sampling::linspace;
+use brdfx_core::timing::median_of;
 use std::f64::consts::FRAC_PI_2;
 
 /// Points of the `γ ∈ [0, π/2]` grid of the absolute error.
@@ -44,7 +45,7 @@ impl ErrorCurve {
 
     /// The median over `n` of the per-`n` values.
     pub fn median(&self) -> f64 {
-        median(&self.values)
+        median_of(&self.values)
     }
 
     /// The value at `n`, if `n` is on the curve.

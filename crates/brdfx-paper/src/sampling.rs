@@ -14,12 +14,6 @@ pub fn linspace(a: f64, b: f64, count: usize) -> Vec<f64> {
     (0..count).map(|i| a + step * i as f64).collect()
 }
 
-/// The median of the values (NaN for none), without changing the input.
-pub fn median(values: &[f64]) -> f64 {
-    let mut sorted = values.to_vec();
-    brdfx_core::timing::median(&mut sorted)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -28,12 +22,5 @@ mod tests {
     fn linspace_includes_both_ends() {
         let v = linspace(0.0, 1.0, 5);
         assert_eq!(v, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
-    }
-
-    #[test]
-    fn median_leaves_input_alone() {
-        let v = [3.0, 1.0, 2.0];
-        assert_eq!(median(&v), 2.0);
-        assert_eq!(v, [3.0, 1.0, 2.0]);
     }
 }

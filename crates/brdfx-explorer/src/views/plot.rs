@@ -3,6 +3,7 @@
 use super::{Plotted, ViewContext};
 use crate::curves::{Abscissae, curve};
 use crate::ranges::Range;
+use brdfx_io::csv::record;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 /// Axis labels and shape of a line plot.
@@ -148,30 +149,17 @@ fn error_plot(
 /// The curves as CSV: `x_label` and one column per curve, rows by x (every curve of a plot
 /// has the same abscissae).
 pub fn csv(x_label: &str, curves: &[(Plotted, Vec<[f64; 2]>)]) -> String {
-    let mut text = csv_field(x_label);
-    for (plotted, _) in curves {
-        text.push(',');
-        text.push_str(&csv_field(&plotted.label));
-    }
-    text.push('\n');
+    let mut text =
+        record(std::iter::once(x_label).chain(curves.iter().map(|(p, _)| p.label.as_str())));
     let rows = curves.first().map_or(0, |(_, p)| p.len());
     for row in 0..rows {
-        text.push_str(&format!("{}", curves[0].1[row][0]));
-        for (_, points) in curves {
-            text.push_str(&format!(",{}", points.get(row).map_or(f64::NAN, |p| p[1])));
-        }
-        text.push('\n');
+        let x = curves[0].1[row][0];
+        let ys = curves
+            .iter()
+            .map(|(_, points)| points.get(row).map_or(f64::NAN, |p| p[1]));
+        text.push_str(&record(std::iter::once(x).chain(ys).map(|v| v.to_string())));
     }
     text
-}
-
-/// A CSV field, quoted when it holds a comma, a quote or a line break.
-pub fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
 }
 
 /// The y axis label for the global controls.
@@ -212,9 +200,25 @@ mod tests {
     }
 
     #[test]
-    fn csv_fields_are_quoted_when_needed() {
-        assert_eq!(csv_field("f416"), "f416");
-        assert_eq!(csv_field("a,b"), "\"a,b\"");
-        assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
+    fn csv_quotes_labels_and_writes_one_row_per_abscissa() {
+        let plotted = |label: &str| Plotted {
+            index: 0,
+            label: label.to_string(),
+            colour: egui::Color32::WHITE,
+            channel: crate::state::Channel::Red,
+            reflectance: crate::reflectance::Reflectance::Cpu(std::sync::Arc::new(
+                brdfx_core::models::lambert::Lambert {
+                    diffuse: glam::Vec3::ONE,
+                },
+            )),
+        };
+        let curves = vec![
+            (plotted("f416"), vec![[0.0, 1.0], [1.0, 0.5]]),
+            (plotted("ggx, \"rough\""), vec![[0.0, 2.0]]),
+        ];
+        assert_eq!(
+            csv("θ (deg)", &curves),
+            "θ (deg),f416,\"ggx, \"\"rough\"\"\"\n0,1,2\n1,0.5,NaN\n"
+        );
     }
 }
