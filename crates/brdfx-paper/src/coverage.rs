@@ -106,11 +106,15 @@ mod tests {
         }
     }
 
+    /// The README's figures at the precision it states them: mean gain 27.22 % with the
+    /// published join (27.3 % published; `docs/paper.md` §5) and 25.31 % with the exact join.
     #[test]
-    fn mean_gain_reproduces_the_published_27_3_percent() {
-        // docs/paper.md §5: this reading gives about 27.2 % against the published 27.3 %.
-        let curve = coverage_curve(1, 1000, JoinRule::PaperChebyshev);
-        let gain = mean(&curve, |c| c.arc_length_share_percent);
-        assert!((gain - 27.3).abs() < 0.3, "{gain}");
+    fn mean_gain_is_the_readmes_27_22_percent() {
+        let gain = |join| {
+            let curve = coverage_curve(1, 1000, join);
+            format!("{:.2}", mean(&curve, |c| c.arc_length_share_percent))
+        };
+        assert_eq!(gain(JoinRule::PaperChebyshev), "27.22");
+        assert_eq!(gain(JoinRule::Exact), "25.31");
     }
 }

@@ -2,7 +2,7 @@
 //! difference and its reason; then the `merge`/`lim` study, the coverage shares and the
 //! cost–accuracy table with the verdict on the pair (4, 16).
 
-use crate::coverage::mean;
+use crate::coverage::{Coverage, mean};
 use crate::lobes::LobeKind;
 use crate::metrics::{EPICENTRE_GRID_POINTS, FULL_GRID_POINTS};
 use crate::study::{Aggregate, CostRow, MAJORITY_N_MIN, Study};
@@ -53,6 +53,42 @@ fn pct(v: f64) -> String {
 
 fn signed_pp(v: f64) -> String {
     format!("{v:+.2} pp")
+}
+
+/// The decimal places a published figure is stated to (`2.4` → 1, `0.02` → 2).
+fn stated_decimals(published: f64) -> usize {
+    let text = published.to_string();
+    text.split_once('.')
+        .map_or(0, |(_, fraction)| fraction.len())
+}
+
+/// `value` at the precision `published` is stated to.
+fn at_precision(value: f64, published: f64) -> String {
+    format!("{value:.*}", stated_decimals(published))
+}
+
+/// Whether `value` rounds to `published` at the precision the paper states it to.
+fn rounds_to(value: f64, published: f64) -> bool {
+    at_precision(value, published) == at_precision(published, published)
+}
+
+/// "rounds to" or "does not round to", from [`rounds_to`].
+fn rounding(value: f64, published: f64) -> &'static str {
+    if rounds_to(value, published) {
+        "rounds to"
+    } else {
+        "does not round to"
+    }
+}
+
+/// Which of two readings (named `first` and `second`) reproduce a published figure.
+fn readings_verdict(first: (&str, bool), second: (&str, bool)) -> String {
+    match (first.1, second.1) {
+        (true, true) => "both readings reproduce".to_string(),
+        (true, false) => format!("only the {} reading reproduces", first.0),
+        (false, true) => format!("only the {} reproduces", second.0),
+        (false, false) => "neither reading reproduces".to_string(),
+    }
 }
 
 fn published_numbers(study: &Study, out: &mut String) -> Section {
@@ -127,48 +163,109 @@ fn published_numbers(study: &Study, out: &mut String) -> Section {
         f416a.median,
         f416a.max_majority - published::F416_MAX_ABS,
     )?;
+    let f416_curve = study.accuracy.rel(LobeKind::F416);
+    let majority_count = f416_curve
+        .n
+        .iter()
+        .filter(|&&n| n >= MAJORITY_N_MIN)
+        .count();
+    let (p_rel, p_abs) = (
+        published::F416_MAX_REL_EPICENTRE_PERCENT,
+        published::F416_MAX_ABS,
+    );
+    let majority_rounds = rounds_to(f416r.max_majority, p_rel);
+    let x_merge_max = study
+        .merge
+        .merge_errors
+        .first()
+        .map_or(f64::NAN, |e| e.x_merge_max);
+    let exact_sentence = if majority_rounds && !rounds_to(exact_rel.max_majority, p_rel) {
+        let because = if x_merge_max > study.merge.x_star {
+            format!(
+                ", because the Chebyshev pieces move the join up to x = {x_merge_max:.3} (exact x* = {:.4}), where `f_4` has drifted further from `f_B`",
+                study.merge.x_star
+            )
+        } else {
+            String::new()
+        };
+        format!(
+            "The published {p_rel} % belongs to the *approximated* join: with the exact `merge(n)` the same reading gives {}{because}.",
+            pct(exact_rel.max_majority)
+        )
+    } else {
+        format!(
+            "With the exact `merge(n)` the same reading gives {}, which {} the published {p_rel} %.",
+            pct(exact_rel.max_majority),
+            rounding(exact_rel.max_majority, p_rel)
+        )
+    };
+    let p4 = published::F4_MAX_REL_EPICENTRE_PERCENT;
+    let f4_verdict = readings_verdict(
+        ("max", rounds_to(f4r.max, p4)),
+        ("median", rounds_to(f4r.median, p4)),
+    );
     writeln!(
         out,
         "\n**The reading of \"at the majority of the interval n ∈ [4, 1000]\".** For n < 16 the \
          lobe has no cut on the hemisphere and `f_16 = (1 − x/16)^16` is far from `c^n` (it is \
-         exact only at n = 16), so `f_416`'s error is largest at the small-n end (n = {}: {} and \
-         {:.4}). We read the paper's phrase as the maximum over n ∈ [{MAJORITY_N_MIN}, 1000], \
-         where all three zones of `f_416` lie on the hemisphere (985 of the 997 values of n); \
-         it gives {} and {:.4}, which round to the published 2.4 % and 0.02. The median over n \
-         ({} and {:.4}) is reported beside it; it rounds to 1.8 % and 0.02, so for the relative \
-         error only the maximum-over-most-n reading reproduces 2.4 %. The published 2.4 % \
-         belongs to the *approximated* join: with the exact `merge(n)` the same reading gives {}, \
-         because the Chebyshev pieces move the join up to x = {:.3} (exact x* = {:.4}), where \
-         `f_4` has drifted further from `f_B`. For `f_4` every reading agrees (max {} / median {}; \
-         {:.4} / {:.4}).",
+         exact only at n = 16), so `f_416`'s error is largest at n = {} ({} and {:.4}). We read \
+         the paper's phrase as the maximum over n ∈ [{MAJORITY_N_MIN}, 1000], where all three \
+         zones of `f_416` lie on the hemisphere ({majority_count} of the {} values of n); it \
+         gives {}, which {} the published {p_rel} %, and {:.4}, which {} the published {p_abs}. \
+         The median over n ({} and {:.4}) is reported beside it; it shows as {} % and {}, so for \
+         the relative error {} {p_rel} %. {exact_sentence} For `f_4` {f4_verdict} the published \
+         {p4} % (max {} / median {}; absolute {:.4} / {:.4} against {}).",
         f416r.argmax_n,
         pct(f416r.max),
         f416a.max,
+        f416_curve.n.len(),
         pct(f416r.max_majority),
+        rounding(f416r.max_majority, p_rel),
         f416a.max_majority,
+        rounding(f416a.max_majority, p_abs),
         pct(f416r.median),
         f416a.median,
-        pct(exact_rel.max_majority),
-        study
-            .merge
-            .merge_errors
-            .first()
-            .map_or(f64::NAN, |e| e.x_merge_max),
-        study.merge.x_star,
+        at_precision(f416r.median, p_rel),
+        at_precision(f416a.median, p_abs),
+        readings_verdict(
+            ("maximum-over-most-n", majority_rounds),
+            ("median", rounds_to(f416r.median, p_rel)),
+        ),
         pct(f4r.max),
         pct(f4r.median),
         f4a.max,
         f4a.median,
+        published::F4_MAX_ABS,
     )?;
+    let (exact_curve, chebyshev_curve) = (
+        study.coverage(JoinRule::Exact),
+        study.coverage(JoinRule::PaperChebyshev),
+    );
+    // The last piece of the published merge(n), (150, 1000].
+    let upper_min = study.merge.pieces.last().map_or(f64::NAN, |p| p.n_min);
+    let upper: Vec<(&Coverage, &Coverage)> = chebyshev_curve
+        .iter()
+        .zip(exact_curve)
+        .filter(|(c, _)| f64::from(c.n) > upper_min)
+        .collect();
+    let overshoot = upper.iter().filter(|(c, e)| c.merge > e.merge).count();
+    let (gain_published_join, gain_exact) = (gain(JoinRule::PaperChebyshev), gain(JoinRule::Exact));
     writeln!(
         out,
         "\n**Why the mean gain differs by {:.2} pp.** The paper does not define \"curve length\"; \
          the reconstruction (arc length, unit scales, the step at the join in neither piece) is \
          one of several plausible readings, and the published Fig. 5 may have used a coarser \
          polyline or real-valued n. The exact join gives {} instead: the published pieces \
-         overshoot the exact join on most of (150, 1000] (Fig. 3), which lengthens the `f_4` piece.",
-        gain(JoinRule::PaperChebyshev) - published::MEAN_GAIN_PERCENT,
-        pct(gain(JoinRule::Exact)),
+         overshoot the exact join at {overshoot} of the {} values of n in ({upper_min}, \
+         1000] (Fig. 3), and the published join's `f_4` piece is {} on average.",
+        gain_published_join - published::MEAN_GAIN_PERCENT,
+        pct(gain_exact),
+        upper.len(),
+        if gain_published_join > gain_exact {
+            "longer"
+        } else {
+            "not longer"
+        },
     )
 }
 
@@ -176,6 +273,17 @@ fn figures(study: &Study, out: &mut String) -> Section {
     let g = mean(study.coverage(JoinRule::PaperChebyshev), |c| {
         c.arc_length_share_percent
     });
+    let published_gain = published::MEAN_GAIN_PERCENT;
+    let rel = |k: LobeKind| study.accuracy.rel(k);
+    let abs = |k: LobeKind| Aggregate::of(study.accuracy.abs(k));
+    let f4_rel = Aggregate::of(rel(LobeKind::F4));
+    let upper_min = study.merge.pieces.last().map_or(0.0, |p| p.n_min);
+    let f416_upper = rel(LobeKind::F416).max_from(upper_min as u32 + 1).1;
+    let (f4_abs, f416_abs, f16_abs) = (
+        abs(LobeKind::F4).max,
+        abs(LobeKind::F416).median,
+        abs(LobeKind::F16).median,
+    );
     writeln!(out, "## 2. Figures\n")?;
     writeln!(
         out,
@@ -184,11 +292,12 @@ fn figures(study: &Study, out: &mut String) -> Section {
          | 2 | `fig2.png` | `f_B`, `f_16`, `f_4` against `γ ∈ [0, 0.8]` rad, n = 16 | same curves: `f_16 = f_B` exactly at n = 16, `f_4` falls off early |\n\
          | 3 | `fig3.png` | `merge(n)`: exact, published Chebyshev, power-of-two, our refit; n ∈ [1, 1000], log scale (the paper's is linear) | the published pieces and our refit coincide on the three linear pieces; the steps at n = 8, 30, 150 show |\n\
          | 4 | `fig4.png` | `f_416` (published and exact join) and `f_B`, `γ ∈ [0, 0.55]`, n = 120 | same: the lobes are indistinguishable at plot scale |\n\
-         | 5 | `fig5.png` | efficiency gain (arc-length share) against n ∈ [1, 1000] | mean {g:.2} % vs 27.3 %; the saw-tooth follows the pieces of `merge(n)` |\n\
-         | 6 | `fig6.png` | max relative error in `γ ∈ [0, 1/√n]`, `f_4`, `f_16`, `f_416`, n ∈ [4, 1000] | `f_4` flat near 3.3 %, `f_416` arches to 2.4 % on (150, 1000] |\n\
-         | 7 | `fig7.png` | max absolute error over `γ ∈ [0, π/2]` | `f_4` ≈ 0.07, `f_416` ≈ `f_16` ≈ 0.017 |\n\
+         | 5 | `fig5.png` | efficiency gain (arc-length share) against n ∈ [1, 1000] | mean {g:.2} % vs {published_gain} %; the saw-tooth follows the pieces of `merge(n)` |\n\
+         | 6 | `fig6.png` | max relative error in `γ ∈ [0, 1/√n]`, `f_4`, `f_16`, `f_416`, n ∈ [4, 1000] | `f_4` between {:.2} % (median over n) and {:.2} % (max), `f_416` up to {f416_upper:.2} % on ({upper_min}, 1000] |\n\
+         | 7 | `fig7.png` | max absolute error over `γ ∈ [0, π/2]` | `f_4` up to {f4_abs:.3} (max over n); median over n `f_416` {f416_abs:.3}, `f_16` {f16_abs:.3} |\n\
          | 8 | `fig8.png` | `|f_416 − f_B|` over n ∈ [4, 1000] × `γ ∈ [0, π/2]`, heat map (the paper shows a surface) | the error sits in a band around `x = n(1 − cos γ) ≈ 2` (`γ ≈ 2/√n`), where `f_16` departs most from `f_B`, well inside `lim(n)` (`x = 16`); the thin line below it is the step at `merge(n)`; the bright column at n = 4 is `f_16 ≠ cos^4` |\n\
-         | 9 | `fig9.png` | the teapot with `f_416` beside Blinn, `|f_416 − f_B|` and the zone map, rendered by `brdfx-render` | the paper shows only the `f_416` teapot; see the Fig. 9 section below |"
+         | 9 | `fig9.png` | the teapot with `f_416` beside Blinn, `|f_416 − f_B|` and the zone map, rendered by `brdfx-render` | the paper shows only the `f_416` teapot; see the Fig. 9 section below |",
+        f4_rel.median, f4_rel.max,
     )
 }
 
@@ -227,16 +336,62 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
             p.refit_max_abs_error
         )?;
     }
-    let cubic = &m.pieces[0];
+    // Significant digits to which the refit matches the published coefficients, per piece.
+    let digits = |p: &crate::merge_fit::RefitPiece| {
+        p.published
+            .iter()
+            .zip(&p.refit)
+            .map(|(a, b)| -(((a - b) / a).abs().log10()))
+            .fold(f64::INFINITY, f64::min)
+            .floor()
+    };
+    let linear: Vec<f64> = m
+        .pieces
+        .iter()
+        .filter(|p| p.nodes == 2)
+        .map(digits)
+        .collect();
+    let (fewest, most) = (
+        linear.iter().copied().fold(f64::INFINITY, f64::min),
+        linear.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
+    let digits_text = if fewest == most {
+        format!("{fewest}")
+    } else {
+        format!("{fewest}–{most}")
+    };
     writeln!(
         out,
-        "\nThe three linear pieces agree with the published coefficients to 3–4 significant \
-         digits, which confirms the reconstruction (x* ≈ 0.33, a two-node Chebyshev fit). The \
-         cubic on [1, 8] does not: the published one is not the 4-node Chebyshev interpolant of \
-         this `merge(n)` (perhaps another fit or node set); its error is {:.4} rad against our \
-         refit's {:.4}.\n",
-        cubic.published_max_abs_error, cubic.refit_max_abs_error
+        "\nThe {} linear pieces agree with the published coefficients to {digits_text} \
+         significant digits, which {} the reconstruction (x* ≈ 0.33, a two-node Chebyshev fit).",
+        linear.len(),
+        if fewest >= 2.0 {
+            "confirms"
+        } else {
+            "does not confirm"
+        },
     )?;
+    if let Some(cubic) = m.pieces.iter().find(|p| p.nodes > 2) {
+        let (agrees, verdict) = if digits(cubic) >= 2.0 {
+            ("does too", "it is the same interpolant of this `merge(n)`")
+        } else {
+            (
+                "does not",
+                "the published one is not the Chebyshev interpolant of this `merge(n)` \
+                 (perhaps another fit or node set)",
+            )
+        };
+        writeln!(
+            out,
+            "The {}-node piece on [{}, {}] {agrees}: {verdict}; its error is {:.4} rad against our \
+             refit's {:.4}.\n",
+            cubic.nodes,
+            cubic.n_min,
+            cubic.n_max,
+            cubic.published_max_abs_error,
+            cubic.refit_max_abs_error
+        )?;
+    }
     writeln!(
         out,
         "**Power-of-two forms.** Each linear coefficient as the best `±(2^−p ± 2^−q)`, \
@@ -269,11 +424,16 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
         .iter()
         .filter(|c| c.source == "published" && c.form == c.text_form)
         .count();
+    let published_coefficients = m
+        .power_of_two
+        .iter()
+        .filter(|c| c.source == "published")
+        .count();
     writeln!(
         out,
-        "\n{agreeing} of the 6 published coefficients have their best form with the sign the \
-         text shows; where they differ the text's sign costs accuracy (or the extraction \
-         misread it)."
+        "\n{agreeing} of the {published_coefficients} published coefficients have their best form \
+         with the sign the text shows; where they differ the text's sign costs accuracy (or the \
+         extraction misread it)."
     )?;
     writeln!(
         out,
@@ -292,13 +452,22 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
             e.x_merge_max
         )?;
     }
+    let worst = m
+        .merge_errors
+        .iter()
+        .map(|e| e.max_rel_error_percent)
+        .fold(0.0, f64::max);
+    let (chebyshev, pow2) = (&m.merge_errors[0], &m.merge_errors[1]);
     writeln!(
         out,
-        "\nThe approximations of `merge(n)` are ~20 % off in angle at worst; the power-of-two \
-         form adds little to the Chebyshev pieces' own error. Computing the exact join once \
+        "\nThe approximations of `merge(n)` are up to {} off in angle; the power-of-two form's \
+         worst error is {:.4} rad against the Chebyshev pieces' {:.4}. Computing the exact join once \
          per material (`x* / n` → one `acos`, or simply comparing `x = n(1 − c)` with the \
          constant x*, as `brdfx-core` does) costs nothing per pixel, so the approximation buys \
-         no speed in a shader where `n` is uniform.\n"
+         no speed in a shader where `n` is uniform.\n",
+        pct(worst),
+        pow2.max_abs_error_rad,
+        chebyshev.max_abs_error_rad,
     )?;
     writeln!(
         out,
@@ -316,11 +485,17 @@ fn merge_and_lim(study: &Study, out: &mut String) -> Section {
             pct(e.rel_error_at_1000_percent)
         )?;
     }
+    let (paper, small_angle) = (&m.lim_errors[0], &m.lim_errors[1]);
     writeln!(
         out,
-        "\n`k = √32` is the small-angle limit, exact as n → ∞; the paper's `k = 6` trades a \
-         constant ~6 % overshoot at large n for less error at small n. Neither matters for \
-         `f_416` as implemented: past `lim(n)` the clamp `max(0, ·)` already gives 0."
+        "\n`k = √32` is the small-angle limit, exact as n → ∞; the paper's `k = {}` is {} off at \
+         n = 1000 (against {}) and {} at n = 16 (against {}). Neither matters for `f_416` as \
+         implemented: past `lim(n)` the clamp `max(0, ·)` already gives 0.",
+        paper.k,
+        pct(paper.rel_error_at_1000_percent),
+        pct(small_angle.rel_error_at_1000_percent),
+        pct(paper.rel_error_at_16_percent),
+        pct(small_angle.rel_error_at_16_percent),
     )
 }
 
@@ -377,17 +552,36 @@ fn coverage(study: &Study, out: &mut String) -> Section {
             pct(mean(c, |c| c.solid_angle_share_percent))
         )?;
     }
+    let share = 100.0 * study.merge.x_star / 16.0;
+    let slower = f416_slower_than_f16(study);
     writeln!(
         out,
         "\nShading cost follows the number of evaluations that take the cheap branch. For half \
          vectors spread evenly over the lobe's cap that is the solid-angle share, which for the \
          exact join and n ≥ 16 is exactly `x*/16` = {} for every n: `f_4` serves about one \
-         evaluation in fifty inside the lobe, and none outside it. The arc-length share is large \
-         only because the graph of `f_4` is steep near the peak in unit scales. A saving of two \
-         multiplications on ~2 % of the lobe cannot make `f_416` 27 % faster than `f_16`; the \
-         measured timings below show it slower.",
-        pct(100.0 * study.merge.x_star / 16.0)
+         evaluation in {:.0} inside the lobe, and none outside it. The arc-length share is large \
+         only because the graph of `f_4` is steep near the peak in unit scales. A saving on {} of \
+         the lobe cannot make `f_416` {} % faster than `f_16`; {}",
+        pct(share),
+        100.0 / share,
+        pct(share),
+        published::MEAN_GAIN_PERCENT,
+        match slower {
+            Some(true) => "the measured timings below show it slower.",
+            Some(false) => "the measured timings below do not show it slower on both paths.",
+            None => "this run has no timings to compare.",
+        }
     )
+}
+
+/// Whether this run's timings show `f416` slower than `f16` on both the scalar and the batched
+/// path; `None` without timings.
+fn f416_slower_than_f16(study: &Study) -> Option<bool> {
+    let (a, b) = (
+        study.cost_row("f416")?.timing?,
+        study.cost_row("f16")?.timing?,
+    );
+    Some(a.scalar_ns > b.scalar_ns && a.batch_ns > b.batch_ns)
 }
 
 fn ops_text(row: &CostRow) -> String {
@@ -519,30 +713,84 @@ fn best_pair(study: &Study, out: &mut String) -> Section {
             "Some two-piece lobes are among them."
         }
     )?;
+    // Each exact pair against its far member alone: dominated when no more accurate in both
+    // (median) metrics.
+    let pairs: Vec<(&CostRow, &CostRow)> = LobeKind::exact_pairs()
+        .into_iter()
+        .filter_map(|kind| match kind {
+            LobeKind::Pair { far, .. } => {
+                Some((row(&kind.label())?, row(&LobeKind::Power(far).label())?))
+            }
+            _ => None,
+        })
+        .collect();
+    let dominated_pairs = pairs
+        .iter()
+        .filter(|(pair, far)| {
+            pair.max_abs_error.median >= far.max_abs_error.median
+                && pair.max_rel_error_epicentre_percent.median
+                    >= far.max_rel_error_epicentre_percent.median
+        })
+        .count();
     if let (Some(f416), Some(f16), Some(f2_16), Some(exact)) =
         (row("f416"), row("f16"), row("f2,16"), row("f416-exact"))
     {
         writeln!(
             out,
-            "* A pair `f_a,b` has the absolute error of its far member (`f416`: {:.4}, `f16`: \
-             {:.4}, median over n) and a *larger* epicentre error than the far member alone \
-             (`f416`: {}, `f416-exact`: {}, `f16`: {}). It costs the far member plus a compare on \
-             ~98 % of the lobe, and the far member plus three selects on SIMD hardware, where lanes \
-             cannot skip work. So every pair is dominated by its far member alone: `f_16` is at \
-             least as accurate in both metrics and needs no more operations.",
+            "* `f416` has an absolute error {} its far member's (`f416`: {:.4}, `f16`: {:.4}, \
+             median over n) and {} epicentre error than the far member alone (`f416`: {}, \
+             `f416-exact`: {}, `f16`: {}). It costs the far member plus a compare on {} of the \
+             lobe, and the far member plus three selects on SIMD hardware, where lanes cannot \
+             skip work. {dominated_pairs} of the {} pairs `f_a,b` are at least as inaccurate in \
+             both metrics as their far member alone{}.",
+            if f416.max_abs_error.median >= f16.max_abs_error.median {
+                "no smaller than"
+            } else {
+                "smaller than"
+            },
             f416.max_abs_error.median,
             f16.max_abs_error.median,
+            if f416.max_rel_error_epicentre_percent.median
+                > f16.max_rel_error_epicentre_percent.median
+            {
+                "a *larger*"
+            } else {
+                "no larger an"
+            },
             pct(f416.max_rel_error_epicentre_percent.median),
             pct(exact.max_rel_error_epicentre_percent.median),
             pct(f16.max_rel_error_epicentre_percent.median),
+            exact
+                .near_solid_angle_share_percent
+                .map_or("—".to_string(), |near| pct(100.0 - near)),
+            pairs.len(),
+            if dominated_pairs == pairs.len() {
+                ", which needs no more operations: every pair is dominated by its far member"
+            } else {
+                ""
+            },
         )?;
+        let (e2, e4) = (
+            f2_16.max_rel_error_epicentre_percent.median,
+            exact.max_rel_error_epicentre_percent.median,
+        );
+        let (ops2, ops4) = (
+            f2_16.ops.scalar_epicentre.arithmetic,
+            exact.ops.scalar_epicentre.arithmetic,
+        );
         writeln!(
             out,
-            "* Among pairs that end in `f_16`, (2, 16) beats (4, 16) on both counts: epicentre \
-             error {} against {} (its join sits nearer the peak) with one multiplication fewer \
-             on the near branch.",
-            pct(f2_16.max_rel_error_epicentre_percent.median),
-            pct(exact.max_rel_error_epicentre_percent.median),
+            "* Among pairs that end in `f_16` (exact join), (2, 16) has {} epicentre error than \
+             (4, 16): {} against {}, with {} arithmetic operations on the near branch against {}.",
+            if e2 < e4 {
+                "a smaller"
+            } else {
+                "no smaller an"
+            },
+            pct(e2),
+            pct(e4),
+            ops2,
+            ops4,
         )?;
         if let (Some(a), Some(b)) = (f416.timing, f16.timing) {
             let (scalar, batch) = (
@@ -573,15 +821,30 @@ fn best_pair(study: &Study, out: &mut String) -> Section {
             )?;
         }
     }
-    if let (Some(f8), Some(f32), Some(gauss)) = (row("f8"), row("f32"), row("gauss")) {
+    if let (Some(f4), Some(f8), Some(f32), Some(gauss)) =
+        (row("f4"), row("f8"), row("f32"), row("gauss"))
+    {
+        let more_accurate = |a: &CostRow, b: &CostRow| {
+            a.max_abs_error.median < b.max_abs_error.median
+                && a.max_rel_error_epicentre_percent.median
+                    < b.max_rel_error_epicentre_percent.median
+        };
         writeln!(
             out,
-            "* For a cheaper lobe than `f_16`, use a single member: `f_8` ({:.4} abs / {} \
-             epicentre, median) is more accurate than `f_4` at one multiplication more; for a more \
-             accurate one, `f_32` ({:.4} / {}). Gauss is very accurate for large n ({:.4} / {}) \
-             but pays `acos` and `exp`.",
+            "* Single members, median over n: `f_8` ({:.4} abs / {} epicentre) is {} than `f_4` \
+             ({:.4} / {}) at {} arithmetic operations against {}; `f_32` {:.4} / {}. Gauss gives \
+             {:.4} / {} but pays `acos` and `exp`.",
             f8.max_abs_error.median,
             pct(f8.max_rel_error_epicentre_percent.median),
+            if more_accurate(f8, f4) {
+                "more accurate in both"
+            } else {
+                "not more accurate in both"
+            },
+            f4.max_abs_error.median,
+            pct(f4.max_rel_error_epicentre_percent.median),
+            f8.ops.batch.arithmetic,
+            f4.ops.batch.arithmetic,
             f32.max_abs_error.median,
             pct(f32.max_rel_error_epicentre_percent.median),
             gauss.max_abs_error.median,
@@ -589,4 +852,85 @@ fn best_pair(study: &Study, out: &mut String) -> Section {
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::OnceLock;
+
+    fn study() -> &'static Study {
+        static STUDY: OnceLock<Study> = OnceLock::new();
+        STUDY.get_or_init(|| Study::run(false))
+    }
+
+    /// `f_416`'s relative-error curve, to perturb.
+    fn f416_rel(study: &mut Study) -> &mut crate::metrics::ErrorCurve {
+        study
+            .accuracy
+            .rel_epicentre_percent
+            .iter_mut()
+            .find(|c| c.kind == LobeKind::F416)
+            .unwrap()
+    }
+
+    #[test]
+    fn stated_precision_decides_rounding() {
+        assert_eq!((stated_decimals(2.4), stated_decimals(0.02)), (1, 2));
+        assert_eq!(stated_decimals(27.0), 0);
+        assert!(rounds_to(2.37, 2.4) && rounds_to(0.0170, 0.02));
+        assert!(!rounds_to(2.46, 2.4) && !rounds_to(0.0149, 0.02));
+        assert_eq!(rounding(1.43, 2.4), "does not round to");
+    }
+
+    #[test]
+    fn the_report_states_what_the_data_give() {
+        let text = report(study());
+        for sentence in [
+            "(985 of the 997 values of n)",
+            "gives 2.37 %, which rounds to the published 2.4 %, and 0.0170, which rounds to the published 0.02",
+            "so for the relative error only the maximum-over-most-n reading reproduces 2.4 %",
+            "The published 2.4 % belongs to the *approximated* join: with the exact `merge(n)` the same reading gives 1.43 %",
+            "For `f_4` both readings reproduce the published 3.3 %",
+            "mean 27.22 % vs 27.3 %",
+            "`f_416` up to 2.37 % on (150, 1000]",
+            "The 3 linear pieces agree",
+            "does not: the published one is not the Chebyshev interpolant",
+            "this run has no timings to compare.",
+        ] {
+            assert!(text.contains(sentence), "missing {sentence:?} in\n{text}");
+        }
+        assert!(!text.contains("NaN"), "{text}");
+    }
+
+    #[test]
+    fn perturbed_data_change_the_sentences() {
+        let mut perturbed = study().clone();
+        // f_416 10 % worse in the epicentre: 2.37 % becomes about 2.6 %, the median 1.8 % about
+        // 2.0 %.
+        for v in &mut f416_rel(&mut perturbed).values {
+            *v *= 1.1;
+        }
+        let worse = Aggregate::of(f416_rel(&mut perturbed)).max_majority;
+        assert!((2.55..2.65).contains(&worse), "{worse}");
+        let text = report(&perturbed);
+        let sentence = format!(
+            "{}, which does not round to the published 2.4 %",
+            pct(worse)
+        );
+        assert!(text.contains(&sentence), "missing {sentence:?} in\n{text}");
+        assert!(text.contains("relative error neither reading reproduces 2.4 %"));
+        assert!(text.contains(
+            "With the exact `merge(n)` the same reading gives 1.43 %, which does not round to the published 2.4 %."
+        ));
+        assert!(!text.contains("belongs to the *approximated* join"));
+
+        // A curve without n < 10: the count of n follows.
+        let mut fewer = study().clone();
+        let curve = f416_rel(&mut fewer);
+        let keep: Vec<usize> = (0..curve.n.len()).filter(|&i| curve.n[i] >= 10).collect();
+        curve.values = keep.iter().map(|&i| curve.values[i]).collect();
+        curve.n = keep.iter().map(|&i| curve.n[i]).collect();
+        assert!(report(&fewer).contains("(985 of the 991 values of n)"));
+    }
 }
