@@ -19,7 +19,11 @@ use std::f32::consts::FRAC_1_PI;
 /// A BRDF built from a set of parameter values.
 pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// `f(L, V)` for unit `l` and `v` strictly above the horizon (`z > 0`). Implementations may
-    /// rely on that; callers should use [`Brdf::f`], which guarantees it.
+    /// rely on that; callers should use [`Brdf::f`], which guarantees it. The value is finite
+    /// wherever `l.z · v.z` is at least `f32::MIN_POSITIVE` (the fuzz target `brdf_eval` checks
+    /// it); nearer the horizon a model that divides by the cosines (Cook-Torrance, GGX, Ward,
+    /// Beard-Maxwell) may overflow to infinity or NaN, which [`Brdf::f`] and the renderer's
+    /// shading map to zero.
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3;
 
     /// `f(L, V)` for any input: directions are normalised; a zero or non-finite vector, or one

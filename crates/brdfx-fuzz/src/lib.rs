@@ -1,7 +1,8 @@
 //! # brdfx-fuzz
 //!
 //! Fuzz targets for every input brdfx reads — scene TOML, Wavefront OBJ, Disney `.brdf` files —
-//! and for [`brdfx_core::Brdf::f`] over random parameters of every registered model.
+//! and for [`brdfx_core::Brdf::f`] over random parameters of every registered model and any
+//! directions (below the horizon, grazing, non-normalised, zero, non-finite).
 //!
 //! Each target ([`targets`]) takes raw bytes and returns `Err` with a description when an
 //! invariant breaks (a non-finite value where the contract promises a finite one, an accepted

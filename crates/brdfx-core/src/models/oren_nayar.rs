@@ -42,10 +42,13 @@ impl Brdf for OrenNayar {
             0.0
         };
         // sin α tan β with α = max(θ), β = min(θ): the larger angle has the smaller cosine.
+        // cos β is at least the smallest normal f32, so that two directions within 10⁻³⁸ of
+        // the horizon give a large finite value (≤ 10³⁸) rather than infinity; `f cos θ` of
+        // either direction stays within `diffuse/π · (A + B)`.
         let (sin_alpha, tan_beta) = if l.z < v.z {
-            (sin_l, sin_v / v.z)
+            (sin_l, sin_v / v.z.max(f32::MIN_POSITIVE))
         } else {
-            (sin_v, sin_l / l.z)
+            (sin_v, sin_l / l.z.max(f32::MIN_POSITIVE))
         };
         lambert_term(self.diffuse) * (self.a + self.b * cos_dphi * sin_alpha * tan_beta)
     }
@@ -82,3 +85,25 @@ pub const INFO: ModelInfo = ModelInfo {
     params: PARAMS,
     build,
 };
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two directions a subnormal `z` above the horizon (found by the fuzz target's direction
+    /// kinds): `eval_local` is finite, and the grazing limit of `sin α tan β` is approached.
+    #[test]
+    fn directions_at_the_horizon_give_a_finite_value() {
+        let model = OrenNayar::new(1.5, Vec3::ONE);
+        for z in [f32::from_bits(1), 1e-40, f32::MIN_POSITIVE, 1e-30] {
+            let d = Vec3::new((1.0 - z * z).sqrt(), 0.0, z);
+            let f = model.eval_local(d, d);
+            assert!(f.is_finite() && f.min_element() > 0.0, "z = {z:e}: {f}");
+            // f · cos θ within diffuse/π · (A + B).
+            assert!(
+                f.x * z <= (model.a + model.b) / std::f32::consts::PI,
+                "z = {z:e}: {f}"
+            );
+        }
+    }
+}

@@ -13,11 +13,12 @@ fn brdf_oren_nayar_local(L: vec3<f32>, V: vec3<f32>, p: ParamBlock) -> vec3<f32>
     if (sin_product > 1e-8) {
         cos_dphi = max((L.x * V.x + L.y * V.y) / sin_product, 0.0);
     }
+    // cos beta at least the smallest normal f32, as on the CPU: finite at the horizon.
     var sin_alpha = sin_v;
-    var tan_beta = sin_l / L.z;
+    var tan_beta = sin_l / max(L.z, 1.17549435e-38);
     if (L.z < V.z) {
         sin_alpha = sin_l;
-        tan_beta = sin_v / V.z;
+        tan_beta = sin_v / max(V.z, 1.17549435e-38);
     }
     return lambert_term(param_rgb(p, 1u)) * (a + b * cos_dphi * sin_alpha * tan_beta);
 }
