@@ -30,11 +30,12 @@ float3 brdf_oren_nayar(float3 L, float3 V, float3 N, float3 X, float3 Y, OrenNay
     if (sin_product > 1e-8) {
         cos_dphi = max((l.x * v.x + l.y * v.y) / sin_product, 0.0);
     }
+    // cos beta at least the smallest normal f32, as on the CPU: finite at the horizon.
     float sin_alpha = sin_v;
-    float tan_beta = sin_l / l.z;
+    float tan_beta = sin_l / max(l.z, 1.17549435e-38);
     if (l.z < v.z) {
         sin_alpha = sin_l;
-        tan_beta = sin_v / v.z;
+        tan_beta = sin_v / max(v.z, 1.17549435e-38);
     }
     return lambert_term(p.diffuse) * (a + b * cos_dphi * sin_alpha * tan_beta);
 }
