@@ -68,7 +68,7 @@ pub fn load(path: &str, colour: [u8; 3]) -> Result<BrdfEntry, String> {
 
 /// [`load`] for the file that `chain` (canonical paths, outermost first) leads to.
 fn load_in_chain(path: &str, colour: [u8; 3], chain: &[PathBuf]) -> Result<BrdfEntry, String> {
-    let canonical = std::fs::canonicalize(path).map_err(|e| format!("{path}: {e}"))?;
+    let canonical = crate::platform::files::identity(path)?;
     if chain.contains(&canonical) {
         let names: Vec<String> = chain
             .iter()
@@ -86,8 +86,7 @@ fn load_in_chain(path: &str, colour: [u8; 3], chain: &[PathBuf]) -> Result<BrdfE
             chain[0].display()
         ));
     }
-    let text = brdfx_io::read_text_capped(Path::new(path), MAX_BPARAM_BYTES, ".bparam file")
-        .map_err(|e| e.to_string())?;
+    let text = crate::platform::files::read_text(path, MAX_BPARAM_BYTES, ".bparam file")?;
     let chain = [chain, &[canonical]].concat();
     parse_in_chain(path, &text, colour, &chain)
 }
@@ -95,7 +94,7 @@ fn load_in_chain(path: &str, colour: [u8; 3], chain: &[PathBuf]) -> Result<BrdfE
 /// Parses a `.bparam` file's text (see [`load`]); `path` locates relative files and names
 /// the file in messages (`path:line: …`).
 pub fn parse(path: &str, text: &str, colour: [u8; 3]) -> Result<BrdfEntry, String> {
-    let chain: Vec<PathBuf> = std::fs::canonicalize(path).into_iter().collect();
+    let chain: Vec<PathBuf> = crate::platform::files::identity(path).into_iter().collect();
     parse_in_chain(path, text, colour, &chain)
 }
 

@@ -5,7 +5,7 @@ use crate::reflectance::Reflectance;
 use brdfx_core::measured::merl::READ_CAP_BYTES;
 use brdfx_core::measured::{Interpolation, Measured};
 use brdfx_core::{ModelInfo, ParamValue, ParamValues};
-use brdfx_gpu::brdf_file::BrdfFile;
+use brdfx_gpu::brdf_file::{BrdfFile, MAX_FILE_BYTES};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -98,7 +98,8 @@ impl BrdfEntry {
     }
 
     /// A model id, a `.binary` MERL file, a `.brdf` file or a `.bparam` parameter file (see
-    /// [`crate::bparam`]), as the command line takes it.
+    /// [`crate::bparam`]), as the command line takes it; files are read through
+    /// [`crate::platform::files`] (a file the user supplied by bytes, else the file system).
     pub fn open(what: &str, colour: [u8; 3]) -> Result<Self, String> {
         if what.ends_with(".bparam") {
             crate::bparam::load(what, colour)
@@ -120,7 +121,7 @@ impl BrdfEntry {
 
     /// A MERL file, read and validated.
     pub fn measured(path: &str, colour: [u8; 3]) -> Result<Self, String> {
-        let bytes = brdfx_io::read_capped(Path::new(path), READ_CAP_BYTES, "MERL file")
+        let bytes = crate::platform::files::read(path, READ_CAP_BYTES, "MERL file")
             .map_err(|e| e.to_string())?;
         let model = Measured::from_bytes(&bytes, Interpolation::Trilinear)
             .map_err(|e| format!("{path}: {e}"))?;
@@ -138,7 +139,8 @@ impl BrdfEntry {
 
     /// A `.brdf` file, parsed (its shader is compiled when first drawn).
     pub fn brdf_file(path: &str, colour: [u8; 3]) -> Result<Self, String> {
-        let file = BrdfFile::load(path).map_err(|e| e.to_string())?;
+        let text = crate::platform::files::read_text(path, MAX_FILE_BYTES, ".brdf file")?;
+        let file = BrdfFile::parse(path, &text).map_err(|e| e.to_string())?;
         let values = file.defaults();
         Ok(Self::new(
             Source::File {

@@ -11,8 +11,10 @@
 //! [`panels`] the list, global controls and error panel ([`ranges`] every numeric control's range); [`curves`] the plots' data (pure
 //! functions, tested against `Brdf::f`) and [`albedo_curve`] the albedo plot's, estimated a
 //! slice per frame; [`lit`] the lit views' progressive renders (GPU renderer, CPU fallback)
-//! and [`zone_overlay`] the two-piece zones drawn over them; [`workspace`] TOML files;
-//! [`screenshot`] headless PNGs; [`app`] puts them together for eframe.
+//! and [`zone_overlay`] the two-piece zones drawn over them; [`workspace`] TOML files and
+//! [`link`] a workspace in a URL; [`screenshot`] headless PNGs ([`png`] their encoding);
+//! [`platform`] what differs in a browser (files, downloads, the address bar, the GPU);
+//! [`app`] puts them together for eframe.
 
 pub mod albedo_curve;
 pub mod app;
@@ -23,8 +25,11 @@ pub mod curves;
 pub mod entry;
 pub mod fonts;
 pub mod gpu;
+pub mod link;
 pub mod lit;
 pub mod panels;
+pub mod platform;
+pub mod png;
 pub mod ranges;
 pub mod reflectance;
 #[cfg(not(target_arch = "wasm32"))]

@@ -56,16 +56,6 @@ pub fn save_view(
     output: &Path,
 ) -> Result<(), String> {
     let image = render_view(app, view, width, height)?;
-    let mut bytes = Vec::new();
-    image::DynamicImage::ImageRgba8(image)
-        .write_to(
-            &mut std::io::Cursor::new(&mut bytes),
-            image::ImageFormat::Png,
-        )
-        .map_err(|e| format!("cannot encode the screenshot: {e}"))?;
-    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    brdfx_io::write_atomic(output, &bytes).map_err(|e| e.to_string())
+    let bytes = crate::png::encode_rgba(image.width(), image.height(), image.as_raw())?;
+    crate::platform::save(&output.display().to_string(), &bytes).map(|_| ())
 }

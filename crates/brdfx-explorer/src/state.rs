@@ -278,6 +278,9 @@ pub struct AppState {
     /// The time a frame may spend on progressive work (the albedo view's estimates) before
     /// it shows what it has; `None` finishes the work in one frame (headless screenshots).
     pub frame_budget: Option<std::time::Duration>,
+    /// Entries of the loaded workspace whose files could not be read, kept until supplied
+    /// (see [`crate::workspace::MissingEntry`]).
+    pub missing: Vec<crate::workspace::MissingEntry>,
 }
 
 /// The default [`AppState::frame_budget`]: the plots' aim for the work of one change.
@@ -296,6 +299,7 @@ impl Default for AppState {
             errors: Vec::new(),
             notices: Vec::new(),
             frame_budget: Some(FRAME_BUDGET),
+            missing: Vec::new(),
         }
     }
 }
@@ -315,16 +319,13 @@ impl AppState {
         };
     }
 
-    /// Writes `bytes` to `name` in the export folder (made if missing, written atomically);
-    /// a notice or an error says what happened.
+    /// Writes `bytes` to `name` in the export folder (made if missing, written atomically; in
+    /// a browser, a download: see [`crate::platform::save`]); a notice or an error says what
+    /// happened.
     pub fn export(&mut self, name: &str, bytes: &[u8]) {
-        let dir = std::path::Path::new(&self.export_dir);
-        let path = dir.join(name);
-        let result = std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))
-            .and_then(|()| brdfx_io::write_atomic(&path, bytes).map_err(|e| e.to_string()));
-        match result {
-            Ok(()) => self.report_notice(format!("wrote {}", path.display())),
+        let path = std::path::Path::new(&self.export_dir).join(name);
+        match crate::platform::save(&path.display().to_string(), bytes) {
+            Ok(done) => self.report_notice(done),
             Err(e) => self.report_error(e),
         }
     }

@@ -92,7 +92,7 @@ struct ViewFile {
     settings: ViewSettings,
 }
 
-#[derive(Serialize, Deserialize)]
+#[derive(Serialize, Deserialize, Clone, Debug)]
 #[serde(deny_unknown_fields)]
 struct EntryFile {
     source: String,
@@ -109,6 +109,26 @@ struct EntryFile {
 
 fn yes() -> bool {
     true
+}
+
+/// An entry of a workspace whose file could not be read (a file not given to the web page
+/// yet, or missing on disk). It is kept, so that the workspace written back (and the link)
+/// still names it, and it is restored with its values when the file is supplied
+/// ([`restore_missing`]).
+#[derive(Clone, Debug)]
+pub struct MissingEntry {
+    /// The file the entry names.
+    pub source: String,
+    /// Its place in the workspace's list.
+    pub index: usize,
+    entry: EntryFile,
+}
+
+/// Whether a workspace entry's source names a file (not a model id).
+fn names_a_file(source: &str) -> bool {
+    [".brdf", ".binary", ".bparam"]
+        .iter()
+        .any(|extension| source.ends_with(extension))
 }
 
 /// A parameter value as text that [`ParamSpec::parse`] reads back to the same value.
@@ -134,41 +154,57 @@ pub fn to_toml(state: &AppState) -> Result<String, String> {
             beside: state.second_view.clone(),
             settings: state.settings.clone(),
         },
-        brdf: state
-            .entries
-            .iter()
-            .map(|e| EntryFile {
-                source: e.source.key().to_string(),
-                label: Some(e.label.clone()),
-                colour: Some(e.colour),
-                visible: e.visible,
-                solo: e.solo,
-                channel: e.channel_override.map(|c| c.name().to_string()),
-                params: e
-                    .values
-                    .specs()
-                    .iter()
-                    .zip(e.values.values())
-                    .map(|(s, v)| (s.name.to_string(), value_text(s, *v)))
-                    .collect(),
-            })
-            .collect(),
+        brdf: with_missing(
+            state,
+            state
+                .entries
+                .iter()
+                .map(|e| EntryFile {
+                    source: e.source.key().to_string(),
+                    label: Some(e.label.clone()),
+                    colour: Some(e.colour),
+                    visible: e.visible,
+                    solo: e.solo,
+                    channel: e.channel_override.map(|c| c.name().to_string()),
+                    params: e
+                        .values
+                        .specs()
+                        .iter()
+                        .zip(e.values.values())
+                        .map(|(s, v)| (s.name.to_string(), value_text(s, *v)))
+                        .collect(),
+                })
+                .collect(),
+        ),
     };
     toml::to_string_pretty(&file).map_err(|e| format!("cannot write the workspace: {e}"))
 }
 
-/// Writes `state` to `path` atomically.
-pub fn save(state: &AppState, path: &Path) -> Result<(), String> {
+/// `entries` with the state's missing entries put back at their places.
+fn with_missing(state: &AppState, mut entries: Vec<EntryFile>) -> Vec<EntryFile> {
+    for missing in &state.missing {
+        let at = missing.index.min(entries.len());
+        entries.insert(at, missing.entry.clone());
+    }
+    entries
+}
+
+/// Writes `state` to `path` (see [`crate::platform::save`]: atomically, or as a download in
+/// a browser); says where.
+pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
     let text = to_toml(state)?;
-    brdfx_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
+    crate::platform::save(&path.display().to_string(), text.as_bytes())
 }
 
 /// Reads a workspace: the state, and the problems of entries that could not be restored
 /// (a missing file, a parameter the model lacks), which are left out. A file that cannot be
 /// read or parsed is an error.
 pub fn load(path: &Path) -> Result<(AppState, Vec<String>), String> {
-    let text = brdfx_io::read_text_capped(path, MAX_WORKSPACE_BYTES, "workspace")
-        .map_err(|e| e.to_string())?;
+    let text = crate::platform::files::read_text(
+        &path.display().to_string(),
+        MAX_WORKSPACE_BYTES,
+        "workspace",
+    )?;
     from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -176,10 +212,6 @@ pub fn load(path: &Path) -> Result<(AppState, Vec<String>), String> {
 pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
     let file: WorkspaceFile = toml::from_str(text).map_err(|e| e.to_string())?;
     let mut problems = Vec::new();
-    let channel = |name: &str| {
-        Channel::parse(name)
-            .ok_or_else(|| format!("unknown channel '{name}' (red, green, blue or luminance)"))
-    };
     let g = &file.globals;
     let globals = GlobalControls {
         channel: channel(&g.channel)?,
@@ -196,28 +228,15 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
         ..AppState::default()
     };
     for (k, e) in file.brdf.iter().enumerate() {
-        let colour = e
-            .colour
-            .unwrap_or(crate::entry::PALETTE[k % crate::entry::PALETTE.len()]);
-        let mut entry = match BrdfEntry::open(&e.source, colour) {
-            Ok(entry) => entry,
-            Err(message) => {
-                problems.push(message);
-                continue;
-            }
-        };
-        for (name, value) in &e.params {
-            if let Err(message) = entry.values.set_text(name, value) {
-                problems.push(format!("{}: {message}", e.source));
-            }
+        match restore_entry(k, e, &mut problems)? {
+            Some(entry) => state.entries.push(entry),
+            None if names_a_file(&e.source) => state.missing.push(MissingEntry {
+                source: e.source.clone(),
+                index: k,
+                entry: e.clone(),
+            }),
+            None => {}
         }
-        if let Some(label) = &e.label {
-            entry.label = label.clone();
-        }
-        entry.visible = e.visible;
-        entry.solo = e.solo;
-        entry.channel_override = e.channel.as_deref().map(channel).transpose()?;
-        state.entries.push(entry);
     }
     state.reference = file.view.compare.filter(|&r| r < state.entries.len());
     state.second_view = file
@@ -228,6 +247,83 @@ pub fn from_toml(text: &str) -> Result<(AppState, Vec<String>), String> {
         state.active_view = crate::views::view_names()[0].to_string();
     }
     Ok((state, problems))
+}
+
+/// The entry `e` (the `k`-th of its file), or `None` when its source cannot be opened; the
+/// problems (that, or a parameter the model lacks) go to `problems`. An unknown channel
+/// name refuses the file.
+fn restore_entry(
+    k: usize,
+    e: &EntryFile,
+    problems: &mut Vec<String>,
+) -> Result<Option<BrdfEntry>, String> {
+    let colour = e
+        .colour
+        .unwrap_or(crate::entry::PALETTE[k % crate::entry::PALETTE.len()]);
+    let mut entry = match BrdfEntry::open(&e.source, colour) {
+        Ok(entry) => entry,
+        Err(message) => {
+            problems.push(message);
+            return Ok(None);
+        }
+    };
+    for (name, value) in &e.params {
+        if let Err(message) = entry.values.set_text(name, value) {
+            problems.push(format!("{}: {message}", e.source));
+        }
+    }
+    if let Some(label) = &e.label {
+        entry.label = label.clone();
+    }
+    entry.visible = e.visible;
+    entry.solo = e.solo;
+    entry.channel_override = e.channel.as_deref().map(channel).transpose()?;
+    Ok(Some(entry))
+}
+
+/// The channel named `name`.
+fn channel(name: &str) -> Result<Channel, String> {
+    Channel::parse(name)
+        .ok_or_else(|| format!("unknown channel '{name}' (red, green, blue or luminance)"))
+}
+
+/// The last component of a path written with `/` or `\\`.
+fn file_name(path: &str) -> &str {
+    path.rsplit(['/', '\\']).next().unwrap_or(path)
+}
+
+/// Restores the missing entries that name a file called as `opened` is (a file the user
+/// just gave: a path, or a name supplied to [`crate::platform::files`]), with their values,
+/// at their places; from now on they name `opened`. `None` when no missing entry names such
+/// a file; otherwise what happened, a line per entry (restored, or why not).
+pub fn restore_missing(state: &mut AppState, opened: &str) -> Option<Vec<String>> {
+    let (matching, others): (Vec<MissingEntry>, Vec<MissingEntry>) =
+        std::mem::take(&mut state.missing)
+            .into_iter()
+            .partition(|m| file_name(&m.source) == file_name(opened));
+    state.missing = others;
+    if matching.is_empty() {
+        return None;
+    }
+    let mut messages = Vec::new();
+    for mut missing in matching {
+        missing.entry.source = opened.to_string();
+        let mut problems = Vec::new();
+        match restore_entry(missing.index, &missing.entry, &mut problems) {
+            Ok(Some(entry)) => {
+                let at = missing.index.min(state.entries.len());
+                state.entries.insert(at, entry);
+                messages.push(format!(
+                    "restored {} with the workspace's values",
+                    missing.source
+                ));
+            }
+            Ok(None) => state.missing.push(missing),
+            Err(e) => problems.push(e),
+        }
+        messages.extend(problems);
+    }
+    Some(messages)
 }
 
 /// Every number of the view settings with its workspace key and its control's range

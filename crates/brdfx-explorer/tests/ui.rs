@@ -487,3 +487,147 @@ fn the_zones_switch_overlays_f416s_zones_on_the_lit_sphere() {
     assert!(ggx < 2_000, "ggx: {ggx} pixels changed");
     assert!(f416 > ggx + 1_000, "f416: {f416} pixels changed, ggx {ggx}");
 }
+
+/// What a browser delivers: files by name and bytes, with no path (see
+/// `brdfx_explorer::platform`); the same arrivals drive the desktop app here.
+#[test]
+fn files_that_arrive_as_bytes_open_by_name_and_find_each_other() {
+    use brdfx_explorer::platform::Arrival;
+    let mut h = harness(&["ggx"]);
+    let inbox = h.state().inbox();
+    let brdf = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/glossy.brdf"
+    ))
+    .unwrap();
+    inbox.push(Arrival::Bytes {
+        name: "bytes-test-glossy.brdf".to_string(),
+        bytes: brdf,
+    });
+    // A .bparam naming the .brdf by a path of the machine it was saved on.
+    inbox.push(Arrival::Bytes {
+        name: "bytes-test-glossy.bparam".to_string(),
+        bytes: b"bparam /home/someone/brdfs/bytes-test-glossy.brdf\n\n::begin parameters\n::end parameters\n"
+            .to_vec(),
+    });
+    inbox.push(Arrival::Failed(
+        "broken.binary: the browser could not read it".to_string(),
+    ));
+    h.run_steps(2);
+    let state = &h.state().state;
+    let labels: Vec<&str> = state.entries.iter().map(|e| e.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        ["ggx", "bytes-test-glossy.brdf", "bytes-test-glossy.bparam"],
+        "{:?}",
+        state.errors
+    );
+    assert_eq!(
+        state.errors,
+        ["broken.binary: the browser could not read it"]
+    );
+
+    // A workspace arriving as bytes replaces the state; its files are the ones supplied.
+    let workspace = "[view]\nactive = \"theta-v\"\n\n[[brdf]]\nsource = \"/elsewhere/bytes-test-glossy.brdf\"\n";
+    inbox.push(Arrival::Bytes {
+        name: "bytes-test-workspace.toml".to_string(),
+        bytes: workspace.as_bytes().to_vec(),
+    });
+    h.run_steps(2);
+    let state = &h.state().state;
+    assert_eq!(state.active_view, "theta-v");
+    assert_eq!(state.entries.len(), 1, "{:?}", state.errors);
+    assert_eq!(state.entries[0].label, "bytes-test-glossy.brdf");
+}
+
+/// A link opened in the running page (`hashchange`) replaces the workspace; a fragment that
+/// is not a link changes nothing; a broken one is one line in the error panel.
+#[test]
+fn a_link_opened_in_the_running_app_replaces_the_workspace() {
+    use brdfx_explorer::platform::Arrival;
+    let mut h = harness(&["ggx"]);
+    let inbox = h.state().inbox();
+    inbox.push(Arrival::Link("section-3".to_string()));
+    h.run_steps(2);
+    assert_eq!(h.state().state.entries.len(), 1);
+    inbox.push(Arrival::Link(
+        "workspace=%5Bview%5D%0Aactive%20%3D%20%22albedo%22%0A%0A%5B%5Bbrdf%5D%5D%0Asource%20%3D%20%22f416%22%0A"
+            .to_string(),
+    ));
+    h.run_steps(2);
+    let state = &h.state().state;
+    assert_eq!(state.active_view, "albedo");
+    assert_eq!(state.entries.len(), 1);
+    assert_eq!(state.entries[0].label, "f416");
+    inbox.push(Arrival::Link("workspace=%5Bview".to_string()));
+    h.run_steps(2);
+    let state = &h.state().state;
+    assert_eq!(state.entries[0].label, "f416", "the state is kept");
+    assert_eq!(state.errors.len(), 1);
+    assert!(
+        state.errors[0].starts_with("the link's workspace: "),
+        "{:?}",
+        state.errors
+    );
+}
+
+/// A workspace (here a link) naming a file the explorer cannot open keeps the entry: listed
+/// as missing, still in the workspace written back, and restored with its values and place
+/// when the file is given.
+#[test]
+fn a_missing_file_of_a_workspace_is_kept_and_restored_when_given() {
+    use brdfx_explorer::platform::Arrival;
+    let mut h = harness(&["ggx"]);
+    let inbox = h.state().inbox();
+    let workspace = "[[brdf]]\nsource = \"ggx\"\n\n\
+        [[brdf]]\nsource = \"/their/disk/restore-test.brdf\"\nlabel = \"theirs\"\nparams = { n = \"777\" }\n\n\
+        [[brdf]]\nsource = \"blinn\"\n";
+    let fragment = format!(
+        "workspace={}",
+        workspace
+            .bytes()
+            .map(|b| format!("%{b:02X}"))
+            .collect::<String>()
+    );
+    inbox.push(Arrival::Link(fragment));
+    h.run_steps(2);
+    let state = &h.state().state;
+    let labels: Vec<&str> = state.entries.iter().map(|e| e.label.as_str()).collect();
+    assert_eq!(labels, ["ggx", "blinn"]);
+    assert_eq!(state.missing.len(), 1);
+    assert!(
+        state.errors[0].contains("restore-test.brdf"),
+        "{:?}",
+        state.errors
+    );
+    h.get_by_label("open the missing files…");
+    let written = brdfx_explorer::workspace::to_toml(state).unwrap();
+    assert!(
+        written.contains("/their/disk/restore-test.brdf"),
+        "{written}"
+    );
+
+    let brdf = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/glossy.brdf"
+    ))
+    .unwrap();
+    inbox.push(Arrival::Bytes {
+        name: "restore-test.brdf".to_string(),
+        bytes: brdf,
+    });
+    h.run_steps(2);
+    let state = &h.state().state;
+    let labels: Vec<&str> = state.entries.iter().map(|e| e.label.as_str()).collect();
+    assert_eq!(labels, ["ggx", "theirs", "blinn"], "{:?}", state.errors);
+    assert_eq!(
+        state.entries[1].values.get("n"),
+        Some(ParamValue::Float(777.0))
+    );
+    assert!(state.missing.is_empty());
+    assert!(
+        state.notices.iter().any(|n| n.contains("restored")),
+        "{:?}",
+        state.notices
+    );
+}

@@ -19,13 +19,18 @@ pub fn ui(ui: &mut egui::Ui, globals: &mut GlobalControls) -> bool {
             .checkbox(&mut globals.multiply_n_dot_l, "× N·L")
             .changed();
     });
-    changed |= ui
-        .add(
-            egui::Slider::new(&mut globals.theta_i_deg, ranges::THETA_I_DEG.inclusive())
-                .text("incident θ")
-                .suffix("°"),
-        )
-        .changed();
+    let theta = ui.add(
+        egui::Slider::new(&mut globals.theta_i_deg, ranges::THETA_I_DEG.inclusive())
+            .text("incident θ")
+            .suffix("°"),
+    );
+    // Where a browser test drags it with the mouse: the rail, the widget's first part.
+    let rail = egui::Rect::from_min_size(
+        theta.rect.min,
+        egui::vec2(ui.spacing().slider_width, theta.rect.height()),
+    );
+    crate::platform::publish_rect("incident θ", rail);
+    changed |= theta.changed();
     changed |= ui
         .add(
             egui::Slider::new(&mut globals.phi_i_deg, ranges::AZIMUTH_DEG.inclusive())

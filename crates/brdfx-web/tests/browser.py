@@ -1,0 +1,616 @@
+#!/usr/bin/env python3
+"""The explorer's web site in a real browser: Debian's headless Chromium, driven over the
+DevTools protocol (on a pipe, `--remote-debugging-pipe`; Python's standard library only).
+
+    python3 crates/brdfx-web/tests/browser.py SITE --brdf FILE --merl FILE [--config NAME]...
+
+For each configuration (CONFIGS: eframe's wgpu renderer on WebGPU, the default glow renderer
+on WebGL2, wgpu on WebGL2) it serves SITE on 127.0.0.1 under a sub-path (relative URLs must hold) and
+checks that:
+  * the page starts (a first frame) with no console error, exception or error log entry;
+  * every view renders (a screenshot per view, opened by a workspace link: none blank, all
+    different), and a link's workspace is the one the app shows;
+  * the incident-θ slider dragged with real mouse events changes the polar plot and the
+    workspace;
+  * a `.brdf` file and a MERL file given to the page's file input join the BRDF list;
+  * the address bar's link, opened in a new page, reopens the same workspace, lists the
+    files it could not carry, and takes them back (with their values) when given;
+  * an export becomes a download.
+It prints the time to the first frame and frame times, writes the screenshots and a JSON
+report to --out, and exits 1 if a check fails.
+"""
+
+import argparse
+import base64
+import functools
+import http.server
+import json
+import os
+import queue
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.parse
+import zlib
+
+WIDTH, HEIGHT = 1280, 800
+
+# WebGPU on SwiftShader: without every one of these the canvas stays blank, with no error.
+WEBGPU_FLAGS = [
+    "--enable-unsafe-webgpu",
+    "--enable-features=Vulkan",
+    "--use-vulkan=swiftshader",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+]
+# WebGL2 on ANGLE/SwiftShader, WebGPU off.
+WEBGL_FLAGS = ["--disable-features=WebGPU", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
+
+# name: (Chromium's flags, the page's query, what the page must report drawing with)
+CONFIGS = {
+    # eframe's wgpu renderer on the browser's WebGPU.
+    "webgpu": (WEBGPU_FLAGS, "?renderer=wgpu", "wgpu BrowserWebGpu"),
+    # The page's default renderer, glow, on WebGL2.
+    "webgl": (WEBGL_FLAGS, "", "glow"),
+    # eframe's wgpu renderer where the browser has no WebGPU: wgpu's WebGL2 backend.
+    "webgl-wgpu": (WEBGL_FLAGS, "?renderer=wgpu", "wgpu Gl"),
+}
+
+
+class Failure(Exception):
+    pass
+
+
+# --- PNG ------------------------------------------------------------------------------------
+
+
+def decode_png(data):
+    """(width, height, channels, rows of bytes) of an 8-bit, non-interlaced PNG."""
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise Failure("not a PNG")
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos : pos + 4])
+        kind = data[pos + 4 : pos + 8]
+        body = data[pos + 8 : pos + 8 + length]
+        pos += 12 + length
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+    width, height, depth, colour, _, _, interlace = header
+    channels = {2: 3, 6: 4, 0: 1, 4: 2}[colour]
+    if depth != 8 or interlace:
+        raise Failure("unsupported PNG")
+    raw = zlib.decompress(idat)
+    stride = width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        kind = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)])
+        for x in range(stride):
+            a = line[x - channels] if x >= channels else 0
+            b = previous[x]
+            c = previous[x - channels] if x >= channels else 0
+            if kind == 1:
+                line[x] = (line[x] + a) & 255
+            elif kind == 2:
+                line[x] = (line[x] + b) & 255
+            elif kind == 3:
+                line[x] = (line[x] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                predictor = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                line[x] = (line[x] + predictor) & 255
+        rows.append(bytes(line))
+        previous = line
+    return width, height, channels, rows
+
+
+def region_stats(png, left, top, right, bottom):
+    """Distinct colours and the mean absolute difference from the region's first pixel."""
+    width, height, channels, rows = png
+    colours = set()
+    for y in range(max(0, int(top)), min(height, int(bottom)), 2):
+        row = rows[y]
+        for x in range(max(0, int(left)), min(width, int(right)), 2):
+            colours.add(row[x * channels : x * channels + 3])
+    return len(colours)
+
+
+def difference(png_a, png_b, left, top, right, bottom):
+    """The share of sampled pixels that differ between two screenshots in a region."""
+    _, height, channels, rows_a = png_a
+    rows_b = png_b[3]
+    width = png_a[0]
+    changed = total = 0
+    for y in range(max(0, int(top)), min(height, int(bottom)), 2):
+        for x in range(max(0, int(left)), min(width, int(right)), 2):
+            total += 1
+            i = x * channels
+            if rows_a[y][i : i + 3] != rows_b[y][i : i + 3]:
+                changed += 1
+    return changed / max(total, 1)
+
+
+# --- DevTools protocol on a pipe ------------------------------------------------------------
+
+
+class Browser:
+    def __init__(self, flags, profile):
+        to_browser_r, self.to_browser = os.pipe()
+        self.from_browser, from_browser_w = os.pipe()
+
+        def wire_pipes():
+            os.dup2(to_browser_r, 3)
+            os.dup2(from_browser_w, 4)
+
+        command = [
+            "chromium",
+            "--headless",
+            "--no-sandbox",
+            "--remote-debugging-pipe",
+            f"--user-data-dir={profile}",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--disable-quic",
+            "--disable-default-apps",
+            f"--window-size={WIDTH},{HEIGHT}",
+            *flags,
+            "about:blank",
+        ]
+        self.process = subprocess.Popen(
+            command,
+            preexec_fn=wire_pipes,
+            close_fds=False,
+            stdout=subprocess.DEVNULL,
+            stderr=open(os.path.join(profile, "chromium.log"), "wb"),
+        )
+        os.close(to_browser_r)
+        os.close(from_browser_w)
+        self.next_id = 0
+        self.replies = {}
+        self.events = queue.Queue()
+        self.lock = threading.Condition()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        buffer = b""
+        while True:
+            chunk = os.read(self.from_browser, 1 << 20)
+            if not chunk:
+                with self.lock:
+                    self.replies[None] = "closed"
+                    self.lock.notify_all()
+                return
+            buffer += chunk
+            while b"\0" in buffer:
+                message, buffer = buffer.split(b"\0", 1)
+                data = json.loads(message)
+                if "id" in data:
+                    with self.lock:
+                        self.replies[data["id"]] = data
+                        self.lock.notify_all()
+                else:
+                    self.events.put(data)
+
+    def call(self, method, session=None, timeout=60, **params):
+        with self.lock:
+            self.next_id += 1
+            ident = self.next_id
+        message = {"id": ident, "method": method, "params": params}
+        if session:
+            message["sessionId"] = session
+        os.write(self.to_browser, json.dumps(message).encode() + b"\0")
+        deadline = time.monotonic() + timeout
+        with self.lock:
+            while ident not in self.replies:
+                if None in self.replies:
+                    raise Failure(f"the browser closed during {method}")
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise Failure(f"no answer to {method} in {timeout} s")
+                self.lock.wait(left)
+            reply = self.replies.pop(ident)
+        if "error" in reply:
+            raise Failure(f"{method}: {reply['error'].get('message')}")
+        return reply.get("result", {})
+
+    def close(self):
+        try:
+            self.call("Browser.close", timeout=10)
+        except Failure:
+            pass
+        try:
+            self.process.wait(10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+
+
+class Page:
+    """One tab, its console collected."""
+
+    def __init__(self, browser):
+        self.browser = browser
+        self.target = browser.call("Target.createTarget", url="about:blank")["targetId"]
+        self.session = browser.call(
+            "Target.attachToTarget", targetId=self.target, flatten=True
+        )["sessionId"]
+        self.problems = []
+        for domain in ("Page", "Runtime", "Log"):
+            self.call(f"{domain}.enable")
+        self.call(
+            "Emulation.setDeviceMetricsOverride",
+            width=WIDTH,
+            height=HEIGHT,
+            deviceScaleFactor=1,
+            mobile=False,
+        )
+
+    def call(self, method, timeout=60, **params):
+        return self.browser.call(method, session=self.session, timeout=timeout, **params)
+
+    def close(self):
+        self.browser.call("Target.closeTarget", targetId=self.target)
+
+    def bring_to_front(self):
+        # A tab in the background draws no frames (no requestAnimationFrame).
+        self.browser.call("Target.activateTarget", targetId=self.target)
+
+    def collect(self):
+        """Moves the console's errors and exceptions so far into `problems`."""
+        while True:
+            try:
+                event = self.browser.events.get_nowait()
+            except queue.Empty:
+                return
+            if event.get("sessionId") != self.session:
+                continue
+            method, params = event.get("method"), event.get("params", {})
+            if method == "Runtime.consoleAPICalled" and params.get("type") in ("error", "assert"):
+                text = " ".join(str(a.get("value", a.get("description", ""))) for a in params["args"])
+                self.problems.append(f"console.{params['type']}: {text}")
+            elif method == "Runtime.exceptionThrown":
+                details = params["exceptionDetails"]
+                text = details.get("exception", {}).get("description") or details.get("text")
+                self.problems.append(f"exception: {text}")
+            elif method == "Log.entryAdded" and params["entry"]["level"] == "error":
+                self.problems.append(f"log: {params['entry']['text']}")
+
+    def evaluate(self, expression, timeout=60):
+        result = self.call(
+            "Runtime.evaluate",
+            expression=expression,
+            returnByValue=True,
+            awaitPromise=True,
+            timeout=timeout * 1000,
+        )
+        if "exceptionDetails" in result:
+            raise Failure(f"{expression}: {result['exceptionDetails'].get('text')}")
+        return result["result"].get("value")
+
+    def published(self, key):
+        return self.evaluate(f"(window.brdfx || {{}})[{json.dumps(key)}] ?? null")
+
+    def wait_for(self, what, predicate, timeout=60):
+        deadline = time.monotonic() + timeout
+        while True:
+            value = predicate()
+            if value:
+                return value
+            self.collect()
+            error = self.published("error")
+            if error:
+                raise Failure(f"the page reports: {error}")
+            if time.monotonic() > deadline:
+                raise Failure(f"timed out after {timeout} s waiting for {what}")
+            time.sleep(0.05)
+
+    def frames(self):
+        return int(self.published("frames") or 0)
+
+    def settle(self, frames=3, timeout=60):
+        """Waits until the app has drawn `frames` more frames (it draws on input and while
+        work is pending), waking it with mouse moves, then lets it go quiet."""
+        start = self.frames()
+
+        def drawn():
+            self.wake()
+            return self.frames() >= start + frames or None
+
+        self.wait_for(f"{frames} frames", drawn, timeout)
+        time.sleep(0.3)
+
+    def wake(self):
+        # A mouse move in an empty corner (alternating between two points) makes egui draw.
+        self.corner = not getattr(self, "corner", False)
+        self.mouse("mouseMoved", WIDTH - 3 - self.corner, HEIGHT - 3)
+
+    def navigate(self, url):
+        self.call("Page.navigate", url=url)
+
+    def screenshot(self):
+        data = self.call("Page.captureScreenshot", format="png")["data"]
+        return base64.b64decode(data)
+
+    def mouse(self, kind, x, y, button="none"):
+        self.call(
+            "Input.dispatchMouseEvent",
+            type=kind,
+            x=x,
+            y=y,
+            button=button,
+            buttons=1 if button == "left" and kind != "mouseReleased" else 0,
+            clickCount=1 if kind in ("mousePressed", "mouseReleased") else 0,
+        )
+
+    def set_files(self, selector, paths):
+        root = self.call("DOM.getDocument")["root"]["nodeId"]
+        node = self.call("DOM.querySelector", nodeId=root, selector=selector)["nodeId"]
+        if not node:
+            raise Failure(f"no {selector} in the page")
+        self.call("DOM.setFileInputFiles", nodeId=node, files=paths)
+
+
+# --- the checks ------------------------------------------------------------------------------
+
+
+def serve(site):
+    """Serves `site` at http://127.0.0.1:PORT/sub/path/brdfx/ (a sub-path, as a project page
+    would be); returns the URL and the server."""
+    root = tempfile.mkdtemp(prefix="brdfx-serve-")
+    os.makedirs(os.path.join(root, "sub", "path"))
+    os.symlink(os.path.abspath(site), os.path.join(root, "sub", "path", "brdfx"))
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(
+        ("127.0.0.1", 0), functools.partial(Quiet, directory=root)
+    )
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return f"http://127.0.0.1:{server.server_address[1]}/sub/path/brdfx/", server
+
+
+def workspace_link(base, view, extra=""):
+    """A link whose workspace (written here, independently of the app's encoder) shows `view`
+    with the two default models."""
+    text = (
+        f'[view]\nactive = "{view}"\n\n[[brdf]]\nsource = "f416"\n\n[[brdf]]\nsource = "blinn"\n'
+        + extra
+    )
+    return base + "#workspace=" + urllib.parse.quote(text, safe="")
+
+
+def run_backend(backend, site, args, report):
+    flags, query, expected_renderer = CONFIGS[backend]
+    out = os.path.join(args.out, backend)
+    os.makedirs(out, exist_ok=True)
+    profile = tempfile.mkdtemp(prefix=f"brdfx-chromium-{backend}-")
+    downloads = os.path.join(profile, "downloads")
+    os.makedirs(downloads)
+    base, server = serve(site)
+    base += query
+    browser = Browser(flags, profile)
+    results = report.setdefault(backend, {})
+    failures = []
+
+    def check(name, condition, detail=""):
+        results.setdefault("checks", {})[name] = bool(condition)
+        status = "ok  " if condition else "FAIL"
+        print(f"[{backend}] {status} {name}{': ' + detail if detail else ''}", flush=True)
+        if not condition:
+            failures.append(f"{name}: {detail}")
+
+    try:
+        browser.call(
+            "Browser.setDownloadBehavior", behavior="allow", downloadPath=downloads
+        )
+        page = Page(browser)
+        started = time.monotonic()
+        page.navigate(base)
+        page.wait_for("the first frame", lambda: page.frames() >= 1 or None, timeout=120)
+        first_frame = time.monotonic() - started
+        results["first_frame_s"] = round(first_frame, 2)
+        page.settle()
+        page.collect()
+        check("starts without a console error", not page.problems, "; ".join(page.problems))
+        check("first frame", True, f"{first_frame:.2f} s after navigation")
+        renderer = page.published("renderer") or ""
+        results["renderer"] = renderer
+        check("draws with " + expected_renderer, renderer.startswith(expected_renderer), renderer)
+        views = (page.published("views") or "").split(",")
+        check("the app lists its views", len(views) >= 8, ",".join(views))
+
+        # Every view, opened by a link.
+        shots = {}
+        for view in views:
+            page.navigate(workspace_link(base, view))
+            page.wait_for(f"view {view}", lambda: page.published("active_view") == view or None)
+            page.settle(frames=4)
+            png = page.screenshot()
+            with open(os.path.join(out, f"{view}.png"), "wb") as f:
+                f.write(png)
+            shots[view] = decode_png(png)
+            # The view's area: right of the list panel, below the tabs.
+            colours = region_stats(shots[view], 340, 90, WIDTH, HEIGHT - 10)
+            check(f"view {view} is drawn", colours > 12, f"{colours} colours")
+        names = list(shots)
+        same = [
+            (a, b)
+            for i, a in enumerate(names)
+            for b in names[i + 1 :]
+            if difference(shots[a], shots[b], 340, 90, WIDTH, HEIGHT - 10) < 0.002
+        ]
+        check("every view differs from every other", not same, str(same))
+        page.collect()
+        check("no console error while showing the views", not page.problems, "; ".join(page.problems))
+
+        # The slider, dragged with the mouse, changes the polar plot.
+        page.navigate(workspace_link(base, "polar"))
+        page.wait_for("the polar view", lambda: page.published("active_view") == "polar" or None)
+        page.settle(frames=4)
+        rect = page.wait_for("the incident θ slider", lambda: page.published("rect.incident θ"))
+        left, top, width, height = (float(v) for v in rect.split(","))
+        before_png = decode_png(page.screenshot())
+        before = page.published("workspace") or ""
+        y = top + height / 2
+        # From the rail's middle (45°, the handle) to near its left end.
+        page.mouse("mouseMoved", left + 0.5 * width, y)
+        page.mouse("mousePressed", left + 0.5 * width, y, "left")
+        for k in range(1, 11):
+            page.mouse("mouseMoved", left + (0.5 - 0.04 * k) * width, y, "left")
+        page.mouse("mouseReleased", left + 0.1 * width, y, "left")
+        page.settle(frames=2)
+        time.sleep(0.6)  # the link is brought up to date every 0.5 s
+        page.wake()
+        page.settle(frames=2)
+        after = page.published("workspace") or ""
+        after_png = decode_png(page.screenshot())
+        changed = difference(before_png, after_png, 340, 90, WIDTH, HEIGHT - 10)
+        theta = [line for line in after.splitlines() if line.startswith("theta_i_deg")]
+        check(
+            "dragging incident θ changes the plot",
+            changed > 0.002 and before != after,
+            f"{changed:.1%} of the plot changed; {theta}",
+        )
+
+        # Files through the page's file input.
+        page.set_files("#brdfx-open", [os.path.abspath(args.brdf), os.path.abspath(args.merl)])
+        brdf_name, merl_name = os.path.basename(args.brdf), os.path.basename(args.merl)
+        entries = page.wait_for(
+            "the files in the list",
+            lambda: (lambda e: e if brdf_name in e and merl_name in e else None)(
+                (page.published("entries") or "").split("\n")
+            ),
+            timeout=120,
+        )
+        check("a .brdf and a MERL file join the list", True, ", ".join(entries))
+        errors = page.published("errors") or ""
+        results["errors_after_files"] = errors
+
+        # The address bar's link reopens the same workspace in a new page.
+        time.sleep(0.6)
+        page.wake()
+        page.settle(frames=2)
+        address = page.evaluate("location.href")
+        workspace = page.published("workspace") or ""
+        other = Page(browser)
+        other.navigate(address)
+        other.wait_for("the reopened page", lambda: other.frames() >= 2 or None, timeout=120)
+        other.settle(frames=2)
+        reopened = other.published("workspace") or ""
+        # The files themselves stay with the first page: the link names them and the new
+        # page lists them as missing, and the rest is the same.
+        reopened_entries = (other.published("entries") or "").split("\n")
+        missing = other.published("errors") or ""
+        check(
+            "the link reopens the workspace",
+            "theta_i_deg" in reopened
+            and [l for l in reopened.splitlines() if l.startswith("theta_i_deg")]
+            == [l for l in workspace.splitlines() if l.startswith("theta_i_deg")]
+            and reopened_entries[:2] == entries[:2]
+            and brdf_name in missing
+            and merl_name in missing,
+            f"entries {reopened_entries}; missing reported: {bool(missing)}",
+        )
+        # Given to the new page, the missing files join with the workspace's values.
+        other.set_files("#brdfx-open", [os.path.abspath(args.brdf), os.path.abspath(args.merl)])
+        restored = other.wait_for(
+            "the missing files restored",
+            lambda: (lambda e: e if len(e) == len(entries) else None)(
+                (other.published("entries") or "").split("\n")
+            ),
+            timeout=120,
+        )
+        check("the missing files join when given", restored == entries, ", ".join(restored))
+        other.collect()
+        check("the reopened page has no console error", not other.problems, "; ".join(other.problems))
+        other.close()
+        page.bring_to_front()
+
+        # An export becomes a download.
+        listed_before = set(os.listdir(downloads))
+        page.evaluate("window.brdfx.last_download = null")
+        button = page.published("rect.save workspace")
+        if button:
+            left, top, width, height = (float(v) for v in button.split(","))
+            page.mouse("mousePressed", left + width / 2, top + height / 2, "left")
+            page.mouse("mouseReleased", left + width / 2, top + height / 2, "left")
+            page.wait_for("a download", lambda: page.published("last_download"))
+            deadline = time.monotonic() + 20
+            while time.monotonic() < deadline and set(os.listdir(downloads)) == listed_before:
+                time.sleep(0.1)
+            got = sorted(set(os.listdir(downloads)) - listed_before)
+            check("save workspace downloads workspace.toml", got == ["workspace.toml"], str(got))
+        else:
+            check("save workspace downloads workspace.toml", False, "no button rect published")
+
+        # Frame times, the app repainting continuously.
+        timings = {}
+        for view in ("polar", "lit-sphere"):
+            page.navigate(workspace_link(base, view))
+            page.wait_for(f"view {view}", lambda: page.published("active_view") == view or None)
+            page.settle(frames=3)
+            page.evaluate("window.brdfx.bench = true")
+            page.wake()
+            page.wait_for(
+                "frame times",
+                lambda: len((page.published("frame_ms") or "").split(",")) >= 20 or None,
+                timeout=180,
+            )
+            times = sorted(float(t) for t in page.published("frame_ms").split(","))
+            ui_ms = page.published("ui_ms")
+            page.evaluate("window.brdfx.bench = false")
+            timings[view] = times[len(times) // 2]
+            timings[view + " (app's code, last frame)"] = float(ui_ms or "nan")
+            print(
+                f"[{backend}] median frame {view}: {timings[view]:.1f} ms "
+                f"(the app's own code: {ui_ms} ms)",
+                flush=True,
+            )
+        results["median_frame_ms"] = timings
+        page.collect()
+        check("no console error at the end", not page.problems, "; ".join(page.problems))
+    except Failure as e:
+        failures.append(str(e))
+        print(f"[{backend}] FAIL {e}", flush=True)
+    finally:
+        browser.close()
+        server.shutdown()
+    results["failures"] = failures
+    return not failures
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("site", help="the folder build.sh made")
+    parser.add_argument("--brdf", required=True, help="a .brdf file to load through the page")
+    parser.add_argument("--merl", required=True, help="a MERL .binary file to load")
+    parser.add_argument(
+        "--config",
+        action="append",
+        choices=list(CONFIGS),
+        help="renderer and backend (repeatable; default: webgpu and webgl)",
+    )
+    parser.add_argument("--out", default="target/web/browser-test")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    backends = args.config or ["webgpu", "webgl"]
+    report = {}
+    ok = all([run_backend(b, args.site, args, report) for b in backends])
+    with open(os.path.join(args.out, "report.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    print(json.dumps({b: {k: v for k, v in r.items() if k != "checks"} for b, r in report.items()}))
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
