@@ -287,16 +287,12 @@ fn channel(name: &str) -> Result<Channel, String> {
         .ok_or_else(|| format!("unknown channel '{name}' (red, green, blue or luminance)"))
 }
 
-/// The last component of a path written with `/` or `\\`.
-fn file_name(path: &str) -> &str {
-    path.rsplit(['/', '\\']).next().unwrap_or(path)
-}
-
 /// Restores the missing entries that name a file called as `opened` is (a file the user
 /// just gave: a path, or a name supplied to [`crate::platform::files`]), with their values,
 /// at their places; from now on they name `opened`. `None` when no missing entry names such
 /// a file; otherwise what happened, a line per entry (restored, or why not).
 pub fn restore_missing(state: &mut AppState, opened: &str) -> Option<Vec<String>> {
+    use crate::platform::files::file_name;
     let (matching, others): (Vec<MissingEntry>, Vec<MissingEntry>) =
         std::mem::take(&mut state.missing)
             .into_iter()

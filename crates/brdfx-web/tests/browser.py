@@ -37,6 +37,8 @@ import urllib.parse
 import zlib
 
 WIDTH, HEIGHT = 1280, 800
+# Where the views draw: right of the list panel, below the tabs (left, top, right, bottom).
+VIEW_AREA = (340, 90, WIDTH, HEIGHT - 10)
 
 # WebGPU on SwiftShader: without every one of these the canvas stays blank, with no error.
 WEBGPU_FLAGS = [
@@ -111,28 +113,21 @@ def decode_png(data):
     return width, height, channels, rows
 
 
-def region_stats(png, left, top, right, bottom):
-    """Distinct colours and the mean absolute difference from the region's first pixel."""
-    width, height, channels, rows = png
-    colours = set()
-    for y in range(max(0, int(top)), min(height, int(bottom)), 2):
-        row = rows[y]
-        for x in range(max(0, int(left)), min(width, int(right)), 2):
-            colours.add(row[x * channels : x * channels + 3])
-    return len(colours)
+def region_stats(png):
+    """The number of distinct colours of a picture."""
+    _, _, channels, rows = png
+    return len({row[x : x + 3] for row in rows for x in range(0, len(row), channels)})
 
 
-def difference(png_a, png_b, left, top, right, bottom):
-    """The share of sampled pixels that differ between two screenshots in a region."""
+def difference(png_a, png_b):
+    """The share of pixels that differ between two pictures of the same size."""
     _, height, channels, rows_a = png_a
     rows_b = png_b[3]
-    width = png_a[0]
     changed = total = 0
-    for y in range(max(0, int(top)), min(height, int(bottom)), 2):
-        for x in range(max(0, int(left)), min(width, int(right)), 2):
+    for y in range(height):
+        for x in range(0, len(rows_a[y]), channels):
             total += 1
-            i = x * channels
-            if rows_a[y][i : i + 3] != rows_b[y][i : i + 3]:
+            if rows_a[y][x : x + 3] != rows_b[y][x : x + 3]:
                 changed += 1
     return changed / max(total, 1)
 
@@ -335,9 +330,26 @@ class Page:
     def navigate(self, url):
         self.call("Page.navigate", url=url)
 
-    def screenshot(self):
-        data = self.call("Page.captureScreenshot", format="png")["data"]
+    def screenshot(self, clip=None, scale=1):
+        """A PNG of the page, or of `clip` (left, top, right, bottom) scaled by `scale` (a
+        small picture is what the checks decode: Python decodes PNG slowly)."""
+        params = {"format": "png"}
+        if clip:
+            left, top, right, bottom = clip
+            params["clip"] = {
+                "x": left,
+                "y": top,
+                "width": right - left,
+                "height": bottom - top,
+                "scale": scale,
+            }
+        data = self.call("Page.captureScreenshot", **params)["data"]
         return base64.b64decode(data)
+
+    def view_picture(self):
+        """The view's area (right of the list panel, below the tabs) at a quarter of its
+        size, decoded."""
+        return decode_png(self.screenshot(VIEW_AREA, 0.25))
 
     def mouse(self, kind, x, y, button="none"):
         self.call(
@@ -435,19 +447,17 @@ def run_backend(backend, site, args, report):
             page.navigate(workspace_link(base, view))
             page.wait_for(f"view {view}", lambda: page.published("active_view") == view or None)
             page.settle(frames=4)
-            png = page.screenshot()
             with open(os.path.join(out, f"{view}.png"), "wb") as f:
-                f.write(png)
-            shots[view] = decode_png(png)
-            # The view's area: right of the list panel, below the tabs.
-            colours = region_stats(shots[view], 340, 90, WIDTH, HEIGHT - 10)
+                f.write(page.screenshot())
+            shots[view] = page.view_picture()
+            colours = region_stats(shots[view])
             check(f"view {view} is drawn", colours > 12, f"{colours} colours")
         names = list(shots)
         same = [
             (a, b)
             for i, a in enumerate(names)
             for b in names[i + 1 :]
-            if difference(shots[a], shots[b], 340, 90, WIDTH, HEIGHT - 10) < 0.002
+            if difference(shots[a], shots[b]) < 0.002
         ]
         check("every view differs from every other", not same, str(same))
         page.collect()
@@ -459,7 +469,7 @@ def run_backend(backend, site, args, report):
         page.settle(frames=4)
         rect = page.wait_for("the incident θ slider", lambda: page.published("rect.incident θ"))
         left, top, width, height = (float(v) for v in rect.split(","))
-        before_png = decode_png(page.screenshot())
+        before_png = page.view_picture()
         before = page.published("workspace") or ""
         y = top + height / 2
         # From the rail's middle (45°, the handle) to near its left end.
@@ -473,8 +483,8 @@ def run_backend(backend, site, args, report):
         page.wake()
         page.settle(frames=2)
         after = page.published("workspace") or ""
-        after_png = decode_png(page.screenshot())
-        changed = difference(before_png, after_png, 340, 90, WIDTH, HEIGHT - 10)
+        after_png = page.view_picture()
+        changed = difference(before_png, after_png)
         theta = [line for line in after.splitlines() if line.startswith("theta_i_deg")]
         check(
             "dragging incident θ changes the plot",

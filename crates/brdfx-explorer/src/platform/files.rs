@@ -31,7 +31,7 @@ pub fn supplied_names() -> Vec<String> {
 
 /// The last component of a path written with `/` or `\` (a workspace made on Windows names
 /// its files with backslashes).
-fn file_name(path: &str) -> &str {
+pub fn file_name(path: &str) -> &str {
     path.rsplit(['/', '\\']).next().unwrap_or(path)
 }
 

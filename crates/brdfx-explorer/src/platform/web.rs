@@ -151,7 +151,7 @@ pub(super) fn read_file(
 /// Offers `bytes` as a download named as `path`'s last component (the folder is the
 /// browser's).
 pub fn save(path: &str, bytes: &[u8]) -> Result<String, String> {
-    let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
+    let name = super::files::file_name(path);
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type("application/octet-stream");
