@@ -79,8 +79,13 @@ impl ProgressiveAlbedo {
                 .views
                 .iter()
                 .map(|&(_, v)| reflectance.albedo(v, self.samples, self.strategy, self.seed))
-                .collect::<Result<_, _>>()?;
-            self.whole = Some(whole);
+                .collect::<Result<_, _>>();
+            match whole {
+                Ok(whole) => self.whole = Some(whole),
+                // A browser's read-back: the estimates are taken in a later frame.
+                Err(e) if e == crate::gpu_values::ON_THEIR_WAY => {}
+                Err(e) => return Err(e),
+            }
             return Ok(());
         };
         for (sums, &(_, v)) in self.sums.iter_mut().zip(&self.views) {

@@ -15,7 +15,7 @@ use std::path::Path;
 use web_time::{Duration, Instant};
 
 /// What the file dialog offers: the files [`ExplorerApp::open`] takes, and workspaces.
-pub const OPENED_EXTENSIONS: [&str; 4] = ["brdf", "binary", "bparam", "toml"];
+pub const OPENED_EXTENSIONS: [&str; 5] = ["brdf", "binary", "bparam", "toml", "obj"];
 
 /// How often the address bar's workspace link is brought up to date (in a browser).
 const LINK_INTERVAL: Duration = Duration::from_millis(500);
@@ -155,6 +155,11 @@ impl ExplorerApp {
             };
             if name.ends_with(".toml") {
                 self.load_workspace(Path::new(&name));
+            } else if name.to_ascii_lowercase().ends_with(".obj") {
+                self.state.settings.object_mesh = crate::state::ObjectMesh::Obj(name.clone());
+                self.state.active_view = "lit-object".to_string();
+                self.state
+                    .report_notice(format!("{name}: drawn in the lit object view"));
             } else if let Some(messages) = workspace::restore_missing(&mut self.state, &name) {
                 // A file the workspace names: its entry is back, with the workspace's values.
                 for message in messages {
@@ -196,13 +201,13 @@ impl ExplorerApp {
         let due = self.link.1.is_none_or(|at| at.elapsed() >= LINK_INTERVAL);
         if due {
             self.link.1 = Some(Instant::now());
-            if let Ok(fragment) = link::fragment(&self.state)
-                && fragment != self.link.0
-            {
-                platform::set_address_fragment(&fragment);
-                self.link.0 = fragment;
-                let text = workspace::to_toml(&self.state).unwrap_or_default();
-                platform::publish("workspace", &text);
+            if let Ok(text) = workspace::to_toml(&self.state) {
+                let fragment = link::fragment_of_toml(&text);
+                if fragment != self.link.0 {
+                    platform::set_address_fragment(&fragment);
+                    self.link.0 = fragment;
+                    platform::publish("workspace", &text);
+                }
             }
         }
         let labels: Vec<&str> = self

@@ -195,6 +195,10 @@ impl BrdfEntry {
             .is_none_or(|(values, _)| values != &self.values);
         if stale {
             let built = Reflectance::build(&self.source, &self.values, gpu);
+            if gpu.starting() {
+                // A browser's GPU is on its way: build again in a later frame.
+                return built;
+            }
             self.built = Some((self.values.clone(), built));
         }
         self.built

@@ -25,6 +25,7 @@ pub mod curves;
 pub mod entry;
 pub mod fonts;
 pub mod gpu;
+pub mod gpu_values;
 pub mod link;
 pub mod lit;
 pub mod panels;

@@ -35,8 +35,12 @@ const ENCODED: &AsciiSet = &CONTROLS
 
 /// The fragment (without `#`) that reopens `state`.
 pub fn fragment(state: &AppState) -> Result<String, String> {
-    let text = workspace::to_toml(state)?;
-    Ok(format!("{PREFIX}{}", utf8_percent_encode(&text, ENCODED)))
+    Ok(fragment_of_toml(&workspace::to_toml(state)?))
+}
+
+/// The fragment (without `#`) that carries a workspace's TOML `text`.
+pub fn fragment_of_toml(text: &str) -> String {
+    format!("{PREFIX}{}", utf8_percent_encode(text, ENCODED))
 }
 
 /// The workspace a fragment (without `#`) carries: `None` if it is not a workspace link;

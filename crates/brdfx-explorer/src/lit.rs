@@ -5,13 +5,18 @@
 //! A frame renders the latest values only: the accumulation restarts whenever the scene, the
 //! BRDF or its values change, so a slider drag never queues work. The GPU renderer's
 //! resources (mesh, shadow hierarchy, environment map, a measured table) are kept between
-//! frames ([`RenderCache`]) and rebuilt only when what they are made from changes.
+//! frames ([`RenderCache`]) and rebuilt only when what they are made from changes. A GPU
+//! render is a future run by [`platform::run`]: on the desktop it is done within the frame,
+//! in a browser (WebGPU) it arrives in a later one, and a frame of values changed meanwhile
+//! is dropped.
 
 use crate::entry::{BrdfEntry, Source};
 use crate::gpu::SharedGpu;
+use crate::platform::{self, Job};
 use brdfx_gpu::renderer::RenderMaterial;
-use brdfx_gpu::{RenderCache, render_gpu_cached};
+use brdfx_gpu::{GpuContext, RenderCache, render_gpu_cached_async};
 use brdfx_render::{Frame, Mesh, RenderOptions, Sampling, Scene, render_mesh};
+use std::sync::Arc;
 
 /// Frames accumulated at most (then the image is left as it is).
 pub const MAX_FRAMES: u32 = 256;
@@ -34,9 +39,31 @@ pub struct LitImage {
     pub frames: u32,
     pub device: Option<Device>,
     mesh: Option<(String, Mesh)>,
-    /// The GPU renderer's geometry, environment and material, kept from frame to frame.
+    /// The GPU renderer's geometry, environment and material, kept from frame to frame
+    /// (inside `in_flight` while a render runs).
     gpu_cache: RenderCache,
+    /// A GPU render started in an earlier frame (only in a browser, whose read-backs finish
+    /// after the frame that asked for them).
+    in_flight: Option<Job<GpuFrame>>,
+    /// Whether the last update waited (for the GPU to start or a render to finish): the
+    /// view asks for another frame.
+    pub waiting: bool,
     texture: Option<((f32, f32), egui::TextureHandle)>,
+}
+
+/// A finished GPU render: what it was of, the cache it used, the image or why not.
+struct GpuFrame {
+    key: String,
+    seed: u32,
+    cache: RenderCache,
+    frame: Result<Frame, String>,
+}
+
+/// What one render call produced.
+enum Rendered {
+    Frame(Frame, Device, Option<String>),
+    /// A GPU render is on its way (or the GPU is starting): look again next frame.
+    Pending,
 }
 
 impl LitImage {
@@ -52,7 +79,8 @@ impl LitImage {
 
     /// Renders one more frame of `scene` with `entry` (restarting when `key` differs from the
     /// last call's) unless enough frames are in; `progressive` scenes (environment lighting)
-    /// accumulate, others stop after one frame. Errors go to the returned text.
+    /// accumulate, others stop after one frame. Errors go to the returned text. In a browser
+    /// a GPU frame arrives in a later call ([`LitImage::waiting`] meanwhile).
     pub fn update(
         &mut self,
         key: String,
@@ -69,12 +97,37 @@ impl LitImage {
             self.height = scene.camera.height;
             self.sums = vec![[0.0; 3]; (self.width * self.height) as usize];
         }
+        self.waiting = false;
+        let mut notice = None;
+        if let Some(job) = &self.in_flight {
+            let Some(done) = job.take() else {
+                self.waiting = true;
+                return Ok(None);
+            };
+            self.in_flight = None;
+            if let Some(rendered) = self.finish_gpu(done, scene, entry, gpu, sampling)? {
+                notice = self.accumulate(rendered);
+            }
+        }
         let wanted = if progressive { MAX_FRAMES } else { 1 };
         if self.frames >= wanted {
-            return Ok(None);
+            return Ok(notice);
         }
         let seed = self.frames;
-        let (frame, device, notice) = self.render_once(scene, entry, gpu, sampling, seed)?;
+        match self.render_once(scene, entry, gpu, sampling, seed)? {
+            Rendered::Pending => {
+                self.waiting = true;
+                Ok(notice)
+            }
+            rendered => Ok(self.accumulate(rendered).or(notice)),
+        }
+    }
+
+    /// Adds a rendered frame to the sums; its notice.
+    fn accumulate(&mut self, rendered: Rendered) -> Option<String> {
+        let Rendered::Frame(frame, device, notice) = rendered else {
+            return None;
+        };
         for (sum, pixel) in self.sums.iter_mut().zip(&frame.pixels) {
             for c in 0..3 {
                 sum[c] += f64::from(if pixel[c].is_finite() { pixel[c] } else { 0.0 });
@@ -83,7 +136,7 @@ impl LitImage {
         self.frames += 1;
         self.device = Some(device);
         self.texture = None;
-        Ok(notice)
+        notice
     }
 
     fn render_once(
@@ -93,23 +146,89 @@ impl LitImage {
         gpu: &SharedGpu,
         sampling: Sampling,
         seed: u32,
-    ) -> Result<(Frame, Device, Option<String>), String> {
-        let gpu_options = brdfx_gpu::GpuRenderOptions { sampling, seed };
-        let gpu_material = match &entry.source {
-            Source::Builtin(info) => RenderMaterial::Builtin(info, &entry.values),
-            Source::File { file, .. } => RenderMaterial::File(file, &entry.values),
-            Source::Measured { model, .. } => RenderMaterial::Measured(model),
+    ) -> Result<Rendered, String> {
+        let ctx = match gpu.context() {
+            Ok(ctx) => ctx,
+            Err(_) if gpu.starting() => return Ok(Rendered::Pending),
+            Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, e),
         };
-        let gpu_failure = match gpu.context() {
-            Ok(ctx) => {
-                let cache = &mut self.gpu_cache;
-                match render_gpu_cached(&ctx, cache, scene, &gpu_material, gpu_options) {
-                    Ok(frame) => return Ok((frame, Device::Gpu, None)),
-                    Err(e) => e.to_string(),
-                }
+        let job = self.start_gpu(ctx, scene, entry, sampling, seed);
+        match job.take() {
+            Some(done) => Ok(self
+                .finish_gpu(done, scene, entry, gpu, sampling)?
+                .unwrap_or(Rendered::Pending)),
+            None => {
+                self.in_flight = Some(job);
+                Ok(Rendered::Pending)
             }
-            Err(e) => e,
-        };
+        }
+    }
+
+    /// Starts a GPU render of `scene` with `entry`'s BRDF, the render cache moving into it.
+    fn start_gpu(
+        &mut self,
+        ctx: Arc<GpuContext>,
+        scene: &Scene,
+        entry: &BrdfEntry,
+        sampling: Sampling,
+        seed: u32,
+    ) -> Job<GpuFrame> {
+        let mut cache = std::mem::take(&mut self.gpu_cache);
+        let (scene, source, values) = (scene.clone(), entry.source.clone(), entry.values.clone());
+        let key = self.key.clone();
+        platform::run(async move {
+            let material = match &source {
+                Source::Builtin(info) => RenderMaterial::Builtin(info, &values),
+                Source::File { file, .. } => RenderMaterial::File(file, &values),
+                Source::Measured { model, .. } => RenderMaterial::Measured(model),
+            };
+            let options = brdfx_gpu::GpuRenderOptions { sampling, seed };
+            let frame = render_gpu_cached_async(&ctx, &mut cache, &scene, &material, options)
+                .await
+                .map_err(|e| e.to_string());
+            GpuFrame {
+                key,
+                seed,
+                cache,
+                frame,
+            }
+        })
+    }
+
+    /// Takes back a finished GPU render's cache; its frame if it is the one wanted now
+    /// (`None` for a frame of values since changed), else the CPU's frame where the GPU
+    /// failed.
+    fn finish_gpu(
+        &mut self,
+        done: GpuFrame,
+        scene: &Scene,
+        entry: &mut BrdfEntry,
+        gpu: &SharedGpu,
+        sampling: Sampling,
+    ) -> Result<Option<Rendered>, String> {
+        self.gpu_cache = done.cache;
+        if done.key != self.key || done.seed != self.frames {
+            return Ok(None);
+        }
+        match done.frame {
+            Ok(frame) => Ok(Some(Rendered::Frame(frame, Device::Gpu, None))),
+            Err(failure) => self
+                .render_cpu(scene, entry, gpu, sampling, done.seed, failure)
+                .map(Some),
+        }
+    }
+
+    /// A frame from the CPU renderer, where the GPU could not draw it (`gpu_failure` says
+    /// why, in the notice); a `.brdf` file has no CPU model.
+    fn render_cpu(
+        &mut self,
+        scene: &Scene,
+        entry: &mut BrdfEntry,
+        gpu: &SharedGpu,
+        sampling: Sampling,
+        seed: u32,
+        gpu_failure: String,
+    ) -> Result<Rendered, String> {
         if let Source::File { path, .. } = &entry.source {
             return Err(format!("{path}: a .brdf file needs the GPU: {gpu_failure}"));
         }
@@ -130,7 +249,7 @@ impl LitImage {
             ..RenderOptions::default()
         };
         let frame = render_mesh(scene, mesh, brdf, environment.as_ref(), options, &|_| {});
-        Ok((
+        Ok(Rendered::Frame(
             frame,
             Device::Cpu,
             Some(format!("rendered on the CPU: {gpu_failure}")),

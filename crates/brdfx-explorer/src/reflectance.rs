@@ -2,6 +2,7 @@
 
 use crate::entry::Source;
 use crate::gpu::SharedGpu;
+use crate::gpu_values::{GpuValues, ON_THEIR_WAY, Values};
 use brdfx_core::albedo::{AlbedoEstimate, AlbedoStrategy, estimate_albedo};
 use brdfx_core::columns::{PairColumns, RgbColumns};
 use brdfx_core::measured::Measured;
@@ -10,8 +11,16 @@ use brdfx_gpu::{EvalKernel, GpuContext};
 use glam::Vec3;
 use std::sync::{Arc, OnceLock};
 
-/// A `.brdf` file's compiled kernel (or why it did not compile), made once per file.
-pub type KernelCache = Arc<OnceLock<Result<Arc<EvalKernel>, String>>>;
+/// A `.brdf` file's GPU side, shared by its entry's clones.
+pub type KernelCache = Arc<FileKernel>;
+
+/// A `.brdf` file's compiled kernel (or why it did not compile), made once per file, and
+/// its values read back for the views' sets of pairs.
+#[derive(Debug, Default)]
+pub struct FileKernel {
+    compiled: OnceLock<Result<Arc<EvalKernel>, String>>,
+    values: GpuValues,
+}
 
 /// Pairs per call of [`Brdf::f_columns`]: small columns stay in the cache and in the
 /// allocator's free lists (columns of a whole 8 100-pair image slice cost more to allocate
@@ -24,6 +33,7 @@ pub enum Reflectance {
     Cpu(Arc<dyn Brdf>),
     Gpu {
         gpu: Arc<GpuContext>,
+        file: KernelCache,
         kernel: Arc<EvalKernel>,
         uniform: Arc<Vec<u8>>,
     },
@@ -45,13 +55,15 @@ impl Reflectance {
                 let ctx = gpu
                     .context()
                     .map_err(|e| format!("{}: needs the GPU: {e}", file.path))?;
-                let kernel = kernel
+                let compiled = kernel
+                    .compiled
                     .get_or_init(|| file.kernel(&ctx).map(Arc::new).map_err(|e| e.to_string()))
                     .clone()?;
                 let uniform = file.uniform_bytes(values).map_err(|e| e.to_string())?;
                 Ok(Reflectance::Gpu {
                     gpu: ctx,
-                    kernel,
+                    file: Arc::clone(kernel),
+                    kernel: compiled,
                     uniform: Arc::new(uniform),
                 })
             }
@@ -66,7 +78,9 @@ impl Reflectance {
         }
     }
 
-    /// `f(L, V)` for every pair (a CPU model through its vectorised [`Brdf::f_columns`]).
+    /// `f(L, V)` for every pair (a CPU model through its vectorised [`Brdf::f_columns`]; a
+    /// `.brdf` file's values from the GPU, which in a browser may be those of the previous
+    /// parameters for a frame or two, see [`GpuValues`]).
     pub fn eval_pairs(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
         match self {
             Reflectance::Cpu(brdf) => {
@@ -81,11 +95,30 @@ impl Reflectance {
             }
             Reflectance::Gpu {
                 gpu,
+                file,
                 kernel,
                 uniform,
-            } => kernel
-                .evaluate(gpu, uniform, pairs)
-                .map_err(|e| e.to_string()),
+            } => file
+                .values
+                .evaluate(gpu, kernel, uniform, pairs)
+                .map(Values::into_inner),
+        }
+    }
+
+    /// [`Reflectance::eval_pairs`] where older values will not do: [`ON_THEIR_WAY`] while a
+    /// browser's read-back of the current ones runs.
+    fn eval_current(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
+        match self {
+            Reflectance::Gpu {
+                gpu,
+                file,
+                kernel,
+                uniform,
+            } => match file.values.evaluate(gpu, kernel, uniform, pairs)? {
+                Values::Current(values) => Ok(values),
+                Values::Latest(_) => Err(ON_THEIR_WAY.to_string()),
+            },
+            Reflectance::Cpu(_) => self.eval_pairs(pairs),
         }
     }
 
@@ -120,7 +153,7 @@ impl Reflectance {
                 (brdfx_core::sampling::cosine_hemisphere(u), v)
             })
             .collect();
-        let values = self.eval_pairs(&pairs)?;
+        let values = self.eval_current(&pairs)?;
         let (mut sum, mut sum_sq) = (glam::DVec3::ZERO, glam::DVec3::ZERO);
         for f in &values {
             let x = f.as_dvec3() * std::f64::consts::PI;

@@ -339,9 +339,13 @@ impl AppState {
             .filter(move |(_, e)| if any_solo { e.solo } else { e.visible })
     }
 
-    /// Records an error for the error panel (once: a repeated message is not added again).
+    /// Records an error for the error panel (once: a repeated message is not added again; one
+    /// that only says a browser's GPU is on its way, [`crate::gpu::is_transient`], is not kept).
     pub fn report_error(&mut self, message: impl Into<String>) {
         let message = message.into();
+        if crate::gpu::is_transient(&message) {
+            return;
+        }
         if !self.errors.contains(&message) {
             self.errors.push(message);
         }

@@ -488,6 +488,36 @@ fn the_zones_switch_overlays_f416s_zones_on_the_lit_sphere() {
     assert!(f416 > ggx + 1_000, "f416: {f416} pixels changed, ggx {ggx}");
 }
 
+/// The file `examples/{example}` as a browser delivers it: its bytes under `name`.
+fn example_as_bytes(example: &str, name: &str) -> brdfx_explorer::platform::Arrival {
+    let path = format!("{}/../../examples/{example}", env!("CARGO_MANIFEST_DIR"));
+    brdfx_explorer::platform::Arrival::Bytes {
+        name: name.to_string(),
+        bytes: std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}")),
+    }
+}
+
+/// An OBJ file given to the page (bytes, no path) is drawn in the lit object view, read from
+/// its bytes.
+#[test]
+fn an_obj_file_that_arrives_as_bytes_is_the_lit_object() {
+    let mut h = harness(&["ggx"]);
+    h.state()
+        .inbox()
+        .push(example_as_bytes("torus.obj", "bytes-test-torus.obj"));
+    h.run_steps(3);
+    let state = &h.state().state;
+    assert_eq!(state.active_view, "lit-object");
+    assert!(state.errors.is_empty(), "{:?}", state.errors);
+    let scene = brdfx_explorer::views::lit_object::object_scene(&state.settings, 64, 48);
+    let brdfx_render::MeshSource::SuppliedObj(file) = &scene.object.mesh else {
+        panic!("not read from the supplied bytes: {:?}", scene.object.mesh);
+    };
+    assert_eq!(file.name, "bytes-test-torus.obj");
+    let (mesh, _) = scene.object.build_mesh().unwrap();
+    assert!(mesh.triangle_count() > 100, "{}", mesh.triangle_count());
+}
+
 /// What a browser delivers: files by name and bytes, with no path (see
 /// `brdfx_explorer::platform`); the same arrivals drive the desktop app here.
 #[test]
@@ -495,15 +525,7 @@ fn files_that_arrive_as_bytes_open_by_name_and_find_each_other() {
     use brdfx_explorer::platform::Arrival;
     let mut h = harness(&["ggx"]);
     let inbox = h.state().inbox();
-    let brdf = std::fs::read(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/glossy.brdf"
-    ))
-    .unwrap();
-    inbox.push(Arrival::Bytes {
-        name: "bytes-test-glossy.brdf".to_string(),
-        bytes: brdf,
-    });
+    inbox.push(example_as_bytes("glossy.brdf", "bytes-test-glossy.brdf"));
     // A .bparam naming the .brdf by a path of the machine it was saved on.
     inbox.push(Arrival::Bytes {
         name: "bytes-test-glossy.bparam".to_string(),
@@ -607,15 +629,7 @@ fn a_missing_file_of_a_workspace_is_kept_and_restored_when_given() {
         "{written}"
     );
 
-    let brdf = std::fs::read(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/glossy.brdf"
-    ))
-    .unwrap();
-    inbox.push(Arrival::Bytes {
-        name: "restore-test.brdf".to_string(),
-        bytes: brdf,
-    });
+    inbox.push(example_as_bytes("glossy.brdf", "restore-test.brdf"));
     h.run_steps(2);
     let state = &h.state().state;
     let labels: Vec<&str> = state.entries.iter().map(|e| e.label.as_str()).collect();

@@ -31,8 +31,10 @@ struct BvhNode {
 };
 
 // The largest f32: the shadow ray's length towards a directional light (infinite on the CPU;
-// no decision differs for a finite ray this long).
-const FAR: f32 = 3.40282347e38;
+// no decision differs for a finite ray this long). Written below f32::MAX's shortest decimal
+// form (3.40282347e38, which exceeds it): browsers' WGSL compilers refuse a literal beyond
+// the largest f32 instead of rounding it; this one rounds to f32::MAX.
+const FAR: f32 = 3.4028234e38;
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(0) @binding(2) var<storage, read> lights: array<GpuLight>;

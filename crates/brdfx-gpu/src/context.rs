@@ -120,16 +120,28 @@ pub unsafe fn quiet_headless_window_probe() {
 
 impl GpuContext {
     /// The first adapter wgpu offers (high-performance preference), or `None` when there is
-    /// none. Timestamp queries are enabled when the adapter has them.
+    /// none. Timestamp queries are enabled when the adapter has them. Blocks until the device
+    /// exists: not in a browser, whose page cannot wait (there use [`GpuContext::new_async`]).
     pub fn new() -> Result<Option<GpuContext>> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+        pollster::block_on(Self::new_async())
+    }
+
+    /// [`GpuContext::new`] as a future, which a browser resolves from its event loop. In a
+    /// browser only WebGPU is asked for (`navigator.gpu`): WebGL2 has neither the storage
+    /// buffers nor the compute passes this crate needs, so without WebGPU there is no adapter.
+    pub async fn new_async() -> Result<Option<GpuContext>> {
+        let mut instance_descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
+        if cfg!(target_arch = "wasm32") {
+            instance_descriptor.backends = wgpu::Backends::BROWSER_WEBGPU;
+        }
+        let instance = wgpu::Instance::new(instance_descriptor);
         let options = wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
             force_fallback_adapter: false,
             compatible_surface: None,
             ..Default::default()
         };
-        let Ok(adapter) = pollster::block_on(instance.request_adapter(&options)) else {
+        let Ok(adapter) = instance.request_adapter(&options).await else {
             return Ok(None);
         };
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
@@ -144,7 +156,9 @@ impl GpuContext {
             required_limits: adapter.limits(),
             ..Default::default()
         };
-        let (device, queue) = pollster::block_on(adapter.request_device(&descriptor))
+        let (device, queue) = adapter
+            .request_device(&descriptor)
+            .await
             .map_err(|e| GpuError::Device(format!("cannot create a device: {e}")))?;
         let uncaptured: Arc<Mutex<Option<String>>> = Arc::default();
         let sink = Arc::clone(&uncaptured);
@@ -300,7 +314,15 @@ impl GpuContext {
 
     /// Runs `create` inside validation, out-of-memory and internal error scopes and reports
     /// what wgpu refused, on one line.
+    ///
+    /// In a browser an error scope resolves only from the page's event loop, which cannot be
+    /// waited on: there `create` runs without scopes, and what wgpu refuses reaches the
+    /// device's uncaptured-error handler, reported by the next read-back
+    /// ([`GpuContext::read_buffer_async`]) instead.
     pub fn validated<T>(&self, what: &str, create: impl FnOnce() -> T) -> Result<T> {
+        if cfg!(target_arch = "wasm32") {
+            return Ok(create());
+        }
         let _serial = self
             .error_scope
             .lock()
@@ -327,8 +349,16 @@ impl GpuContext {
         })
     }
 
-    /// Copies a GPU buffer into host memory (through a staging buffer).
+    /// Copies a GPU buffer into host memory (through a staging buffer), blocking until it
+    /// is there: not in a browser (see [`GpuContext::read_buffer_async`]).
     pub fn read_buffer(&self, buffer: &wgpu::Buffer, size: u64) -> Result<Vec<u8>> {
+        pollster::block_on(self.read_buffer_async(buffer, size))
+    }
+
+    /// [`GpuContext::read_buffer`] as a future. On the desktop the device is polled until
+    /// the copy is done, so the future is ready when first polled; in a browser the mapping
+    /// resolves from the page's event loop, after the frame that asked for it.
+    pub async fn read_buffer_async(&self, buffer: &wgpu::Buffer, size: u64) -> Result<Vec<u8>> {
         if size > buffer.size() {
             return Err(GpuError::Device(format!(
                 "cannot read {size} bytes from a buffer of {} bytes",
@@ -345,15 +375,16 @@ impl GpuContext {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, size);
         self.submit("read-back copy", encoder)?;
-        let (sender, receiver) = std::sync::mpsc::channel();
+        let (sender, receiver) = futures_channel::oneshot::channel();
         staging.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);
         });
         self.wait()?;
         receiver
-            .recv()
+            .await
             .map_err(|e| GpuError::Device(format!("buffer mapping was dropped: {e}")))?
             .map_err(|e| GpuError::Device(format!("cannot map the buffer: {}", one_line(&e))))?;
+        self.take_uncaptured()?;
         let bytes = staging
             .get_mapped_range(..)
             .map_err(|e| GpuError::Device(format!("cannot read the mapped buffer: {e}")))?

@@ -277,12 +277,19 @@ impl EvalKernel {
         pass.dispatch_workgroups(batch.groups.0, batch.groups.1, 1);
     }
 
-    /// Reads the values of a dispatched batch back.
+    /// Reads the values of a dispatched batch back (blocking; not in a browser).
     pub fn read(&self, ctx: &GpuContext, batch: &EvalBatch) -> Result<Vec<Vec3>> {
+        pollster::block_on(self.read_async(ctx, batch))
+    }
+
+    /// [`EvalKernel::read`] as a future (see [`GpuContext::read_buffer_async`]).
+    pub async fn read_async(&self, ctx: &GpuContext, batch: &EvalBatch) -> Result<Vec<Vec3>> {
         if batch.count == 0 {
             return Ok(Vec::new());
         }
-        let bytes = ctx.read_buffer(&batch.values, VALUE_BYTES * u64::from(batch.count))?;
+        let bytes = ctx
+            .read_buffer_async(&batch.values, VALUE_BYTES * u64::from(batch.count))
+            .await?;
         let floats: &[f32] = bytemuck::cast_slice(&bytes);
         Ok(floats
             .chunks_exact(4)
@@ -291,18 +298,31 @@ impl EvalKernel {
     }
 
     /// `f(L, V)` for every pair: upload, one dispatch, read back, in as many batches of at
-    /// most [`EvalKernel::max_batch`] pairs as needed.
+    /// most [`EvalKernel::max_batch`] pairs as needed. Blocks until the values are read back:
+    /// not in a browser (see [`EvalKernel::evaluate_async`]).
     pub fn evaluate(
         &self,
         ctx: &GpuContext,
         uniform: &[u8],
         pairs: &[(Vec3, Vec3)],
     ) -> Result<Vec<Vec3>> {
-        self.evaluate_in_batches(ctx, uniform, pairs, Self::max_batch(ctx))
+        pollster::block_on(self.evaluate_async(ctx, uniform, pairs))
     }
 
-    /// [`EvalKernel::evaluate`] with batches of at most `max_batch` pairs.
-    pub(crate) fn evaluate_in_batches(
+    /// [`EvalKernel::evaluate`] as a future, whose read-backs a browser resolves from its
+    /// event loop; on the desktop it is ready when first polled.
+    pub async fn evaluate_async(
+        &self,
+        ctx: &GpuContext,
+        uniform: &[u8],
+        pairs: &[(Vec3, Vec3)],
+    ) -> Result<Vec<Vec3>> {
+        self.evaluate_in_batches(ctx, uniform, pairs, Self::max_batch(ctx))
+            .await
+    }
+
+    /// [`EvalKernel::evaluate_async`] with batches of at most `max_batch` pairs.
+    pub(crate) async fn evaluate_in_batches(
         &self,
         ctx: &GpuContext,
         uniform: &[u8],
@@ -322,7 +342,7 @@ impl EvalKernel {
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
             self.encode(&mut encoder, &batch, None);
             ctx.submit("evaluation", encoder)?;
-            values.extend(self.read(ctx, &batch)?);
+            values.extend(self.read_async(ctx, &batch).await?);
         }
         Ok(values)
     }

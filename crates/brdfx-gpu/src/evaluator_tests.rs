@@ -356,9 +356,13 @@ fn split_batches_give_the_values_of_one() {
     let whole = kernel
         .evaluate(ctx, bytemuck::cast_slice(&block), &pairs)
         .unwrap();
-    let split = kernel
-        .evaluate_in_batches(ctx, bytemuck::cast_slice(&block), &pairs, 77)
-        .unwrap();
+    let split = pollster::block_on(kernel.evaluate_in_batches(
+        ctx,
+        bytemuck::cast_slice(&block),
+        &pairs,
+        77,
+    ))
+    .unwrap();
     assert_eq!(whole, split);
     assert!(EvalKernel::max_batch(ctx) >= 1 << 20);
 }

@@ -56,7 +56,7 @@ pub use evaluator::{EvalKernel, evaluate_builtin};
 pub use export::{ExportOptions, GlslVersion, Lang, Stage, model_function, shader_export};
 pub use render_cache::RenderCache;
 pub use renderer::{
-    GpuRenderOptions, RenderMaterial, render_gpu, render_gpu_cached, render_gpu_with,
-    render_gpu_with_options,
+    GpuRenderOptions, RenderMaterial, render_gpu, render_gpu_cached, render_gpu_cached_async,
+    render_gpu_with, render_gpu_with_options,
 };
 pub use shaders::{BlockLayout, shader_source};

@@ -283,6 +283,7 @@ pub fn render_gpu_with_options(
 
 /// [`render_gpu_with_options`] keeping the geometry, environment and material resources in
 /// `cache` for the next render (a viewer's next frame), the same image as without it.
+/// Blocks until the image is read back: not in a browser (see [`render_gpu_cached_async`]).
 pub fn render_gpu_cached(
     ctx: &GpuContext,
     cache: &mut RenderCache,
@@ -290,8 +291,23 @@ pub fn render_gpu_cached(
     material: &RenderMaterial<'_>,
     options: GpuRenderOptions,
 ) -> Result<Frame> {
+    pollster::block_on(render_gpu_cached_async(
+        ctx, cache, scene, material, options,
+    ))
+}
+
+/// [`render_gpu_cached`] as a future, for a browser, whose read-backs resolve from the page's
+/// event loop ([`GpuContext::read_buffer_async`]); on the desktop it is ready when first
+/// polled.
+pub async fn render_gpu_cached_async(
+    ctx: &GpuContext,
+    cache: &mut RenderCache,
+    scene: &Scene,
+    material: &RenderMaterial<'_>,
+    options: GpuRenderOptions,
+) -> Result<Frame> {
     let chunking = Chunking::for_device(ctx);
-    render_chunked_with(ctx, cache, scene, material, chunking, options)
+    render_chunked_with(ctx, cache, scene, material, chunking, options).await
 }
 
 /// Compiles the renderer's WGSL `source` into its pipeline and bind-group layout.
@@ -405,11 +421,19 @@ pub(crate) fn render_chunked(
     chunking: Chunking,
 ) -> Result<Frame> {
     let cache = &mut RenderCache::default();
-    render_chunked_with(ctx, cache, scene, material, chunking, Default::default())
+    pollster::block_on(render_chunked_with(
+        ctx,
+        cache,
+        scene,
+        material,
+        chunking,
+        Default::default(),
+    ))
 }
 
-/// [`render_chunked`] with the environment's sampling options, keeping resources in `cache`.
-pub(crate) fn render_chunked_with(
+/// [`render_chunked`] with the environment's sampling options, keeping resources in `cache`;
+/// a future that waits for each tile's read-back.
+pub(crate) async fn render_chunked_with(
     ctx: &GpuContext,
     cache: &mut RenderCache,
     scene: &Scene,
@@ -518,28 +542,32 @@ pub(crate) fn render_chunked_with(
                         .zip(groups)
                         .map(|((buffer, count), group)| (buffer, *count, group));
                     targets.draw(ctx, &pipeline, draws, (w, h))?;
-                    targets.read(ctx, (w, h), |y, row| {
-                        let start = (y0 as usize + y) * width as usize + x0 as usize;
-                        let pixels = &mut frame.pixels[start..start + w as usize];
-                        for (x, (pixel, rgba)) in pixels.iter_mut().zip(row.chunks(4)).enumerate() {
-                            let mut value = [rgba[0], rgba[1], rgba[2]];
-                            if let Some(map) = environment_map
-                                && first_pass
-                                && rgba[3] == 0.0
+                    targets
+                        .read(ctx, (w, h), |y, row| {
+                            let start = (y0 as usize + y) * width as usize + x0 as usize;
+                            let pixels = &mut frame.pixels[start..start + w as usize];
+                            for (x, (pixel, rgba)) in
+                                pixels.iter_mut().zip(row.chunks(4)).enumerate()
                             {
-                                let seen = background(
-                                    map,
-                                    &rays,
-                                    (x0 as usize + x) as f32 + ox,
-                                    (y0 as usize + y) as f32 + oy,
-                                );
-                                value = seen.to_array();
+                                let mut value = [rgba[0], rgba[1], rgba[2]];
+                                if let Some(map) = environment_map
+                                    && first_pass
+                                    && rgba[3] == 0.0
+                                {
+                                    let seen = background(
+                                        map,
+                                        &rays,
+                                        (x0 as usize + x) as f32 + ox,
+                                        (y0 as usize + y) as f32 + oy,
+                                    );
+                                    value = seen.to_array();
+                                }
+                                for c in 0..3 {
+                                    pixel[c] += value[c] / spp as f32;
+                                }
                             }
-                            for c in 0..3 {
-                                pixel[c] += value[c] / spp as f32;
-                            }
-                        }
-                    })?;
+                        })
+                        .await?;
                 }
             }
         }

@@ -341,6 +341,72 @@ mod tests {
     use super::*;
     use brdfx_core::models::REGISTRY;
 
+    /// The decimal floating-point literals of WGSL `source` (comments skipped), as written.
+    fn float_literals(source: &str) -> Vec<String> {
+        let mut found = Vec::new();
+        for line in source.lines() {
+            let code = line.split("//").next().unwrap_or("");
+            let chars: Vec<char> = code.chars().collect();
+            let mut i = 0;
+            while i < chars.len() {
+                let starts = chars[i].is_ascii_digit()
+                    && (i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_'));
+                if !starts {
+                    i += 1;
+                    continue;
+                }
+                let begin = i;
+                while i < chars.len()
+                    && (chars[i].is_ascii_alphanumeric()
+                        || chars[i] == '.'
+                        || (matches!(chars[i], '+' | '-') && matches!(chars[i - 1], 'e' | 'E')))
+                {
+                    i += 1;
+                }
+                let token: String = chars[begin..i].iter().collect();
+                if !token.starts_with("0x") && (token.contains('.') || token.contains(['e', 'E'])) {
+                    found.push(token);
+                }
+            }
+        }
+        found
+    }
+
+    /// Browsers' WGSL compilers (Chrome's Tint) refuse a float literal beyond the largest
+    /// `f32` where naga rounds it: a shader that validates here must also compile there.
+    #[test]
+    fn every_float_literal_of_the_shader_library_is_an_f32() {
+        assert_eq!(
+            float_literals("let a = 1.5e3; let b = x2.0; // 9e99\nlet c = 3.0f;"),
+            ["1.5e3", "3.0f"]
+        );
+        let mut files = vec![std::path::PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/shaders"
+        ))];
+        let mut checked = 0;
+        while let Some(path) = files.pop() {
+            if path.is_dir() {
+                files.extend(std::fs::read_dir(&path).unwrap().map(|e| e.unwrap().path()));
+                continue;
+            }
+            if path.extension().is_none_or(|e| e != "wgsl") {
+                continue;
+            }
+            let source = std::fs::read_to_string(&path).unwrap();
+            for literal in float_literals(&source) {
+                let value: f64 = literal.trim_end_matches(['f', 'h']).parse().unwrap();
+                assert!(
+                    value.abs() <= f64::from(f32::MAX),
+                    "{}: {literal} is beyond the largest f32",
+                    path.display()
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "only {checked} literals found");
+    }
+
     #[test]
     fn every_model_has_a_shader_that_validates() {
         for info in REGISTRY {

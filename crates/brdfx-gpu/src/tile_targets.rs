@@ -146,14 +146,17 @@ impl TileTargets {
     }
 
     /// The last pass's `w` × `h` pixels, row `y` (from the top) given to `row` as `4 · w`
-    /// floats (RGBA; alpha 0 where no triangle was drawn).
-    pub(crate) fn read(
+    /// floats (RGBA; alpha 0 where no triangle was drawn). A future: see
+    /// [`GpuContext::read_buffer_async`].
+    pub(crate) async fn read(
         &self,
         ctx: &GpuContext,
         (w, h): (u32, u32),
         mut row: impl FnMut(usize, &[f32]),
     ) -> Result<()> {
-        let data = ctx.read_buffer(&self.readback, u64::from(self.row_bytes) * u64::from(h))?;
+        let data = ctx
+            .read_buffer_async(&self.readback, u64::from(self.row_bytes) * u64::from(h))
+            .await?;
         let stride = self.row_bytes as usize;
         for y in 0..h as usize {
             let start = y * stride;

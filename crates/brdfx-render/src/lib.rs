@@ -54,6 +54,7 @@ pub use render::{
     PreparedScene, RenderError, RenderOptions, render, render_mesh, render_progressive, render_with,
 };
 pub use scene::{
-    Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, parse_image_size,
+    Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, SuppliedFile,
+    parse_image_size,
 };
 pub use shade::ShadingMode;

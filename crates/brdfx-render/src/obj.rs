@@ -244,6 +244,25 @@ pub fn load_obj(path: &Path) -> Result<(Mesh, ObjReport), ObjError> {
     read_obj(&text, &path.display().to_string())
 }
 
+/// Repairs and loads a supplied OBJ file's bytes with the checks of [`load_obj`]: at most
+/// [`MAX_OBJ_BYTES`], UTF-8 text.
+pub fn read_supplied_obj(file: &crate::scene::SuppliedFile) -> Result<(Mesh, ObjReport), ObjError> {
+    let error = |problem| {
+        ObjError::Read(brdfx_io::ReadError {
+            path: std::path::PathBuf::from(&file.name),
+            what: "OBJ",
+            problem,
+        })
+    };
+    if file.bytes.len() as u64 > MAX_OBJ_BYTES {
+        return Err(error(brdfx_io::ReadProblem::TooLarge {
+            max_bytes: MAX_OBJ_BYTES,
+        }));
+    }
+    let text = brdfx_io::read::text_from_bytes(file.bytes.to_vec()).map_err(error)?;
+    read_obj(&text, &file.name)
+}
+
 /// Parses and repairs OBJ `text`; `name` labels the errors.
 pub fn read_obj(text: &str, name: &str) -> Result<(Mesh, ObjReport), ObjError> {
     check_face_indices(text, name)?;
@@ -507,6 +526,32 @@ mod tests {
             let err = load_obj(Path::new("/dev/zero")).unwrap_err().to_string();
             assert!(err.contains("a device, not a file"), "{err}");
         }
+    }
+
+    #[test]
+    fn a_supplied_file_loads_as_its_text_would_with_the_same_refusals() {
+        use crate::scene::SuppliedFile;
+        let supplied = |name: &str, bytes: &[u8]| SuppliedFile {
+            name: name.to_string(),
+            bytes: std::sync::Arc::from(bytes),
+        };
+        let (mesh, _) = read_supplied_obj(&supplied("quad.obj", QUAD.as_bytes())).unwrap();
+        let (text_mesh, _) = read_obj(QUAD, "quad.obj").unwrap();
+        assert_eq!(mesh.positions, text_mesh.positions);
+        let png = supplied("image.obj", b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR");
+        let err = read_supplied_obj(&png).unwrap_err().to_string();
+        assert!(
+            err.contains("image.obj") && err.contains("looks like a PNG image"),
+            "{err}"
+        );
+        let huge = supplied("huge.obj", &vec![b' '; MAX_OBJ_BYTES as usize + 1]);
+        let err = read_supplied_obj(&huge).unwrap_err().to_string();
+        assert!(err.contains("huge.obj"), "{err}");
+        let a = supplied("quad.obj", QUAD.as_bytes());
+        assert_eq!(a, a.clone());
+        assert_eq!(a, supplied("quad.obj", QUAD.as_bytes()));
+        assert_ne!(a, supplied("other.obj", QUAD.as_bytes()));
+        assert!(!format!("{a:?}").contains("v "), "{a:?}");
     }
 
     #[test]

@@ -10,7 +10,8 @@
 //! **Renderer.** eframe draws with glow (WebGL2) unless the address asks for wgpu
 //! (`?renderer=wgpu`: WebGPU where the browser has it, else WebGL2): on SwiftShader glow drew
 //! the explorer's frames several times faster (see the README, "In the browser"), and the
-//! explorer's own GPU work does not go through eframe's renderer.
+//! explorer's own GPU work does not go through eframe's renderer: it asks the browser for its
+//! own WebGPU device (`brdfx_explorer::gpu`), whichever renderer draws the page.
 //!
 //! `build.sh` builds the site (`target/web/site`), `serve.sh` serves it on 127.0.0.1, and
 //! `tests/browser.py` drives it in headless Chromium (see the README, "In the browser").

@@ -5,14 +5,16 @@ DevTools protocol (on a pipe, `--remote-debugging-pipe`; Python's standard libra
     python3 crates/brdfx-web/tests/browser.py SITE --brdf FILE --merl FILE [--config NAME]...
 
 For each configuration (CONFIGS: eframe's wgpu renderer on WebGPU, the default glow renderer
-on WebGL2, wgpu on WebGL2) it serves SITE on 127.0.0.1 under a sub-path (relative URLs must hold) and
-checks that:
+on WebGL2 with and without WebGPU beside it, wgpu on WebGL2) it serves SITE on 127.0.0.1 under
+a sub-path (relative URLs must hold) and checks that:
   * the page starts (a first frame) with no console error, exception or error log entry;
   * every view renders (a screenshot per view, opened by a workspace link: none blank, all
-    different), and a link's workspace is the one the app shows;
+    different), and a link's workspace is the one the app shows; the lit views render on
+    the GPU where the browser has WebGPU and on the CPU where it has not;
   * the incident-θ slider dragged with real mouse events changes the polar plot and the
     workspace;
-  * a `.brdf` file and a MERL file given to the page's file input join the BRDF list;
+  * a `.brdf` file and a MERL file given to the page's file input join the BRDF list, the
+    `.brdf` file evaluated on WebGPU (or, without it, a notice that it needs WebGPU);
   * the address bar's link, opened in a new page, reopens the same workspace, lists the
     files it could not carry, and takes them back (with their values) when given;
   * an export becomes a download.
@@ -51,14 +53,18 @@ WEBGPU_FLAGS = [
 # WebGL2 on ANGLE/SwiftShader, WebGPU off.
 WEBGL_FLAGS = ["--disable-features=WebGPU", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
 
-# name: (Chromium's flags, the page's query, what the page must report drawing with)
+# name: (Chromium's flags, the page's query, what the page must report drawing with, where
+# the lit views must render: the GPU renderer on WebGPU, the CPU where the browser has none)
 CONFIGS = {
     # eframe's wgpu renderer on the browser's WebGPU.
-    "webgpu": (WEBGPU_FLAGS, "?renderer=wgpu", "wgpu BrowserWebGpu"),
+    "webgpu": (WEBGPU_FLAGS, "?renderer=wgpu", "wgpu BrowserWebGpu", "GPU"),
     # The page's default renderer, glow, on WebGL2.
-    "webgl": (WEBGL_FLAGS, "", "glow"),
+    "webgl": (WEBGL_FLAGS, "", "glow", "CPU"),
     # eframe's wgpu renderer where the browser has no WebGPU: wgpu's WebGL2 backend.
-    "webgl-wgpu": (WEBGL_FLAGS, "?renderer=wgpu", "wgpu Gl"),
+    "webgl-wgpu": (WEBGL_FLAGS, "?renderer=wgpu", "wgpu Gl", "CPU"),
+    # The default renderer, glow, in a browser that has WebGPU too: the lit views and .brdf
+    # files use WebGPU while egui draws with WebGL2.
+    "webgl-webgpu": (WEBGPU_FLAGS, "", "glow", "GPU"),
 }
 
 
@@ -402,7 +408,7 @@ def workspace_link(base, view, extra=""):
 
 
 def run_backend(backend, site, args, report):
-    flags, query, expected_renderer = CONFIGS[backend]
+    flags, query, expected_renderer, lit_device = CONFIGS[backend]
     out = os.path.join(args.out, backend)
     os.makedirs(out, exist_ok=True)
     profile = tempfile.mkdtemp(prefix=f"brdfx-chromium-{backend}-")
@@ -444,8 +450,17 @@ def run_backend(backend, site, args, report):
         # Every view, opened by a link.
         shots = {}
         for view in views:
+            page.evaluate("window.brdfx && (window.brdfx.lit_device = null)")
             page.navigate(workspace_link(base, view))
             page.wait_for(f"view {view}", lambda: page.published("active_view") == view or None)
+            if view.startswith("lit-"):
+                # A GPU frame arrives frames after the one that asked for it.
+                device = page.wait_for(
+                    f"the first image of {view}",
+                    lambda: (page.wake(), page.published("lit_device"))[1],
+                    timeout=120,
+                )
+                check(f"{view} renders on the {lit_device}", device == lit_device, device)
             page.settle(frames=4)
             with open(os.path.join(out, f"{view}.png"), "wb") as f:
                 f.write(page.screenshot())
@@ -503,8 +518,17 @@ def run_backend(backend, site, args, report):
             timeout=120,
         )
         check("a .brdf and a MERL file join the list", True, ", ".join(entries))
+        page.settle(frames=6)
         errors = page.published("errors") or ""
         results["errors_after_files"] = errors
+        if lit_device == "GPU":
+            check("the .brdf file is evaluated on WebGPU", "needs the GPU" not in errors, errors)
+        else:
+            check(
+                "the .brdf file says it needs WebGPU",
+                "needs the GPU" in errors and "WebGPU" in errors,
+                errors,
+            )
 
         # The address bar's link reopens the same workspace in a new page.
         time.sleep(0.6)
@@ -565,7 +589,7 @@ def run_backend(backend, site, args, report):
 
         # Frame times, the app repainting continuously.
         timings = {}
-        for view in ("polar", "lit-sphere"):
+        for view in ("polar", "lit-sphere", "lit-object"):
             page.navigate(workspace_link(base, view))
             page.wait_for(f"view {view}", lambda: page.published("active_view") == view or None)
             page.settle(frames=3)
@@ -608,12 +632,12 @@ def main():
         "--config",
         action="append",
         choices=list(CONFIGS),
-        help="renderer and backend (repeatable; default: webgpu and webgl)",
+        help="renderer and backend (repeatable; default: webgpu, webgl-webgpu and webgl)",
     )
     parser.add_argument("--out", default="target/web/browser-test")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    backends = args.config or ["webgpu", "webgl"]
+    backends = args.config or ["webgpu", "webgl-webgpu", "webgl"]
     report = {}
     ok = all([run_backend(b, args.site, args, report) for b in backends])
     with open(os.path.join(args.out, "report.json"), "w") as f:

@@ -48,6 +48,11 @@ fn supplied(path: &str) -> Option<(String, Arc<[u8]>)> {
         .map(|(name, bytes)| (name.clone(), Arc::clone(bytes)))
 }
 
+/// The supplied file that `path` names, its bytes shared (an OBJ mesh the renderers read).
+pub fn supplied_file(path: &str) -> Option<brdfx_render::SuppliedFile> {
+    supplied(path).map(|(name, bytes)| brdfx_render::SuppliedFile { name, bytes })
+}
+
 /// Whether `path` names a supplied file.
 pub fn is_supplied(path: &str) -> bool {
     supplied(path).is_some()

@@ -7,7 +7,9 @@
 //!
 //! Files picked or dropped on the web arrive after the frame that asked for them (a
 //! browser reads files asynchronously): they go to an [`Inbox`] that the app empties at the
-//! start of each frame.
+//! start of each frame. GPU work (a device, a read-back) is a future: [`run`] finishes it at
+//! once on the desktop and lets the page's event loop finish it in a browser, and its
+//! [`Job`] is looked at again in a later frame.
 
 pub mod files;
 
@@ -21,8 +23,8 @@ mod web;
 use web as imp;
 
 pub use imp::{
-    address_fragment, flag, gpu_context, page_address, pick_files, publish, save,
-    set_address_fragment, take_dropped_files, view_png,
+    address_fragment, flag, page_address, pick_files, publish, run, save, set_address_fragment,
+    take_dropped_files, view_png,
 };
 #[cfg(target_arch = "wasm32")]
 pub use web::install;
@@ -71,6 +73,36 @@ impl Inbox {
     }
 }
 
+/// The result of work started by [`run`]: there at once on the desktop; in a browser, in a
+/// frame after the one that started it.
+#[derive(Debug)]
+pub struct Job<T>(Arc<Mutex<Option<T>>>);
+
+impl<T> Job<T> {
+    /// A job whose result is already there.
+    pub fn done(value: T) -> Job<T> {
+        Job(Arc::new(Mutex::new(Some(value))))
+    }
+
+    /// The result, once, when the work has finished; `None` while it runs (or once taken).
+    pub fn take(&self) -> Option<T> {
+        self.0.lock().unwrap_or_else(PoisonError::into_inner).take()
+    }
+
+    /// A job without its result yet, and the slot the work puts it in (the web's [`run`]).
+    #[cfg_attr(not(any(test, target_arch = "wasm32")), allow(dead_code))]
+    fn pending() -> (Job<T>, Arc<Mutex<Option<T>>>) {
+        let slot = Arc::new(Mutex::new(None));
+        (Job(Arc::clone(&slot)), slot)
+    }
+
+    /// [`Job::pending`] for tests of code that waits on a job, which fill the slot later.
+    #[cfg(test)]
+    pub(crate) fn pending_for_test() -> (Job<T>, Arc<Mutex<Option<T>>>) {
+        Self::pending()
+    }
+}
+
 /// Publishes where the widget `name` is on screen (points: left, top, width, height), for a
 /// browser test that moves the mouse to it.
 pub fn publish_rect(name: &str, rect: egui::Rect) {
@@ -89,6 +121,17 @@ pub fn publish_rect(name: &str, rect: egui::Rect) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_job_hands_over_its_result_once() {
+        let job = run(async { 6 * 7 });
+        assert_eq!(job.take(), Some(42));
+        assert_eq!(job.take(), None);
+        let (waiting, slot) = Job::<u8>::pending_for_test();
+        assert_eq!(waiting.take(), None);
+        *slot.lock().unwrap() = Some(1);
+        assert_eq!(waiting.take(), Some(1));
+    }
 
     #[test]
     fn the_inbox_hands_over_arrivals_once_in_order() {

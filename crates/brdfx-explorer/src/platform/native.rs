@@ -1,5 +1,5 @@
-//! The desktop's side of [`crate::platform`]: the file system, rfd's dialog, a blocking GPU
-//! context, no address bar.
+//! The desktop's side of [`crate::platform`]: the file system, rfd's dialog, GPU work finished
+//! at once, no address bar.
 
 use super::{Arrival, Inbox};
 use brdfx_io::ReadError;
@@ -49,9 +49,10 @@ pub fn take_dropped_files(ctx: &egui::Context, inbox: &Inbox) {
     }
 }
 
-/// A GPU context on the first adapter (see [`brdfx_gpu::GpuContext::new`]).
-pub fn gpu_context() -> Result<Option<brdfx_gpu::GpuContext>, String> {
-    brdfx_gpu::GpuContext::new().map_err(|e| e.to_string())
+/// Finishes `work` now (the desktop's GPU futures are ready when first polled: their
+/// read-backs poll the device until done).
+pub fn run<T: 'static>(work: impl Future<Output = T> + 'static) -> super::Job<T> {
+    super::Job::done(pollster::block_on(work))
 }
 
 /// The desktop has no address bar: no workspace link to read.

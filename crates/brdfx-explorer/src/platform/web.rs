@@ -1,8 +1,8 @@
 //! The browser's side of [`crate::platform`]: files picked in the page's `<input type=file>`
 //! or dropped on it arrive as bytes through the [`Inbox`]; exports become downloads; the
 //! address bar's fragment carries the workspace link; `window.brdfx` holds what a browser
-//! test reads. There is no GPU context yet: the GPU renderer and the `.brdf` evaluator wait
-//! on their read-back, which a page cannot do, so the lit views render on the CPU.
+//! test reads. GPU work runs on the page's event loop ([`run`]): WebGPU's device, its
+//! mappings and error scopes resolve there, never in a blocking wait.
 
 use super::{Arrival, Inbox};
 use brdfx_io::{ReadError, ReadProblem};
@@ -203,13 +203,22 @@ pub fn take_dropped_files(ctx: &egui::Context, _inbox: &Inbox) {
     }
 }
 
-/// No GPU context in the browser yet (see the module documentation).
-pub fn gpu_context() -> Result<Option<brdfx_gpu::GpuContext>, String> {
-    Err(
-        "the web build has no GPU path yet (its read-back cannot wait in a page): \
-         lit views render on the CPU"
-            .to_string(),
-    )
+/// Starts `work` on the page's event loop, which finishes it (a GPU device, a read-back)
+/// after this frame; the app is asked to repaint when it has.
+pub fn run<T: 'static>(work: impl Future<Output = T> + 'static) -> super::Job<T> {
+    let (job, slot) = super::Job::pending();
+    wasm_bindgen_futures::spawn_local(async move {
+        let value = work.await;
+        *slot
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(value);
+        RECEIVER.with(|r| {
+            if let Some((ctx, _)) = r.borrow().as_ref() {
+                ctx.request_repaint();
+            }
+        });
+    });
+    job
 }
 
 /// The address bar's fragment, without its `#`; `None` when there is none.

@@ -128,12 +128,17 @@ pub fn draw(
         .state
         .reference
         .filter(|&r| r != index && r < ctx.state.entries.len());
-    if !render(ctx, &mut images.main, index, extra, scene, progressive) {
-        return None;
+    let main_shown = render(ctx, &mut images.main, index, extra, scene, progressive);
+    let reference_shown =
+        reference.is_none_or(|r| render(ctx, &mut images.reference, r, extra, scene, progressive));
+    if images.main.waiting || images.reference.waiting {
+        // A browser's GPU render (or the GPU itself) arrives in a later frame.
+        ui.ctx().request_repaint();
     }
-    if let Some(r) = reference
-        && !render(ctx, &mut images.reference, r, extra, scene, progressive)
-    {
+    if !(main_shown && reference_shown) {
+        if images.main.waiting {
+            ui.label("rendering on the GPU…");
+        }
         return None;
     }
     let device = match images.main.device {
@@ -141,6 +146,7 @@ pub fn draw(
         _ => "CPU",
     };
     ui.label(format!("{} frame(s), {device}", images.main.frames));
+    crate::platform::publish("lit_device", device);
     if progressive && images.main.frames < MAX_FRAMES {
         ui.ctx().request_repaint();
     }

@@ -27,6 +27,9 @@ pub fn object_scene(settings: &ViewSettings, width: u32, height: u32) -> Scene {
     let mut scene = Scene::default_teapot();
     scene.object.mesh = match &settings.object_mesh {
         ObjectMesh::Teapot => MeshSource::Teapot,
+        // A file given to the page (or dropped) is read from its bytes, wherever it was.
+        ObjectMesh::Obj(path) => crate::platform::files::supplied_file(path)
+            .map_or_else(|| MeshSource::parse(path, None), MeshSource::SuppliedObj),
         other => MeshSource::parse(other.scene_name(), None),
     };
     let distance = 4.8 / OBJECT_ZOOM.clamp(settings.object_zoom);

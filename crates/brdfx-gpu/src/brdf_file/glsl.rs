@@ -177,10 +177,15 @@ impl BrdfFile {
 }
 
 /// Runs `work` on a scoped thread with a [`NAGA_STACK_BYTES`] stack (naga's GLSL front end
-/// recurses per nesting level); `Err` if the thread could not start or panicked.
+/// recurses per nesting level); `Err` if the thread could not start or panicked. A browser
+/// page has no threads: there `work` runs on the page's own stack, which the web build links
+/// 32 MiB deep for this (`crates/brdfx-web/build.rs`).
 pub(super) fn on_big_stack<T: Send>(
     work: impl FnOnce() -> T + Send,
 ) -> std::result::Result<T, String> {
+    if cfg!(target_arch = "wasm32") {
+        return Ok(work());
+    }
     std::thread::scope(|scope| {
         let handle = std::thread::Builder::new()
             .name("brdfx-naga".to_string())

@@ -75,7 +75,7 @@ pub use error::SceneError;
 pub use file::MAX_SCENE_BYTES;
 pub use light::Light;
 pub use material::Material;
-pub use object::{MeshSource, Object};
+pub use object::{MeshSource, Object, SuppliedFile};
 pub use validation::{
     MAX_COORDINATE, MAX_FOV_Y_DEGREES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, MAX_RADIOMETRIC,
     MAX_SAMPLES_PER_PIXEL, MIN_FOV_Y_DEGREES, check_image_size, parse_image_size,

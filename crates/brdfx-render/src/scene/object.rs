@@ -3,7 +3,7 @@
 use super::error::invalid;
 use super::{MAX_COORDINATE, SceneError};
 use crate::mesh::Mesh;
-use crate::obj::{ObjReport, load_obj};
+use crate::obj::{ObjReport, load_obj, read_supplied_obj};
 use crate::teapot;
 use glam::{Affine3A, EulerRot, Quat, Vec3};
 use std::path::{Path, PathBuf};
@@ -19,6 +19,36 @@ pub enum MeshSource {
     Plane,
     /// A Wavefront OBJ file.
     Obj(PathBuf),
+    /// A Wavefront OBJ file's bytes, given without a path (a file handed to a web page).
+    SuppliedObj(SuppliedFile),
+}
+
+/// A file's bytes under its name, shared rather than copied: two are the same file when they
+/// share their bytes or hold equal ones. Its `Debug` form names it by its name, size and
+/// where its bytes are, never the bytes themselves (views key their caches by it).
+#[derive(Clone)]
+pub struct SuppliedFile {
+    pub name: String,
+    pub bytes: std::sync::Arc<[u8]>,
+}
+
+impl PartialEq for SuppliedFile {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+            && (std::sync::Arc::ptr_eq(&self.bytes, &other.bytes) || self.bytes == other.bytes)
+    }
+}
+
+impl std::fmt::Debug for SuppliedFile {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "SuppliedFile({:?}, {} bytes at {:p})",
+            self.name,
+            self.bytes.len(),
+            self.bytes.as_ptr()
+        )
+    }
 }
 
 impl MeshSource {
@@ -75,6 +105,10 @@ impl Object {
             MeshSource::Plane => (Mesh::plane(1.0, level), None),
             MeshSource::Obj(path) => {
                 let (mesh, report) = load_obj(path).map_err(SceneError::Obj)?;
+                (mesh, Some(report))
+            }
+            MeshSource::SuppliedObj(file) => {
+                let (mesh, report) = read_supplied_obj(file).map_err(SceneError::Obj)?;
                 (mesh, Some(report))
             }
         };
