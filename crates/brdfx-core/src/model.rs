@@ -207,14 +207,26 @@ pub const SPECULAR: ParamSpec = ParamSpec::colour(
     [1.0, 1.0, 1.0],
 );
 
-/// The shininess `n` of the cosine-power lobes.
+/// The scale of an unnormalised lobe (peak 1): the peak of `specular · lobe` in sr⁻¹, so any
+/// positive size is admissible (measured peaks reach 10–10⁴ sr⁻¹; 10⁶ bounds a fit), while
+/// the slider shows `[0, 1]` as [`SPECULAR`] does.
+pub const LOBE_SCALE: ParamSpec = ParamSpec {
+    description: "peak of the specular lobe, sr⁻¹ (linear RGB; the lobe's peak is 1)",
+    ..SPECULAR
+}
+.admitting(0.0, 1e6);
+
+/// The shininess `n` of the cosine-power lobes: sliders show `[1, 10⁴]`; admissible up to
+/// 10⁶, where `n (1 − c)` in `f32` still resolves the lobe (`1 − c` in steps of 6·10⁻⁸ near
+/// `c = 1`, lobe width `≈ 1/n`).
 pub const SHININESS: ParamSpec = ParamSpec::float(
     "n",
     "shininess exponent (dimensionless)",
     1.0,
     10000.0,
     120.0,
-);
+)
+.admitting(1.0, 1e6);
 
 /// The Lambert term `diffuse/π`.
 #[inline]
@@ -355,7 +367,7 @@ impl<F: Fn(f32, f32) -> f32 + Send + Sync> HalfVectorLobe for ShininessLobe<F> {
 }
 
 /// The parameters of a model built by [`build_shininess_lobe`].
-pub const SHININESS_LOBE_PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
+pub const SHININESS_LOBE_PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, LOBE_SCALE];
 
 /// `diffuse/π + specular · function(N·H, n)` from `values` (see [`SHININESS_LOBE_PARAMS`]),
 /// sampled through the half-vector density `density(n)`.

@@ -2,17 +2,27 @@
 //!
 //! One declaration serves every front end: the CLI's `--set name=value`, scene files, the GPU
 //! uniform layout and the Disney `.brdf` export all read [`ParamSpec`].
+//!
+//! A float or colour parameter has two ranges, both in its one declaration: the **slider
+//! range** in [`ParamKind`] (what the explorer's sliders, the `.brdf` export and the parameter
+//! sweeps show: the values a person usually wants) and the **admissible range**
+//! ([`ParamSpec::admissible`], set with [`ParamSpec::admitting`]; the slider range where not
+//! set): every value for which the model is defined and finite, which is what
+//! [`ParamSpec::validate`] accepts and what a fit (`brdfx-fit`) explores. Measured materials
+//! need the second: an unnormalised lobe's peak `specular` reaches 10–10⁴ sr⁻¹ and a GGX `α`
+//! 10⁻³, far outside any useful slider.
 
 use std::fmt;
 
-/// What kind of value a parameter holds, with its admissible range.
+/// What kind of value a parameter holds, with its slider range (see the module's doc for the
+/// admissible range, which may be wider).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ParamKind {
-    /// A real number in the closed range `[min, max]`.
+    /// A real number; sliders show the closed range `[min, max]`.
     Float { min: f32, max: f32 },
     /// A flag.
     Bool,
-    /// Linear RGB, each channel in `[0, max]`.
+    /// Linear RGB; sliders show each channel in `[0, max]`.
     Colour { max: f32 },
     /// One of a fixed list of named options; stored as its index.
     Choice { options: &'static [&'static str] },
@@ -36,6 +46,9 @@ pub struct ParamSpec {
     pub description: &'static str,
     pub kind: ParamKind,
     pub default: ParamValue,
+    /// The admissible range `[min, max]` of a float, or of each channel of a colour, where it
+    /// is wider than the slider range in [`Self::kind`]; `None`: the slider range.
+    pub admits: Option<(f32, f32)>,
 }
 
 impl ParamSpec {
@@ -51,6 +64,26 @@ impl ParamSpec {
             description,
             kind: ParamKind::Float { min, max },
             default: ParamValue::Float(default),
+            admits: None,
+        }
+    }
+
+    /// The same declaration with the admissible range `[min, max]` (each channel, for a
+    /// colour), which must contain the slider range.
+    pub const fn admitting(self, min: f32, max: f32) -> Self {
+        Self {
+            admits: Some((min, max)),
+            ..self
+        }
+    }
+
+    /// The admissible range of a float, or of each channel of a colour (see the module's doc);
+    /// `None` for bools and choices.
+    pub fn admissible(&self) -> Option<(f32, f32)> {
+        match self.kind {
+            ParamKind::Float { min, max } => Some(self.admits.unwrap_or((min, max))),
+            ParamKind::Colour { max } => Some(self.admits.unwrap_or((0.0, max))),
+            ParamKind::Bool | ParamKind::Choice { .. } => None,
         }
     }
 
@@ -60,6 +93,7 @@ impl ParamSpec {
             description,
             kind: ParamKind::Colour { max: 1.0 },
             default: ParamValue::Colour(default),
+            admits: None,
         }
     }
 
@@ -69,6 +103,7 @@ impl ParamSpec {
             description,
             kind: ParamKind::Bool,
             default: ParamValue::Bool(default),
+            admits: None,
         }
     }
 
@@ -83,17 +118,19 @@ impl ParamSpec {
             description,
             kind: ParamKind::Choice { options },
             default: ParamValue::Choice(default),
+            admits: None,
         }
     }
 
-    /// Checks that `value` has this parameter's kind and lies in its range.
+    /// Checks that `value` has this parameter's kind and lies in its admissible range.
     pub fn validate(&self, value: ParamValue) -> Result<ParamValue, ParamError> {
         let bad = |reason: String| ParamError::OutOfRange {
             name: self.name.to_string(),
             reason,
         };
+        let (min, max) = self.admissible().unwrap_or((0.0, 0.0));
         match (self.kind, value) {
-            (ParamKind::Float { min, max }, ParamValue::Float(x)) => {
+            (ParamKind::Float { .. }, ParamValue::Float(x)) => {
                 if !x.is_finite() {
                     Err(bad(format!("{x} is not a finite number")))
                 } else if x < min || x > max {
@@ -102,17 +139,17 @@ impl ParamSpec {
                     Ok(value)
                 }
             }
-            (ParamKind::Colour { max }, ParamValue::Colour(rgb)) => {
-                let outside = |c: f32| !c.is_finite() || c < 0.0 || c > max;
+            (ParamKind::Colour { .. }, ParamValue::Colour(rgb)) => {
+                let outside = |c: f32| !c.is_finite() || c < min || c > max;
                 if rgb.iter().all(|&c| c == rgb[0]) && outside(rgb[0]) {
                     Err(bad(format!(
-                        "grey value {} is outside [0, {max}] (a colour is R,G,B or one grey value, each in [0, {max}])",
+                        "grey value {} is outside [{min}, {max}] (a colour is R,G,B or one grey value, each in [{min}, {max}])",
                         rgb[0]
                     )))
                 } else if let Some(k) = (0..3).find(|&k| outside(rgb[k])) {
                     let channel = ["red", "green", "blue"][k];
                     Err(bad(format!(
-                        "the {channel} channel, {}, is outside [0, {max}]",
+                        "the {channel} channel, {}, is outside [{min}, {max}]",
                         rgb[k]
                     )))
                 } else {
@@ -184,12 +221,13 @@ impl ParamSpec {
         self.validate(value)
     }
 
-    /// A human description of the kind and range, e.g. `float in [1, 10000]`.
+    /// A human description of the kind and admissible range, e.g. `float in [1, 10000]`.
     pub fn kind_name(&self) -> String {
+        let (min, max) = self.admissible().unwrap_or((0.0, 0.0));
         match self.kind {
-            ParamKind::Float { min, max } => format!("float in [{min}, {max}]"),
+            ParamKind::Float { .. } => format!("float in [{min}, {max}]"),
             ParamKind::Bool => "bool (true/false)".to_string(),
-            ParamKind::Colour { max } => format!("colour R,G,B each in [0, {max}]"),
+            ParamKind::Colour { .. } => format!("colour R,G,B each in [{min}, {max}]"),
             ParamKind::Choice { options } => format!("one of {}", options.join("|")),
         }
     }
@@ -479,6 +517,34 @@ mod tests {
         let unknown = p.set_text("m", "1").unwrap_err().to_string();
         assert!(unknown.contains("has no parameter 'm'") && unknown.contains("n, diffuse"));
         assert_eq!(p.float("n"), 120.0, "a refused value leaves the old one");
+    }
+
+    #[test]
+    fn admits_a_wider_range_than_the_slider() {
+        const WIDE: ParamSpec =
+            ParamSpec::float("alpha", "roughness", 0.01, 1.0, 0.2).admitting(1e-4, 2.0);
+        const SCALE: ParamSpec =
+            ParamSpec::colour("specular", "scale", [1.0; 3]).admitting(0.0, 1e6);
+        assert_eq!(
+            WIDE.kind,
+            ParamKind::Float {
+                min: 0.01,
+                max: 1.0
+            },
+            "the slider range"
+        );
+        assert_eq!(WIDE.admissible(), Some((1e-4, 2.0)));
+        assert_eq!(
+            SPECS[0].admissible(),
+            Some((1.0, 10000.0)),
+            "none given: the slider's"
+        );
+        assert_eq!(SPECS[2].admissible(), None);
+        assert!(WIDE.validate(ParamValue::Float(0.004)).is_ok());
+        assert!(WIDE.validate(ParamValue::Float(1e-5)).is_err());
+        assert!(SCALE.validate(ParamValue::Colour([500.0; 3])).is_ok());
+        let err = SCALE.parse("2e6").unwrap_err().to_string();
+        assert!(err.contains("outside [0, 1000000]"), "{err}");
     }
 
     #[test]

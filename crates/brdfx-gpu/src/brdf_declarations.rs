@@ -71,6 +71,7 @@ pub(crate) fn declaration(param: &BrdfParam, name: &'static str) -> ParamSpec {
                 max: *max,
             },
             default: ParamValue::Float(*default),
+            admits: None,
         },
         BrdfParam::Bool { default, .. } => {
             ParamSpec::boolean(name, "bool parameter of a .brdf file", *default)
@@ -80,6 +81,7 @@ pub(crate) fn declaration(param: &BrdfParam, name: &'static str) -> ParamSpec {
             description: "color parameter of a .brdf file (linear RGB)",
             kind: ParamKind::Colour { max: f32::MAX },
             default: ParamValue::Colour(*default),
+            admits: None,
         },
     }
 }

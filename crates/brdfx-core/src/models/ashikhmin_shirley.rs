@@ -78,14 +78,16 @@ const PARAMS: &[ParamSpec] = &[
         1.0,
         10000.0,
         100.0,
-    ),
+    )
+    .admitting(1.0, 1e6),
     ParamSpec::float(
         "nv",
         "Phong exponent along the bitangent Y",
         1.0,
         10000.0,
         500.0,
-    ),
+    )
+    .admitting(1.0, 1e6),
     ParamSpec {
         description: "Rd, diffuse reflectance (linear RGB)",
         default: ParamValue::Colour([0.5, 0.5, 0.5]),

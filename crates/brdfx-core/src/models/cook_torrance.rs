@@ -141,7 +141,8 @@ const PARAMS: &[ParamSpec] = &[
         0.02,
         0.7,
         0.2,
-    ),
+    )
+    .admitting(1e-4, 2.0),
     ParamSpec::choice(
         "distribution",
         "facet distribution D",

@@ -11,7 +11,7 @@ use crate::columns::{Guards, PairColumns, RgbColumns};
 use crate::join::JoinRule;
 use crate::lobe::{TwoPieceLobe, lobe_x};
 use crate::model::{
-    Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, ModelInfo, SHININESS, SPECULAR, lambert_term,
+    Brdf, DIFFUSE, DiffusePlusLobe, HalfVectorLobe, LOBE_SCALE, ModelInfo, SHININESS, lambert_term,
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::cosine_power::CosinePowerSampler;
@@ -87,7 +87,7 @@ pub const JOIN: ParamSpec = ParamSpec::choice(
     0,
 );
 
-const PARAMS: &[ParamSpec] = &[SHININESS, JOIN, DIFFUSE, SPECULAR];
+const PARAMS: &[ParamSpec] = &[SHININESS, JOIN, DIFFUSE, LOBE_SCALE];
 
 fn build(values: &ParamValues) -> Result<Box<dyn Brdf>, ParamError> {
     let lobe = TwoPieceLobe::f416(

@@ -5,7 +5,7 @@
 
 use crate::join::JoinRule;
 use crate::lobe::{CosinePower, TwoPieceLobe};
-use crate::model::{Brdf, DIFFUSE, DiffusePlusLobe, ModelInfo, SHININESS, SPECULAR};
+use crate::model::{Brdf, DIFFUSE, DiffusePlusLobe, LOBE_SCALE, ModelInfo, SHININESS};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 
 const EXPONENTS: &[&str] = &["2", "4", "8", "16", "32", "64"];
@@ -20,7 +20,7 @@ const PARAMS: &[ParamSpec] = &[
         3,
     ),
     DIFFUSE,
-    SPECULAR,
+    LOBE_SCALE,
 ];
 
 fn build(values: &ParamValues) -> Result<Box<dyn Brdf>, ParamError> {

@@ -62,7 +62,8 @@ const PARAMS: &[ParamSpec] = &[
         0.01,
         1.0,
         0.2,
-    ),
+    )
+    .admitting(1e-4, 1.0),
     ParamSpec::float(
         "ior",
         "relative index of refraction η, for F0",

@@ -4,10 +4,10 @@
 //! the mirror direction (Lafortune & Willems 1994), with the specular albedo estimate scaled by
 //! the normalisation `(n+2)/(2π)`.
 
-use super::phong::{PARAMS, Phong, mirror_lobe, read};
+use super::phong::{Phong, mirror_lobe, read};
 use crate::columns::{Power, PowerFormula, power_formula_evaluation};
-use crate::model::{Brdf, ModelInfo, lambert_term};
-use crate::params::{ParamError, ParamValues};
+use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
+use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::plan::SamplingPlan;
 use glam::Vec3;
 use std::f32::consts::PI;
@@ -39,6 +39,9 @@ impl Lafortune {
         (self.0.n + 2.0) / (2.0 * PI)
     }
 }
+
+/// Phong's parameters, but `specular` is a reflectance (normalised lobe), in `[0, 1]`.
+const PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
 
 pub const INFO: ModelInfo = ModelInfo {
     id: "lafortune",

@@ -10,7 +10,7 @@
 
 use crate::columns::{Power, PowerFormula, power_formula_evaluation};
 use crate::geometry::mirror;
-use crate::model::{Brdf, DIFFUSE, ModelInfo, SHININESS, SPECULAR, lambert_term};
+use crate::model::{Brdf, DIFFUSE, LOBE_SCALE, ModelInfo, SHININESS, lambert_term};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
@@ -59,7 +59,7 @@ impl Phong {
     }
 }
 
-pub(crate) const PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, SPECULAR];
+const PARAMS: &[ParamSpec] = &[SHININESS, DIFFUSE, LOBE_SCALE];
 
 pub(crate) fn read(values: &ParamValues) -> Phong {
     Phong {

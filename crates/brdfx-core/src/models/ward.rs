@@ -50,6 +50,10 @@ impl Brdf for Ward {
 
 const ALPHA_RANGE: (f32, f32) = (0.01, 1.0);
 
+/// The admissible `α`: any RMS slope the formula evaluates finitely, from mirror-like
+/// (`10⁻⁴`) to slopes above 1 (facets steeper than 45°, as foams and fabrics measure).
+const ALPHA_ADMISSIBLE: (f32, f32) = (1e-4, 2.0);
+
 const ISO_PARAMS: &[ParamSpec] = &[
     ParamSpec::float(
         "alpha",
@@ -57,7 +61,8 @@ const ISO_PARAMS: &[ParamSpec] = &[
         ALPHA_RANGE.0,
         ALPHA_RANGE.1,
         0.15,
-    ),
+    )
+    .admitting(ALPHA_ADMISSIBLE.0, ALPHA_ADMISSIBLE.1),
     DIFFUSE,
     SPECULAR,
 ];
@@ -69,14 +74,16 @@ const ANISO_PARAMS: &[ParamSpec] = &[
         ALPHA_RANGE.0,
         ALPHA_RANGE.1,
         0.1,
-    ),
+    )
+    .admitting(ALPHA_ADMISSIBLE.0, ALPHA_ADMISSIBLE.1),
     ParamSpec::float(
         "alpha_y",
         "RMS slope along the bitangent Y",
         ALPHA_RANGE.0,
         ALPHA_RANGE.1,
         0.3,
-    ),
+    )
+    .admitting(ALPHA_ADMISSIBLE.0, ALPHA_ADMISSIBLE.1),
     DIFFUSE,
     SPECULAR,
 ];

@@ -259,6 +259,9 @@ fn parameter_control(
     match (spec.kind, current) {
         (ParamKind::Float { min, max }, ParamValue::Float(mut x)) => {
             let logarithmic = min > 0.0 && max / min >= 100.0;
+            // The slider's range, widened to hold a value beyond it that is admissible (a
+            // fitted α = 0.004, n = 20000), so that showing the value does not clamp it.
+            let (min, max) = (min.min(x), max.max(x));
             let response = ui
                 .add(
                     egui::Slider::new(&mut x, min..=max)
@@ -278,6 +281,9 @@ fn parameter_control(
             .changed()
             .then_some(ParamValue::Bool(b)),
         (ParamKind::Colour { max }, ParamValue::Colour(mut rgb)) => {
+            // The picker shows the slider range; the numbers take any admissible value (an
+            // unnormalised lobe's peak of 500 sr⁻¹).
+            let admissible_max = spec.admissible().map_or(max, |(_, top)| top);
             let mut changed = false;
             ui.horizontal(|ui| {
                 let mut unit = rgb.map(|c| (c / max.max(1e-6)).clamp(0.0, 1.0));
@@ -290,7 +296,7 @@ fn parameter_control(
                     changed |= ui
                         .add(
                             egui::DragValue::new(c)
-                                .range(0.0..=max)
+                                .range(0.0..=admissible_max)
                                 .speed(0.01)
                                 .max_decimals(3),
                         )
