@@ -94,6 +94,16 @@ pub struct FitArgs {
     /// Start from this value instead of the default: NAME=VALUE. Repeatable.
     #[arg(long = "init", value_name = "NAME=VALUE")]
     pub init: Vec<String>,
+    /// Fit two float parameters as one: A=B (e.g. nu=nv for isotropic data). Repeatable.
+    #[arg(long = "tie", value_name = "A=B")]
+    pub tie: Vec<String>,
+    /// Fit a colour parameter as one grey value (e.g. specular). Repeatable.
+    #[arg(long = "grey", value_name = "NAME")]
+    pub grey: Vec<String>,
+    /// Fit an anisotropic model tied (nu=nv, alpha_x=alpha_y), then untied from that optimum;
+    /// keep the untied fit only where it is clearly better (fit --all always does this).
+    #[arg(long)]
+    pub isotropic: bool,
     /// Starts: the defaults, then every float parameter spread over its range.
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=16))]
     pub starts: u32,

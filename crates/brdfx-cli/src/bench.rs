@@ -220,6 +220,8 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
         // Progress goes to stderr, so that `--json` output stays one object.
         eprintln!("  fit --all: {material} done in {seconds:.1} s");
     });
+    // `fit --all` of the 100 MERL materials, at this run's mean time per material.
+    let hundred_seconds = 100.0 * b.all_seconds / b.all_materials.max(1) as f64;
     if args.json {
         let out = json!({
             "threads": threads,
@@ -233,6 +235,7 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
                 "materials": b.all_materials,
                 "models": b.all_models,
                 "seconds": b.all_seconds,
+                "extrapolated_100_materials_seconds": hundred_seconds,
                 "per_material": b.per_material.iter()
                     .map(|(m, s)| json!({"material": m, "seconds": s}))
                     .collect::<Vec<_>>(),
@@ -262,6 +265,11 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
             b.all_models,
             b.all_seconds,
             b.all_seconds / b.all_materials.max(1) as f64
+        );
+        say!(
+            "  fit --all, 100 materials x {} models (extrapolated): {:.1} min",
+            b.all_models,
+            hundred_seconds / 60.0
         );
     }
     Ok(())

@@ -9,8 +9,9 @@ use brdfx_core::measured::merl::READ_CAP_BYTES;
 use brdfx_core::measured::{Interpolation, Measured, tabulate};
 use brdfx_core::models::{REGISTRY, lookup};
 use brdfx_fit::report::{fit_toml, set_arguments};
+use brdfx_fit::space::Tie;
 use brdfx_fit::table::{csv, fit_material, markdown};
-use brdfx_fit::{FitOptions, Grid, Metric, Reference, fit};
+use brdfx_fit::{FitOptions, Grid, Metric, Reference, fit, fit_isotropic};
 use std::path::{Path, PathBuf};
 
 /// Whether a model argument names a MERL `.binary` file.
@@ -96,22 +97,47 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
         .filter_map(|a| a.split_once('=').map(|(name, _)| name.trim().to_string()))
         .collect();
     let measured = load_measured(data)?;
+    let ties = args
+        .tie
+        .iter()
+        .map(|t| Tie::parse(t))
+        .collect::<Result<Vec<_>, _>>()?;
     let options = FitOptions {
         metric,
         fixed,
+        ties,
+        grey: args.grey.clone(),
         start_fractions: FitOptions::start_fractions_for(args.starts as usize),
         ..FitOptions::default()
     };
-    let found = fit(
-        info,
-        &base,
-        &init,
-        &Reference::measured(&measured, &fit_grid)?,
-        &options,
-    )?;
+    let fit_reference = Reference::measured(&measured, &fit_grid)?;
+    let found = if args.isotropic {
+        fit_isotropic(info, &base, &init, &fit_reference, &options)?
+    } else {
+        fit(info, &base, &init, &fit_reference, &options)?
+    };
     let errors = found.errors(&Reference::measured(&measured, &report_grid)?);
     say!("{} fitted to {} ({} metric)", info.id, data, metric.name());
     say!("{}", set_arguments(&found.values));
+    for (start, error) in &found.other_minima {
+        say!(
+            "start {start} ended in another minimum: {} {error:.6e}, {:.1} % above the best (start {})",
+            metric.name(),
+            100.0 * (error / found.error - 1.0),
+            found.best_start
+        );
+    }
+    if let Some((error, values)) = &found.untied {
+        say!(
+            "untied from this isotropic optimum: {} {error:.6e} on the fitting grid against {:.6e} ({}); not kept, the data are isotropic (docs/fitting.md)",
+            metric.name(),
+            found.error,
+            brdfx_fit::report::set_line(values)
+        );
+    }
+    for bound in &found.at_bounds {
+        say!("at a bound: {bound} (admissible range; the fit could not go further)");
+    }
     for m in Metric::ALL {
         say!("error {:<9} {:.6e}", m.name(), errors.get(m));
     }
@@ -149,13 +175,14 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
     if args.inputs.is_empty() {
         return Err("brdfx fit --all takes one or more DATA.binary files".to_string());
     }
-    if !args.set.is_empty() || !args.init.is_empty() {
-        return Err("--set and --init apply to one model; not with --all".to_string());
+    if !args.set.is_empty() || !args.init.is_empty() || !args.tie.is_empty() {
+        return Err("--set, --init and --tie apply to one model; not with --all".to_string());
     }
     let out: PathBuf = args.out.clone();
     let models: Vec<_> = REGISTRY.to_vec();
     let options = FitOptions {
         metric,
+        grey: args.grey.clone(),
         start_fractions: FitOptions::start_fractions_for(args.starts as usize),
         ..FitOptions::default()
     };

@@ -646,6 +646,23 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
         "{written}"
     );
 
+    // A grey specular: one value in all three channels; a tie of a colour is refused.
+    let o = brdfx(&[
+        "fit", "blinn", path, "--grid", "8x16", "--starts", "1", "--grey", "specular",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let specular = out
+        .split_whitespace()
+        .find_map(|a| a.strip_prefix("specular="))
+        .unwrap_or_else(|| panic!("{out}"));
+    let channels: Vec<&str> = specular.split(',').collect();
+    assert!(channels.iter().all(|c| *c == channels[0]), "{out}");
+    refused(
+        &["fit", "blinn", path, "--tie", "n=specular"],
+        "'specular' is not a free float parameter",
+    );
+
     // `fit --all` on a coarse grid, one start, into `out`.
     let fit_all = |inputs: &[&str], out: &std::path::Path| {
         let mut args = vec!["fit", "--all"];
@@ -665,6 +682,10 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(all.join("fits.csv")).unwrap();
     assert!(csv.starts_with("material,model,rank,ngan"), "{csv}");
+    assert!(
+        csv.lines().next().unwrap().ends_with(",at_bounds,values"),
+        "{csv}"
+    );
     assert!(csv.lines().any(|l| l.starts_with("blinn,blinn,")), "{csv}");
     assert!(
         std::fs::read_to_string(all.join("fits.md"))

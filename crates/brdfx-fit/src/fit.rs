@@ -10,7 +10,7 @@
 use crate::compact;
 use crate::grid::Reference;
 use crate::metric::{CHUNK, Errors, Metric};
-use crate::space::ParameterSpace;
+use crate::space::{AtBound, ParameterSpace, Tie};
 use brdfx_core::{Brdf, ModelInfo, ParamValues};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
@@ -34,8 +34,14 @@ pub struct FitOptions {
     pub metric: Metric,
     /// Parameters kept at their value in the base set (`--set NAME=…` on the command line).
     pub fixed: Vec<String>,
+    /// Float parameters fitted as one (`--tie nu=nv`).
+    pub ties: Vec<Tie>,
+    /// Colour parameters fitted as one grey value (`--grey specular`).
+    pub grey: Vec<String>,
     /// Fractions of each float parameter's range for the starts after the first (which is the
-    /// model's defaults with any `--init` applied).
+    /// model's defaults with any `--init` applied). Where there is at least one and the data
+    /// have a peak, the last is replaced by the start from the data's peak
+    /// ([`crate::starts::Peak`]), run second.
     pub start_fractions: Vec<f64>,
     /// LM's limit on evaluations is `patience · (free parameters + 1)`.
     pub patience: usize,
@@ -49,6 +55,8 @@ impl Default for FitOptions {
         Self {
             metric: Metric::Ngan,
             fixed: Vec::new(),
+            ties: Vec::new(),
+            grey: Vec::new(),
             start_fractions: vec![0.2, 0.5, 0.8],
             patience: 40,
             max_iterations: MAX_ITERATIONS,
@@ -85,6 +93,34 @@ pub struct Fit {
     pub termination: String,
     /// Wall-clock seconds of the whole fit.
     pub seconds: f64,
+    /// The free coordinates whose fitted value lies at a bound of its admissible range.
+    pub at_bounds: Vec<AtBound>,
+    /// From [`fit_isotropic`]: the error and values of the untied fit started at this (tied)
+    /// optimum.
+    pub untied: Option<(f64, ParamValues)>,
+    /// Starts that ended in a different minimum: `(start, error)` for each start whose error is
+    /// more than [`DISTINCT_MINIMUM`] above the best and above every such start before it in
+    /// the list (one per distinct level, lowest first).
+    pub other_minima: Vec<(usize, f64)>,
+}
+
+/// A start whose final error is this much (relatively) above another's ended in a different
+/// minimum: 1 %, well above the spread of starts that converge to the same one (`10⁻⁵`).
+pub const DISTINCT_MINIMUM: f64 = 1e-2;
+
+/// The distinct minima among `errors` other than the lowest, `best` (see [`Fit::other_minima`]).
+fn other_minima(errors: &[f64], best: f64) -> Vec<(usize, f64)> {
+    let mut order: Vec<(usize, f64)> = errors.iter().copied().enumerate().collect();
+    order.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut level = best;
+    let mut minima = Vec::new();
+    for (start, error) in order {
+        if error > (1.0 + DISTINCT_MINIMUM) * level {
+            minima.push((start, error));
+            level = error;
+        }
+    }
+    minima
 }
 
 impl Fit {
@@ -245,7 +281,13 @@ pub fn fit(
         return Err("no measured grid point to fit".to_string());
     }
     let started = Instant::now();
-    let space = ParameterSpace::new(info, base.clone(), &options.fixed);
+    let space = ParameterSpace::new(
+        info,
+        base.clone(),
+        &options.fixed,
+        &options.ties,
+        &options.grey,
+    )?;
     if space.is_empty() {
         return Err(format!("model '{}' has no free parameter to fit", info.id));
     }
@@ -255,8 +297,14 @@ pub fn fit(
         .with_xtol(1e-7)
         .with_gtol(1e-9)
         .with_patience(options.patience);
-    let runs: Vec<Run> = space
-        .starts(init, &options.start_fractions)
+    let mut starts = space.starts(init, &options.start_fractions);
+    if starts.len() > 1
+        && let Some(peak) = crate::starts::Peak::of(reference)
+    {
+        starts.pop();
+        starts.insert(1, peak.start(&space, &starts[0]));
+    }
+    let runs: Vec<Run> = starts
         .into_par_iter()
         .map(|start| {
             let mut problem = Problem {
@@ -291,6 +339,7 @@ pub fn fit(
         .collect();
     let starts = runs.len();
     let evaluations = runs.iter().map(|r| r.evaluations).sum();
+    let errors: Vec<f64> = runs.iter().map(|r| r.error).collect();
     let (best_start, best) = runs
         .into_iter()
         .enumerate()
@@ -304,6 +353,7 @@ pub fn fit(
         ..
     } = best;
     let values = space.values(&x).map_err(|e| e.to_string())?;
+    let at_bounds = space.at_bounds(&x);
     Ok(Fit {
         model: info,
         metric: options.metric,
@@ -315,5 +365,61 @@ pub fn fit(
         best_start,
         termination,
         seconds: started.elapsed().as_secs_f64(),
+        at_bounds,
+        untied: None,
+        other_minima: other_minima(&errors, error),
     })
+}
+
+/// `info` fitted to isotropic data (every MERL table): a model with an anisotropic pair
+/// (`nu`, `nv`; `alpha_x`, `alpha_y`: [`crate::space::isotropic_ties`]) is fitted with the
+/// pair tied, then untied from the tied optimum; the tied fit is the result and the untied
+/// one's error and values are kept in [`Fit::untied`]. The untied fit is lower (on GGX data,
+/// Ashikhmin–Shirley by 2–18 % with `nv` up to 4× `nu`) only because the grid sees the data at
+/// `φi = 0` alone: a lobe stretched along the tangent matches that one azimuth better and every
+/// other one worse, which isotropic data rule out. Other models are fitted as [`fit`] does.
+/// The counts (evaluations, starts, seconds) are both fits'.
+pub fn fit_isotropic(
+    info: &'static ModelInfo,
+    base: &ParamValues,
+    init: &ParamValues,
+    reference: &Reference,
+    options: &FitOptions,
+) -> Result<Fit, String> {
+    let ties = crate::space::isotropic_ties(info)
+        .into_iter()
+        .filter(|t| !options.fixed.contains(&t.0) && !options.fixed.contains(&t.1))
+        .collect::<Vec<_>>();
+    if ties.is_empty() {
+        return fit(info, base, init, reference, options);
+    }
+    let tied_options = FitOptions {
+        ties: [options.ties.clone(), ties].concat(),
+        ..options.clone()
+    };
+    let tied = fit(info, base, init, reference, &tied_options)?;
+    let untied_options = FitOptions {
+        start_fractions: Vec::new(),
+        ..options.clone()
+    };
+    let untied = fit(info, base, &tied.values, reference, &untied_options)?;
+    Ok(Fit {
+        evaluations: tied.evaluations + untied.evaluations,
+        starts: tied.starts + untied.starts,
+        seconds: tied.seconds + untied.seconds,
+        untied: Some((untied.error, untied.values)),
+        ..tied
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn starts_within_one_percent_share_a_minimum() {
+        let errors = [0.5, 0.100_01, 0.1, 0.2, 0.201, 0.35];
+        assert_eq!(other_minima(&errors, 0.1), [(3, 0.2), (5, 0.35), (0, 0.5)]);
+        assert!(other_minima(&[0.1, 0.1005], 0.1).is_empty());
+    }
 }

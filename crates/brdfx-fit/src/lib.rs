@@ -7,7 +7,9 @@
 //!   and the reference values sampled on it;
 //! * [`metric`]: the error metrics of Ngan et al. 2005 and Löw et al. 2012 and a relative L2,
 //!   each with its formula and unit;
-//! * [`space`]: free parameters as unbounded coordinates mapped into the declared ranges;
+//! * [`space`]: free parameters as unbounded coordinates mapped into the admissible ranges,
+//!   ties (`nu=nv`) and grey colours, and the values a fit leaves at a bound;
+//! * [`starts`]: a start from the data's own peak (width, height, floor);
 //! * [`fit`](mod@fit): Levenberg–Marquardt from several starts, on the equivalent
 //!   `n + 1`-row system of [`compact`];
 //! * [`table`]: every model fitted to each material, ranked, as CSV and Markdown;
@@ -23,11 +25,12 @@ pub mod grid;
 pub mod metric;
 pub mod report;
 pub mod space;
+pub mod starts;
 pub mod table;
 
 #[cfg(test)]
 mod tests;
 
-pub use fit::{Fit, FitOptions, fit};
+pub use fit::{Fit, FitOptions, fit, fit_isotropic};
 pub use grid::{Grid, Reference};
 pub use metric::{Errors, Metric};

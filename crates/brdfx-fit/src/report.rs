@@ -3,6 +3,7 @@
 
 use crate::fit::Fit;
 use crate::metric::{Errors, Metric};
+use crate::space::AtBound;
 use brdfx_core::ParamValues;
 use brdfx_core::params::{ParamKind, ParamValue};
 use serde::Serialize;
@@ -79,6 +80,29 @@ impl Serialize for Values<'_> {
     }
 }
 
+/// The coordinates at a bound as `NAME=lower|upper`, space-separated (`alpha=lower
+/// diffuse.r=lower`); empty when none is.
+pub fn bounds_line(at_bounds: &[AtBound]) -> String {
+    at_bounds
+        .iter()
+        .map(|b| format!("{}={}", b.name, b.side.name()))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// `[at_bounds]`: each coordinate at a bound, `NAME = "lower"` or `"upper"` (empty when none).
+struct Bounds<'a>(&'a [AtBound]);
+
+impl Serialize for Bounds<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for bound in self.0 {
+            map.serialize_entry(&bound.name, bound.side.name())?;
+        }
+        map.end()
+    }
+}
+
 /// `[errors]`: every metric's error, in [`Metric::ALL`]'s order.
 struct ErrorTable<'a>(&'a Errors);
 
@@ -99,6 +123,8 @@ struct Optimiser<'a> {
     evaluations: usize,
     starts: usize,
     best_start: usize,
+    /// `(start, error)` of each start that ended in a worse minimum ([`Fit::other_minima`]).
+    other_minima: Vec<(usize, f64)>,
     termination: &'a str,
     /// Rounded to milliseconds.
     seconds: f64,
@@ -111,12 +137,14 @@ struct FitFile<'a> {
     data: &'a str,
     metric: &'a str,
     values: Values<'a>,
+    at_bounds: Bounds<'a>,
     errors: ErrorTable<'a>,
     optimiser: Optimiser<'a>,
 }
 
 /// The fit as TOML (written by the `toml` crate): model, data, metric, `[values]` (as a scene's
-/// material takes them), `[errors]` under every metric on the report grid, and how the
+/// material takes them), `[at_bounds]` (the fitted coordinates at a bound of their admissible
+/// range, `alpha = "lower"`), `[errors]` under every metric on the report grid, and how the
 /// optimiser ran. An error that is NaN or infinite (a model that does not fit the data at all)
 /// is written as TOML's own `nan` or `inf`, so the file always parses back.
 pub fn fit_toml(fit: &Fit, data: &str, errors: &Errors) -> String {
@@ -125,12 +153,14 @@ pub fn fit_toml(fit: &Fit, data: &str, errors: &Errors) -> String {
         data,
         metric: fit.metric.name(),
         values: Values(&fit.values),
+        at_bounds: Bounds(&fit.at_bounds),
         errors: ErrorTable(errors),
         optimiser: Optimiser {
             iterations: fit.iterations,
             evaluations: fit.evaluations,
             starts: fit.starts,
             best_start: fit.best_start,
+            other_minima: fit.other_minima.clone(),
             termination: &fit.termination,
             seconds: (fit.seconds * 1e3).round() / 1e3,
         },
@@ -141,6 +171,7 @@ pub fn fit_toml(fit: &Fit, data: &str, errors: &Errors) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::space::Side;
     use brdfx_core::models;
 
     fn fit(seconds: f64) -> Fit {
@@ -159,6 +190,15 @@ mod tests {
             best_start: 2,
             termination: "converged \"ftol\"\nline two".to_string(),
             seconds,
+            at_bounds: vec![AtBound {
+                name: "diffuse.r".to_string(),
+                value: 0.0,
+                side: Side::Lower,
+                bound: 0.0,
+                range: (0.0, 1.0),
+            }],
+            untied: None,
+            other_minima: vec![(1, 0.75)],
         }
     }
 
@@ -194,6 +234,8 @@ mod tests {
         }
         let optimiser = table["optimiser"].as_table().unwrap();
         assert_eq!(optimiser["best_start"].as_integer(), Some(2));
+        let minima = optimiser["other_minima"].as_array().unwrap();
+        assert_eq!(minima[0][0].as_integer(), Some(1));
         assert_eq!(
             optimiser["termination"].as_str(),
             Some("converged \"ftol\"\nline two")
@@ -201,7 +243,10 @@ mod tests {
         assert_eq!(optimiser["seconds"].as_float(), Some(1.235));
         // Sections in the order the file documents.
         let at = |s: &str| text.find(s).unwrap_or_else(|| panic!("{s} in\n{text}"));
-        assert!(at("model = ") < at("[values]") && at("[values]") < at("[errors]"));
+        assert_eq!(table["at_bounds"]["diffuse.r"].as_str(), Some("lower"));
+        assert_eq!(bounds_line(&fit(0.0).at_bounds), "diffuse.r=lower");
+        assert!(at("model = ") < at("[values]") && at("[values]") < at("[at_bounds]"));
+        assert!(at("[at_bounds]") < at("[errors]"));
         assert!(at("[errors]") < at("[optimiser]"));
         assert!(
             at("roughness = ") < at("distribution = ") && at("distribution = ") < at("diffuse = ")

@@ -1,10 +1,10 @@
 //! Every model fitted to each material, ranked by the minimised metric on the report grid, as
 //! CSV (one row per material and model) and Markdown (models ranked over all materials).
 
-use crate::fit::{FitOptions, fit};
+use crate::fit::{FitOptions, fit_isotropic};
 use crate::grid::Reference;
 use crate::metric::{Errors, Metric};
-use crate::report::set_line;
+use crate::report::{bounds_line, set_line};
 use brdfx_core::ModelInfo;
 use brdfx_core::timing::median;
 use brdfx_io::csv::record;
@@ -21,13 +21,17 @@ pub struct Row {
     pub errors: Errors,
     /// The fitted values as a `--set` line.
     pub values: String,
+    /// The coordinates at a bound of their admissible range, as [`bounds_line`] writes them.
+    pub at_bounds: String,
     pub iterations: usize,
     pub evaluations: usize,
     pub seconds: f64,
 }
 
-/// Fits every model in `models` to one material (in parallel) and ranks them by
-/// `options.metric` on `report`. A model that cannot be fitted is left out with its reason.
+/// Fits every model in `models` to one material (in parallel; anisotropic models tied first,
+/// as the data are isotropic: [`fit_isotropic`]) and ranks them by `options.metric` on
+/// `report`; `options.grey` applies to the models that have those colours. A model that cannot
+/// be fitted is left out with its reason.
 pub fn fit_material(
     material: &str,
     fit_reference: &Reference,
@@ -39,7 +43,20 @@ pub fn fit_material(
         .par_iter()
         .map(|&info| {
             let defaults = info.defaults();
-            let found = fit(info, &defaults, &defaults, fit_reference, options)
+            // `--grey NAME` applies to the models that have a colour NAME.
+            let options = FitOptions {
+                grey: (options.grey.iter())
+                    .filter(|name| {
+                        (info.params.iter()).any(|p| {
+                            p.name == name.as_str()
+                                && matches!(p.kind, brdfx_core::params::ParamKind::Colour { .. })
+                        })
+                    })
+                    .cloned()
+                    .collect(),
+                ..options.clone()
+            };
+            let found = fit_isotropic(info, &defaults, &defaults, fit_reference, &options)
                 .map_err(|e| format!("{material}: {}: {e}", info.id))?;
             Ok(Row {
                 material: material.to_string(),
@@ -47,6 +64,7 @@ pub fn fit_material(
                 rank: 0,
                 errors: found.errors(report),
                 values: set_line(&found.values),
+                at_bounds: bounds_line(&found.at_bounds),
                 iterations: found.iterations,
                 evaluations: found.evaluations,
                 seconds: found.seconds,
@@ -69,12 +87,18 @@ pub fn fit_material(
     (rows, failures)
 }
 
-/// One line per row: `material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,values`
+/// One line per row: `material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,at_bounds,values`
 /// (records quoted as [`brdfx_io::csv`] writes them).
 pub fn csv(rows: &[Row]) -> String {
     let mut header = vec!["material", "model", "rank"];
     header.extend(Metric::ALL.iter().map(|metric| metric.name()));
-    header.extend(["iterations", "evaluations", "seconds", "values"]);
+    header.extend([
+        "iterations",
+        "evaluations",
+        "seconds",
+        "at_bounds",
+        "values",
+    ]);
     let mut out = record(header);
     for row in rows {
         let mut fields = vec![
@@ -87,6 +111,7 @@ pub fn csv(rows: &[Row]) -> String {
             row.iterations.to_string(),
             row.evaluations.to_string(),
             format!("{:.3}", row.seconds),
+            row.at_bounds.clone(),
             row.values.clone(),
         ]);
         out.push_str(&record(fields));
@@ -159,17 +184,18 @@ mod tests {
             iterations: 7,
             evaluations: 90,
             seconds: 1.23456,
+            at_bounds: "n=upper".to_string(),
         };
         let text = csv(&[row]);
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
             lines[0],
-            "material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,values"
+            "material,model,rank,ngan,low-l2,low-log,relative,iterations,evaluations,seconds,at_bounds,values"
         );
         assert_eq!(
             lines[1],
             "\"gold, metallic \"\"paint\"\".binary\",blinn,1,5.000000e-1,2.500000e-1,1.250000e-1,\
-             1.000000e0,7,90,1.235,\"n=120 diffuse=0.1,0.1,0.1\""
+             1.000000e0,7,90,1.235,n=upper,\"n=120 diffuse=0.1,0.1,0.1\""
         );
     }
 }

@@ -4,7 +4,8 @@
 
 use crate::grid::{Grid, Reference};
 use crate::metric::Metric;
-use crate::{Fit, FitOptions, fit};
+use crate::space::Tie;
+use crate::{Fit, FitOptions, fit, fit_isotropic};
 use brdfx_core::measured::{Bin, Interpolation, Measured, tabulate};
 use brdfx_core::models::lookup;
 use brdfx_core::params::ParamValue;
@@ -56,6 +57,15 @@ fn reference(data: &Measured) -> Reference {
     Reference::measured(data, &TEST_GRID).expect("the test data are measured")
 }
 
+/// For the sharp lobes: 30 × 30 × 180 cells (3°, 3°, 2°), 27 × 27 × 180 = 131 220 pairs, so
+/// that the cells' centres around the mirror direction pass through a peak a few tenths of a
+/// degree wide.
+const SHARP_GRID: Grid = Grid {
+    theta: 30,
+    phi: 180,
+    cutoff_degrees: Grid::DEFAULT_CUTOFF_DEGREES,
+};
+
 /// `info` fitted to `reference` under `options`, every parameter free, from its defaults.
 fn fit_from_defaults(info: &'static ModelInfo, reference: &Reference, options: &FitOptions) -> Fit {
     let defaults = info.defaults();
@@ -63,7 +73,7 @@ fn fit_from_defaults(info: &'static ModelInfo, reference: &Reference, options: &
 }
 
 /// Ngan's `E` written out directly from its definition, evaluating both BRDFs afresh.
-fn ngan_error(model: &dyn Brdf, data: &Measured, reference: &Reference) -> f64 {
+fn ngan_error(model: &dyn Brdf, data: &dyn Brdf, reference: &Reference) -> f64 {
     let mut sum = 0.0f64;
     for pair in reference.pairs() {
         let (f, g) = (model.f(pair.l, pair.v), data.f(pair.l, pair.v));
@@ -75,34 +85,43 @@ fn ngan_error(model: &dyn Brdf, data: &Measured, reference: &Reference) -> f64 {
     sum.sqrt()
 }
 
-/// Fits `truth`'s model to its noisy table from the defaults and checks every free parameter and
-/// the reported error. Returns the fitted error and the error of the truth.
+/// Fits `truth`'s model to its noisy table from the defaults and checks every free parameter
+/// (within 2 %) and the reported error. Returns the fitted error and the error of the truth.
 fn recovers(truth: ParamValues, fixed: &[&str]) -> (f64, f64) {
-    let info = lookup(truth.model_id()).unwrap();
     let data = noisy_measurement(&truth);
-    let reference = reference(&data);
+    recovers_from(&data, &reference(&data), truth, fixed, &[], 0.02)
+}
+
+/// Fits `truth`'s model to `reference` (sampled from `data`) from the defaults and checks every
+/// free parameter within `tolerance` (relative) and the reported error.
+fn recovers_from(
+    data: &dyn Brdf,
+    reference: &Reference,
+    truth: ParamValues,
+    fixed: &[&str],
+    ties: &[Tie],
+    tolerance: f32,
+) -> (f64, f64) {
+    let info = lookup(truth.model_id()).unwrap();
     let mut base = info.defaults();
     for name in fixed {
         base.set(name, truth.get(name).unwrap()).unwrap();
     }
     let options = FitOptions {
         fixed: fixed.iter().map(|s| s.to_string()).collect(),
+        ties: ties.to_vec(),
         ..FitOptions::default()
     };
-    let found = fit(info, &base, &base, &reference, &options).unwrap();
+    let found = fit(info, &base, &base, reference, &options).unwrap();
     let fitted = info.instantiate(&found.values).unwrap();
-    let recomputed = ngan_error(fitted.as_ref(), &data, &reference);
+    let recomputed = ngan_error(fitted.as_ref(), data, reference);
     assert!(
         (recomputed - found.error).abs() <= 1e-5 * recomputed,
         "{}: reported {} but the values give {recomputed}",
         info.id,
         found.error
     );
-    let truth_error = ngan_error(
-        info.instantiate(&truth).unwrap().as_ref(),
-        &data,
-        &reference,
-    );
+    let truth_error = ngan_error(info.instantiate(&truth).unwrap().as_ref(), data, reference);
     for (spec, (&want, &got)) in info
         .params
         .iter()
@@ -115,7 +134,7 @@ fn recovers(truth: ParamValues, fixed: &[&str]) -> (f64, f64) {
         };
         for (a, b) in pairs {
             assert!(
-                (a - b).abs() <= 0.02 * a.abs(),
+                (a - b).abs() <= tolerance * a.abs(),
                 "{}: {} = {b}, truth {a} (fitted {}, truth {truth_error})",
                 info.id,
                 spec.name,
@@ -308,4 +327,176 @@ fn a_fit_is_reproducible() {
     for _ in 0..2 {
         assert_eq!(run(), first);
     }
+}
+
+/// The peak `f(L = V = N)` of `values`' model, sr⁻¹ (mean of the channels).
+fn peak(values: &ParamValues) -> f32 {
+    let model = lookup(values.model_id())
+        .unwrap()
+        .instantiate(values)
+        .unwrap();
+    let f = model.f(brdfx_core::glam::Vec3::Z, brdfx_core::glam::Vec3::Z);
+    (f.x + f.y + f.z) / 3.0
+}
+
+/// A sharp material, far outside the sliders' ranges (`α ≥ 0.01`, `specular ≤ 1`, `n ≤ 10⁴`),
+/// fitted within the admissible ranges (issue 23), on [`SHARP_GRID`]: from the analytic model
+/// itself, every parameter within 2 %; from its noisy MERL table, within `tabulated_tolerance`.
+/// The table's trilinear interpolation in `√θh` widens a peak a few bins wide (the fitted
+/// error is half the truth's: the fit matches the interpolated table better than the truth
+/// does), so α (and Ward's diffuse, in a flat valley with the lobe's tail) come back up to 6 % off there; fitting at the bin centres instead of
+/// interpolating is the cure (docs/fitting.md).
+fn recovers_sharp(truth: ParamValues, fixed: &[&str], tabulated_tolerance: f32) {
+    let model = lookup(truth.model_id())
+        .unwrap()
+        .instantiate(&truth)
+        .unwrap();
+    let exact = Reference::sample(model.as_ref(), &|_, _| true, &SHARP_GRID);
+    recovers_from(model.as_ref(), &exact, truth.clone(), fixed, &[], 0.02);
+    let data = noisy_measurement(&truth);
+    let tabulated = Reference::measured(&data, &SHARP_GRID).unwrap();
+    recovers_from(&data, &tabulated, truth, fixed, &[], tabulated_tolerance);
+}
+
+#[test]
+fn recovers_a_sharp_ggx() {
+    let truth = values(
+        "ggx",
+        &[
+            ("alpha", "0.004"),
+            ("ior", "4"),
+            ("diffuse", "0.1"),
+            ("specular", "0.9"),
+        ],
+    );
+    assert!(peak(&truth) > 1000.0, "{}", peak(&truth));
+    recovers_sharp(truth, &["ior"], 0.05);
+}
+
+#[test]
+fn recovers_a_sharp_f416() {
+    let truth = values(
+        "f416",
+        &[("n", "20000"), ("diffuse", "0.1"), ("specular", "500")],
+    );
+    recovers_sharp(truth, &[], 0.02);
+}
+
+#[test]
+fn recovers_a_sharp_ward() {
+    let truth = values(
+        "ward",
+        &[("alpha", "0.005"), ("diffuse", "0.1"), ("specular", "0.7")],
+    );
+    recovers_sharp(truth, &[], 0.06);
+}
+
+#[test]
+fn tied_ashikhmin_shirley_recovers_an_isotropic_one() {
+    let truth = values(
+        "ashikhmin_shirley",
+        &[
+            ("nu", "300"),
+            ("nv", "300"),
+            ("diffuse", "0.3"),
+            ("specular", "0.05"),
+        ],
+    );
+    let data = noisy_measurement(&truth);
+    let tie = Tie("nu".to_string(), "nv".to_string());
+    recovers_from(&data, &reference(&data), truth, &[], &[tie], 0.02);
+}
+
+/// Isotropic data, GGX's long-tailed lobe (α 0.15), fitted by [`fit_isotropic`]: Ashikhmin–
+/// Shirley stays isotropic, and fits better than Blinn and Ward but not as well as
+/// Cook–Torrance (E 5.4·10⁻² against 1.6·10⁻²; 3.9·10⁻² against 7.6·10⁻³ at α 0.3): issue 23's
+/// "at least as well as Cook–Torrance" does not hold for these lobes (docs/fitting.md).
+#[test]
+fn isotropic_ashikhmin_shirley_on_ggx_data() {
+    let truth = values(
+        "ggx",
+        &[("alpha", "0.15"), ("diffuse", "0.2"), ("specular", "0.7")],
+    );
+    let data = noisy_measurement(&truth);
+    let reference = reference(&data);
+    let fitted = |id: &str| {
+        let info = lookup(id).unwrap();
+        let defaults = info.defaults();
+        fit_isotropic(
+            info,
+            &defaults,
+            &defaults,
+            &reference,
+            &FitOptions::default(),
+        )
+        .unwrap()
+    };
+    let shirley = fitted("ashikhmin_shirley");
+    let errors = ["cook_torrance", "blinn", "ward"].map(|id| fitted(id).error);
+    eprintln!(
+        "GGX α 0.15 data: E_ngan ashikhmin_shirley {:.4e} ({}; untied {:.4e}), cook_torrance, blinn, ward {errors:.4?}",
+        shirley.error,
+        crate::report::set_line(&shirley.values),
+        shirley.untied.as_ref().unwrap().0,
+    );
+    assert_eq!(shirley.values.float("nu"), shirley.values.float("nv"));
+    assert!(shirley.at_bounds.is_empty(), "{:?}", shirley.at_bounds);
+    assert!(shirley.error < errors[1] && shirley.error < errors[2]);
+    assert!(
+        shirley.error < 5.0 * errors[0],
+        "{} vs {}",
+        shirley.error,
+        errors[0]
+    );
+    assert!(shirley.untied.unwrap().0 <= shirley.error);
+}
+
+/// Ashikhmin–Shirley's diffuse term is `Rd (1 − Rs)…`: with a strong Fresnel (GGX data with
+/// `F0 = 0.36`, `ior 4`) and a bright diffuse (0.7), `Rd` needs more than 1 and ends at its
+/// bound, and the error grows by half, where Cook–Torrance's does not change.
+#[test]
+fn ashikhmin_shirleys_coupled_diffuse_binds_on_bright_materials() {
+    let fits = ["0.2", "0.7"].map(|diffuse| {
+        let truth = values(
+            "ggx",
+            &[
+                ("alpha", "0.15"),
+                ("diffuse", diffuse),
+                ("ior", "4"),
+                ("specular", "1"),
+            ],
+        );
+        let data = noisy_measurement(&truth);
+        let reference = reference(&data);
+        ["ashikhmin_shirley", "cook_torrance"].map(|id| {
+            let info = lookup(id).unwrap();
+            let defaults = info.defaults();
+            fit_isotropic(
+                info,
+                &defaults,
+                &defaults,
+                &reference,
+                &FitOptions::default(),
+            )
+            .unwrap()
+        })
+    });
+    let [[dull_shirley, dull_cook], [bright_shirley, bright_cook]] = &fits;
+    eprintln!(
+        "diffuse 0.2: AS {:.4e}, CT {:.4e}; diffuse 0.7: AS {:.4e} ({}), CT {:.4e}",
+        dull_shirley.error,
+        dull_cook.error,
+        bright_shirley.error,
+        crate::report::set_line(&bright_shirley.values),
+        bright_cook.error
+    );
+    assert!(dull_shirley.at_bounds.is_empty());
+    let names: Vec<&str> = bright_shirley
+        .at_bounds
+        .iter()
+        .map(|b| b.name.as_str())
+        .collect();
+    assert_eq!(names, ["diffuse.r", "diffuse.g", "diffuse.b"]);
+    assert!(bright_shirley.error > 1.3 * dull_shirley.error);
+    assert!((bright_cook.error / dull_cook.error - 1.0).abs() < 0.05);
 }

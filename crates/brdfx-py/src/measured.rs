@@ -7,10 +7,11 @@ use brdfx_core::measured::merl::READ_CAP_BYTES;
 use brdfx_core::measured::{Interpolation, Measured, tabulate as tabulate_table};
 use brdfx_core::models::lookup;
 use brdfx_fit::report::set_arguments;
+use brdfx_fit::space::Tie;
 use brdfx_fit::{FitOptions, Grid, Metric, Reference, fit as fit_model};
 use pyo3::exceptions::{PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyDict, PyList, PyString};
 use std::path::PathBuf;
 
 /// A path given as `str` or `os.PathLike`.
@@ -85,15 +86,19 @@ fn reference(data: &Model, grid: &Grid) -> PyResult<Reference> {
 /// ``f − g`` over both hemispheres, in sr⁻¹), ``"low-l2"``, ``"low-log"`` (Löw et al. 2012) or
 /// ``"relative"`` (the RMS of ``(f − g)/g``); ``grid=(θ cells, φ cells)`` over which it is
 /// minimised (default
-/// ``(30, 60)``) with directions beyond ``cutoff`` degrees left out (default 80).
+/// ``(30, 60)``) with directions beyond ``cutoff`` degrees left out (default 80). ``tie``:
+/// pairs ``"A=B"`` of float parameters fitted as one (``["nu=nv"]``, as ``--tie``); ``grey``:
+/// colour parameters fitted as one grey value (``["specular"]``, as ``--grey``).
 ///
 /// Returns a dict: ``model`` (the fitted :class:`Model`), ``metric``, ``error`` (the minimised
 /// metric on the fitting grid), ``set`` (the ``--set`` arguments that rebuild the fit on the
 /// command line), ``iterations``, ``evaluations``, ``starts``, ``best_start``, ``termination``,
-/// ``seconds``, and with ``report=True`` ``errors``: every metric on the 90 × 90 × 180 report
+/// ``seconds``, ``at_bounds`` (a list of dicts ``name``, ``value``, ``side`` — ``"lower"`` or
+/// ``"upper"`` — and ``bound``: the fitted coordinates at a bound of their admissible range),
+/// and with ``report=True`` ``errors``: every metric on the 90 × 90 × 180 report
 /// grid, as ``brdfx fit`` prints them. The GIL is released while fitting.
 #[pyfunction]
-#[pyo3(signature = (model, data, *, metric = "ngan", fixed = Vec::new(), starts = 4, grid = (30, 60), cutoff = 80.0, report = false))]
+#[pyo3(signature = (model, data, *, metric = "ngan", fixed = Vec::new(), tie = Vec::new(), grey = Vec::new(), starts = 4, grid = (30, 60), cutoff = 80.0, report = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit<'py>(
     py: Python<'py>,
@@ -101,6 +106,8 @@ pub fn fit<'py>(
     data: &Model,
     metric: &str,
     fixed: Vec<String>,
+    tie: Vec<String>,
+    grey: Vec<String>,
     starts: usize,
     grid: (usize, usize),
     cutoff: f32,
@@ -136,9 +143,16 @@ pub fn fit<'py>(
         cutoff_degrees: cutoff,
         ..Grid::REPORT
     };
+    let ties = tie
+        .iter()
+        .map(|t| Tie::parse(t))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| PyValueError::new_err(e.replace("--tie", "tie")))?;
     let options = FitOptions {
         metric,
         fixed,
+        ties,
+        grey,
         start_fractions: FitOptions::start_fractions_for(starts),
         ..FitOptions::default()
     };
@@ -162,6 +176,16 @@ pub fn fit<'py>(
     out.set_item("best_start", found.best_start)?;
     out.set_item("termination", &found.termination)?;
     out.set_item("seconds", found.seconds)?;
+    let at_bounds = PyList::empty(py);
+    for bound in &found.at_bounds {
+        let d = PyDict::new(py);
+        d.set_item("name", &bound.name)?;
+        d.set_item("value", bound.value)?;
+        d.set_item("side", bound.side.name())?;
+        d.set_item("bound", bound.bound)?;
+        at_bounds.append(d)?;
+    }
+    out.set_item("at_bounds", at_bounds)?;
     if let Some(errors) = errors {
         let d = PyDict::new(py);
         for m in Metric::ALL {

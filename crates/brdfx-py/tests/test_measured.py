@@ -66,6 +66,24 @@ def test_fit_to_an_analytic_model_and_with_fixed_parameters():
     assert found["model"].params["n"] == pytest.approx(60, rel=0.02)
 
 
+def test_fit_with_ties_grey_colours_and_bounds():
+    reference = brdfx.Model("ashikhmin_shirley", nu=150, nv=150, diffuse=0.3)
+    found = brdfx.fit(
+        "ashikhmin_shirley", reference, grid=(12, 24), starts=1, tie=["nu=nv"], grey=["specular"]
+    )
+    params = found["model"].params
+    assert params["nu"] == params["nv"] == pytest.approx(150, rel=0.02)
+    assert len(set(params["specular"])) == 1
+    # A lobe-free reference: the lobe's scale ends at its lower bound, and the result says so.
+    flat = brdfx.fit("blinn", brdfx.Model("lambert", diffuse=0.5), grid=(8, 16), starts=1)
+    names = {b["name"]: b for b in flat["at_bounds"]}
+    assert names["specular.r"]["side"] == "lower" and names["specular.r"]["bound"] == 0.0
+    with pytest.raises(ValueError, match="tie expects two parameter names"):
+        brdfx.fit("ashikhmin_shirley", reference, tie=["nu"])
+    with pytest.raises(ValueError, match="not a free colour"):
+        brdfx.fit("ashikhmin_shirley", reference, grey=["nu"])
+
+
 def test_measured_errors():
     with pytest.raises(OSError, match="missing.binary"):
         brdfx.read_merl("missing.binary")

@@ -123,6 +123,8 @@ def fit(
     *,
     metric: str = "ngan",
     fixed: Sequence[str] = (),
+    tie: Sequence[str] = (),
+    grey: Sequence[str] = (),
     starts: int = 4,
     grid: Tuple[int, int] = (30, 60),
     cutoff: float = 80.0,
@@ -130,10 +132,13 @@ def fit(
 ) -> dict[str, Any]:
     """Fits a built-in model to ``data`` (Levenberg–Marquardt, as ``brdfx fit``).
 
-    Returns ``model`` (the fitted :class:`Model`), ``metric``, ``error``, ``set`` (the CLI's
-    ``--set`` arguments), ``iterations``, ``evaluations``, ``starts``, ``best_start``,
-    ``termination``, ``seconds`` and, with ``report=True``, ``errors`` for every metric on the
-    90 × 90 × 180 report grid.
+    ``tie``: ``"A=B"`` pairs of float parameters fitted as one (``["nu=nv"]``); ``grey``: colour
+    parameters fitted as one grey value (``["specular"]``). Returns ``model`` (the fitted
+    :class:`Model`), ``metric``, ``error``, ``set`` (the CLI's ``--set`` arguments),
+    ``iterations``, ``evaluations``, ``starts``, ``best_start``, ``termination``, ``seconds``,
+    ``at_bounds`` (dicts ``name``, ``value``, ``side`` — ``"lower"``/``"upper"`` — and
+    ``bound`` for each fitted value at a bound of its admissible range) and, with
+    ``report=True``, ``errors`` for every metric on the 90 × 90 × 180 report grid.
     """
 
 def models() -> list[dict[str, Any]]:
