@@ -47,6 +47,14 @@ impl PairColumns {
         }
     }
 
+    /// Every column cut or padded with zeros to `n` pairs, keeping its allocation (so that a
+    /// buffer reused chunk after chunk allocates only once).
+    pub fn resize(&mut self, n: usize) {
+        for column in self.l.iter_mut().chain(&mut self.v) {
+            column.resize(n, 0.0);
+        }
+    }
+
     /// The number of pairs (the shortest column's length).
     pub fn len(&self) -> usize {
         self.l
@@ -99,9 +107,13 @@ impl RgbColumns {
     /// The values as `r, g, b` triples into `out` (NumPy's `(N, 3)` layout), as many as both
     /// hold.
     pub fn write_rgb(&self, out: &mut [f32]) {
-        let [r, g, b] = &self.rgb;
-        for (((o, &r), &g), &b) in out.chunks_exact_mut(3).zip(r).zip(g).zip(b) {
-            o.copy_from_slice(&[r, g, b]);
+        write_triples(&self.rgb, out);
+    }
+
+    /// Every column cut or padded with zeros to `n` values, keeping its allocation.
+    pub fn resize(&mut self, n: usize) {
+        for column in &mut self.rgb {
+            column.resize(n, 0.0);
         }
     }
 
@@ -118,6 +130,29 @@ impl RgbColumns {
     /// Whether there is no value.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+}
+
+/// Three columns as `x, y, z` triples into `out` (NumPy's `(N, 3)` layout), as many as all
+/// hold; compiled for the widest vector unit ([`run_widest`]).
+pub fn write_triples(columns: &[Vec<f32>; 3], out: &mut [f32]) {
+    run_widest(WriteTriples { columns, out });
+}
+
+/// [`write_triples`]' loop.
+struct WriteTriples<'a> {
+    columns: &'a [Vec<f32>; 3],
+    out: &'a mut [f32],
+}
+
+impl VectorLoop for WriteTriples<'_> {
+    #[inline(always)]
+    fn run(self) {
+        let [x, y, z] = self.columns;
+        let (triples, _) = self.out.as_chunks_mut::<3>();
+        for (((o, &x), &y), &z) in triples.iter_mut().zip(x).zip(y).zip(z) {
+            *o = [x, y, z];
+        }
     }
 }
 
@@ -271,26 +306,57 @@ fn guarded(l: Vec3, v: Vec3, eval: &impl PairFormula) -> Vec3 {
     }
 }
 
-/// The same loop compiled for AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn eval_avx2<const GUARDED: bool>(
-    pairs: &PairColumns,
-    out: &mut RgbColumns,
-    eval: &impl PairFormula,
-) {
-    eval_portable::<GUARDED>(pairs, out, eval);
+/// A loop to be compiled for the widest vector unit the CPU has ([`run_widest`]): its `run`,
+/// marked `#[inline(always)]`, is inlined into a function compiled for that unit.
+pub trait VectorLoop {
+    fn run(self);
 }
 
-/// The same loop compiled for AVX-512.
+/// `work.run()` compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn run_avx2(work: impl VectorLoop) {
+    work.run();
+}
+
+/// `work.run()` compiled for AVX-512.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn eval_avx512<const GUARDED: bool>(
-    pairs: &PairColumns,
-    out: &mut RgbColumns,
-    eval: &impl PairFormula,
-) {
-    eval_portable::<GUARDED>(pairs, out, eval);
+fn run_avx512(work: impl VectorLoop) {
+    work.run();
+}
+
+/// `work.run()` compiled for the widest vector unit this CPU has, chosen at run time: the
+/// columns' loops ([`eval_columns`], [`crate::sampling::columns`]).
+#[inline(always)]
+pub fn run_widest(work: impl VectorLoop) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU supports AVX-512F, checked just above.
+        unsafe { run_avx512(work) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        unsafe { run_avx2(work) };
+        return;
+    }
+    work.run();
+}
+
+/// [`eval_portable`] as a [`VectorLoop`].
+struct EvalLoop<'a, E, const GUARDED: bool> {
+    pairs: &'a PairColumns,
+    out: &'a mut RgbColumns,
+    eval: E,
+}
+
+impl<E: PairFormula, const GUARDED: bool> VectorLoop for EvalLoop<'_, E, GUARDED> {
+    #[inline(always)]
+    fn run(self) {
+        eval_portable::<GUARDED>(self.pairs, self.out, &self.eval);
+    }
 }
 
 /// The loop compiled for the widest vector unit this CPU has.
@@ -300,19 +366,7 @@ fn eval_dispatch<const GUARDED: bool>(
     out: &mut RgbColumns,
     eval: impl PairFormula,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the CPU supports AVX-512F, checked just above.
-        unsafe { eval_avx512::<GUARDED>(pairs, out, &eval) };
-        return;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2, checked just above.
-        unsafe { eval_avx2::<GUARDED>(pairs, out, &eval) };
-        return;
-    }
-    eval_portable::<GUARDED>(pairs, out, &eval);
+    run_widest(EvalLoop::<_, GUARDED> { pairs, out, eval });
 }
 
 /// `out[i] = f(L_i, V_i)` for a model whose `eval_local` is `eval` (unit directions strictly

@@ -103,6 +103,26 @@ impl CosinePower {
         }
     }
 
+    /// [`Self::eval_x`] with the member as a value rather than a branch to a type: the same
+    /// multiplications (each of the six possible squarings applied or not), so the same bits,
+    /// and a loop over members that vary from element to element vectorises.
+    #[inline(always)]
+    pub fn eval_x_by_value(self, x: f32) -> f32 {
+        let squarings = self.squarings();
+        let a = self.exponent() as f32;
+        let t = 1.0 - x / a;
+        let mut t = if t < f32::normal_power_floor(squarings) {
+            0.0
+        } else {
+            t
+        };
+        for k in 0..6 {
+            let squared = t * t;
+            t = if k < squarings { squared } else { t };
+        }
+        t
+    }
+
     /// `f_a(c)` for shininess `n`.
     #[inline(always)]
     pub fn eval<T: Real>(self, c: T, n: T) -> T {
@@ -229,6 +249,20 @@ pub fn gauss<T: Real>(c: T, n: T) -> T {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn members_by_value_give_eval_x_bit_for_bit() {
+        for p in CosinePower::ALL {
+            for i in 0..=20_000 {
+                let x = 70.0 * i as f32 / 20_000.0;
+                assert_eq!(
+                    p.eval_x_by_value(x).to_bits(),
+                    p.eval_x(x).to_bits(),
+                    "{p:?} x={x}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn family_matches_powers_at_n_equal_to_a() {

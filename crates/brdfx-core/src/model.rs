@@ -10,6 +10,7 @@ use crate::columns::{
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
+use crate::sampling::columns::{DrawColumns, SampleColumns};
 use crate::sampling::half_vector::HalfVectorDensity;
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
@@ -104,6 +105,17 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// The default is [`Brdf::sampling_plan`]'s density.
     fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
         self.sampling_plan().pdf(v, l)
+    }
+
+    /// [`Brdf::sample`] over many draws in structure-of-arrays form, into `out`: the same
+    /// samples within float rounding (zero direction, density and weight where `sample` gives
+    /// `None`), from loops over this model's [`Brdf::sampling_plan`] that the compiler
+    /// vectorises, with the weights' `f` from [`Brdf::f_columns`]
+    /// ([`crate::sampling::columns`]). Draws beyond the shorter of `draws` and `out` are left
+    /// alone. A model that overrides [`Brdf::sample_local`] must override this too
+    /// (with [`crate::sampling::columns::sample_by_draws`] at least).
+    fn sample_columns(&self, draws: &DrawColumns, out: &mut SampleColumns) {
+        crate::sampling::columns::sample_plan_columns(self, draws, out);
     }
 
     /// A sample of `L` for any `v` and `u`: `v` is normalised, `u` clamped to `[0, 1]`; a zero,

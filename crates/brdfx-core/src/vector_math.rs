@@ -1,4 +1,4 @@
-//! `exp`, `ln`, `pow` and `atan2` in plain `f32` arithmetic (no call, no table, no branch), so
+//! `exp`, `ln`, `pow`, `atan2`, `sin_cos`, `ln_1p` and `exp_m1` in plain `f32` arithmetic (no call, no table, no branch), so
 //! that a loop calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form
 //! gives the same bits ([`crate::Brdf::f`]).
 //!
@@ -12,6 +12,13 @@
 //! evaluated pair by pair. `pow` serves only the columns of the models whose lobe is a cosine
 //! raised to a parameter ([`crate::columns::PowerFormula`]): their `f` keeps libm's `powf`,
 //! which is faster one value at a time.
+//!
+//! `sin_cos` is Cephes' `sinf.c`/`cosf.c` (reduction by `π/2` in three Cody–Waite parts,
+//! degree-7 and degree-8 polynomials on `[−π/4, π/4]`); `ln_1p` and `exp_m1` are Kahan's
+//! compensated forms over `ln` and `exp` (Goldberg, "What every computer scientist should know
+//! about floating-point arithmetic", 1991, Theorem 4, and Kahan's `expm1` note): both keep a
+//! small argument's relative accuracy, which `ln(1 + y)` and `exp(z) − 1` lose. They serve the
+//! vectorised samplers ([`crate::sampling::columns`]), whose scalar twins call libm.
 //!
 //! `exp` and `ln` evaluate their polynomials by Estrin's scheme (pairs of terms combined with
 //! powers of the argument) rather than Horner's: the same operations to within two, but a chain
@@ -128,11 +135,140 @@ pub fn pow(x: f32, y: f32) -> f32 {
     if y == 0.0 { 1.0 } else { value }
 }
 
+/// `(sin x, cos x)` for `|x| ≤ 2¹⁵` (a sampler's azimuth, `2πu`): `x = nπ/2 + r`,
+/// `|r| ≤ π/4`, with Cephes' `sinf`/`cosf` polynomials for `r` and the quadrant `n mod 4`
+/// picking signs and order. Within 2 ulp of `sin` and `cos`, or `10⁻⁷` absolute near their
+/// zeros (tested).
+#[inline(always)]
+pub fn sin_cos(x: f32) -> (f32, f32) {
+    // π/2 in three parts, each product with n exact for |n| < 2¹⁰ (Cody & Waite).
+    const PIO2_1: f32 = 1.570_312_5;
+    const PIO2_2: f32 = 4.837_513e-4;
+    const PIO2_3: f32 = 7.549_79e-8;
+    let shifted = x * std::f32::consts::FRAC_2_PI + ROUND;
+    let n = shifted - ROUND;
+    let quadrant = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    let r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
+    let z = r * r;
+    let sin_r = ((-1.951_529_6e-4 * z + 8.332_161e-3) * z - 1.666_665_5e-1) * z * r + r;
+    let cos_r =
+        ((2.443_315_7e-5 * z - 1.388_731_6e-3) * z + 4.166_664_6e-2) * z * z - 0.5 * z + 1.0;
+    let (s, c) = if quadrant & 1 != 0 {
+        (cos_r, sin_r)
+    } else {
+        (sin_r, cos_r)
+    };
+    let s = if quadrant & 2 != 0 { -s } else { s };
+    let c = if quadrant.wrapping_add(1) & 2 != 0 {
+        -c
+    } else {
+        c
+    };
+    (s, c)
+}
+
+/// `ln(1 + y)` for `y ≥ −1`, accurate for small `|y|`: `ln(w) · y/(w − 1)` with `w = 1 + y`
+/// (Goldberg 1991, Theorem 4), `y` itself where `w` rounds to 1; `−∞` at `−1`, NaN below.
+#[inline(always)]
+pub fn ln_1p(y: f32) -> f32 {
+    let w = 1.0 + y;
+    let d = w - 1.0;
+    let value = ln(w) * (y / if d == 0.0 { 1.0 } else { d });
+    let value = if d == 0.0 { y } else { value };
+    if w == f32::INFINITY { w } else { value }
+}
+
+/// `eˣ − 1`, accurate for small `|x|`: `(e − 1) · x/ln e` with `e = eˣ` (Kahan), `x` itself
+/// where `e` rounds to 1, `−1` where it rounds to 0 and `+∞` where it overflows.
+#[inline(always)]
+pub fn exp_m1(x: f32) -> f32 {
+    let e = exp(x);
+    let d = e - 1.0;
+    let l = ln(e);
+    let value = d * (x / if l == 0.0 || !l.is_finite() { 1.0 } else { l });
+    let value = if e == 1.0 { x } else { value };
+    let value = if e == 0.0 { -1.0 } else { value };
+    if e == f32::INFINITY { e } else { value }
+}
+
 /// The angle between `a` and `b` (any lengths), in `[0, π]`, by [`atan2`] of `|a × b|` and
 /// `a · b` (accurate at both ends, unlike `acos`).
 #[inline(always)]
 pub fn angle_between(a: glam::Vec3, b: glam::Vec3) -> f32 {
     atan2(a.cross(b).length(), a.dot(b))
+}
+
+/// The functions a sampler's formula calls that libm computes one value at a time, as a type,
+/// so that one formula serves the scalar samplers ([`Libm`]) and their loops over columns
+/// ([`Vectorised`], which the compiler vectorises); the two agree within these functions'
+/// errors (a few ulp, see each function here).
+pub trait Maths {
+    fn sin_cos(x: f32) -> (f32, f32);
+    fn ln_1p(x: f32) -> f32;
+    fn exp_m1(x: f32) -> f32;
+    fn exp(x: f32) -> f32;
+    fn pow(x: f32, y: f32) -> f32;
+    fn atan2(y: f32, x: f32) -> f32;
+}
+
+/// libm's functions (`f32::sin_cos`, `ln_1p`, `exp_m1`, `exp`, `powf`, `atan2`).
+pub struct Libm;
+
+impl Maths for Libm {
+    #[inline(always)]
+    fn sin_cos(x: f32) -> (f32, f32) {
+        x.sin_cos()
+    }
+    #[inline(always)]
+    fn ln_1p(x: f32) -> f32 {
+        x.ln_1p()
+    }
+    #[inline(always)]
+    fn exp_m1(x: f32) -> f32 {
+        x.exp_m1()
+    }
+    #[inline(always)]
+    fn exp(x: f32) -> f32 {
+        x.exp()
+    }
+    #[inline(always)]
+    fn pow(x: f32, y: f32) -> f32 {
+        x.powf(y)
+    }
+    #[inline(always)]
+    fn atan2(y: f32, x: f32) -> f32 {
+        y.atan2(x)
+    }
+}
+
+/// This module's functions, which vectorise.
+pub struct Vectorised;
+
+impl Maths for Vectorised {
+    #[inline(always)]
+    fn sin_cos(x: f32) -> (f32, f32) {
+        sin_cos(x)
+    }
+    #[inline(always)]
+    fn ln_1p(x: f32) -> f32 {
+        ln_1p(x)
+    }
+    #[inline(always)]
+    fn exp_m1(x: f32) -> f32 {
+        exp_m1(x)
+    }
+    #[inline(always)]
+    fn exp(x: f32) -> f32 {
+        exp(x)
+    }
+    #[inline(always)]
+    fn pow(x: f32, y: f32) -> f32 {
+        pow(x, y)
+    }
+    #[inline(always)]
+    fn atan2(y: f32, x: f32) -> f32 {
+        atan2(y, x)
+    }
 }
 
 #[cfg(test)]
@@ -144,6 +280,51 @@ mod tests {
         let nearest = want as f32;
         let ulp = (f32::from_bits(nearest.to_bits() + 1) - nearest) as f64;
         (got as f64 - want).abs() / ulp
+    }
+
+    #[test]
+    fn sin_cos_is_within_two_ulp_over_a_turn_and_beyond() {
+        let mut worst = 0.0f64;
+        for i in 0..=200_000 {
+            let x = -20.0 + 40.0 * i as f32 / 200_000.0;
+            let (s, c) = sin_cos(x);
+            let (ws, wc) = (x as f64).sin_cos();
+            for (got, want) in [(s, ws), (c, wc)] {
+                let err = if want.abs() < 1e-2 {
+                    (got as f64 - want).abs() / 1e-7 * 2.0
+                } else {
+                    ulps(got, want)
+                };
+                worst = worst.max(err);
+            }
+        }
+        assert!(
+            worst <= 2.0,
+            "worst {worst} (ulp, or 10⁻⁷ units near zeros)"
+        );
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn ln_1p_and_exp_m1_keep_small_arguments_accurate() {
+        let mut worst = 0.0f64;
+        for i in 0..=100_000 {
+            // ±10⁻¹⁰ … ±0.999, log-uniformly, and the far ranges.
+            let m = (10.0f64).powf(-10.0 + 10.0 * i as f64 / 100_000.0) * 0.999;
+            for y in [m as f32, -m as f32, 30.0 * m as f32] {
+                worst = worst.max(ulps(ln_1p(y), (y as f64).ln_1p()));
+            }
+            for x in [m as f32, -m as f32, -80.0 * m as f32, 80.0 * m as f32] {
+                worst = worst.max(ulps(exp_m1(x), (x as f64).exp_m1()));
+            }
+        }
+        assert!(worst <= 4.0, "worst {worst} ulp");
+        assert_eq!(ln_1p(-1.0), f32::NEG_INFINITY);
+        assert_eq!(ln_1p(0.0), 0.0);
+        assert_eq!(exp_m1(f32::NEG_INFINITY), -1.0);
+        assert_eq!(exp_m1(-100.0), -1.0);
+        assert_eq!(exp_m1(0.0), 0.0);
+        assert_eq!(exp_m1(100.0), f32::INFINITY);
     }
 
     #[test]

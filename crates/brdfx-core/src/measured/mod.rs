@@ -230,4 +230,13 @@ impl Brdf for Measured {
     fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
         self.sampler().map_or(0.0, |s| s.pdf(v, l))
     }
+
+    /// Draw by draw: the table has no vectorised form.
+    fn sample_columns(
+        &self,
+        draws: &crate::sampling::columns::DrawColumns,
+        out: &mut crate::sampling::columns::SampleColumns,
+    ) {
+        crate::sampling::columns::sample_by_draws(self, draws, out);
+    }
 }

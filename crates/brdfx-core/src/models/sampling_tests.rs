@@ -6,7 +6,11 @@ use super::sampling_cases::{SAMPLING_CASES, sampling_case, sampling_case_models}
 use crate::geometry::direction_from_spherical;
 use crate::model::Brdf;
 use crate::sampling::Sample;
-use crate::sampling::chi2::{Chi2Config, chi2_test_brdf, sidak_significance};
+use crate::sampling::chi2::{
+    Chi2Config, chi2_test_brdf, chi2_test_brdf_columns, sidak_significance,
+};
+use crate::sampling::columns::{DrawColumns, SampleColumns};
+use crate::sampling::random::uniform_pair;
 use glam::Vec3;
 use proptest::prelude::*;
 
@@ -38,26 +42,36 @@ fn every_registered_model_has_sampling_cases() {
     }
 }
 
-/// The χ² test for every model × parameter set × view, Šidák-corrected at α = 1 %; the
-/// density's integral must match the fraction of draws that return a direction.
+/// The χ² test for every model × parameter set × view, Šidák-corrected at α = 1 %, of both
+/// `Brdf::sample` and `Brdf::sample_columns` (the same draws: a test of the columns' density,
+/// beside the draw-by-draw comparison below); the density's integral must match the fraction of
+/// draws that return a direction.
 #[test]
 fn every_sampler_passes_the_chi2_test() {
     let models = sampling_case_models();
-    let tests = models.len() * VIEW_THETA_DEGREES.len();
+    let tests = 2 * models.len() * VIEW_THETA_DEGREES.len();
     let significance = sidak_significance(0.01, tests);
     let mut failures = Vec::new();
     for (label, model) in &models {
         let cfg = config_for(label);
         for theta in VIEW_THETA_DEGREES {
-            let outcome = chi2_test_brdf(&cfg, model.as_ref(), view(theta));
             // Quadrature error: the plain rule on a tabulated density's steps is less exact.
             let quadrature_error = if cfg == Chi2Config::TABULATED {
                 6e-3
             } else {
                 3e-3
             };
-            if !outcome.accepts(significance, cfg.samples, quadrature_error) {
-                failures.push(format!("{label} θv={theta}: {outcome:?}"));
+            let paths = [
+                ("sample", chi2_test_brdf(&cfg, model.as_ref(), view(theta))),
+                (
+                    "sample_columns",
+                    chi2_test_brdf_columns(&cfg, model.as_ref(), view(theta)),
+                ),
+            ];
+            for (path, outcome) in paths {
+                if !outcome.accepts(significance, cfg.samples, quadrature_error) {
+                    failures.push(format!("{label} θv={theta} ({path}): {outcome:?}"));
+                }
             }
         }
     }
@@ -87,6 +101,14 @@ impl Brdf for Skewed {
     fn pdf_local(&self, v: Vec3, l: Vec3) -> f32 {
         self.0.pdf_local(v, l)
     }
+
+    fn sample_columns(
+        &self,
+        draws: &crate::sampling::columns::DrawColumns,
+        out: &mut crate::sampling::columns::SampleColumns,
+    ) {
+        crate::sampling::columns::sample_by_draws(self, draws, out);
+    }
 }
 
 #[test]
@@ -109,6 +131,75 @@ fn a_skewed_sampler_fails_the_chi2_test() {
             );
         }
     }
+}
+
+/// `Brdf::sample_columns` agrees with `Brdf::sample` draw by draw, for every model and
+/// parameter set, at the χ² test's views and the edge views, over 4096 uniform pairs and the
+/// corners of the square: both give no sample, or both give one with the same direction (within
+/// `10⁻⁴` per component: GGX's far tail at `α = 0.03` moves `2·10⁻⁵` with the azimuth's last ulp), density and weight (within `10⁻³` of the larger, or `10⁻⁶`, where
+/// `L` and `V` are both at least 0.05 above the horizon; within 5 % nearer it, where reflecting
+/// about the half vector magnifies a few ulp in `L.z` into the density). A draw within `10⁻⁴`
+/// of the horizon may be kept by one and refused by the other (rounding of `L.z` there); at
+/// most 0.1 % of the draws are.
+#[test]
+fn columns_and_scalar_samplers_agree_draw_by_draw() {
+    let mut us: Vec<[f32; 2]> = (0..4096).map(|k| uniform_pair(9, 0, k, 0)).collect();
+    us.extend([
+        [0.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [1.0, 0.0],
+        [0.5, 0.5],
+        [f32::NAN, 2.0],
+    ]);
+    let views: Vec<Vec3> = VIEW_THETA_DEGREES
+        .iter()
+        .map(|&t| view(t))
+        .chain(edge_views())
+        .chain([Vec3::ZERO, -Vec3::Z, Vec3::splat(f32::NAN)])
+        .collect();
+    let close =
+        |a: f32, b: f32, relative: f32| (a - b).abs() <= relative * a.abs().max(b.abs()) + 1e-6;
+    let mut failures = Vec::new();
+    for (label, model) in sampling_case_models() {
+        let draws: Vec<(Vec3, [f32; 2])> = views
+            .iter()
+            .flat_map(|&v| us.iter().map(move |&u| (v, u)))
+            .collect();
+        let mut out = SampleColumns::zeros(draws.len());
+        model.sample_columns(&DrawColumns::from_draws(&draws), &mut out);
+        let mut horizon = 0;
+        for (i, &(v, u)) in draws.iter().enumerate() {
+            let (want, got) = (model.sample(v, u), out.get(i));
+            let agree = match (want, got) {
+                (None, None) => true,
+                (Some(w), Some(g)) => {
+                    let grazing = w.l.z.min(v.normalize().z) < 0.05;
+                    let relative = if grazing { 0.05 } else { 1e-3 };
+                    (w.l - g.l).abs().max_element() <= 1e-4
+                        && close(w.pdf, g.pdf, relative)
+                        && (0..3).all(|k| close(w.weight[k], g.weight[k], relative))
+                }
+                (Some(s), None) | (None, Some(s)) => {
+                    horizon += 1;
+                    s.l.z < 1e-4
+                }
+            };
+            if !agree {
+                failures.push(format!("{label} v={v} u={u:?}: {want:?} vs {got:?}"));
+            }
+        }
+        assert!(
+            horizon * 1000 <= draws.len(),
+            "{label}: {horizon} draws kept by one only"
+        );
+    }
+    assert!(
+        failures.is_empty(),
+        "{} disagreements:\n{}",
+        failures.len(),
+        failures[..failures.len().min(20)].join("\n")
+    );
 }
 
 /// Views at and near the edges of the hemisphere, and unnormalised ones.

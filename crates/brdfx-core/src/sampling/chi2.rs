@@ -288,6 +288,26 @@ pub fn chi2_test_brdf(cfg: &Chi2Config, model: &dyn Brdf, v: Vec3) -> Chi2Outcom
     )
 }
 
+/// The same test of the model's [`Brdf::sample_columns`]: every draw of the test made in one
+/// call over columns (the same uniform pairs, in the same order, as [`chi2_test_brdf`]).
+pub fn chi2_test_brdf_columns(cfg: &Chi2Config, model: &dyn Brdf, v: Vec3) -> Chi2Outcome {
+    use super::columns::{DrawColumns, SampleColumns};
+    let draws: Vec<(Vec3, [f32; 2])> = (0..cfg.samples)
+        .map(|k| (v, uniform_pair(cfg.seed, 0, k, 0)))
+        .collect();
+    let mut samples = SampleColumns::zeros(draws.len());
+    model.sample_columns(&DrawColumns::from_draws(&draws), &mut samples);
+    let mut next = 0;
+    chi2_test(
+        cfg,
+        |_| {
+            next += 1;
+            samples.get(next - 1).map(|s| s.l)
+        },
+        |l| model.pdf(v, l),
+    )
+}
+
 /// `P(X ≥ statistic)` for `X ~ χ²(dof)`: `Q(dof/2, statistic/2)`.
 pub fn chi2_survival(statistic: f64, dof: usize) -> f64 {
     regularized_gamma_q(0.5 * dof as f64, 0.5 * statistic.max(0.0))

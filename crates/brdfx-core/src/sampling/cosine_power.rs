@@ -36,6 +36,7 @@
 //! diffuse/specular mixture uses it to estimate the specular albedo.
 
 use crate::lobe::CosinePower;
+use crate::vector_math::{Libm, Maths};
 
 /// The density `∝ (1 − x/a)^a` on `x ∈ [x0, x1]`, `0 ≤ x0 ≤ x1 ≤ a`, sampled exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,6 +50,8 @@ pub struct PowerPiece {
     q: f32,
     /// `∫_{x0}^{x1} (1 − x/a)^a dx`.
     integral: f32,
+    /// The exponent `a` as a number.
+    a: f32,
 }
 
 impl PowerPiece {
@@ -71,6 +74,7 @@ impl PowerPiece {
             t0,
             q,
             integral,
+            a,
         }
     }
 
@@ -96,8 +100,14 @@ impl PowerPiece {
 
     /// The `x` with CDF `u ∈ [0, 1]` (see the module's derivation), inside `[x0, x1]`.
     pub fn sample(&self, u: f32) -> f32 {
-        let a = self.member.exponent() as f32;
-        let x = self.x0 - a * self.t0 * ((-u * self.q).ln_1p() / (a + 1.0)).exp_m1();
+        self.sample_with::<Libm>(u)
+    }
+
+    /// [`Self::sample`] with the `ln_1p` and `exp_m1` of `M` ([`crate::vector_math::Maths`]).
+    #[inline(always)]
+    pub fn sample_with<M: Maths>(&self, u: f32) -> f32 {
+        let a = self.a;
+        let x = self.x0 - a * self.t0 * M::exp_m1(M::ln_1p(-u * self.q) / (a + 1.0));
         x.clamp(self.x0, self.x1)
     }
 }
@@ -154,25 +164,34 @@ impl CosinePowerSampler {
 
     /// `x = n(1 − c)` for uniform `u ∈ [0, 1]` (`u` picks the piece, then is reused rescaled).
     pub fn sample_x(&self, u: f32) -> f32 {
+        self.sample_x_with::<Libm>(u)
+    }
+
+    /// [`Self::sample_x`] with the functions of `M`; the piece is picked by selecting its
+    /// numbers, so that a loop over it vectorises.
+    #[inline(always)]
+    pub fn sample_x_with<M: Maths>(&self, u: f32) -> f32 {
         let p = self.near_probability;
-        if u < p || p >= 1.0 {
-            self.pieces[0].sample((u / p).min(1.0))
+        let near = u < p || p >= 1.0;
+        let (piece, u) = if near {
+            (self.pieces[0], (u / p).min(1.0))
         } else {
-            self.pieces[1].sample(((u - p) / (1.0 - p)).clamp(0.0, 1.0))
-        }
+            (self.pieces[1], ((u - p) / (1.0 - p)).clamp(0.0, 1.0))
+        };
+        piece.sample_with::<M>(u)
     }
 
     /// The density of `x` (per unit `x`), `lobe(x)/I`; the density per unit `c` is `n` times it.
+    #[inline(always)]
     pub fn density_x(&self, x: f32) -> f32 {
-        if !(0.0..=self.n).contains(&x) || self.integral_x <= 0.0 {
-            return 0.0;
-        }
-        let lobe = if x <= self.x_merge {
-            self.near.eval_x(x)
+        let member = if x <= self.x_merge {
+            self.near
         } else {
-            self.far.eval_x(x)
+            self.far
         };
-        lobe / self.integral_x
+        let lobe = member.eval_x_by_value(x);
+        let outside = !(0.0..=self.n).contains(&x) || self.integral_x <= 0.0;
+        if outside { 0.0 } else { lobe / self.integral_x }
     }
 
     /// The shininess `n`.

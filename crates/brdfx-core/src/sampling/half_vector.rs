@@ -8,6 +8,7 @@
 //! `c` (each density per unit `c` on `[0, 1]`, azimuth uniform, so `p_h = p(c)/(2π)`).
 
 use super::cosine_power::CosinePowerSampler;
+use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -35,9 +36,15 @@ pub fn half_vector_of(l: Vec3, v: Vec3) -> Option<Vec3> {
 /// pole) and azimuth `phi`.
 #[inline]
 pub fn from_one_minus_cos(one_minus_c: f32, phi: f32) -> Vec3 {
+    from_one_minus_cos_with::<Libm>(one_minus_c, phi)
+}
+
+/// [`from_one_minus_cos`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
+#[inline(always)]
+pub fn from_one_minus_cos_with<M: Maths>(one_minus_c: f32, phi: f32) -> Vec3 {
     let d = one_minus_c.clamp(0.0, 1.0);
     let sin = (d * (2.0 - d)).max(0.0).sqrt();
-    let (s, c) = phi.sin_cos();
+    let (s, c) = M::sin_cos(phi);
     Vec3::new(sin * c, sin * s, 1.0 - d)
 }
 
@@ -72,36 +79,45 @@ pub enum HalfVectorDensity {
 impl HalfVectorDensity {
     /// A unit half vector for `u ∈ [0, 1]²` (`u[0]` the polar part, `u[1]` the azimuth).
     pub fn sample(&self, u: [f32; 2]) -> Vec3 {
+        self.sample_with::<Libm>(u)
+    }
+
+    /// [`Self::sample`] with the functions of `M` ([`crate::vector_math::Maths`]).
+    #[inline(always)]
+    pub fn sample_with<M: Maths>(&self, u: [f32; 2]) -> Vec3 {
         let phi = 2.0 * PI * u[1];
         let one_minus_c = match *self {
-            HalfVectorDensity::Power { n } => 1.0 - u[0].powf(1.0 / (n + 1.0)),
-            HalfVectorDensity::CosinePower(s) => s.sample_x(u[0]) / s.n(),
+            HalfVectorDensity::Power { n } => 1.0 - M::pow(u[0], 1.0 / (n + 1.0)),
+            HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u[0]) / s.n(),
             HalfVectorDensity::Schlick { n } => {
                 if n - 1.0 > 1e-4 {
-                    (u[0] * n.ln()).exp_m1() / (n - 1.0)
+                    M::exp_m1(u[0] * n.ln()) / (n - 1.0)
                 } else {
                     u[0]
                 }
             }
             HalfVectorDensity::Rayleigh { n } => {
-                let m = -(-n * PI * PI / 8.0).exp_m1();
-                let gamma = (-2.0 * (-u[0] * m).ln_1p() / n).max(0.0).sqrt();
+                let m = -M::exp_m1(-n * PI * PI / 8.0);
+                let gamma = (-2.0 * M::ln_1p(-u[0] * m) / n).max(0.0).sqrt();
                 let gamma = gamma.min(FRAC_PI_2);
-                let (s, c) = gamma.sin_cos();
-                let (sp, cp) = phi.sin_cos();
+                let (s, c) = M::sin_cos(gamma);
+                let (sp, cp) = M::sin_cos(phi);
                 return Vec3::new(s * cp, s * sp, c.max(0.0));
             }
         };
-        from_one_minus_cos(one_minus_c, phi)
+        from_one_minus_cos_with::<M>(one_minus_c, phi)
     }
 
     /// The density of `c` per unit `c` at the unit half vector `h` (zero below the horizon).
     pub fn cosine_density(&self, h: Vec3) -> f32 {
-        if h.z < 0.0 {
-            return 0.0;
-        }
-        match *self {
-            HalfVectorDensity::Power { n } => (n + 1.0) * h.z.powf(n),
+        self.cosine_density_with::<Libm>(h)
+    }
+
+    /// [`Self::cosine_density`] with the functions of `M`.
+    #[inline(always)]
+    pub fn cosine_density_with<M: Maths>(&self, h: Vec3) -> f32 {
+        let density = match *self {
+            HalfVectorDensity::Power { n } => (n + 1.0) * M::pow(h.z, n),
             HalfVectorDensity::CosinePower(s) => s.n() * s.density_x(s.n() * one_minus_cos(h)),
             HalfVectorDensity::Schlick { n } => {
                 let k = n - 1.0;
@@ -113,13 +129,14 @@ impl HalfVectorDensity {
             }
             HalfVectorDensity::Rayleigh { n } => {
                 let sin = (h.x * h.x + h.y * h.y).sqrt();
-                let gamma = sin.atan2(h.z);
-                let m = -(-n * PI * PI / 8.0).exp_m1();
+                let gamma = M::atan2(sin, h.z);
+                let m = -M::exp_m1(-n * PI * PI / 8.0);
                 // γ/sin γ → 1 at the pole.
                 let ratio = if sin > 1e-7 { gamma / sin } else { 1.0 };
-                n * ratio * (-0.5 * n * gamma * gamma).exp() / m
+                n * ratio * M::exp(-0.5 * n * gamma * gamma) / m
             }
-        }
+        };
+        if h.z < 0.0 { 0.0 } else { density }
     }
 
     /// `∫₀¹ lobe(c) dc` of the lobe this density is made for (Blinn's `c^n`, the cosine-power
@@ -143,7 +160,13 @@ impl HalfVectorDensity {
 
     /// The half vector's density per unit solid angle, `p(c)/(2π)`.
     pub fn pdf_h(&self, h: Vec3) -> f32 {
-        self.cosine_density(h) / (2.0 * PI)
+        self.pdf_h_with::<Libm>(h)
+    }
+
+    /// [`Self::pdf_h`] with the functions of `M`.
+    #[inline(always)]
+    pub fn pdf_h_with<M: Maths>(&self, h: Vec3) -> f32 {
+        self.cosine_density_with::<M>(h) / (2.0 * PI)
     }
 }
 

@@ -3,12 +3,19 @@
 //! a matching density per unit solid angle; combine with [`super::half_vector::light_pdf`].
 
 use crate::microfacet::{beckmann, ggx, ggx_lambda};
+use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 use std::f32::consts::{FRAC_PI_2, PI};
 
 /// A visible normal of the GGX distribution for the view `v` (Heitz, "Sampling the GGX
 /// Distribution of Visible Normals", JCGT 7(4), 2018, listing 1), anisotropic roughness.
 pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
+    ggx_visible_normal_with::<Libm>(v, alpha_x, alpha_y, u)
+}
+
+/// [`ggx_visible_normal`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
+#[inline(always)]
+pub fn ggx_visible_normal_with<M: Maths>(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
     let vh = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
     let lensq = vh.x * vh.x + vh.y * vh.y;
     let t1 = if lensq > 0.0 {
@@ -18,10 +25,10 @@ pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> V
     };
     let t2 = vh.cross(t1);
     let r = u[0].sqrt();
-    let phi = 2.0 * PI * u[1];
-    let p1 = r * phi.cos();
+    let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
+    let p1 = r * cos_phi;
     let s = 0.5 * (1.0 + vh.z);
-    let p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * r * phi.sin();
+    let p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * r * sin_phi;
     let nh = p1 * t1 + p2 * t2 + (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt() * vh;
     Vec3::new(alpha_x * nh.x, alpha_y * nh.y, nh.z.max(0.0)).normalize_or(Vec3::Z)
 }
@@ -29,13 +36,12 @@ pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> V
 /// The density per unit solid angle of the GGX visible normals of `v` (isotropic `α`):
 /// `D_V(H) = G1(V) max(0, V·H) D(H)/(N·V)`, `G1 = 1/(1 + Λ(V))` (Heitz 2018, eq. 3); reflected,
 /// `L`'s density is `G1(V) D(H)/(4 N·V)`.
+#[inline(always)]
 pub fn ggx_visible_normal_pdf(v: Vec3, h: Vec3, alpha: f32) -> f32 {
     let vh = v.dot(h);
-    if vh <= 0.0 || h.z <= 0.0 {
-        return 0.0;
-    }
     let g1 = 1.0 / (1.0 + ggx_lambda(v.z, alpha));
-    g1 * vh * ggx(h.z, alpha) / v.z
+    let pdf = g1 * vh * ggx(h.z, alpha) / v.z;
+    if vh <= 0.0 || h.z <= 0.0 { 0.0 } else { pdf }
 }
 
 /// A half vector with density `D_Beckmann(H) · (N·H)` for anisotropic slopes `αx`, `αy`:

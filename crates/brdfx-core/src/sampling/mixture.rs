@@ -5,8 +5,9 @@
 //! documents its estimates); the density is the mixture `q p_s + (1 − q) cos θ/π`, so `pdf(V, L)`
 //! is the density of `sample` whichever strategy drew `L`.
 
-use super::half_vector::{half_vector_of, light_pdf, reflect};
-use super::{cosine_hemisphere, cosine_hemisphere_pdf};
+use super::half_vector::{light_pdf, reflect};
+use super::{cosine_hemisphere_pdf, cosine_hemisphere_with};
+use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 
 /// The selection probability of the specular strategy.
@@ -33,16 +34,28 @@ impl LobeMixture {
         u: [f32; 2],
         specular: impl FnOnce([f32; 2]) -> Option<Vec3>,
     ) -> Option<Vec3> {
+        self.sample_with::<Libm>(u, specular)
+    }
+
+    /// [`Self::sample`] with the cosine-weighted warp's trigonometry from `M`
+    /// ([`crate::vector_math::Maths`]).
+    #[inline(always)]
+    pub fn sample_with<M: Maths>(
+        &self,
+        u: [f32; 2],
+        specular: impl FnOnce([f32; 2]) -> Option<Vec3>,
+    ) -> Option<Vec3> {
         let q = self.specular_probability;
         if q > 0.0 && (u[0] < q || q >= 1.0) {
             specular([(u[0] / q).min(1.0), u[1]])
         } else {
             let u0 = ((u[0] - q) / (1.0 - q)).clamp(0.0, 1.0);
-            Some(cosine_hemisphere([u0, u[1]]))
+            Some(cosine_hemisphere_with::<M>([u0, u[1]]))
         }
     }
 
     /// `q p_s + (1 − q) cos θ/π` at `l`; `specular` gives `p_s` and is called only when `q > 0`.
+    #[inline(always)]
     pub fn pdf(&self, l: Vec3, specular: impl FnOnce() -> f32) -> f32 {
         let q = self.specular_probability;
         let ps = if q > 0.0 { q * specular() } else { 0.0 };
@@ -58,14 +71,44 @@ impl LobeMixture {
         u: [f32; 2],
         half_vector: impl FnOnce([f32; 2]) -> Vec3,
     ) -> Option<Vec3> {
-        self.sample(u, |u| Some(reflect(v, half_vector(u))))
+        self.sample_reflected_with::<Libm>(v, u, half_vector)
     }
 
-    /// [`Self::pdf`] for [`Self::sample_reflected`], given the half vector's density `pdf_h`.
+    /// [`Self::sample_reflected`] with the functions of `M`, as [`Self::sample_with`].
+    #[inline(always)]
+    pub fn sample_reflected_with<M: Maths>(
+        &self,
+        v: Vec3,
+        u: [f32; 2],
+        half_vector: impl FnOnce([f32; 2]) -> Vec3,
+    ) -> Option<Vec3> {
+        self.sample_with::<M>(
+            u,
+            #[inline(always)]
+            |u| Some(reflect(v, half_vector(u))),
+        )
+    }
+
+    /// [`Self::pdf`] for [`Self::sample_reflected`], given the half vector's density `pdf_h`
+    /// (zero where `l` and `v` are opposite).
+    #[inline(always)]
     pub fn pdf_reflected(&self, v: Vec3, l: Vec3, pdf_h: impl FnOnce(Vec3) -> f32) -> f32 {
-        self.pdf(l, || {
-            half_vector_of(l, v).map_or(0.0, |h| light_pdf(pdf_h(h), v, h))
-        })
+        self.pdf(
+            l,
+            #[inline(always)]
+            || {
+                // `half_vector_of` without its branch.
+                let sum = l + v;
+                let recip = sum.length_recip();
+                let h = sum * recip;
+                let pdf = light_pdf(pdf_h(h), v, h);
+                if recip.is_finite() && recip > 0.0 {
+                    pdf
+                } else {
+                    0.0
+                }
+            },
+        )
     }
 }
 

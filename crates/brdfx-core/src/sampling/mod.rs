@@ -13,6 +13,7 @@
 //! `∫ f cos θ_L g dω_L` is the mean of `weight · g(L)`.
 
 pub mod chi2;
+pub mod columns;
 pub mod cosine_power;
 pub mod distribution;
 pub mod half_vector;
@@ -22,6 +23,7 @@ pub mod plan;
 pub mod random;
 pub mod tabulated;
 
+use crate::vector_math::{Libm, Maths};
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, PI};
 
@@ -55,7 +57,13 @@ impl Sample {
 /// unit disc, concentric mapping of Shirley & Chiu 1997, lifted to the hemisphere). Density
 /// `cos θ / π` ([`cosine_hemisphere_pdf`]).
 pub fn cosine_hemisphere(u: [f32; 2]) -> Vec3 {
-    let d = concentric_disc(u);
+    cosine_hemisphere_with::<Libm>(u)
+}
+
+/// [`cosine_hemisphere`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
+#[inline(always)]
+pub fn cosine_hemisphere_with<M: Maths>(u: [f32; 2]) -> Vec3 {
+    let d = concentric_disc_with::<M>(u);
     Vec3::new(d.x, d.y, (1.0 - d.length_squared()).max(0.0).sqrt())
 }
 
@@ -89,10 +97,14 @@ pub fn uniform_sphere(u: [f32; 2]) -> Vec3 {
 /// A uniform point on the unit disc by Shirley & Chiu's concentric mapping (1997), which keeps
 /// strata compact.
 pub fn concentric_disc(u: [f32; 2]) -> Vec2 {
+    concentric_disc_with::<Libm>(u)
+}
+
+/// [`concentric_disc`] with the trigonometry of `M`; written without an early return, so
+/// that a loop over it vectorises.
+#[inline(always)]
+pub fn concentric_disc_with<M: Maths>(u: [f32; 2]) -> Vec2 {
     let p = Vec2::new(2.0 * u[0] - 1.0, 2.0 * u[1] - 1.0);
-    if p == Vec2::ZERO {
-        return Vec2::ZERO;
-    }
     let (r, theta) = if p.x.abs() > p.y.abs() {
         (p.x, std::f32::consts::FRAC_PI_4 * (p.y / p.x))
     } else {
@@ -101,7 +113,9 @@ pub fn concentric_disc(u: [f32; 2]) -> Vec2 {
             std::f32::consts::FRAC_PI_2 - std::f32::consts::FRAC_PI_4 * (p.x / p.y),
         )
     };
-    r * Vec2::new(theta.cos(), theta.sin())
+    let (sin, cos) = M::sin_cos(theta);
+    let d = r * Vec2::new(cos, sin);
+    if p == Vec2::ZERO { Vec2::ZERO } else { d }
 }
 
 /// Veach's power heuristic (β = 2) for one sample of strategy `f` against one of `g`

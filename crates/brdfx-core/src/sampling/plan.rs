@@ -12,13 +12,14 @@
 use super::half_vector::HalfVectorDensity;
 use super::microfacet::{
     ashikhmin_shirley_half_vector, ashikhmin_shirley_half_vector_pdf, beckmann_half_vector,
-    beckmann_half_vector_pdf, cosine_lobe_around, cosine_lobe_around_pdf, ggx_visible_normal,
-    ggx_visible_normal_pdf,
+    beckmann_half_vector_pdf, cosine_lobe_around, cosine_lobe_around_pdf, ggx_visible_normal_pdf,
+    ggx_visible_normal_with,
 };
 use super::mixture::LobeMixture;
 use super::tabulated::TabulatedSampler;
 use crate::geometry::mirror;
 use crate::microfacet::{fresnel_dielectric, fresnel_schlick};
+use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 use std::f32::consts::PI;
 
@@ -63,6 +64,7 @@ pub enum ViewFactor {
 
 impl ViewFactor {
     /// The factor at `cos θ_V = cos_v`.
+    #[inline]
     pub fn at(&self, cos_v: f32) -> f32 {
         match *self {
             ViewFactor::One => 1.0,
@@ -118,49 +120,112 @@ impl<'a> SamplingPlan<'a> {
     /// A direction for unit `v` above the horizon and `u ∈ [0, 1]²` (not normalised for the
     /// reflected strategies; [`crate::model::sample_towards`] does it), or `None`.
     pub fn sample(&self, v: Vec3, u: [f32; 2]) -> Option<Vec3> {
-        let mixture = self.mixture(v);
+        self.sample_with::<Libm>(self.mixture(v), v, u)
+    }
+
+    /// [`Self::sample`] with the mixture `mixture` (`self.mixture(v)`, computed by the caller)
+    /// and the functions of `M` ([`crate::vector_math::Maths`]) in the strategies that have a
+    /// vectorising form (cosine-weighted, GGX visible normals, the half-vector densities); the
+    /// others keep libm's.
+    #[inline(always)]
+    pub fn sample_with<M: Maths>(
+        &self,
+        mixture: LobeMixture,
+        v: Vec3,
+        u: [f32; 2],
+    ) -> Option<Vec3> {
         match self.strategy {
-            SpecularStrategy::Diffuse => mixture.sample(u, |_| None),
-            SpecularStrategy::HalfVector(density) => {
-                mixture.sample_reflected(v, u, |u| density.sample(u))
-            }
-            SpecularStrategy::GgxVisible { alpha } => {
-                mixture.sample_reflected(v, u, |u| ggx_visible_normal(v, alpha, alpha, u))
-            }
-            SpecularStrategy::Beckmann { alpha_x, alpha_y } => {
-                mixture.sample_reflected(v, u, |u| beckmann_half_vector(alpha_x, alpha_y, u))
-            }
-            SpecularStrategy::AshikhminShirley { nu, nv } => {
-                mixture.sample_reflected(v, u, |u| ashikhmin_shirley_half_vector(nu, nv, u))
-            }
-            SpecularStrategy::MirrorLobe { n } => {
-                mixture.sample(u, |u| Some(cosine_lobe_around(mirror(v), n, u)))
-            }
-            SpecularStrategy::Tabulated(table) => mixture.sample(u, |u| table.sample(v, u)),
+            SpecularStrategy::Diffuse => mixture.sample_with::<M>(
+                u,
+                #[inline(always)]
+                |_| None,
+            ),
+            SpecularStrategy::HalfVector(density) => mixture.sample_reflected_with::<M>(
+                v,
+                u,
+                #[inline(always)]
+                |u| density.sample_with::<M>(u),
+            ),
+            SpecularStrategy::GgxVisible { alpha } => mixture.sample_reflected_with::<M>(
+                v,
+                u,
+                #[inline(always)]
+                |u| ggx_visible_normal_with::<M>(v, alpha, alpha, u),
+            ),
+            SpecularStrategy::Beckmann { alpha_x, alpha_y } => mixture.sample_reflected_with::<M>(
+                v,
+                u,
+                #[inline(always)]
+                |u| beckmann_half_vector(alpha_x, alpha_y, u),
+            ),
+            SpecularStrategy::AshikhminShirley { nu, nv } => mixture.sample_reflected_with::<M>(
+                v,
+                u,
+                #[inline(always)]
+                |u| ashikhmin_shirley_half_vector(nu, nv, u),
+            ),
+            SpecularStrategy::MirrorLobe { n } => mixture.sample_with::<M>(
+                u,
+                #[inline(always)]
+                |u| Some(cosine_lobe_around(mirror(v), n, u)),
+            ),
+            SpecularStrategy::Tabulated(table) => mixture.sample_with::<M>(
+                u,
+                #[inline(always)]
+                |u| table.sample(v, u),
+            ),
         }
     }
 
     /// The density per unit solid angle (sr⁻¹) with which [`Self::sample`] draws unit `l`.
     pub fn pdf(&self, v: Vec3, l: Vec3) -> f32 {
-        let mixture = self.mixture(v);
+        self.pdf_with::<Libm>(self.mixture(v), v, l)
+    }
+
+    /// [`Self::pdf`] with the mixture `mixture` and the functions of `M`, as
+    /// [`Self::sample_with`].
+    #[inline(always)]
+    pub fn pdf_with<M: Maths>(&self, mixture: LobeMixture, v: Vec3, l: Vec3) -> f32 {
         match self.strategy {
-            SpecularStrategy::Diffuse => mixture.pdf(l, || 0.0),
-            SpecularStrategy::HalfVector(density) => {
-                mixture.pdf_reflected(v, l, |h| density.pdf_h(h))
-            }
-            SpecularStrategy::GgxVisible { alpha } => {
-                mixture.pdf_reflected(v, l, |h| ggx_visible_normal_pdf(v, h, alpha))
-            }
-            SpecularStrategy::Beckmann { alpha_x, alpha_y } => {
-                mixture.pdf_reflected(v, l, |h| beckmann_half_vector_pdf(h, alpha_x, alpha_y))
-            }
-            SpecularStrategy::AshikhminShirley { nu, nv } => {
-                mixture.pdf_reflected(v, l, |h| ashikhmin_shirley_half_vector_pdf(h, nu, nv))
-            }
-            SpecularStrategy::MirrorLobe { n } => {
-                mixture.pdf(l, || cosine_lobe_around_pdf(mirror(v), n, l))
-            }
-            SpecularStrategy::Tabulated(table) => mixture.pdf(l, || table.pdf(v, l)),
+            SpecularStrategy::Diffuse => mixture.pdf(
+                l,
+                #[inline(always)]
+                || 0.0,
+            ),
+            SpecularStrategy::HalfVector(density) => mixture.pdf_reflected(
+                v,
+                l,
+                #[inline(always)]
+                |h| density.pdf_h_with::<M>(h),
+            ),
+            SpecularStrategy::GgxVisible { alpha } => mixture.pdf_reflected(
+                v,
+                l,
+                #[inline(always)]
+                |h| ggx_visible_normal_pdf(v, h, alpha),
+            ),
+            SpecularStrategy::Beckmann { alpha_x, alpha_y } => mixture.pdf_reflected(
+                v,
+                l,
+                #[inline(always)]
+                |h| beckmann_half_vector_pdf(h, alpha_x, alpha_y),
+            ),
+            SpecularStrategy::AshikhminShirley { nu, nv } => mixture.pdf_reflected(
+                v,
+                l,
+                #[inline(always)]
+                |h| ashikhmin_shirley_half_vector_pdf(h, nu, nv),
+            ),
+            SpecularStrategy::MirrorLobe { n } => mixture.pdf(
+                l,
+                #[inline(always)]
+                || cosine_lobe_around_pdf(mirror(v), n, l),
+            ),
+            SpecularStrategy::Tabulated(table) => mixture.pdf(
+                l,
+                #[inline(always)]
+                || table.pdf(v, l),
+            ),
         }
     }
 }

@@ -1,0 +1,360 @@
+//! A model's sampler over many draws at once, in structure-of-arrays form ([`DrawColumns`] in,
+//! [`SampleColumns`] out): [`crate::Brdf::sample_columns`], which [`sample_plan_columns`]
+//! runs for every model that states its sampler as a [`SamplingPlan`].
+//!
+//! The plan is executed in three loops over the columns, each compiled for the widest vector
+//! unit the CPU has ([`crate::columns::run_widest`]):
+//! 1. the views normalised and checked as [`crate::Brdf::sample`] checks them, and the
+//!    mixture's selection probability per view ([`SamplingPlan::mixture`]);
+//! 2. the direction drawn and its density, by the very code of the scalar sampler
+//!    ([`SamplingPlan::sample_with`], [`SamplingPlan::pdf_with`], as
+//!    [`crate::model::sample_towards`] normalises), with the strategy fixed for the loop and
+//!    the transcendental functions of [`Vectorised`] instead of libm's, so the loop vectorises;
+//! 3. `f(L, V)` of every draw by the model's own [`crate::Brdf::f_columns`], and the weights
+//!    `f cos θ_L / pdf` with [`Sample::new`]'s checks.
+//!
+//! The results equal the scalar sampler's within those functions' rounding (a few ulp, see
+//! [`crate::vector_math`]); the tests compare them draw by draw for every model. Strategies
+//! without a vectorising form (Beckmann's and Ashikhmin-Shirley's half vectors, the mirror
+//! lobe, tabulated sampling) and models that override [`crate::Brdf::sample_local`] draw one
+//! sample at a time ([`sample_by_draws`]).
+
+use super::Sample;
+use super::half_vector::HalfVectorDensity;
+use super::mixture::LobeMixture;
+use super::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
+use crate::Brdf;
+use crate::columns::{PairColumns, RgbColumns, VectorLoop, run_widest};
+use crate::vector_math::Vectorised;
+use glam::Vec3;
+
+/// `n` draws: the view `V` (three columns, any length or direction: checked as
+/// [`crate::Brdf::sample`] checks it) and the two uniform numbers `u` (clamped to `[0, 1]`, NaN
+/// read as 0).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DrawColumns {
+    pub v: [Vec<f32>; 3],
+    pub u: [Vec<f32>; 2],
+}
+
+impl DrawColumns {
+    /// The columns of `draws`.
+    pub fn from_draws(draws: &[(Vec3, [f32; 2])]) -> Self {
+        let mut columns = Self::default();
+        columns.resize(draws.len());
+        for (i, (v, u)) in draws.iter().enumerate() {
+            for k in 0..3 {
+                columns.v[k][i] = v[k];
+            }
+            for k in 0..2 {
+                columns.u[k][i] = u[k];
+            }
+        }
+        columns
+    }
+
+    /// Every column cut or padded with zeros to `n` draws, keeping its allocation.
+    pub fn resize(&mut self, n: usize) {
+        for column in self.v.iter_mut().chain(&mut self.u) {
+            column.resize(n, 0.0);
+        }
+    }
+
+    /// The number of draws (the shortest column's length).
+    pub fn len(&self) -> usize {
+        self.v
+            .iter()
+            .chain(&self.u)
+            .map(Vec::len)
+            .min()
+            .unwrap_or(0)
+    }
+
+    /// Whether there is no draw.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    fn view(&self, i: usize) -> Vec3 {
+        Vec3::new(self.v[0][i], self.v[1][i], self.v[2][i])
+    }
+}
+
+/// The samples of `n` draws: where [`crate::Brdf::sample`] gives a [`Sample`], its direction in
+/// `pairs.l`, its density in `pdf` and its weight in `weight`; zero in all three where it gives
+/// `None`. `pairs.v` holds the normalised views (scratch of the columns' evaluation of `f`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SampleColumns {
+    pub pairs: PairColumns,
+    pub pdf: Vec<f32>,
+    pub weight: RgbColumns,
+}
+
+impl SampleColumns {
+    /// Room for `n` samples.
+    pub fn zeros(n: usize) -> Self {
+        let mut out = Self::default();
+        out.resize(n);
+        out
+    }
+
+    /// Every column cut or padded with zeros to `n` samples, keeping its allocation.
+    pub fn resize(&mut self, n: usize) {
+        self.pairs.resize(n);
+        self.pdf.resize(n, 0.0);
+        self.weight.resize(n);
+    }
+
+    /// The number of samples there is room for.
+    pub fn len(&self) -> usize {
+        self.pairs.len().min(self.pdf.len()).min(self.weight.len())
+    }
+
+    /// Whether there is room for none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Sample `i`, or `None` where none was drawn.
+    pub fn get(&self, i: usize) -> Option<Sample> {
+        let l = self.pairs.l.each_ref().map(|c| c[i]);
+        (self.pdf[i] > 0.0).then(|| Sample {
+            l: Vec3::from_array(l),
+            pdf: self.pdf[i],
+            weight: self.weight.get(i),
+        })
+    }
+
+    fn set(&mut self, i: usize, v: Vec3, sample: Option<Sample>) {
+        let (l, pdf, weight) =
+            sample.map_or((Vec3::ZERO, 0.0, Vec3::ZERO), |s| (s.l, s.pdf, s.weight));
+        for k in 0..3 {
+            self.pairs.l[k][i] = l[k];
+            self.pairs.v[k][i] = v[k];
+            self.weight.rgb[k][i] = weight[k];
+        }
+        self.pdf[i] = pdf;
+    }
+}
+
+/// [`crate::Brdf::sample`] draw by draw into columns: the fallback for strategies without a
+/// vectorising form and for models that override `sample_local`.
+pub fn sample_by_draws<B: Brdf + ?Sized>(model: &B, draws: &DrawColumns, out: &mut SampleColumns) {
+    for i in 0..draws.len().min(out.len()) {
+        let v = draws.view(i);
+        let u = [draws.u[0][i], draws.u[1][i]];
+        out.set(i, v.normalize_or_zero(), model.sample(v, u));
+    }
+}
+
+/// [`crate::Brdf::sample`] over columns for a model sampled by its [`SamplingPlan`] (the
+/// default [`crate::Brdf::sample_columns`]; see the module's documentation). Draws beyond the
+/// shorter of `draws` and `out` are left alone.
+pub fn sample_plan_columns<B: Brdf + ?Sized>(
+    model: &B,
+    draws: &DrawColumns,
+    out: &mut SampleColumns,
+) {
+    let plan = model.sampling_plan();
+    let n = draws.len().min(out.len());
+    macro_rules! directions {
+        ($strategy:expr) => {
+            run_widest(Directions {
+                plan: &plan,
+                strategy: $strategy,
+                draws,
+                out: &mut *out,
+                n,
+            })
+        };
+    }
+    if matches!(
+        plan.strategy,
+        SpecularStrategy::Beckmann { .. }
+            | SpecularStrategy::AshikhminShirley { .. }
+            | SpecularStrategy::MirrorLobe { .. }
+            | SpecularStrategy::Tabulated(_)
+    ) {
+        return sample_by_draws(model, draws, out);
+    }
+    views_and_mixtures(&plan, draws, out, n);
+    match plan.strategy {
+        SpecularStrategy::Diffuse => directions!(|| SpecularStrategy::Diffuse),
+        SpecularStrategy::GgxVisible { alpha } => {
+            directions!(move || SpecularStrategy::GgxVisible { alpha })
+        }
+        SpecularStrategy::HalfVector(density) => match density {
+            HalfVectorDensity::Power { n } => directions!(move || {
+                SpecularStrategy::HalfVector(HalfVectorDensity::Power { n })
+            }),
+            HalfVectorDensity::CosinePower(s) => directions!(move || {
+                SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s))
+            }),
+            HalfVectorDensity::Schlick { n } => directions!(move || {
+                SpecularStrategy::HalfVector(HalfVectorDensity::Schlick { n })
+            }),
+            HalfVectorDensity::Rayleigh { n } => directions!(move || {
+                SpecularStrategy::HalfVector(HalfVectorDensity::Rayleigh { n })
+            }),
+        },
+        SpecularStrategy::Beckmann { .. }
+        | SpecularStrategy::AshikhminShirley { .. }
+        | SpecularStrategy::MirrorLobe { .. }
+        | SpecularStrategy::Tabulated(_) => unreachable!("drawn one at a time above"),
+    }
+    model.f_columns(&out.pairs, &mut out.weight);
+    run_widest(Weights { out, n });
+}
+
+/// Loop 1: `pairs.v` the unit views (zero where [`crate::Brdf::sample`] refuses the view) and
+/// `pdf` the mixture's specular probability for each, with the view factor fixed for the loop.
+fn views_and_mixtures(plan: &SamplingPlan, draws: &DrawColumns, out: &mut SampleColumns, n: usize) {
+    macro_rules! views {
+        ($factor:expr) => {
+            run_widest(Views {
+                plan,
+                factor: $factor,
+                draws,
+                out: &mut *out,
+                n,
+            })
+        };
+    }
+    match plan.view_factor {
+        ViewFactor::One => views!(|| ViewFactor::One),
+        ViewFactor::Schlick { f0 } => views!(move || ViewFactor::Schlick { f0 }),
+        ViewFactor::Dielectric { ior } => views!(move || ViewFactor::Dielectric { ior }),
+        ViewFactor::MirrorLobe { n } => views!(move || ViewFactor::MirrorLobe { n }),
+    }
+}
+
+/// Loop 1 (see [`views_and_mixtures`]); `factor` makes the plan's view factor anew for each
+/// draw, so that its variant is a constant of the loop.
+struct Views<'a, F> {
+    plan: &'a SamplingPlan<'a>,
+    factor: F,
+    draws: &'a DrawColumns,
+    out: &'a mut SampleColumns,
+    n: usize,
+}
+
+impl<F: Fn() -> ViewFactor> VectorLoop for Views<'_, F> {
+    #[inline(always)]
+    fn run(self) {
+        let n = self.n;
+        let [vx, vy, vz] = self.draws.v.each_ref().map(|c| &c[..n]);
+        let [ox, oy, oz] = self.out.pairs.v.each_mut().map(|c| &mut c[..n]);
+        let q = &mut self.out.pdf[..n];
+        let diffuse_only = self.plan.strategy == SpecularStrategy::Diffuse;
+        for i in 0..n {
+            // `Brdf::sample`'s `try_normalize().filter(|v| v.z > 0.0)`, without a branch.
+            let v = Vec3::new(vx[i], vy[i], vz[i]);
+            let recip = v.length_recip();
+            let unit = v * recip;
+            let valid = recip.is_finite() && recip > 0.0 && unit.z > 0.0;
+            let unit = if valid { unit } else { Vec3::ZERO };
+            let plan = SamplingPlan {
+                view_factor: (self.factor)(),
+                ..*self.plan
+            };
+            let specular = plan.specular_albedo * plan.view_factor.at(unit.z);
+            let mixture = LobeMixture::from_albedos(plan.diffuse_albedo, specular);
+            q[i] = if diffuse_only {
+                0.0
+            } else {
+                mixture.specular_probability
+            };
+            (ox[i], oy[i], oz[i]) = (unit.x, unit.y, unit.z);
+        }
+    }
+}
+
+/// Loop 2: the direction of each draw into `pairs.l` and its density into `pdf` (over the
+/// selection probability loop 1 left there), zero where no direction is drawn; `strategy`
+/// makes the plan's strategy anew for each draw, so that its variant is a constant of the loop.
+struct Directions<'a, S> {
+    plan: &'a SamplingPlan<'a>,
+    strategy: S,
+    draws: &'a DrawColumns,
+    out: &'a mut SampleColumns,
+    n: usize,
+}
+
+impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Directions<'a, S> {
+    #[inline(always)]
+    fn run(self) {
+        let n = self.n;
+        let [u0, u1] = self.draws.u.each_ref().map(|c| &c[..n]);
+        let [vx, vy, vz] = self.out.pairs.v.each_ref().map(|c| &c[..n]);
+        let [lx, ly, lz] = self.out.pairs.l.each_mut().map(|c| &mut c[..n]);
+        let pdf = &mut self.out.pdf[..n];
+        for i in 0..n {
+            let plan = SamplingPlan {
+                strategy: (self.strategy)(),
+                ..*self.plan
+            };
+            let v = Vec3::new(vx[i], vy[i], vz[i]);
+            let u = [clamp_unit(u0[i]), clamp_unit(u1[i])];
+            let mixture = LobeMixture {
+                specular_probability: pdf[i],
+            };
+            let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
+            // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it.
+            let l = drawn.unwrap_or(Vec3::ZERO);
+            let recip = l.length_recip();
+            let l = l * recip;
+            let seen_recip = l.length_recip();
+            let seen = l * seen_recip;
+            let density = plan.pdf_with::<Vectorised>(mixture, v, seen);
+            let valid = v.z > 0.0
+                && recip.is_finite()
+                && recip > 0.0
+                && l.z > 0.0
+                && seen_recip.is_finite()
+                && seen_recip > 0.0
+                && seen.z > 0.0;
+            let l = if valid { l } else { Vec3::ZERO };
+            (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+            pdf[i] = if valid { density } else { 0.0 };
+        }
+    }
+}
+
+/// Loop 3: `weight = f cos θ_L / pdf` from the values `f` that `f_columns` left in `weight`,
+/// and all of a draw zero where [`Sample::new`] or [`crate::Brdf::sample`] would refuse it.
+struct Weights<'a> {
+    out: &'a mut SampleColumns,
+    n: usize,
+}
+
+impl VectorLoop for Weights<'_> {
+    #[inline(always)]
+    fn run(self) {
+        let n = self.n;
+        let [lx, ly, lz] = self.out.pairs.l.each_mut().map(|c| &mut c[..n]);
+        let [r, g, b] = self.out.weight.rgb.each_mut().map(|c| &mut c[..n]);
+        let pdf = &mut self.out.pdf[..n];
+        for i in 0..n {
+            let f = Vec3::new(r[i], g[i], b[i]);
+            let p = pdf[i];
+            let weight = f * (lz[i] / p);
+            let valid = lz[i] > 0.0
+                && p > 0.0
+                && p.is_finite()
+                && weight.is_finite()
+                && weight.min_element() >= 0.0;
+            let weight = if valid { weight } else { Vec3::ZERO };
+            (r[i], g[i], b[i]) = (weight.x, weight.y, weight.z);
+            pdf[i] = if valid { p } else { 0.0 };
+            let l = Vec3::new(lx[i], ly[i], lz[i]);
+            let l = if valid { l } else { Vec3::ZERO };
+            (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+        }
+    }
+}
+
+/// `x` in `[0, 1]`, with NaN read as 0 (as [`crate::Brdf::sample`] clamps `u`).
+#[inline(always)]
+fn clamp_unit(x: f32) -> f32 {
+    if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) }
+}
