@@ -24,6 +24,8 @@ const CHUNK: usize = 4096;
 pub trait Float: Element + Copy + Send + Sync + Default + 'static {
     fn is_finite_value(self) -> bool;
     fn to_f64(self) -> f64;
+    /// The nearest `f32` (as NumPy's `astype(np.float32)`).
+    fn to_f32(self) -> f32;
 }
 
 impl Float for f32 {
@@ -33,6 +35,9 @@ impl Float for f32 {
     fn to_f64(self) -> f64 {
         f64::from(self)
     }
+    fn to_f32(self) -> f32 {
+        self
+    }
 }
 
 impl Float for f64 {
@@ -41,6 +46,9 @@ impl Float for f64 {
     }
     fn to_f64(self) -> f64 {
         self
+    }
+    fn to_f32(self) -> f32 {
+        self as f32
     }
 }
 
@@ -318,7 +326,7 @@ pub fn to_numpy<'py, U: Float>(
     Ok(numpy::PyArray::from_owned_array(py, array))
 }
 
-fn shape_text(shape: &[usize]) -> String {
+pub(crate) fn shape_text(shape: &[usize]) -> String {
     match shape {
         [one] => format!("({one},)"),
         _ => format!(
@@ -333,7 +341,7 @@ fn shape_text(shape: &[usize]) -> String {
 }
 
 /// The multi-index of flat element `i` over `shape`, as NumPy prints it.
-fn index_text(shape: &[usize], mut i: usize) -> String {
+pub(crate) fn index_text(shape: &[usize], mut i: usize) -> String {
     let mut index = vec![0; shape.len()];
     for (k, &n) in shape.iter().enumerate().rev() {
         index[k] = i % n.max(1);

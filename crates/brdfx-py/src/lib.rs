@@ -20,6 +20,7 @@ pub mod lobes;
 pub mod measured;
 pub mod model;
 pub mod render;
+pub mod strided;
 
 use pyo3::prelude::*;
 

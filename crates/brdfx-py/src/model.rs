@@ -3,16 +3,18 @@
 //! integrated over NumPy arrays.
 
 use crate::arrays::{
-    Inputs, Split, columns, float_array, map_element_chunks, map_elements, map_elements_split,
+    Inputs, Split, broadcast_shape, columns, float_array, map_elements, map_elements_split,
     to_numpy,
 };
 use crate::gpu::{context, direction_pairs, rgb_array};
+use crate::strided::{ChunkColumns, FloatArray, Output, map_chunks};
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
-use brdfx_core::columns::{PairColumns, RgbColumns};
+use brdfx_core::columns::{PairColumns, RgbColumns, write_triples};
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::glam::Vec3;
 use brdfx_core::measured::Measured;
 use brdfx_core::models::{REGISTRY, lookup};
+use brdfx_core::sampling::columns::{DrawColumns, SampleColumns};
 use brdfx_core::{Brdf, ModelInfo, ParamKind, ParamSpec, ParamValue, ParamValues};
 use numpy::PyArrayDyn;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
@@ -189,6 +191,32 @@ impl Model {
     }
 }
 
+/// A chunk's pairs and values for [`Model::eval`], reused chunk after chunk.
+#[derive(Default)]
+struct EvalColumns {
+    pairs: PairColumns,
+    f: RgbColumns,
+}
+
+impl ChunkColumns<3, 3> for EvalColumns {
+    fn inputs(&mut self) -> (&mut [Vec<f32>; 3], &mut [Vec<f32>; 3]) {
+        (&mut self.pairs.l, &mut self.pairs.v)
+    }
+}
+
+/// A chunk's draws and samples for [`Model::sample`], reused chunk after chunk.
+#[derive(Default)]
+struct SampleScratch {
+    draws: DrawColumns,
+    samples: SampleColumns,
+}
+
+impl ChunkColumns<3, 2> for SampleScratch {
+    fn inputs(&mut self) -> (&mut [Vec<f32>; 3], &mut [Vec<f32>; 2]) {
+        (&mut self.draws.v, &mut self.draws.u)
+    }
+}
+
 /// What [`Model::sample`] returns: `(l, pdf, weight)`.
 type SampleArrays<'py> = (
     Bound<'py, PyArrayDyn<f32>>,
@@ -266,20 +294,27 @@ impl Model {
     }
 
     /// ``f(l, v)`` for arrays of shape ``(..., 3)`` that broadcast against each other
-    /// (float32 or float64; computed in float32). Returns float32 of shape ``(..., 3)``:
-    /// linear RGB in sr⁻¹, no cosine factor, evaluated by the vectorised ``Brdf::f_columns``
-    /// (``f``'s values). Large arrays are evaluated in parallel with the GIL released. Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
+    /// (float32 or float64, any strides, read in place; computed in float32). Returns float32 of
+    /// shape ``(..., 3)``: linear RGB in sr⁻¹, no cosine factor, evaluated by the vectorised
+    /// ``Brdf::f_columns`` (``f``'s values). With ``out=`` (a float32 array of the result's
+    /// shape) the result is written into it and ``out`` is returned. Large arrays are evaluated
+    /// in parallel with the GIL released. Raises ``ValueError`` for a wrong shape or a
+    /// NaN/infinite component.
     /// With ``gpu=True`` the model's WGSL runs on the GPU instead (``brdfx eval --gpu``;
-    /// ``RuntimeError`` without an adapter; built-in models only).
-    #[pyo3(signature = (l, v, *, gpu = false))]
+    /// ``RuntimeError`` without an adapter; built-in models only; no ``out=``).
+    #[pyo3(signature = (l, v, *, out = None, gpu = false))]
     fn eval<'py>(
         &self,
         py: Python<'py>,
         l: &Bound<'py, PyAny>,
         v: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
         gpu: bool,
     ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
         if gpu {
+            if out.is_some() {
+                return Err(PyValueError::new_err("eval(gpu=True) takes no out="));
+            }
             let (info, values) = self.registry("eval(gpu=True)")?;
             let (pairs, shape) = direction_pairs(py, l, v)?;
             let ctx = context(py, "eval(gpu=True)")?;
@@ -288,16 +323,26 @@ impl Model {
                 .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
             return rgb_array(py, f, &shape);
         }
-        let (l, v) = (float_array::<f32>(l, "l")?, float_array::<f32>(v, "v")?);
-        let inputs = Self::vectors(&l, &v, ["l", "v"])?;
+        let (l, v) = (FloatArray::extract(l, "l")?, FloatArray::extract(v, "v")?);
+        let shape = broadcast_shape(&[("l", l.leading("l", 3)?), ("v", v.leading("v", 3)?)])?;
+        let (l, v) = (l.rows::<3>("l", &shape)?, v.rows::<3>("v", &shape)?);
+        let output = Output::new(py, out, &shape, 3)?;
         let brdf = &*self.brdf;
-        let out = map_element_chunks(py, &inputs, 3, Split::CHEAP, |[l, v], out: &mut [f32]| {
-            let pairs = PairColumns::from_xyz(l, v);
-            let mut f = RgbColumns::zeros(pairs.len());
-            brdf.f_columns(&pairs, &mut f);
-            f.write_rgb(out);
+        output.write(|f| {
+            map_chunks(
+                py,
+                (&l, &v),
+                &shape,
+                [(f, 3)],
+                EvalColumns::default,
+                |s, [f]| {
+                    s.f.resize(s.pairs.len());
+                    brdf.f_columns(&s.pairs, &mut s.f);
+                    s.f.write_rgb(f);
+                },
+            )
         })?;
-        to_numpy(py, out, &inputs.shape, 3)
+        output.finish()
     }
 
     /// ``f`` for directions given by polar angle ``theta`` (from the normal) and azimuth
@@ -334,32 +379,51 @@ impl Model {
 
     /// Draws directions ``l`` for ``v`` (shape ``(..., 3)``) from the model's sampling
     /// distribution, with ``u`` (shape ``(..., 2)``, in ``[0, 1]``; values outside are clamped)
-    /// the random numbers. Returns ``(l, pdf, weight)``: ``l`` float32 ``(..., 3)``, ``pdf``
-    /// float32 ``(...)`` per unit solid angle (sr⁻¹), ``weight = f · cos θ_l / pdf`` float32
-    /// ``(..., 3)``. Where no direction is drawn (``v`` below the horizon, a draw that carries
-    /// no weight) all three are zero. Each model's sampler is its best known strategy where one
-    /// is implemented, cosine-weighted hemisphere sampling otherwise.
+    /// the random numbers; both float32 or float64, any strides, read in place, broadcasting.
+    /// Returns ``(l, pdf, weight)``: ``l`` float32 ``(..., 3)``, ``pdf`` float32 ``(...)`` per
+    /// unit solid angle (sr⁻¹), ``weight = f · cos θ_l / pdf`` float32 ``(..., 3)``. Where no
+    /// direction is drawn (``v`` below the horizon, a draw that carries no weight) all three
+    /// are zero. Each model's sampler is its best known strategy where one is implemented,
+    /// cosine-weighted hemisphere sampling otherwise, run over many draws at once by the
+    /// vectorised ``Brdf::sample_columns`` (``Brdf::sample``'s samples within float rounding).
     fn sample<'py>(
         &self,
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
     ) -> PyResult<SampleArrays<'py>> {
-        let (v, u) = (float_array::<f32>(v, "v")?, float_array::<f32>(u, "u")?);
-        let inputs = Inputs::new([(v.as_array(), "v", 3), (u.as_array(), "u", 2)])?;
+        let (v, u) = (FloatArray::extract(v, "v")?, FloatArray::extract(u, "u")?);
+        let shape = broadcast_shape(&[("v", v.leading("v", 3)?), ("u", u.leading("u", 2)?)])?;
+        let (v, u) = (v.rows::<3>("v", &shape)?, u.rows::<2>("u", &shape)?);
+        let outputs = [
+            Output::new(py, None, &shape, 3)?,
+            Output::new(py, None, &shape, 0)?,
+            Output::new(py, None, &shape, 3)?,
+        ];
         let brdf = &*self.brdf;
-        let out = map_elements(py, &inputs, 7, |[v, u], out: &mut [f32]| {
-            if let Some(s) = brdf.sample(vec3(v), [u[0], u[1]]) {
-                out[..3].copy_from_slice(&s.l.to_array());
-                out[3] = s.pdf;
-                out[4..].copy_from_slice(&s.weight.to_array());
-            }
+        outputs[0].write(|l| {
+            outputs[1].write(|pdf| {
+                outputs[2].write(|weight| {
+                    let outs = [(l, 3), (pdf, 0), (weight, 3)];
+                    map_chunks(
+                        py,
+                        (&v, &u),
+                        &shape,
+                        outs,
+                        SampleScratch::default,
+                        |s, [l, pdf, weight]| {
+                            s.samples.resize(s.draws.len());
+                            brdf.sample_columns(&s.draws, &mut s.samples);
+                            write_triples(&s.samples.pairs.l, l);
+                            pdf.copy_from_slice(&s.samples.pdf);
+                            s.samples.weight.write_rgb(weight);
+                        },
+                    )
+                })
+            })
         })?;
-        Ok((
-            to_numpy(py, columns(&out, 7, 0..3), &inputs.shape, 3)?,
-            to_numpy(py, columns(&out, 7, 3..4), &inputs.shape, 0)?,
-            to_numpy(py, columns(&out, 7, 4..7), &inputs.shape, 3)?,
-        ))
+        let [l, pdf, weight] = outputs;
+        Ok((l.finish()?, pdf.finish()?, weight.finish()?))
     }
 
     /// The density per unit solid angle (sr⁻¹) with which :meth:`sample` draws ``l`` for

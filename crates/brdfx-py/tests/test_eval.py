@@ -154,3 +154,64 @@ def test_sample_and_pdf():
     below, below_pdf, _ = m.sample([0, 0, -1], [0.5, 0.5])
     assert below_pdf == 0 and np.all(below == 0)
     assert m.pdf([0, 0, 1], [0, 0, -1]) == 0
+
+
+def test_eval_writes_into_out():
+    m = brdfx.Model("ggx", alpha=0.3, diffuse=0.1)
+    rng = np.random.default_rng(5)
+    l = rng.normal(size=(4, 1, 3))
+    v = rng.normal(size=(5, 3))
+    want = m.eval(l, v)
+    out = np.full((4, 5, 3), np.nan, np.float32)
+    assert m.eval(l, v, out=out) is out
+    assert np.array_equal(out, want)
+    # A non-contiguous out (a view of every other row) is filled too.
+    wide = np.full((8, 5, 3), -1.0, np.float32)
+    assert m.eval(l, v, out=wide[::2]) is not None
+    assert np.array_equal(wide[::2], want) and np.all(wide[1::2] == -1)
+    with pytest.raises(ValueError, match=r"out must have shape \(4, 5, 3\), got \(5, 3\)"):
+        m.eval(l, v, out=np.zeros((5, 3), np.float32))
+    with pytest.raises(TypeError, match="out must be a float32 NumPy array"):
+        m.eval(l, v, out=np.zeros((4, 5, 3)))
+    read_only = np.zeros((4, 5, 3), np.float32)
+    read_only.flags.writeable = False
+    with pytest.raises(ValueError, match="out must be writeable"):
+        m.eval(l, v, out=read_only)
+    same = np.ones((3, 3), np.float32)
+    with pytest.raises(ValueError, match="must not share memory"):
+        m.eval(same, same, out=same)
+
+
+def test_strided_float64_inputs_are_read_in_place():
+    m = brdfx.Model("f416", n=60, diffuse=0.2)
+    rng = np.random.default_rng(6)
+    count = 2 * brdfx.PARALLEL_MIN + 5
+    big = rng.normal(size=(2 * count, 4))
+    l = big[::2, 2::-1]  # every other row, three of four columns, reversed: float64, strided
+    v = rng.normal(size=(3, count)).T  # transposed
+    want = m.eval(np.ascontiguousarray(l, np.float32), np.ascontiguousarray(v, np.float32))
+    assert np.array_equal(m.eval(l, v), want)
+    # A broadcast single row.
+    row = np.broadcast_to(v[7], (count, 3))
+    assert np.array_equal(m.eval(l, row), m.eval(np.ascontiguousarray(l, np.float32), v[7].astype(np.float32)))
+
+
+@pytest.mark.parametrize("model_id", MODELS)
+def test_every_models_sample_reports_its_pdf_and_weight(model_id):
+    m = brdfx.Model(model_id)
+    rng = np.random.default_rng(7)
+    count = brdfx.PARALLEL_MIN + 3
+    v = rng.normal(size=(count, 3))
+    v[:, 2] = np.abs(v[:, 2]) + 0.05
+    u = rng.random(size=(count, 2))
+    l, pdf, weight = m.sample(v, u)
+    drawn = pdf > 0
+    assert drawn.mean() > 0.5
+    assert np.all(l[~drawn] == 0) and np.all(weight[~drawn] == 0)
+    assert np.all(np.isfinite(weight)) and np.all(weight >= 0)
+    np.testing.assert_allclose(m.pdf(v[drawn], l[drawn]), pdf[drawn], rtol=1e-3)
+    f = m.eval(l[drawn], v[drawn])
+    np.testing.assert_allclose(weight[drawn], f * l[drawn, 2:3] / pdf[drawn, None], rtol=2e-3, atol=1e-6)
+    # Broadcasting: one view for many draws equals the view repeated.
+    one, _, _ = m.sample(v[0], u[:100])
+    assert np.array_equal(one, m.sample(np.repeat(v[:1], 100, axis=0), u[:100])[0])

@@ -39,12 +39,21 @@ class Model:
     @property
     def params(self) -> dict[str, _ParamValue]:
         """Every parameter's current value, in declaration order."""
-    def eval(self, l: npt.ArrayLike, v: npt.ArrayLike, *, gpu: bool = False) -> _F32:
+    def eval(
+        self,
+        l: npt.ArrayLike,
+        v: npt.ArrayLike,
+        *,
+        out: Optional[_F32] = None,
+        gpu: bool = False,
+    ) -> _F32:
         """``f(l, v)`` over ``(..., 3)`` arrays that broadcast; float32 ``(..., 3)`` out.
 
-        Parallel with the GIL released for large arrays; ``ValueError`` for a wrong shape or
-        a non-finite component, ``TypeError`` for a non-numeric array. ``gpu=True`` runs the
-        model's WGSL on the GPU (``RuntimeError`` without an adapter; built-in models only).
+        float32 and float64 arrays are read in place, any strides. With ``out=`` (float32, the
+        result's shape) the result is written into it and ``out`` is returned. Parallel with
+        the GIL released for large arrays; ``ValueError`` for a wrong shape or a non-finite
+        component, ``TypeError`` for a non-numeric array. ``gpu=True`` runs the model's WGSL
+        on the GPU (``RuntimeError`` without an adapter; built-in models only; no ``out=``).
         """
     def eval_angles(
         self,
