@@ -1,12 +1,20 @@
-"""Benchmark: ``Model.eval`` over 10⁶ direction pairs against pure-NumPy implementations of the
-same models (``ggx`` and ``f416``), and the per-call overhead for one pair.
+"""Benchmark: ``Model.eval`` and ``Model.sample`` over 10⁶ direction pairs for every model, beside
+pure-NumPy versions of ``ggx`` and ``f416`` and, when ``mitsuba`` is importable, Mitsuba 3's
+``roughconductor`` (GGX) in its ``llvm_ad_rgb`` variant, all timed side by side in this one
+process, alternating, medians of the repeats.
 
 Run from an environment with the package installed (``pip install ./crates/brdfx-py``):
 
-    python crates/brdfx-py/bench/bench_eval.py [--pairs 1000000] [--repeats 15]
+    python bench/bench_eval.py [--pairs 1000000] [--repeats 7] [--models ggx,f416] [--json]
 
-Prints medians of repeated timings measured in this one run; the NumPy versions are checked
-against ``Model.eval`` first, so both compute the same numbers.
+Mitsuba is optional (``pip install mitsuba``, never a test dependency). Its LLVM variant needs a
+libLLVM newer than lavapipe's 15: on Debian ``apt-get install libllvm19`` and
+``DRJIT_LIBLLVM_PATH=/usr/lib/x86_64-linux-gnu/libLLVM-19.so``. Its kernels run asynchronously:
+each timing ends with ``dr.eval`` and ``dr.sync_thread()``, or it would measure only the launch.
+Mitsuba's ``eval`` includes the cosine factor and its ``sample`` returns ``f cos / pdf``; brdfx's
+``eval`` has no cosine and its ``sample`` returns ``(l, pdf, weight)``: the same work within a
+multiply. The NumPy versions are checked against ``Model.eval`` first, so both compute the same
+numbers.
 """
 
 import argparse
@@ -71,20 +79,75 @@ def numpy_f416(l, v, n=120.0, diffuse=(0.0, 0.0, 0.0), specular=(1.0, 1.0, 1.0))
     return np.where(above[:, None], out, f32(0))
 
 
-def median_seconds(fn, repeats):
+def timed(fn):
+    start = time.perf_counter()
     fn()
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
+    return time.perf_counter() - start
+
+
+def alternate(contenders, repeats):
+    """Median seconds of each of ``contenders`` ({label: fn}), run in turn ``repeats`` times after
+    one warm-up round."""
+    for fn in contenders.values():
         fn()
-        samples.append(time.perf_counter() - start)
-    return statistics.median(samples)
+    times = {label: [] for label in contenders}
+    for _ in range(repeats):
+        for label, fn in contenders.items():
+            times[label].append(timed(fn))
+    return {label: statistics.median(t) for label, t in times.items()}
+
+
+def mitsuba_contenders(l, v, u, alpha):
+    """Mitsuba 3's GGX ``roughconductor`` (LLVM): evaluate and sample on data already in its
+    arrays, and evaluate converted from and to NumPy; ``{}`` when Mitsuba is not importable."""
+    try:
+        import drjit as dr
+        import mitsuba as mi
+
+        mi.set_variant("llvm_ad_rgb")
+    except Exception as error:  # ImportError, or no LLVM for the variant
+        print(f"(Mitsuba 3 not measured: {error})")
+        return {}
+    bsdf = mi.load_dict({"type": "roughconductor", "distribution": "ggx", "alpha": alpha})
+    ctx = mi.BSDFContext()
+
+    def interaction(view):
+        si = dr.zeros(mi.SurfaceInteraction3f)
+        si.wi = view
+        si.sh_frame = mi.Frame3f(mi.Vector3f(0, 0, 1))
+        return si
+
+    wo, wi = mi.Vector3f(l.T), mi.Vector3f(v.T)
+    sample1, sample2 = mi.Float(u[:, 0]), mi.Point2f(u.T)
+    si = interaction(wi)
+    dr.eval(wo, wi, sample1, sample2, si)
+
+    def evaluate():
+        value = bsdf.eval(ctx, si, wo)
+        dr.eval(value)
+        dr.sync_thread()
+
+    def sample():
+        bs, weight = bsdf.sample(ctx, si, sample1, sample2)
+        dr.eval(bs.wo, bs.pdf, weight)
+        dr.sync_thread()
+
+    def evaluate_from_numpy():
+        value = bsdf.eval(ctx, interaction(mi.Vector3f(v.T)), mi.Vector3f(l.T))
+        np.array(value)
+
+    return {
+        "mitsuba_eval": evaluate,
+        "mitsuba_sample": sample,
+        "mitsuba_eval_numpy": evaluate_from_numpy,
+    }
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=1_000_000)
-    parser.add_argument("--repeats", type=int, default=15)
+    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--models", default="", help="comma-separated ids (default: every model)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     args = parser.parse_args()
 
@@ -92,31 +155,58 @@ def main():
     l = normalise(rng.normal(size=(args.pairs, 3))).astype(np.float32)
     v = normalise(rng.normal(size=(args.pairs, 3))).astype(np.float32)
     l[:, 2], v[:, 2] = np.abs(l[:, 2]), np.abs(v[:, 2])
+    u = rng.random(size=(args.pairs, 2)).astype(np.float32)
+    out = np.empty_like(l)
+    per_pair = 1e9 / args.pairs
 
-    results = {"pairs": args.pairs, "cpus": os.cpu_count(), "models": {}}
-    for model_id, reference in (("ggx", numpy_ggx), ("f416", numpy_f416)):
+    results = {"pairs": args.pairs, "repeats": args.repeats, "cpus": os.cpu_count(), "models": {}}
+    # GGX, α = 0.3, side by side with Mitsuba 3 and NumPy.
+    ggx = brdfx.Model("ggx", alpha=0.3, ior=1.5)
+    np.testing.assert_allclose(
+        numpy_ggx(l[:10000], v[:10000], alpha=0.3), ggx.eval(l[:10000], v[:10000]), rtol=2e-3, atol=1e-5
+    )
+    contenders = {
+        "brdfx_eval": lambda: ggx.eval(l, v),
+        "brdfx_eval_out": lambda: ggx.eval(l, v, out=out),
+        "brdfx_sample": lambda: ggx.sample(v, u),
+        **mitsuba_contenders(l, v, u, 0.3),
+    }
+    ggx_times = alternate(contenders, args.repeats)
+    ggx_times["numpy_eval"] = alternate({"numpy": lambda: numpy_ggx(l, v, alpha=0.3)}, 3)["numpy"]
+    results["ggx_side_by_side_ns_per_pair"] = {k: t * per_pair for k, t in ggx_times.items()}
+
+    # Every model (or those asked for): eval (new array, and into out=) and sample.
+    ids = args.models.split(",") if args.models else [m["id"] for m in brdfx.models()]
+    references = {"f416": numpy_f416, "ggx": numpy_ggx}
+    for model_id in ids:
         m = brdfx.Model(model_id)
-        np.testing.assert_allclose(reference(l[:10000], v[:10000]), m.eval(l[:10000], v[:10000]), rtol=2e-3, atol=1e-5)
-        native = median_seconds(lambda: m.eval(l, v), args.repeats)
-        pure = median_seconds(lambda: reference(l, v), max(3, args.repeats // 3))
-        one_l, one_v = l[0], v[0]
-        per_call = median_seconds(lambda: [m.eval(one_l, one_v) for _ in range(1000)], args.repeats) / 1000
-        results["models"][model_id] = {
-            "brdfx_ms": native * 1e3,
-            "numpy_ms": pure * 1e3,
-            "speedup": pure / native,
-            "brdfx_ns_per_pair": native / args.pairs * 1e9,
-            "one_pair_call_us": per_call * 1e6,
+        contenders = {
+            "eval": lambda: m.eval(l, v),
+            "eval_out": lambda: m.eval(l, v, out=out),
+            "sample": lambda: m.sample(v, u),
         }
+        row = {k: t * per_pair for k, t in alternate(contenders, args.repeats).items()}
+        if model_id in references:
+            reference = references[model_id]
+            np.testing.assert_allclose(reference(l[:10000], v[:10000]), m.eval(l[:10000], v[:10000]), rtol=2e-3, atol=1e-5)
+            row["numpy_eval"] = alternate({"numpy": lambda: reference(l, v)}, 3)["numpy"] * per_pair
+        one_l, one_v = l[0], v[0]
+        row["one_pair_call_us"] = alternate({"one": lambda: [m.eval(one_l, one_v) for _ in range(1000)]}, 3)["one"] * 1e3
+        results["models"][model_id] = row
+
     if args.json:
         print(json.dumps(results, indent=2))
         return
-    print(f"{args.pairs} pairs, medians of {args.repeats} runs, {results['cpus']} CPUs")
-    print(f"{'model':<6} {'brdfx ms':>9} {'numpy ms':>9} {'speed-up':>9} {'ns/pair':>8} {'1-pair call µs':>15}")
+    print(f"{args.pairs} pairs, (N, 3) float32, medians of {args.repeats} alternating runs, {results['cpus']} CPUs")
+    print("GGX, α = 0.3, side by side (ns per pair):")
+    for label, ns in results["ggx_side_by_side_ns_per_pair"].items():
+        print(f"  {label:<20} {ns:8.2f}")
+    print(f"{'model':<18} {'eval':>7} {'eval out=':>9} {'sample':>7} {'numpy':>7} {'1-pair call µs':>15}")
     for model_id, r in results["models"].items():
+        numpy_ns = f"{r['numpy_eval']:7.2f}" if "numpy_eval" in r else f"{'–':>7}"
         print(
-            f"{model_id:<6} {r['brdfx_ms']:9.2f} {r['numpy_ms']:9.2f} {r['speedup']:8.1f}× "
-            f"{r['brdfx_ns_per_pair']:8.2f} {r['one_pair_call_us']:15.2f}"
+            f"{model_id:<18} {r['eval']:7.2f} {r['eval_out']:9.2f} {r['sample']:7.2f} {numpy_ns} "
+            f"{r['one_pair_call_us']:15.2f}"
         )
 
 

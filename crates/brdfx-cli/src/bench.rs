@@ -1,11 +1,12 @@
-//! `brdfx bench`: nanoseconds per evaluation of each lobe and model, measured in one run.
+//! `brdfx bench`: nanoseconds per evaluation and per sample of each lobe and model (scalar and
+//! over columns, one core and in bulk on every thread), measured in one run.
 
 use crate::CliResult;
 use crate::args::BenchArgs;
 use brdfx_core::models::REGISTRY;
 use brdfx_core::timing::{
-    BrdfTiming, LobeBenchmark, direction_pairs, median_seconds, time_brdf,
-    time_half_vector_samplers, time_sampler,
+    BrdfTiming, LobeBenchmark, direction_pairs, median_seconds, time_brdf, time_columns_threads,
+    time_half_vector_samplers, time_sampler, time_sampler_columns,
 };
 use serde_json::json;
 
@@ -42,6 +43,30 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         .iter()
         .map(|info| time_sampler(info.default_model().as_ref(), &views, draws, sample_repeats))
         .collect();
+    let sampler_columns: Vec<f64> = REGISTRY
+        .iter()
+        .map(|info| {
+            time_sampler_columns(info.default_model().as_ref(), &views, draws, sample_repeats)
+        })
+        .collect();
+    // 10⁶ pairs in memory on every thread: what `Model.eval` from Python is set against.
+    let threads = rayon_threads();
+    let (bulk_pairs, bulk_repeats) = if args.quick {
+        (1 << 18, 5)
+    } else {
+        (1_000_000, 7)
+    };
+    let bulk: Vec<f64> = REGISTRY
+        .iter()
+        .map(|info| {
+            time_columns_threads(
+                info.default_model().as_ref(),
+                bulk_pairs,
+                threads,
+                bulk_repeats,
+            )
+        })
+        .collect();
     let half_vectors = time_half_vector_samplers(args.n, 1024, repeats);
     // The tabulated sampler's build: a fresh material's first draw builds its table.
     let table_build_ms = brdfx_core::models::lookup("beard_maxwell").map_or(f64::NAN, |info| {
@@ -69,7 +94,9 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         let model_rows: Vec<_> = models
             .iter()
             .zip(&samplers)
-            .map(|((id, t), sample)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample}))
+            .zip(&sampler_columns)
+            .zip(&bulk)
+            .map(|((((id, t), sample), sample_columns), bulk)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample, "sample_columns_ns": sample_columns, "sample_columns_over_columns": sample_columns / t.columns_ns, "bulk_columns_ns": bulk}))
             .collect();
         let half_vector_rows: Vec<_> = half_vectors
             .iter()
@@ -77,6 +104,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             .collect();
         let out = json!({
             "n": args.n, "inputs": inputs, "repeats": repeats, "statistic": "median",
+            "bulk_pairs": bulk_pairs, "bulk_threads": threads, "bulk_repeats": bulk_repeats,
             "lobes": lobe_rows, "models": model_rows, "render_frames": frames,
             "half_vector_samplers": half_vector_rows, "table_build_ms": table_build_ms,
             "ratios": {
@@ -132,10 +160,16 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     );
     say!("(columns: Brdf::f_columns, structure of arrays, vectorised; one core;");
     say!(
-        " arith: eval_local alone in the same loop on pre-normalised pairs, the model's arithmetic)"
+        " arith: eval_local alone in the same loop on pre-normalised pairs, the model's arithmetic;"
     );
     say!(
-        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9}",
+        " s.cols: Brdf::sample_columns over the same draws as sample, one call; s.cols/c: its cost in f_columns;"
+    );
+    say!(
+        " bulk: f_columns over {bulk_pairs} pairs in memory on {threads} threads, median of {bulk_repeats})"
+    );
+    say!(
+        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9} {:>8} {:>9} {:>7}",
         "model",
         "scalar",
         "batched",
@@ -143,17 +177,26 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         "arith",
         "cols/arith",
         "sample",
-        "sample/f"
+        "sample/f",
+        "s.cols",
+        "s.cols/c",
+        "bulk"
     );
-    for ((id, t), sample) in models.iter().zip(&samplers) {
+    let rows = models
+        .iter()
+        .zip(&samplers)
+        .zip(&sampler_columns)
+        .zip(&bulk);
+    for ((((id, t), sample), sample_columns), bulk) in rows {
         say!(
-            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2}",
+            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2} {sample_columns:>8.2} {:>9.2} {bulk:>7.2}",
             t.scalar_ns,
             t.batch_ns,
             t.columns_ns,
             t.arithmetic_ns,
             t.columns_over_arithmetic(),
-            sample / t.scalar_ns
+            sample / t.scalar_ns,
+            sample_columns / t.columns_ns
         );
     }
     say!("beard_maxwell's sampling table (16 × 64 × 64 cells) builds in {table_build_ms:.1} ms");

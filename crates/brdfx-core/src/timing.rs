@@ -240,6 +240,68 @@ pub fn time_sampler(
         / count
 }
 
+/// Nanoseconds per sample of [`crate::Brdf::sample_columns`] over the same `views × draws`
+/// pairs as [`time_sampler`], all in one call (structure of arrays); median of `repeats` runs.
+pub fn time_sampler_columns(
+    model: &dyn crate::Brdf,
+    views: &[glam::Vec3],
+    draws: u32,
+    repeats: usize,
+) -> f64 {
+    use crate::sampling::columns::{DrawColumns, SampleColumns};
+    use crate::sampling::random::uniform_pair;
+    use std::hint::black_box;
+    let pairs: Vec<(glam::Vec3, [f32; 2])> = views
+        .iter()
+        .flat_map(|&v| (0..draws).map(move |i| (v, uniform_pair(1, 0, i, 0))))
+        .collect();
+    let columns = DrawColumns::from_draws(&pairs);
+    let mut out = SampleColumns::zeros(pairs.len());
+    median_seconds(2, repeats, || {
+        model.sample_columns(black_box(&columns), &mut out);
+        black_box(&out);
+    }) * 1e9
+        / pairs.len().max(1) as f64
+}
+
+/// Nanoseconds per pair of [`crate::Brdf::f_columns`] over `count` pairs ([`direction_pairs`])
+/// on `threads` threads: the pairs split into columns of [`BULK_CHUNK`] pairs, each thread
+/// evaluating its contiguous share chunk by chunk into columns made beforehand (the kernel's
+/// throughput on the whole machine, with the pairs and values in memory rather than in cache:
+/// the figure the Python binding's `Model.eval` is set against). Median of `repeats` runs.
+pub fn time_columns_threads(
+    model: &dyn crate::Brdf,
+    count: usize,
+    threads: usize,
+    repeats: usize,
+) -> f64 {
+    use crate::columns::{PairColumns, RgbColumns};
+    let pairs = direction_pairs(count);
+    let chunks: Vec<PairColumns> = pairs
+        .chunks(BULK_CHUNK)
+        .map(PairColumns::from_pairs)
+        .collect();
+    let mut outs: Vec<RgbColumns> = chunks.iter().map(|c| RgbColumns::zeros(c.len())).collect();
+    let threads = threads.max(1);
+    let share = chunks.len().div_ceil(threads).max(1);
+    median_seconds(1, repeats, || {
+        std::thread::scope(|scope| {
+            for (inputs, outputs) in chunks.chunks(share).zip(outs.chunks_mut(share)) {
+                scope.spawn(move || {
+                    for (pairs, out) in inputs.iter().zip(outputs) {
+                        model.f_columns(pairs, out);
+                    }
+                });
+            }
+        });
+        std::hint::black_box(&outs);
+    }) * 1e9
+        / count.max(1) as f64
+}
+
+/// Pairs per chunk in [`time_columns_threads`].
+pub const BULK_CHUNK: usize = 4096;
+
 /// Nanoseconds per half vector drawn by each density of [`crate::sampling::half_vector`] at
 /// shininess `n`: `powf`-Blinn's `c = u^(1/(n+1))` beside the exact cosine-power samplers
 /// (`f_4`, `f_16`, `f_416`), Schlick's and the Rayleigh one; `(label, ns)`, medians of `repeats`.
