@@ -43,11 +43,11 @@ impl DrawColumns {
         let mut columns = Self::default();
         columns.resize(draws.len());
         for (i, (v, u)) in draws.iter().enumerate() {
-            for k in 0..3 {
-                columns.v[k][i] = v[k];
+            for (column, x) in columns.v.iter_mut().zip(v.to_array()) {
+                column[i] = x;
             }
-            for k in 0..2 {
-                columns.u[k][i] = u[k];
+            for (column, &x) in columns.u.iter_mut().zip(u) {
+                column[i] = x;
             }
         }
         columns
