@@ -4,7 +4,7 @@
 struct BlinnParams {
     float n; // shininess exponent (dimensionless) [1, 10000]
     float3 diffuse; // Lambert albedo of the diffuse term (linear RGB) [0, 1]
-    float3 specular; // colour the specular lobe is multiplied by (linear RGB) [0, 1]
+    float3 specular; // peak of the specular lobe, sr^-1 (linear RGB; the lobe's peak is 1) [0, 1]
 };
 
 static const float FRAC_1_PI = 0.318309886183791;

@@ -4,7 +4,7 @@
 struct F2Params {
     n: f32, // shininess exponent (dimensionless) [1, 10000]
     diffuse: vec3<f32>, // Lambert albedo of the diffuse term (linear RGB) [0, 1]
-    specular: vec3<f32>, // colour the specular lobe is multiplied by (linear RGB) [0, 1]
+    specular: vec3<f32>, // peak of the specular lobe, sr^-1 (linear RGB; the lobe's peak is 1) [0, 1]
 }
 
 // x = n (1 - c), the variable every cosine-power lobe depends on.

@@ -4,7 +4,7 @@
 struct PhongParams {
     float n; // shininess exponent (dimensionless) [1, 10000]
     vec3 diffuse; // Lambert albedo of the diffuse term (linear RGB) [0, 1]
-    vec3 specular; // colour the specular lobe is multiplied by (linear RGB) [0, 1]
+    vec3 specular; // peak of the specular lobe, sr^-1 (linear RGB; the lobe's peak is 1) [0, 1]
 };
 
 // Mirror of d about the normal +Z.
