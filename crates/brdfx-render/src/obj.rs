@@ -535,9 +535,11 @@ mod tests {
             name: name.to_string(),
             bytes: std::sync::Arc::from(bytes),
         };
-        let (mesh, _) = read_supplied_obj(&supplied("quad.obj", QUAD.as_bytes())).unwrap();
-        let (text_mesh, _) = read_obj(QUAD, "quad.obj").unwrap();
+        let quad = format!("{QUAD}f 1 2 3 4\n");
+        let (mesh, _) = read_supplied_obj(&supplied("quad.obj", quad.as_bytes())).unwrap();
+        let (text_mesh, _) = read_obj(&quad, "quad.obj").unwrap();
         assert_eq!(mesh.positions, text_mesh.positions);
+        assert_eq!(mesh.triangle_count(), 2);
         let png = supplied("image.obj", b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR");
         let err = read_supplied_obj(&png).unwrap_err().to_string();
         assert!(
