@@ -579,10 +579,14 @@ def run_backend(backend, site, args, report):
             page.mouse("mousePressed", left + width / 2, top + height / 2, "left")
             page.mouse("mouseReleased", left + width / 2, top + height / 2, "left")
             page.wait_for("a download", lambda: page.published("last_download"))
+            # Chromium writes NAME.crdownload first and renames it when the download is done.
+            def finished():
+                return {n for n in os.listdir(downloads) if not n.endswith(".crdownload")}
+
             deadline = time.monotonic() + 20
-            while time.monotonic() < deadline and set(os.listdir(downloads)) == listed_before:
+            while time.monotonic() < deadline and finished() == listed_before:
                 time.sleep(0.1)
-            got = sorted(set(os.listdir(downloads)) - listed_before)
+            got = sorted(finished() - listed_before)
             check("save workspace downloads workspace.toml", got == ["workspace.toml"], str(got))
         else:
             check("save workspace downloads workspace.toml", False, "no button rect published")
