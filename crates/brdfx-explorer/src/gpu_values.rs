@@ -86,10 +86,8 @@ impl GpuValues {
         }
         let set = sets.entry(key).or_default();
         set.collect()?;
-        if set.uniform.as_ref() == Some(uniform) {
-            return Ok(Values::Current(set.values.clone()));
-        }
-        if set.in_flight.is_none() {
+        let current = |set: &PairSet| set.uniform.as_ref() == Some(uniform);
+        if !current(set) && set.in_flight.is_none() {
             let (gpu, kernel, block, owned) = (
                 Arc::clone(gpu),
                 Arc::clone(kernel),
@@ -103,12 +101,12 @@ impl GpuValues {
                     .map_err(|e| e.to_string())
             });
             set.in_flight = Some((Arc::clone(uniform), job));
+            // On the desktop the values are there already.
             set.collect()?;
-            if set.uniform.as_ref() == Some(uniform) {
-                return Ok(Values::Current(set.values.clone()));
-            }
         }
-        if set.values.len() == pairs.len() {
+        if current(set) {
+            Ok(Values::Current(set.values.clone()))
+        } else if set.values.len() == pairs.len() {
             Ok(Values::Latest(set.values.clone()))
         } else {
             Ok(Values::Latest(vec![Vec3::ZERO; pairs.len()]))
@@ -151,7 +149,7 @@ mod tests {
     fn a_late_evaluation_hands_over_the_latest_values_then_the_new_ones() {
         let old = Arc::new(vec![1u8]);
         let new = Arc::new(vec![2u8]);
-        let (job, slot) = Job::pending_for_test();
+        let (job, slot) = Job::pending();
         let mut set = PairSet {
             uniform: Some(Arc::clone(&old)),
             values: vec![Vec3::ONE],
@@ -168,7 +166,7 @@ mod tests {
 
     #[test]
     fn a_refused_evaluation_is_an_error_once() {
-        let (job, slot) = Job::pending_for_test();
+        let (job, slot) = Job::pending();
         let mut set = PairSet {
             in_flight: Some((Arc::new(vec![0u8]), job)),
             ..PairSet::default()

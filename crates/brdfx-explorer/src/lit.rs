@@ -62,7 +62,8 @@ struct GpuFrame {
 /// What one render call produced.
 enum Rendered {
     Frame(Frame, Device, Option<String>),
-    /// A GPU render is on its way (or the GPU is starting): look again next frame.
+    /// Nothing to add now: a GPU render on its way, the GPU starting, or a frame of values
+    /// since changed.
     Pending,
 }
 
@@ -99,15 +100,13 @@ impl LitImage {
         }
         self.waiting = false;
         let mut notice = None;
-        if let Some(job) = &self.in_flight {
-            let Some(done) = job.take() else {
+        if let Some(job) = self.in_flight.take() {
+            let rendered = self.collect(job, scene, entry, gpu, sampling)?;
+            if self.in_flight.is_some() {
                 self.waiting = true;
                 return Ok(None);
-            };
-            self.in_flight = None;
-            if let Some(rendered) = self.finish_gpu(done, scene, entry, gpu, sampling)? {
-                notice = self.accumulate(rendered);
             }
+            notice = self.accumulate(rendered);
         }
         let wanted = if progressive { MAX_FRAMES } else { 1 };
         if self.frames >= wanted {
@@ -153,15 +152,7 @@ impl LitImage {
             Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, e),
         };
         let job = self.start_gpu(ctx, scene, entry, sampling, seed);
-        match job.take() {
-            Some(done) => Ok(self
-                .finish_gpu(done, scene, entry, gpu, sampling)?
-                .unwrap_or(Rendered::Pending)),
-            None => {
-                self.in_flight = Some(job);
-                Ok(Rendered::Pending)
-            }
-        }
+        self.collect(job, scene, entry, gpu, sampling)
     }
 
     /// Starts a GPU render of `scene` with `entry`'s BRDF, the render cache moving into it.
@@ -195,26 +186,28 @@ impl LitImage {
         })
     }
 
-    /// Takes back a finished GPU render's cache; its frame if it is the one wanted now
-    /// (`None` for a frame of values since changed), else the CPU's frame where the GPU
-    /// failed.
-    fn finish_gpu(
+    /// A GPU render's frame if `job` has finished (and took back its cache): the frame if it
+    /// is the one wanted now, else the CPU's frame where the GPU failed, or nothing for a
+    /// frame of values since changed; `job` kept in flight (and nothing) while it runs.
+    fn collect(
         &mut self,
-        done: GpuFrame,
+        job: Job<GpuFrame>,
         scene: &Scene,
         entry: &mut BrdfEntry,
         gpu: &SharedGpu,
         sampling: Sampling,
-    ) -> Result<Option<Rendered>, String> {
+    ) -> Result<Rendered, String> {
+        let Some(done) = job.take() else {
+            self.in_flight = Some(job);
+            return Ok(Rendered::Pending);
+        };
         self.gpu_cache = done.cache;
         if done.key != self.key || done.seed != self.frames {
-            return Ok(None);
+            return Ok(Rendered::Pending);
         }
         match done.frame {
-            Ok(frame) => Ok(Some(Rendered::Frame(frame, Device::Gpu, None))),
-            Err(failure) => self
-                .render_cpu(scene, entry, gpu, sampling, done.seed, failure)
-                .map(Some),
+            Ok(frame) => Ok(Rendered::Frame(frame, Device::Gpu, None)),
+            Err(failure) => self.render_cpu(scene, entry, gpu, sampling, done.seed, failure),
         }
     }
 

@@ -82,6 +82,21 @@ impl Reflectance {
     /// `.brdf` file's values from the GPU, which in a browser may be those of the previous
     /// parameters for a frame or two, see [`GpuValues`]).
     pub fn eval_pairs(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
+        self.values(pairs).map(Values::into_inner)
+    }
+
+    /// [`Reflectance::eval_pairs`] where older values will not do: [`ON_THEIR_WAY`] while a
+    /// browser's read-back of the current ones runs.
+    fn eval_current(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
+        match self.values(pairs)? {
+            Values::Current(values) => Ok(values),
+            Values::Latest(_) => Err(ON_THEIR_WAY.to_string()),
+        }
+    }
+
+    /// `f(L, V)` for every pair, saying whether they are the current parameters' values (a
+    /// CPU model's always are).
+    fn values(&self, pairs: &[(Vec3, Vec3)]) -> Result<Values, String> {
         match self {
             Reflectance::Cpu(brdf) => {
                 let mut values = Vec::with_capacity(pairs.len());
@@ -91,34 +106,14 @@ impl Reflectance {
                     brdf.f_columns(&columns, &mut out);
                     values.extend((0..chunk.len()).map(|i| out.get(i)));
                 }
-                Ok(values)
+                Ok(Values::Current(values))
             }
             Reflectance::Gpu {
                 gpu,
                 file,
                 kernel,
                 uniform,
-            } => file
-                .values
-                .evaluate(gpu, kernel, uniform, pairs)
-                .map(Values::into_inner),
-        }
-    }
-
-    /// [`Reflectance::eval_pairs`] where older values will not do: [`ON_THEIR_WAY`] while a
-    /// browser's read-back of the current ones runs.
-    fn eval_current(&self, pairs: &[(Vec3, Vec3)]) -> Result<Vec<Vec3>, String> {
-        match self {
-            Reflectance::Gpu {
-                gpu,
-                file,
-                kernel,
-                uniform,
-            } => match file.values.evaluate(gpu, kernel, uniform, pairs)? {
-                Values::Current(values) => Ok(values),
-                Values::Latest(_) => Err(ON_THEIR_WAY.to_string()),
-            },
-            Reflectance::Cpu(_) => self.eval_pairs(pairs),
+            } => file.values.evaluate(gpu, kernel, uniform, pairs),
         }
     }
 

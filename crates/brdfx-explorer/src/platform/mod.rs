@@ -89,17 +89,12 @@ impl<T> Job<T> {
         self.0.lock().unwrap_or_else(PoisonError::into_inner).take()
     }
 
-    /// A job without its result yet, and the slot the work puts it in (the web's [`run`]).
+    /// A job without its result yet, and the slot the work puts it in (the web's [`run`],
+    /// and tests of code that waits on a job).
     #[cfg_attr(not(any(test, target_arch = "wasm32")), allow(dead_code))]
-    fn pending() -> (Job<T>, Arc<Mutex<Option<T>>>) {
+    pub(crate) fn pending() -> (Job<T>, Arc<Mutex<Option<T>>>) {
         let slot = Arc::new(Mutex::new(None));
         (Job(Arc::clone(&slot)), slot)
-    }
-
-    /// [`Job::pending`] for tests of code that waits on a job, which fill the slot later.
-    #[cfg(test)]
-    pub(crate) fn pending_for_test() -> (Job<T>, Arc<Mutex<Option<T>>>) {
-        Self::pending()
     }
 }
 
@@ -127,7 +122,7 @@ mod tests {
         let job = run(async { 6 * 7 });
         assert_eq!(job.take(), Some(42));
         assert_eq!(job.take(), None);
-        let (waiting, slot) = Job::<u8>::pending_for_test();
+        let (waiting, slot) = Job::<u8>::pending();
         assert_eq!(waiting.take(), None);
         *slot.lock().unwrap() = Some(1);
         assert_eq!(waiting.take(), Some(1));
