@@ -51,7 +51,8 @@ pub use ibl::Sampling;
 pub use mesh::{Mesh, MeshError};
 pub use output::{AuxBuffers, Frame, ImageFormat, LitSample, OutputError, check_output_path};
 pub use render::{
-    PreparedScene, RenderError, RenderOptions, render, render_mesh, render_progressive, render_with,
+    PreparedScene, RenderError, RenderOptions, render, render_mesh, render_progressive,
+    render_rows, render_with,
 };
 pub use scene::{
     Light, Material, MeshSource, Object, OutputSettings, Scene, SceneError, SuppliedFile,

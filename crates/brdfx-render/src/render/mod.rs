@@ -230,110 +230,190 @@ pub fn render_progressive(
     on_frame: &mut dyn FnMut(u32, &Frame),
     progress: &(dyn Fn(f32) + Sync),
 ) -> Frame {
-    let camera = &scene.camera;
-    let (width, height) = (camera.width, camera.height);
-    let spp = scene.samples_per_pixel.max(1);
-    let shader = Shader::new(mesh, brdf, environment, scene, options);
-    let setups = setup_triangles(mesh, camera);
-    let lists = bin_into_bands(&setups, height, BAND_HEIGHT);
-    let rays = camera.ray_generator();
-    let background = environment.filter(|_| options.shading == ShadingMode::Brdf);
+    let rows = 0..scene.camera.height;
+    let work = FrameWork::new(scene, mesh, brdf, environment, options, rows);
+    work.render(checkpoints, on_frame, progress)
+}
 
-    let n = width as usize * height as usize;
-    let band_len = width as usize * BAND_HEIGHT as usize;
-    let mut sums = vec![[0.0f64; 3]; n];
-    let mut coverage = if options.aux {
-        vec![0.0; n]
-    } else {
-        Vec::new()
+/// Renders the rows `rows` of the frame only (`rows.start` rounded down to a whole band of
+/// [`BAND_HEIGHT`] rows, `rows.end` clamped to the image): a frame `width` wide and as high
+/// as the rows rendered, whose pixels are bit for bit those rows of the whole frame (a
+/// pixel's samples depend only on its own index), so a viewer can spread one frame over
+/// several calls, each within a time budget. `Frame::aux` is not filled.
+pub fn render_rows(
+    scene: &Scene,
+    mesh: &Mesh,
+    brdf: &dyn Brdf,
+    environment: Option<&EnvironmentMap>,
+    options: RenderOptions,
+    rows: std::ops::Range<u32>,
+) -> Frame {
+    let options = RenderOptions {
+        aux: false,
+        ..options
     };
-    let mut first_light: Vec<Option<LitSample>> = if options.aux {
-        vec![None; n]
-    } else {
-        Vec::new()
-    };
-    let offsets: Vec<(f32, f32)> = (0..spp).map(sample_offset).collect();
-    let weight = 1.0 / spp as f32;
-    let mut start = 0u32;
-    for end in pass_ends(spp, checkpoints) {
-        let done = AtomicUsize::new(0);
-        let aux_bands: Vec<Option<AuxBand>> = if options.aux {
-            coverage
-                .chunks_mut(band_len)
-                .zip(first_light.chunks_mut(band_len))
-                .map(Some)
-                .collect()
+    let work = FrameWork::new(scene, mesh, brdf, environment, options, rows);
+    work.render(&[], &mut |_, _| {}, &|_| {})
+}
+
+/// What a render of some bands of rows needs, set up once.
+struct FrameWork<'a> {
+    scene: &'a Scene,
+    options: RenderOptions,
+    shader: Shader<'a>,
+    setups: Vec<Option<crate::raster::RasterTriangle>>,
+    /// Each band's triangles, every band of the image.
+    lists: Vec<Vec<u32>>,
+    rays: crate::camera::RayGenerator,
+    background: Option<&'a EnvironmentMap>,
+    /// The bands rendered, and the first and one-past-last row they cover.
+    bands: std::ops::Range<usize>,
+    first_row: u32,
+    end_row: u32,
+}
+
+impl<'a> FrameWork<'a> {
+    fn new(
+        scene: &'a Scene,
+        mesh: &'a Mesh,
+        brdf: &'a dyn Brdf,
+        environment: Option<&'a EnvironmentMap>,
+        options: RenderOptions,
+        rows: std::ops::Range<u32>,
+    ) -> Self {
+        let camera = &scene.camera;
+        let setups = setup_triangles(mesh, camera);
+        let lists = bin_into_bands(&setups, camera.height, BAND_HEIGHT);
+        let end_row = rows.end.min(camera.height);
+        let first_band = (rows.start / BAND_HEIGHT) as usize;
+        let end_band = (end_row.div_ceil(BAND_HEIGHT) as usize).max(first_band);
+        Self {
+            scene,
+            options,
+            shader: Shader::new(mesh, brdf, environment, scene, options),
+            setups,
+            lists,
+            rays: camera.ray_generator(),
+            background: environment.filter(|_| options.shading == ShadingMode::Brdf),
+            bands: first_band..end_band,
+            first_row: (first_band as u32 * BAND_HEIGHT).min(end_row),
+            end_row,
+        }
+    }
+
+    fn render(
+        &self,
+        checkpoints: &[u32],
+        on_frame: &mut dyn FnMut(u32, &Frame),
+        progress: &(dyn Fn(f32) + Sync),
+    ) -> Frame {
+        let (options, setups, rays) = (self.options, &self.setups, &self.rays);
+        let (shader, background) = (&self.shader, self.background);
+        let width = self.scene.camera.width;
+        let height = self.end_row - self.first_row;
+        let spp = self.scene.samples_per_pixel.max(1);
+        let lists = &self.lists[self.bands.clone()];
+        let first_band = self.bands.start;
+
+        let n = width as usize * height as usize;
+        let band_len = width as usize * BAND_HEIGHT as usize;
+        let mut sums = vec![[0.0f64; 3]; n];
+        let mut coverage = if options.aux {
+            vec![0.0; n]
         } else {
-            (0..lists.len()).map(|_| None).collect()
+            Vec::new()
         };
-        sums.par_chunks_mut(band_len)
-            .zip(aux_bands.into_par_iter())
-            .zip(lists.par_iter())
-            .enumerate()
-            .for_each_init(
-                VisibilityBuffer::new,
-                |vis, (band, ((pixels, mut aux), list))| {
-                    let y0 = band as u32 * BAND_HEIGHT;
-                    let w = width as usize;
-                    let rows = (pixels.len() / w) as u32;
-                    for s in start..end {
-                        let offset = offsets[s as usize];
-                        vis.reset(width, rows);
-                        vis.rasterise(&setups, list, y0, offset);
-                        for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
-                            let y = (y0 + row as u32) as f32 + offset.1;
-                            for (col, &triangle) in ids.iter().enumerate() {
-                                let k = row * w + col;
-                                let x = col as f32 + offset.0;
-                                let setup = (triangle != VisibilityBuffer::NONE)
-                                    .then(|| setups[triangle as usize].as_ref())
-                                    .flatten();
-                                let Some(setup) = setup else {
-                                    if let Some(env) = background {
-                                        let seen = env.radiance(rays.ray(x, y).direction);
-                                        for (sum, c) in pixels[k].iter_mut().zip(seen.to_array()) {
-                                            *sum += f64::from(c);
+        let mut first_light: Vec<Option<LitSample>> = if options.aux {
+            vec![None; n]
+        } else {
+            Vec::new()
+        };
+        let offsets: Vec<(f32, f32)> = (0..spp).map(sample_offset).collect();
+        let weight = 1.0 / spp as f32;
+        let mut start = 0u32;
+        for end in pass_ends(spp, checkpoints) {
+            let done = AtomicUsize::new(0);
+            let aux_bands: Vec<Option<AuxBand>> = if options.aux {
+                coverage
+                    .chunks_mut(band_len)
+                    .zip(first_light.chunks_mut(band_len))
+                    .map(Some)
+                    .collect()
+            } else {
+                (0..lists.len()).map(|_| None).collect()
+            };
+            sums.par_chunks_mut(band_len)
+                .zip(aux_bands.into_par_iter())
+                .zip(lists.par_iter())
+                .enumerate()
+                .for_each_init(
+                    VisibilityBuffer::new,
+                    |vis, (band, ((pixels, mut aux), list))| {
+                        let y0 = (first_band + band) as u32 * BAND_HEIGHT;
+                        let w = width as usize;
+                        let rows = (pixels.len() / w) as u32;
+                        for s in start..end {
+                            let offset = offsets[s as usize];
+                            vis.reset(width, rows);
+                            vis.rasterise(setups, list, y0, offset);
+                            for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
+                                let y = (y0 + row as u32) as f32 + offset.1;
+                                for (col, &triangle) in ids.iter().enumerate() {
+                                    let k = row * w + col;
+                                    let x = col as f32 + offset.0;
+                                    let setup = (triangle != VisibilityBuffer::NONE)
+                                        .then(|| setups[triangle as usize].as_ref())
+                                        .flatten();
+                                    let Some(setup) = setup else {
+                                        if let Some(env) = background {
+                                            let seen = env.radiance(rays.ray(x, y).direction);
+                                            for (sum, c) in
+                                                pixels[k].iter_mut().zip(seen.to_array())
+                                            {
+                                                *sum += f64::from(c);
+                                            }
                                         }
+                                        continue;
+                                    };
+                                    let (u, v) = setup.barycentrics(x, y);
+                                    let pixel = (y0 as usize * w + k) as u32;
+                                    let shaded = shader.shade(triangle, u, v, pixel, s);
+                                    for (sum, c) in
+                                        pixels[k].iter_mut().zip(shaded.radiance.to_array())
+                                    {
+                                        *sum += f64::from(c);
                                     }
-                                    continue;
-                                };
-                                let (u, v) = setup.barycentrics(x, y);
-                                let pixel = (y0 as usize * w + k) as u32;
-                                let shaded = shader.shade(triangle, u, v, pixel, s);
-                                for (sum, c) in pixels[k].iter_mut().zip(shaded.radiance.to_array())
-                                {
-                                    *sum += f64::from(c);
-                                }
-                                if let Some((coverage, first)) = aux.as_mut() {
-                                    coverage[k] += weight;
-                                    if s == 0 {
-                                        first[k] = shaded.first_light;
+                                    if let Some((coverage, first)) = aux.as_mut() {
+                                        coverage[k] += weight;
+                                        if s == 0 {
+                                            first[k] = shaded.first_light;
+                                        }
                                     }
                                 }
                             }
                         }
-                    }
-                    let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    let fraction = finished as f32 / lists.len().max(1) as f32;
-                    progress((start as f32 + fraction * (end - start) as f32) / spp as f32);
-                },
-            );
-        if end < spp && checkpoints.contains(&end) {
-            on_frame(end, &averaged(width, height, &sums, end));
+                        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+                        let fraction = finished as f32 / lists.len().max(1) as f32;
+                        progress((start as f32 + fraction * (end - start) as f32) / spp as f32);
+                    },
+                );
+            if end < spp && checkpoints.contains(&end) {
+                on_frame(end, &averaged(width, height, &sums, end));
+            }
+            start = end;
         }
-        start = end;
+        let mut frame = averaged(width, height, &sums, spp);
+        if checkpoints.contains(&spp) {
+            on_frame(spp, &frame);
+        }
+        if options.aux {
+            frame.aux = Some(AuxBuffers {
+                coverage,
+                first_light,
+            });
+        }
+        frame
     }
-    let mut frame = averaged(width, height, &sums, spp);
-    if checkpoints.contains(&spp) {
-        on_frame(spp, &frame);
-    }
-    if options.aux {
-        frame.aux = Some(AuxBuffers {
-            coverage,
-            first_light,
-        });
-    }
-    frame
 }
 
 #[cfg(test)]

@@ -207,6 +207,44 @@ fn identical_bytes_with_one_and_many_threads() {
     }
 }
 
+/// A frame rendered a few bands at a time (as the explorer spreads a CPU render over frames)
+/// is the whole frame, bit for bit, under environment light with several samples; a range
+/// that starts inside a band starts at the band, one past the image is clamped.
+#[test]
+fn rows_rendered_piecewise_are_the_whole_frame() {
+    let mut scene = small(Scene::default_teapot(), 48, 70);
+    scene.samples_per_pixel = 2;
+    scene.environment = Some(crate::environment::Environment::new(
+        crate::environment::EnvironmentSource::Sky(Default::default()),
+    ));
+    let prepared = PreparedScene::new(&scene).unwrap();
+    let whole = prepared.render(RenderOptions::default(), &quiet);
+    let env = prepared.environment.as_ref();
+    let rows = |range| {
+        render_rows(
+            &scene,
+            &prepared.mesh,
+            prepared.brdf.as_ref(),
+            env,
+            RenderOptions::default(),
+            range,
+        )
+    };
+    let bits = |f: &Frame| -> Vec<u32> { f.pixels.iter().flatten().map(|c| c.to_bits()).collect() };
+    let mut pieces = Vec::new();
+    for range in [0..16, 16..48, 48..200] {
+        let piece = rows(range);
+        assert_eq!(piece.width, 48);
+        pieces.extend(bits(&piece));
+    }
+    assert_eq!(pieces, bits(&whole));
+    assert!(whole.pixels.iter().flatten().any(|&c| c > 0.0));
+    let inside = rows(20..40);
+    assert_eq!(inside.height, 24, "rows 16..40");
+    assert_eq!(bits(&inside), bits(&whole)[48 * 3 * 16..48 * 3 * 40]);
+    assert_eq!(rows(80..90).height, 0);
+}
+
 #[test]
 fn a_scene_file_from_the_issue_renders_what_it_describes() {
     let dir = std::env::temp_dir().join(format!("brdfx-render-scene-{}", std::process::id()));
