@@ -47,6 +47,15 @@ impl SharedGpu {
         }
     }
 
+    /// A GPU that is never there, for `reason`: everything runs on the CPU (a test of the
+    /// CPU paths on a machine with an adapter).
+    pub fn refusing(reason: &str) -> SharedGpu {
+        let gpu = SharedGpu::default();
+        gpu.started.store(true, Ordering::Release);
+        let _ = gpu.cell.set(Err(reason.to_string()));
+        gpu
+    }
+
     /// Whether the device is still being made (only ever in a browser, for a few frames).
     pub fn starting(&self) -> bool {
         self.started.load(Ordering::Acquire) && self.cell.get().is_none()

@@ -9,17 +9,35 @@
 //! render is a future run by [`platform::run`]: on the desktop it is done within the frame,
 //! in a browser (WebGPU) it arrives in a later one, and a frame of values changed meanwhile
 //! is dropped.
+//!
+//! The CPU renderer keeps a frame's time in a budget ([`CPU_BUDGET`]): a frame is rendered a
+//! few bands of rows per call ([`brdfx_render::render_rows`], bit for bit the whole frame's
+//! rows), the number of rows picked from the time the last ones took, and until the first
+//! frame is whole the view shows a preview at a fraction of the resolution (cheap enough for
+//! the budget) with the finished rows over it. So a page without WebGPU, single-threaded,
+//! stays responsive while a large view renders, and a drag shows the preview at once.
 
 use crate::entry::{BrdfEntry, Source};
 use crate::gpu::SharedGpu;
 use crate::platform::{self, Job};
 use brdfx_gpu::renderer::RenderMaterial;
 use brdfx_gpu::{GpuContext, RenderCache, render_gpu_cached_async};
-use brdfx_render::{Frame, Mesh, RenderOptions, Sampling, Scene, render_mesh};
+use brdfx_render::{
+    EnvironmentMap, Frame, Mesh, RenderOptions, Sampling, Scene, render_mesh, render_rows,
+};
 use std::sync::Arc;
+use web_time::{Duration, Instant};
 
 /// Frames accumulated at most (then the image is left as it is).
 pub const MAX_FRAMES: u32 = 256;
+
+/// The CPU renderer's time per UI frame (a whole frame that takes longer is spread over
+/// several): a lit view stays near 10 frames a second with its other work.
+pub const CPU_BUDGET: Duration = Duration::from_millis(40);
+
+/// The preview's side is the image's over a power of two at most this (1/8: 1/64 of the
+/// pixels).
+const PREVIEW_MAX_DIVISOR: u32 = 8;
 
 /// Where a frame was rendered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,7 +66,26 @@ pub struct LitImage {
     /// Whether the last update waited (for the GPU to start or a render to finish): the
     /// view asks for another frame.
     pub waiting: bool,
+    /// A CPU frame rendered a few rows per call.
+    cpu_frame: Option<CpuFrame>,
+    /// The CPU renderer's time per call ([`CPU_BUDGET`] where `None`).
+    pub cpu_budget: Option<Duration>,
+    /// The CPU renderer's last measured cost, seconds per pixel (what picks the rows per
+    /// call and the preview's size).
+    cpu_seconds_per_pixel: Option<f64>,
+    /// The CPU renderer's environment map, built once per environment.
+    cpu_environment: Option<(String, Option<EnvironmentMap>)>,
     texture: Option<((f32, f32), egui::TextureHandle)>,
+}
+
+/// A frame of the CPU renderer under way: its rows from the top so far and, before the first
+/// frame is whole, a preview at lower resolution.
+struct CpuFrame {
+    seed: u32,
+    /// The finished rows' pixels, `width` per row.
+    rows: Vec<[f32; 3]>,
+    rows_done: u32,
+    preview: Option<Frame>,
 }
 
 /// A finished GPU render: what it was of, the cache it used, the image or why not.
@@ -68,14 +105,45 @@ enum Rendered {
 }
 
 impl LitImage {
-    /// The image averaged so far, linear radiance.
+    /// The image averaged so far, linear radiance; before the first frame is whole, the CPU
+    /// renderer's finished rows over its preview (black where neither is).
     pub fn frame(&self) -> Frame {
         let mut frame = Frame::black(self.width, self.height);
-        let scale = 1.0 / f64::from(self.frames.max(1));
+        if self.frames == 0 {
+            if let Some(cpu) = &self.cpu_frame {
+                cpu.show(&mut frame);
+            }
+            return frame;
+        }
+        let scale = 1.0 / f64::from(self.frames);
         for (pixel, sum) in frame.pixels.iter_mut().zip(&self.sums) {
             *pixel = sum.map(|c| (c * scale) as f32);
         }
         frame
+    }
+
+    /// Whether there is an image to show: a whole frame, or the CPU renderer's first under
+    /// way.
+    pub fn has_image(&self) -> bool {
+        self.frames > 0 || self.cpu_frame.is_some()
+    }
+
+    /// What the view says under the image: the frames and where they were rendered, or how
+    /// far the CPU's first frame is.
+    pub fn status(&self) -> String {
+        match (&self.cpu_frame, self.frames) {
+            (Some(cpu), 0) => format!(
+                "CPU: first frame {} % (a preview meanwhile)",
+                100 * cpu.rows_done / self.height.max(1)
+            ),
+            (_, frames) => {
+                let device = match self.device {
+                    Some(Device::Gpu) => "GPU",
+                    _ => "CPU",
+                };
+                format!("{frames} frame(s), {device}")
+            }
+        }
     }
 
     /// Renders one more frame of `scene` with `entry` (restarting when `key` differs from the
@@ -97,6 +165,8 @@ impl LitImage {
             self.width = scene.camera.width;
             self.height = scene.camera.height;
             self.sums = vec![[0.0; 3]; (self.width * self.height) as usize];
+            self.cpu_frame = None;
+            self.texture = None;
         }
         self.waiting = false;
         let mut notice = None;
@@ -212,7 +282,9 @@ impl LitImage {
     }
 
     /// A frame from the CPU renderer, where the GPU could not draw it (`gpu_failure` says
-    /// why, in the notice); a `.brdf` file has no CPU model.
+    /// why, in the notice), or nothing yet: a call renders the rows [`CPU_BUDGET`] allows
+    /// (and first a preview), and the frame is there once its last row is. A `.brdf` file has
+    /// no CPU model.
     fn render_cpu(
         &mut self,
         scene: &Scene,
@@ -229,19 +301,79 @@ impl LitImage {
         let brdf = reflectance
             .cpu()
             .ok_or_else(|| "no CPU model for this BRDF".to_string())?;
-        let mesh = self.mesh(scene)?;
-        let environment = scene
-            .environment
+        let environment_key = format!("{:?}", scene.environment);
+        if self
+            .cpu_environment
             .as_ref()
-            .map(|e| e.build())
-            .transpose()
-            .map_err(|e| e.to_string())?;
+            .is_none_or(|(k, _)| *k != environment_key)
+        {
+            let built = scene
+                .environment
+                .as_ref()
+                .map(|e| e.build())
+                .transpose()
+                .map_err(|e| e.to_string())?;
+            self.cpu_environment = Some((environment_key, built));
+        }
+        self.mesh(scene)?;
+        let environment = &self.cpu_environment.as_ref().expect("built above").1;
+        let mesh = &self.mesh.as_ref().expect("built above").1;
         let options = RenderOptions {
             sampling,
             seed,
             ..RenderOptions::default()
         };
-        let frame = render_mesh(scene, mesh, brdf, environment.as_ref(), options, &|_| {});
+        let first_frame = self.frames == 0;
+        let cost = self.cpu_seconds_per_pixel;
+        let started = Instant::now();
+        let mut pixels_rendered = 0u64;
+        if self.cpu_frame.as_ref().is_none_or(|cpu| cpu.seed != seed) {
+            let preview = first_frame
+                .then(|| preview_scene(scene, cost))
+                .flatten()
+                .map(|small| {
+                    pixels_rendered += u64::from(small.camera.width * small.camera.height);
+                    render_mesh(&small, mesh, brdf, environment.as_ref(), options, &|_| {})
+                });
+            self.cpu_frame = Some(CpuFrame {
+                seed,
+                rows: Vec::new(),
+                rows_done: 0,
+                preview,
+            });
+        }
+        let cpu = self.cpu_frame.as_mut().expect("made above");
+        let spent = started.elapsed().as_secs_f64();
+        let budget = self.cpu_budget.unwrap_or(CPU_BUDGET).as_secs_f64();
+        let left = (budget - spent).max(0.0);
+        let rows = rows_within(left, cost, scene.camera.width);
+        let first_row = cpu.rows_done;
+        let part = render_rows(
+            scene,
+            mesh,
+            brdf,
+            environment.as_ref(),
+            options,
+            first_row..first_row + rows,
+        );
+        pixels_rendered += part.pixels.len() as u64;
+        cpu.rows_done += part.height;
+        cpu.rows.extend(part.pixels);
+        let seconds = started.elapsed().as_secs_f64();
+        if pixels_rendered > 0 {
+            self.cpu_seconds_per_pixel = Some(seconds / pixels_rendered as f64);
+        }
+        self.texture = None;
+        if cpu.rows_done < scene.camera.height {
+            return Ok(Rendered::Pending);
+        }
+        let cpu = self.cpu_frame.take().expect("finished above");
+        let frame = Frame {
+            width: scene.camera.width,
+            height: scene.camera.height,
+            pixels: cpu.rows,
+            aux: None,
+        };
         Ok(Rendered::Frame(
             frame,
             Device::Cpu,
@@ -277,6 +409,62 @@ impl LitImage {
     }
 }
 
+impl CpuFrame {
+    /// Draws the finished rows into `frame` (the image's size) and the preview, scaled to
+    /// it by nearest pixel, under the rest.
+    fn show(&self, frame: &mut Frame) {
+        let (width, height) = (frame.width as usize, frame.height as usize);
+        let done = self.rows.len().min(frame.pixels.len());
+        frame.pixels[..done].copy_from_slice(&self.rows[..done]);
+        let Some(preview) = &self.preview else {
+            return;
+        };
+        let (pw, ph) = (preview.width as usize, preview.height as usize);
+        for (k, pixel) in frame.pixels.iter_mut().enumerate().skip(done) {
+            let (x, y) = (k % width, k / width);
+            *pixel = preview.pixels[(y * ph / height) * pw + x * pw / width];
+        }
+    }
+}
+
+/// The scene at a preview's resolution: the image's over the smallest power of two (up to
+/// [`PREVIEW_MAX_DIVISOR`]) whose pixels the CPU renders in half the budget at `cost`
+/// seconds a pixel (1/4 of the side before any cost is known); `None` where the whole image
+/// fits in the budget or is too small to need one (under 64 pixels a side).
+fn preview_scene(scene: &Scene, cost: Option<f64>) -> Option<Scene> {
+    let (width, height) = (scene.camera.width, scene.camera.height);
+    if width.min(height) < 64 {
+        return None;
+    }
+    let pixels = f64::from(width) * f64::from(height);
+    let budget = CPU_BUDGET.as_secs_f64();
+    if cost.is_some_and(|c| c * pixels <= budget) {
+        return None;
+    }
+    let affordable = cost.map_or(pixels / 16.0, |c| 0.5 * budget / c);
+    let mut divisor = 2;
+    while divisor < PREVIEW_MAX_DIVISOR && pixels / f64::from(divisor * divisor) > affordable {
+        divisor *= 2;
+    }
+    let mut small = scene.clone();
+    small.camera.width = width.div_ceil(divisor);
+    small.camera.height = height.div_ceil(divisor);
+    Some(small)
+}
+
+/// The rows of an image `width` wide that the CPU renders in `seconds` at `cost` seconds a
+/// pixel: whole bands of [`brdfx_render::render::BAND_HEIGHT`] rows, at least one (one
+/// before any cost is known).
+fn rows_within(seconds: f64, cost: Option<f64>, width: u32) -> u32 {
+    let band = brdfx_render::render::BAND_HEIGHT;
+    let Some(cost) = cost.filter(|c| *c > 0.0 && c.is_finite()) else {
+        return band;
+    };
+    let rows = seconds / (cost * f64::from(width.max(1)));
+    let bands = (rows / f64::from(band)).floor().clamp(1.0, 1e6) as u32;
+    bands * band
+}
+
 /// Linear radiance to 8-bit: `(2^exposure · x)^(1/gamma)`, clamped (gamma 2.2 ≈ sRGB).
 pub fn to_colour_image(frame: &Frame, exposure: f32, gamma: f32) -> egui::ColorImage {
     let scale = exposure.exp2();
@@ -295,4 +483,81 @@ pub fn to_colour_image(frame: &Frame, exposure: f32, gamma: f32) -> egui::ColorI
         .map(|p| egui::Color32::from_rgb(encode(p[0]), encode(p[1]), encode(p[2])))
         .collect();
     egui::ColorImage::new([frame.width as usize, frame.height as usize], pixels)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// With no time to spare, the CPU renders one band of rows per call: a preview first,
+    /// the rows over it, and at the last band the whole frame, bit for bit the frame the CPU
+    /// renderer draws in one go.
+    #[test]
+    fn a_cpu_frame_spread_over_calls_is_the_whole_frame() {
+        let gpu = SharedGpu::refusing("no GPU in this test");
+        let mut entry = BrdfEntry::open("ggx", [0, 0, 0]).unwrap();
+        let scene = crate::views::lit_sphere::sphere_scene(0.0, 0.0, 96);
+        let mut image = LitImage {
+            cpu_budget: Some(Duration::ZERO),
+            ..LitImage::default()
+        };
+        let band = brdfx_render::render::BAND_HEIGHT;
+        let calls = 96 / band;
+        for call in 1..=calls {
+            image
+                .update("k".into(), &scene, &mut entry, &gpu, Sampling::Mis, false)
+                .unwrap();
+            assert!(image.has_image());
+            if call < calls {
+                assert_eq!(image.frames, 0, "call {call}");
+                assert!(image.waiting);
+                let percent = 100 * call * band / 96;
+                assert_eq!(
+                    image.status(),
+                    format!("CPU: first frame {percent} % (a preview meanwhile)")
+                );
+                // The preview (1/2 or 1/4 of the side) is under the rows not yet rendered.
+                let shown = image.frame();
+                let below = &shown.pixels[(call * band * 96) as usize..];
+                assert!(below.iter().any(|p| p[0] > 0.0), "call {call}: no preview");
+            }
+        }
+        assert_eq!(image.frames, 1);
+        assert_eq!(image.device, Some(Device::Cpu));
+        assert_eq!(image.status(), "1 frame(s), CPU");
+        let reflectance = entry.reflectance(&gpu).unwrap();
+        let (mesh, _) = scene.object.build_mesh().unwrap();
+        let whole = render_mesh(
+            &scene,
+            &mesh,
+            reflectance.cpu().unwrap(),
+            None,
+            RenderOptions::default(),
+            &|_| {},
+        );
+        let bits =
+            |f: &Frame| -> Vec<u32> { f.pixels.iter().flatten().map(|c| c.to_bits()).collect() };
+        assert_eq!(bits(&image.frame()), bits(&whole));
+    }
+
+    #[test]
+    fn rows_and_previews_follow_the_measured_cost() {
+        let band = brdfx_render::render::BAND_HEIGHT;
+        assert_eq!(rows_within(0.04, None, 512), band);
+        // 1 µs a pixel, 512 wide: 78 rows in 40 ms, four whole bands.
+        assert_eq!(rows_within(0.04, Some(1e-6), 512), 4 * band);
+        assert_eq!(rows_within(0.0, Some(1e-6), 512), band);
+        assert_eq!(rows_within(0.04, Some(f64::NAN), 512), band);
+        let scene = crate::views::lit_sphere::sphere_scene(0.0, 0.0, 512);
+        let side = |cost| preview_scene(&scene, cost).map(|s| s.camera.width);
+        assert_eq!(side(None), Some(128));
+        // 20 ms buy 20 000 pixels at 1 µs: 1/4 of the side (16 384) is the first that fits.
+        assert_eq!(side(Some(1e-6)), Some(128));
+        // 0.3 µs: the whole image takes 79 ms, half the side 20 ms.
+        assert_eq!(side(Some(3e-7)), Some(256));
+        assert_eq!(side(Some(1e-7)), None, "the whole image in 26 ms");
+        assert_eq!(side(Some(1.0)), Some(64), "at most 1/8 of the side");
+        let small = crate::views::lit_sphere::sphere_scene(0.0, 0.0, 48);
+        assert!(preview_scene(&small, None).is_none());
+    }
 }

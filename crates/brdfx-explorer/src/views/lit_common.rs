@@ -59,6 +59,55 @@ pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
     });
 }
 
+/// The largest image, in pixels, a lit view draws (a side).
+pub const MAX_SIDE: u32 = 1024;
+
+/// The smallest (a side), so that a narrow view still shows something worth looking at.
+pub const MIN_SIDE: u32 = 64;
+
+/// The space, in points, for one lit image of aspect `width_over_height` in what is left
+/// of `ui` (leaving two lines for the status under it), with `images` of them side by side
+/// (three in compare mode: the image, the reference's and the error map).
+fn space_for_image(ui: &egui::Ui, width_over_height: f32, images: usize) -> egui::Vec2 {
+    let spacing = ui.spacing().item_spacing;
+    let available = ui.available_size();
+    let status_lines = 2.0 * ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
+    let columns = images.max(1) as f32;
+    let width = (available.x - spacing.x * (columns - 1.0)) / columns;
+    let height = available.y - status_lines;
+    let width = width.min(height * width_over_height).max(1.0);
+    egui::vec2(width, width / width_over_height)
+}
+
+/// The pixel size of an image `points` large at `pixels_per_point`: each side a multiple of 8
+/// in `MIN_SIDE..=MAX_SIDE`, the aspect kept.
+pub fn pixel_size(points: egui::Vec2, pixels_per_point: f32) -> (u32, u32) {
+    let multiple_of_8 = |pixels: f32| (pixels.max(0.0) as u32 / 8 * 8).clamp(MIN_SIDE, MAX_SIDE);
+    let width = multiple_of_8(points.x * pixels_per_point);
+    let height = multiple_of_8(width as f32 * points.y / points.x.max(1e-3));
+    (width, height)
+}
+
+/// Whether a lit image rendered at `current` pixels should be rendered again at `wanted`:
+/// only when the space has changed by more than a quarter, so that a notice appearing under
+/// the view, or a panel's edge moved a little, does not restart a render (the image is
+/// scaled to the space meanwhile).
+pub fn resize_needed(current: (u32, u32), wanted: (u32, u32)) -> bool {
+    let ratio = wanted.0 as f32 / current.0.max(1) as f32;
+    !(0.8..=1.25).contains(&ratio)
+}
+
+/// The number of images a lit view shows side by side: three in compare mode (the image,
+/// the reference's, the error map), else one.
+fn images_side_by_side(ctx: &ViewContext<'_>, index: usize) -> usize {
+    let reference = ctx.state.reference;
+    if reference.is_some_and(|r| r != index && r < ctx.state.entries.len()) {
+        3
+    } else {
+        1
+    }
+}
+
 /// What identifies a lit image: the scene, the BRDF's source and values, and `extra`.
 pub fn scene_key(scene: &Scene, entry: &BrdfEntry, extra: &[&str]) -> String {
     format!(
@@ -73,12 +122,33 @@ pub fn scene_key(scene: &Scene, entry: &BrdfEntry, extra: &[&str]) -> String {
 pub struct LitImages {
     pub main: LitImage,
     pub reference: LitImage,
+    /// The pixel size the images are rendered at, and the space (points) each is shown in.
+    size: Option<(u32, u32)>,
+    space: egui::Vec2,
     heat_map: Option<(String, egui::TextureHandle, f32)>,
     /// The zone overlay of the main image and what it was made for.
     zones: Option<(String, Result<egui::TextureHandle, String>)>,
 }
 
 impl LitImages {
+    /// The pixel size to render entry `index`'s image at, of aspect `width_over_height`, so
+    /// that it fills the view at the screen's resolution (kept while the space changes by
+    /// less than a quarter: see [`resize_needed`]).
+    pub fn size(
+        &mut self,
+        ui: &egui::Ui,
+        ctx: &ViewContext<'_>,
+        index: usize,
+        width_over_height: f32,
+    ) -> (u32, u32) {
+        self.space = space_for_image(ui, width_over_height, images_side_by_side(ctx, index));
+        let wanted = pixel_size(self.space, ui.ctx().pixels_per_point());
+        match self.size {
+            Some(current) if !resize_needed(current, wanted) => current,
+            _ => *self.size.insert(wanted),
+        }
+    }
+
     /// The zone overlay of entry `index` in `scene` (see [`crate::zone_overlay`]), made again
     /// when either changes; `None` where the overlay is off or the BRDF has no zones, an error
     /// text where the scene has no light to draw them for.
@@ -141,12 +211,14 @@ pub fn draw(
         }
         return None;
     }
-    let device = match images.main.device {
-        Some(Device::Gpu) => "GPU",
-        _ => "CPU",
-    };
-    ui.label(format!("{} frame(s), {device}", images.main.frames));
-    crate::platform::publish("lit_device", device);
+    ui.label(images.main.status());
+    if images.main.frames > 0 {
+        let device = match images.main.device {
+            Some(Device::Gpu) => "GPU",
+            _ => "CPU",
+        };
+        crate::platform::publish("lit_device", device);
+    }
     if progressive && images.main.frames < MAX_FRAMES {
         ui.ctx().request_repaint();
     }
@@ -160,8 +232,17 @@ pub fn draw(
     }
     let mut response = None;
     ui.horizontal(|ui| {
+        let space = images.space;
         let texture = images.main.texture(ui.ctx(), exposure, gamma);
-        let size = texture.size_vec2();
+        // The image's pixels at the screen's (a point is `pixels_per_point` pixels), scaled
+        // down to the space where it was made for a larger one.
+        let natural = texture.size_vec2() / ui.ctx().pixels_per_point();
+        let scale = (space.x / natural.x).min(space.y / natural.y).min(1.0);
+        let size = if scale > 0.0 {
+            natural * scale
+        } else {
+            natural
+        };
         let image =
             ui.add(egui::Image::new((texture.id(), size)).sense(egui::Sense::click_and_drag()));
         if let Some(Ok(overlay)) = &zones {
@@ -176,7 +257,9 @@ pub fn draw(
                 .on_hover_text(format!("reference: {}", ctx.state.entries[r].label));
             let key = format!(
                 "{}|{}|{}",
-                images.main.frames, images.reference.frames, ctx.state.entries[r].label
+                images.main.status(),
+                images.reference.status(),
+                ctx.state.entries[r].label
             );
             if images.heat_map.as_ref().is_none_or(|(k, _, _)| *k != key) {
                 let (image, max) = heat_map(&images.main.frame(), &images.reference.frame());
@@ -222,7 +305,7 @@ fn render(
             return false;
         }
     }
-    image.frames > 0
+    image.has_image()
 }
 
 /// The error heat map of two images of the same size: each pixel's absolute luminance
@@ -283,6 +366,20 @@ fn colour_bar(ui: &mut egui::Ui, max: f32) {
 mod tests {
     use super::*;
     use brdfx_render::Frame;
+
+    #[test]
+    fn a_lit_image_fills_its_space_at_the_screens_resolution() {
+        assert_eq!(pixel_size(egui::vec2(576.0, 576.0), 1.0), (576, 576));
+        assert_eq!(pixel_size(egui::vec2(500.0, 375.0), 2.0), (1000, 744));
+        assert_eq!(pixel_size(egui::vec2(3000.0, 3000.0), 1.0), (1024, 1024));
+        assert_eq!(pixel_size(egui::vec2(10.0, 10.0), 1.0), (64, 64));
+        assert_eq!(pixel_size(egui::vec2(0.0, 0.0), 1.0), (64, 64));
+        // A notice under the view (a line less) keeps the render; half the space does not.
+        assert!(!resize_needed((576, 576), (544, 544)));
+        assert!(!resize_needed((576, 576), (704, 704)));
+        assert!(resize_needed((576, 576), (288, 288)));
+        assert!(resize_needed((576, 576), (1024, 1024)));
+    }
 
     #[test]
     fn the_heat_map_is_the_luminance_difference_over_its_maximum() {

@@ -1,7 +1,7 @@
 //! The lit object (Disney's "Lit Object"): the teapot (or a sphere, a plane, an OBJ file)
 //! orbited and zoomed by dragging and scrolling, under the default point light, a
 //! directional light, or the built-in sky with BRDF, light or MIS sampling, accumulating
-//! while nothing changes (what Disney's tool left unimplemented).
+//! while nothing changes (what Disney's tool left unimplemented); the image fills the view.
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
@@ -10,9 +10,8 @@ use crate::state::{Lighting, ObjectMesh, ViewSettings};
 use brdfx_render::{Environment, EnvironmentSource, Light, MeshSource, Sampling, Scene, Sky};
 use glam::Vec3;
 
-/// The image size, pixels.
-pub const WIDTH: u32 = 384;
-pub const HEIGHT: u32 = 288;
+/// The image's width over its height (it fills the view's width, or its height).
+pub const ASPECT: f32 = 4.0 / 3.0;
 
 #[derive(Default)]
 pub struct LitObjectView {
@@ -126,7 +125,8 @@ impl View for LitObjectView {
             return;
         };
         let settings = ctx.state.settings.clone();
-        let scene = object_scene(&settings, WIDTH, HEIGHT);
+        let (width, height) = self.images.size(ui, ctx, index, ASPECT);
+        let scene = object_scene(&settings, width, height);
         let progressive = settings.object_lighting == Lighting::Environment;
         let extra = [settings.object_sampling.name()];
         if let Some(response) = lit_common::draw(

@@ -1,15 +1,12 @@
 //! The lit sphere (Disney's "Lit Sphere"): an orthographic sphere under one directional
 //! light, which the user moves by dragging on the sphere (the light comes from the point
-//! dragged to); exposure and gamma.
+//! dragged to); exposure and gamma. The sphere fills the view, at the screen's resolution.
 
 use super::lit_common::{self, LitTarget};
 use super::{View, ViewContext};
 use crate::ranges::SPHERE_LIGHT_THETA_DEG;
 use brdfx_render::{Light, MeshSource, Projection, Scene};
 use glam::Vec3;
-
-/// The sphere image's side, pixels.
-pub const SIZE: u32 = 256;
 
 #[derive(Default)]
 pub struct LitSphereView {
@@ -61,10 +58,11 @@ impl View for LitSphereView {
             return;
         };
         let settings = ctx.state.settings.clone();
+        let (side, _) = self.images.size(ui, ctx, index, 1.0);
         let scene = sphere_scene(
             settings.sphere_light_theta_deg,
             settings.sphere_light_phi_deg,
-            SIZE,
+            side,
         );
         let response = lit_common::draw(ui, ctx, &mut self.images, index, &[], &scene, false);
         if let Some(pos) = response.and_then(|r| r.interact_pointer_pos().map(|p| (r.rect, p))) {
