@@ -63,6 +63,10 @@ pub struct ExploreArgs {
     /// Print the time to recompute each plot's data for four BRDFs (medians) and exit.
     #[arg(long)]
     pub bench: bool,
+    /// Open the real window, time its frames per view (each after a parameter change), print
+    /// them and close it (needs a display; on a headless machine, Xvfb).
+    #[arg(long)]
+    pub bench_window: bool,
 }
 
 #[derive(Args, Debug)]

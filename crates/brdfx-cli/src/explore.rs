@@ -20,9 +20,18 @@ pub fn explore(args: &ExploreArgs) -> CliResult {
             ("lit-sphere", None, 20),
             ("lit-object", None, 20),
             ("lit-sphere", Some("lit-object"), 20),
+            ("lobe-3d", None, 20),
         ] {
             let t = brdfx_explorer::bench::frame_timings(view, beside, frames)?;
             let views = beside.map_or(view.to_string(), |b| format!("{view}+{b}"));
+            say!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
+        }
+        return Ok(());
+    }
+    if args.bench_window {
+        let timings = brdfx_explorer::bench::window_timings()?;
+        say!("window 1280x800, wgpu: views,median_frame_ms,p99_frame_ms,frames");
+        for (views, t) in timings {
             say!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
         }
         return Ok(());

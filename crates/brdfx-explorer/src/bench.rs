@@ -1,6 +1,8 @@
 //! The explorer's speed, measured (not asserted): the time to recompute every plot's data for
-//! four overlaid BRDFs after a parameter change, medians of repeated runs. The albedo view is
-//! timed twice: the slice a change costs in its first frame, and the finished curve.
+//! four overlaid BRDFs after a parameter change, medians of repeated runs (the albedo view is
+//! timed twice: the slice a change costs in its first frame, and the finished curve); whole
+//! frames drawn headless through egui's wgpu renderer and read back ([`frame_timings`]); and
+//! frames of the real window, presented by eframe as a user sees them ([`window_timings`]).
 
 use crate::albedo_curve::{ProgressiveAlbedo, albedo_curve};
 use crate::curves;
@@ -60,7 +62,9 @@ pub fn plot_timings(runs: usize) -> Result<Vec<PlotTiming>, String> {
         (
             "lobe-3d",
             Box::new(|r| {
-                curves::curve(r, &curves::lobe_grid(&globals, 19, 36), &globals, channel).map(drop)
+                use crate::views::lobe_3d::{RINGS, SEGMENTS};
+                let grid = curves::lobe_grid(&globals, RINGS, SEGMENTS);
+                curves::curve(r, &grid, &globals, channel).map(drop)
             }),
         ),
         (
@@ -155,6 +159,101 @@ pub fn frame_timings(
     })
 }
 
+/// What [`window_timings`] shows, in order: a view (and the one beside it) for some frames.
+pub const WINDOW_PLAN: [(&str, Option<&str>, usize); 4] = [
+    ("polar", None, 60),
+    ("lit-sphere", None, 30),
+    ("lit-object", None, 30),
+    ("lobe-3d", None, 30),
+];
+
+/// Frames of each step of [`WINDOW_PLAN`] not timed (the view's first renders).
+const WARM_UP_FRAMES: usize = 5;
+
+/// The explorer in its window, timed: each frame changes `f416`'s `n` (so every view
+/// computes again) and asks for the next; the time between frames is what a user waits
+/// for each change (layout, drawing, presentation).
+struct WindowBench {
+    app: crate::ExplorerApp,
+    step: usize,
+    frame: usize,
+    last: Option<Instant>,
+    times: Vec<f64>,
+    results: std::sync::Arc<std::sync::Mutex<Vec<(String, FrameTiming)>>>,
+}
+
+impl eframe::App for WindowBench {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let now = Instant::now();
+        let Some(&(view, beside, frames)) = WINDOW_PLAN.get(self.step) else {
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+            return;
+        };
+        if let Some(last) = self.last.replace(now)
+            && self.frame > WARM_UP_FRAMES
+        {
+            self.times
+                .push(now.duration_since(last).as_secs_f64() * 1e3);
+        }
+        if self.frame == 0 {
+            self.app.state.active_view = view.to_string();
+            self.app.state.second_view = beside.map(str::to_string);
+        }
+        let n = if self.frame.is_multiple_of(2) {
+            200.0
+        } else {
+            120.0
+        };
+        if let Some(entry) = self.app.state.entries.first_mut() {
+            let _ = entry.set("n", brdfx_core::ParamValue::Float(n));
+        }
+        self.app.show(ui);
+        self.frame += 1;
+        if self.frame > WARM_UP_FRAMES + frames {
+            let name = beside.map_or(view.to_string(), |b| format!("{view}+{b}"));
+            let timing = FrameTiming {
+                median_ms: median(&mut self.times.clone()),
+                p99_ms: percentile_99(&mut self.times),
+                frames: self.times.len(),
+            };
+            self.results
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .push((name, timing));
+            (self.step, self.frame, self.times) = (self.step + 1, 0, Vec::new());
+            self.last = None;
+        }
+        ui.ctx().request_repaint();
+    }
+}
+
+/// Opens the explorer's real window (1280 × 800, drawn by eframe's wgpu renderer), shows each
+/// view of [`WINDOW_PLAN`] with four BRDFs for its frames, each frame after a change of
+/// `f416`'s `n`, closes it, and returns the time between frames per view. Needs a display
+/// (on a headless machine: Xvfb).
+pub fn window_timings() -> Result<Vec<(String, FrameTiming)>, String> {
+    let files: Vec<String> = MODELS.iter().map(|m| m.to_string()).collect();
+    let results = std::sync::Arc::default();
+    let bench = WindowBench {
+        app: crate::ExplorerApp::new(&files),
+        step: 0,
+        frame: 0,
+        last: None,
+        times: Vec::new(),
+        results: std::sync::Arc::clone(&results),
+    };
+    crate::run_app(Box::new(bench), eframe::Renderer::Wgpu)?;
+    let timings = std::mem::take(
+        &mut *results
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner),
+    );
+    if timings.len() < WINDOW_PLAN.len() {
+        return Err("the explorer's window closed before every view was timed".to_string());
+    }
+    Ok(timings)
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -165,6 +264,17 @@ mod tests {
         let mut hundred: Vec<f64> = (1..=100).rev().map(f64::from).collect();
         assert_eq!(super::percentile_99(&mut hundred), 99.0);
         assert_eq!(super::percentile_99(&mut [7.0]), 7.0);
+    }
+
+    #[test]
+    fn the_window_bench_shows_views_the_explorer_has() {
+        let views = crate::views::all_views();
+        let names: Vec<&str> = views.iter().map(|v| v.name()).collect();
+        for (view, beside, frames) in super::WINDOW_PLAN {
+            assert!(names.contains(&view), "{view}");
+            assert!(beside.is_none_or(|b| names.contains(&b)));
+            assert!(frames > 0);
+        }
     }
 
     #[test]

@@ -50,17 +50,19 @@ pub fn run_window(files: &[String], workspace: Option<&std::path::Path>) -> Resu
     if let Some(path) = workspace {
         app.load_workspace(path);
     }
+    run_app(Box::new(app), eframe::Renderer::Wgpu)
+}
+
+/// Runs `app` in the explorer's window (1280 × 800, drawn with `renderer`) until it closes.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_app(app: Box<dyn eframe::App>, renderer: eframe::Renderer) -> Result<(), String> {
     let options = eframe::NativeOptions {
-        renderer: eframe::Renderer::Wgpu,
+        renderer,
         viewport: egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
             .with_title("brdfx explorer"),
         ..Default::default()
     };
-    eframe::run_native(
-        "brdfx explorer",
-        options,
-        Box::new(move |_| Ok(Box::new(app))),
-    )
-    .map_err(|e| format!("cannot open the explorer's window: {e}"))
+    eframe::run_native("brdfx explorer", options, Box::new(move |_| Ok(app)))
+        .map_err(|e| format!("cannot open the explorer's window: {e}"))
 }

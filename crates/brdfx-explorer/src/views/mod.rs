@@ -8,7 +8,7 @@ mod image_slice;
 mod lit_common;
 pub mod lit_object;
 pub mod lit_sphere;
-mod lobe_3d;
+pub mod lobe_3d;
 mod plot;
 mod polar;
 mod theta_v;
@@ -89,7 +89,7 @@ pub fn all_views() -> Vec<Box<dyn View>> {
         Box::new(half_diff::HalfDiffView(half_diff::Axis::ThetaH)),
         Box::new(half_diff::HalfDiffView(half_diff::Axis::ThetaD)),
         Box::new(albedo::AlbedoView::default()),
-        Box::new(lobe_3d::Lobe3dView),
+        Box::new(lobe_3d::Lobe3dView::default()),
         Box::new(lit_sphere::LitSphereView::default()),
         Box::new(image_slice::ImageSliceView::default()),
         Box::new(lit_object::LitObjectView::default()),
