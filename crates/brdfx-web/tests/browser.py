@@ -17,7 +17,8 @@ a sub-path (relative URLs must hold) and checks that:
     `.brdf` file evaluated on WebGPU (or, without it, a notice that it needs WebGPU);
   * the address bar's link, opened in a new page, reopens the same workspace, lists the
     files it could not carry, and takes them back (with their values) when given;
-  * an export becomes a download.
+  * an export becomes a download, "copy shader" fills the clipboard, and an OBJ file dropped
+    on the page (a real drag of a file, `Input.dispatchDragEvent`) becomes the lit object.
 It prints the time to the first frame and frame times, writes the screenshots and a JSON
 report to --out, and exits 1 if a check fails.
 """
@@ -368,6 +369,14 @@ class Page:
             clickCount=1 if kind in ("mousePressed", "mouseReleased") else 0,
         )
 
+    def click(self, rect):
+        """A left click in the middle of `rect`, as the app publishes it ("left,top,width,height")."""
+        left, top, width, height = (float(v) for v in rect.split(","))
+        x, y = left + width / 2, top + height / 2
+        self.mouse("mouseMoved", x, y)
+        self.mouse("mousePressed", x, y, "left")
+        self.mouse("mouseReleased", x, y, "left")
+
     def set_files(self, selector, paths):
         root = self.call("DOM.getDocument")["root"]["nodeId"]
         node = self.call("DOM.querySelector", nodeId=root, selector=selector)["nodeId"]
@@ -575,9 +584,7 @@ def run_backend(backend, site, args, report):
         page.evaluate("window.brdfx.last_download = null")
         button = page.published("rect.save workspace")
         if button:
-            left, top, width, height = (float(v) for v in button.split(","))
-            page.mouse("mousePressed", left + width / 2, top + height / 2, "left")
-            page.mouse("mouseReleased", left + width / 2, top + height / 2, "left")
+            page.click(button)
             page.wait_for("a download", lambda: page.published("last_download"))
             # Chromium writes NAME.crdownload first and renames it when the download is done.
             def finished():
@@ -590,6 +597,42 @@ def run_backend(backend, site, args, report):
             check("save workspace downloads workspace.toml", got == ["workspace.toml"], str(got))
         else:
             check("save workspace downloads workspace.toml", False, "no button rect published")
+
+        # "copy shader" writes the shader to the clipboard.
+        origin = urllib.parse.urlsplit(base)
+        browser.call(
+            "Browser.grantPermissions",
+            permissions=["clipboardReadWrite", "clipboardSanitizedWrite"],
+            origin=f"{origin.scheme}://{origin.netloc}",
+        )
+        page.call("Emulation.setFocusEmulationEnabled", enabled=True)
+        page.evaluate("navigator.clipboard.writeText('')")
+        button = page.wait_for("the copy button", lambda: page.published("rect.copy shader f416"))
+        page.click(button)
+        copied = page.wait_for(
+            "the clipboard",
+            lambda: (page.wake(), page.evaluate("navigator.clipboard.readText()"))[1],
+            timeout=20,
+        )
+        check(
+            "copy shader puts f416's shader on the clipboard",
+            "f416" in copied and "float" in copied,
+            f"{len(copied)} characters: {copied.splitlines()[0] if copied else ''}",
+        )
+
+        # A file dropped on the page: an OBJ becomes the lit object.
+        obj = os.path.abspath(args.obj)
+        drop_data = {"items": [], "files": [obj], "dragOperationsMask": 1}
+        for kind in ("dragEnter", "dragOver", "drop"):
+            page.call("Input.dispatchDragEvent", type=kind, x=WIDTH / 2, y=HEIGHT / 2, data=drop_data)
+        obj_name = os.path.basename(obj)
+        workspace = page.wait_for(
+            "the dropped OBJ in the workspace",
+            lambda: (page.wake(), (lambda w: w if obj_name in w else None)(page.published("workspace") or ""))[1],
+            timeout=30,
+        )
+        mesh = [line for line in workspace.splitlines() if obj_name in line]
+        check("a dropped OBJ file becomes the lit object", bool(mesh), str(mesh))
 
         # Frame times, the app repainting continuously.
         timings = {}
@@ -632,6 +675,11 @@ def main():
     parser.add_argument("site", help="the folder build.sh made")
     parser.add_argument("--brdf", required=True, help="a .brdf file to load through the page")
     parser.add_argument("--merl", required=True, help="a MERL .binary file to load")
+    parser.add_argument(
+        "--obj",
+        default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../examples/torus.obj"),
+        help="an OBJ file to drop on the page (default: the repository's examples/torus.obj)",
+    )
     parser.add_argument(
         "--config",
         action="append",

@@ -66,7 +66,9 @@ impl BrdfList {
                 )
                 .map_err(|e| e.to_string())
             };
-            if ui.button("copy shader").clicked() {
+            let copy = ui.button("copy shader");
+            crate::platform::publish_rect(&format!("copy shader {}", entry.label), copy.rect);
+            if copy.clicked() {
                 match shader() {
                     Ok(text) => ui.ctx().copy_text(text),
                     Err(e) => out.push(Err(e)),
