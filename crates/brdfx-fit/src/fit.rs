@@ -15,8 +15,9 @@ use brdfx_core::{Brdf, ModelInfo, ParamValues};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use rayon::prelude::*;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use web_time::Instant;
 
 /// Central-difference step in the unbounded coordinates.
 pub const STEP: f64 = 1e-4;
@@ -48,6 +49,9 @@ pub struct FitOptions {
     /// The most iterations (Jacobians) a start may take; a start that reaches it keeps the best
     /// values it accepted ("stopped at the iteration limit").
     pub max_iterations: usize,
+    /// Where the fit counts what it has done and looks for a cancel (before each start and
+    /// each iteration), for another thread that watches it; `None`: nobody watches.
+    pub progress: Option<Arc<Progress>>,
 }
 
 impl Default for FitOptions {
@@ -60,6 +64,7 @@ impl Default for FitOptions {
             start_fractions: vec![0.2, 0.5, 0.8],
             patience: 40,
             max_iterations: MAX_ITERATIONS,
+            progress: None,
         }
     }
 }
@@ -70,6 +75,76 @@ impl FitOptions {
     /// `1..starts`.
     pub fn start_fractions_for(starts: usize) -> Vec<f64> {
         (1..starts).map(|i| i as f64 / starts as f64).collect()
+    }
+}
+
+/// What [`fit`] returns when its [`Progress`] was cancelled.
+pub const CANCELLED: &str = "the fit was cancelled";
+
+/// What a running fit has done so far, and its cancel switch: shared ([`FitOptions::progress`])
+/// with a thread that shows it while the fit runs on another. The counts are over every start
+/// (and both fits of [`fit_isotropic`]); the fit only adds to them.
+#[derive(Debug)]
+pub struct Progress {
+    cancelled: AtomicBool,
+    starts: AtomicUsize,
+    starts_done: AtomicUsize,
+    iterations: AtomicUsize,
+    /// The lowest `E` of the minimised metric evaluated so far (the bits of an `f64`).
+    lowest_error: AtomicU64,
+}
+
+impl Default for Progress {
+    fn default() -> Self {
+        Self {
+            cancelled: AtomicBool::new(false),
+            starts: AtomicUsize::new(0),
+            starts_done: AtomicUsize::new(0),
+            iterations: AtomicUsize::new(0),
+            lowest_error: AtomicU64::new(f64::INFINITY.to_bits()),
+        }
+    }
+}
+
+impl Progress {
+    /// Asks the fit to stop: a start not begun is not run, one running stops at its next
+    /// iteration, and the fit returns [`CANCELLED`].
+    pub fn cancel(&self) {
+        self.cancelled.store(true, Ordering::Relaxed);
+    }
+
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
+    /// The starts the fit will run (known once it has made them).
+    pub fn starts(&self) -> usize {
+        self.starts.load(Ordering::Relaxed)
+    }
+
+    /// The starts that have finished.
+    pub fn starts_done(&self) -> usize {
+        self.starts_done.load(Ordering::Relaxed)
+    }
+
+    /// LM iterations (Jacobians) taken, over all starts.
+    pub fn iterations(&self) -> usize {
+        self.iterations.load(Ordering::Relaxed)
+    }
+
+    /// The lowest error of the minimised metric evaluated so far (on the fitting grid), if any.
+    pub fn lowest_error(&self) -> Option<f64> {
+        Some(f64::from_bits(self.lowest_error.load(Ordering::Relaxed))).filter(|e| e.is_finite())
+    }
+
+    fn record_error(&self, error: f64) {
+        if error.is_finite() {
+            let _ = self
+                .lowest_error
+                .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |bits| {
+                    (error < f64::from_bits(bits)).then_some(error.to_bits())
+                });
+        }
     }
 }
 
@@ -146,10 +221,11 @@ struct Problem<'a> {
     evaluations: usize,
     jacobians: AtomicUsize,
     max_iterations: usize,
+    progress: Option<&'a Progress>,
 }
 
-/// The outcome of one start.
-struct Run {
+/// The outcome of one start ([`Fitter::run_start`]).
+pub struct Run {
     x: Vec<f64>,
     error: f64,
     evaluations: usize,
@@ -238,6 +314,9 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         self.x.copy_from(x);
         self.residuals = self.residuals_at(x.as_slice());
         self.evaluations += 1;
+        if let (Some(progress), Some(r)) = (self.progress, &self.residuals) {
+            progress.record_error(norm(r));
+        }
     }
 
     fn params(&self) -> DVector<f64> {
@@ -252,10 +331,15 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     fn jacobian(&self) -> Option<DMatrix<f64>> {
         // LM asks for a Jacobian after each accepted step, so refusing one ends the start at
         // the values it accepted last.
-        if self.jacobians.load(Ordering::Relaxed) >= self.max_iterations {
+        if self.jacobians.load(Ordering::Relaxed) >= self.max_iterations
+            || self.progress.is_some_and(Progress::is_cancelled)
+        {
             return None;
         }
         self.jacobians.fetch_add(1, Ordering::Relaxed);
+        if let Some(progress) = self.progress {
+            progress.iterations.fetch_add(1, Ordering::Relaxed);
+        }
         let r = self.residuals.as_ref()?;
         let (jtj, jtr) = self.normal_equations(r)?;
         Some(compact::jacobian(&jtj, &jtr, norm(r)))
@@ -267,9 +351,169 @@ fn norm(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
+/// One fit taken apart into its starts, for a caller that runs them one at a time (the
+/// explorer in a browser, which has no threads, runs one start per frame):
+/// [`Fitter::new`], then [`Fitter::run_start`] for each of [`Fitter::starts`] in any order, then
+/// [`Fitter::finish`]. [`fit`] is these three with the starts run in parallel; the result does
+/// not depend on the order.
+pub struct Fitter {
+    info: &'static ModelInfo,
+    space: ParameterSpace,
+    solver: LevenbergMarquardt<f64>,
+    starts: Vec<Vec<f64>>,
+    metric: Metric,
+    max_iterations: usize,
+    progress: Option<Arc<Progress>>,
+    started: Instant,
+}
+
+impl Fitter {
+    /// The fit of `info` to `reference` as [`fit`] describes it, its starts made and none run.
+    pub fn new(
+        info: &'static ModelInfo,
+        base: &ParamValues,
+        init: &ParamValues,
+        reference: &Reference,
+        options: &FitOptions,
+    ) -> Result<Fitter, String> {
+        if reference.is_empty() {
+            return Err("no measured grid point to fit".to_string());
+        }
+        let started = Instant::now();
+        let space = ParameterSpace::new(
+            info,
+            base.clone(),
+            &options.fixed,
+            &options.ties,
+            &options.grey,
+        )?;
+        if space.is_empty() {
+            return Err(format!("model '{}' has no free parameter to fit", info.id));
+        }
+        let solver = LevenbergMarquardt::new()
+            .with_ftol(1e-7)
+            .with_xtol(1e-7)
+            .with_gtol(1e-9)
+            .with_patience(options.patience);
+        let mut starts = space.starts(init, &options.start_fractions);
+        if starts.len() > 1
+            && let Some(peak) = crate::starts::Peak::of(reference)
+        {
+            starts.pop();
+            starts.insert(1, peak.start(&space, &starts[0]));
+        }
+        if let Some(progress) = &options.progress {
+            progress.starts.fetch_add(starts.len(), Ordering::Relaxed);
+        }
+        Ok(Fitter {
+            info,
+            space,
+            solver,
+            starts,
+            metric: options.metric,
+            max_iterations: options.max_iterations,
+            progress: options.progress.clone(),
+            started,
+        })
+    }
+
+    /// How many starts there are.
+    pub fn starts(&self) -> usize {
+        self.starts.len()
+    }
+
+    /// Runs start `index` on `reference` (the one given to [`Fitter::new`]); after a cancel, a
+    /// start not yet begun is not run.
+    pub fn run_start(&self, index: usize, reference: &Reference) -> Run {
+        let start = self.starts[index].clone();
+        let n = start.len();
+        if self.progress.as_deref().is_some_and(Progress::is_cancelled) {
+            return Run {
+                x: start,
+                error: f64::INFINITY,
+                evaluations: 0,
+                iterations: 0,
+                termination: "cancelled".to_string(),
+            };
+        }
+        let mut problem = Problem {
+            space: &self.space,
+            reference,
+            metric: self.metric,
+            x: DVector::from_vec(start.clone()),
+            residuals: None,
+            evaluations: 0,
+            jacobians: AtomicUsize::new(0),
+            max_iterations: self.max_iterations,
+            progress: self.progress.as_deref(),
+        };
+        problem.set_params(&DVector::from_vec(start));
+        let (problem, report) = self.solver.minimize(problem);
+        // The error at the returned coordinates, whatever LM tried last.
+        let error = problem
+            .residuals_at(problem.x.as_slice())
+            .map_or(f64::INFINITY, |r| norm(&r));
+        let jacobians = problem.jacobians.load(Ordering::Relaxed);
+        if let Some(progress) = &self.progress {
+            progress.starts_done.fetch_add(1, Ordering::Relaxed);
+        }
+        Run {
+            x: problem.x.as_slice().to_vec(),
+            error: if error.is_finite() {
+                error
+            } else {
+                f64::INFINITY
+            },
+            evaluations: problem.evaluations + 1 + 2 * n * jacobians,
+            iterations: jacobians,
+            termination: termination_text(&report.termination),
+        }
+    }
+
+    /// The fit from the runs of every start (in the order of their indices); [`CANCELLED`]
+    /// when the fit was cancelled.
+    pub fn finish(self, runs: Vec<Run>) -> Result<Fit, String> {
+        if self.progress.as_deref().is_some_and(Progress::is_cancelled) {
+            return Err(CANCELLED.to_string());
+        }
+        let starts = runs.len();
+        let evaluations = runs.iter().map(|r| r.evaluations).sum();
+        let errors: Vec<f64> = runs.iter().map(|r| r.error).collect();
+        let (best_start, best) = runs
+            .into_iter()
+            .enumerate()
+            .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
+            .ok_or_else(|| "no start was run".to_string())?;
+        let Run {
+            x,
+            error,
+            iterations,
+            termination,
+            ..
+        } = best;
+        let values = self.space.values(&x).map_err(|e| e.to_string())?;
+        let at_bounds = self.space.at_bounds(&x);
+        Ok(Fit {
+            model: self.info,
+            metric: self.metric,
+            values,
+            error,
+            evaluations,
+            iterations,
+            starts,
+            best_start,
+            termination,
+            seconds: self.started.elapsed().as_secs_f64(),
+            at_bounds,
+            untied: None,
+            other_minima: other_minima(&errors, error),
+        })
+    }
+}
+
 /// Fits `info` to `reference`: free parameters are all but `options.fixed`, which keep their
 /// value in `base`; the first start is `init`. Errors when the reference is empty or no parameter
-/// is free.
+/// is free, and with [`CANCELLED`] when `options.progress` was cancelled.
 pub fn fit(
     info: &'static ModelInfo,
     base: &ParamValues,
@@ -277,98 +521,12 @@ pub fn fit(
     reference: &Reference,
     options: &FitOptions,
 ) -> Result<Fit, String> {
-    if reference.is_empty() {
-        return Err("no measured grid point to fit".to_string());
-    }
-    let started = Instant::now();
-    let space = ParameterSpace::new(
-        info,
-        base.clone(),
-        &options.fixed,
-        &options.ties,
-        &options.grey,
-    )?;
-    if space.is_empty() {
-        return Err(format!("model '{}' has no free parameter to fit", info.id));
-    }
-    let n = space.len();
-    let solver = LevenbergMarquardt::new()
-        .with_ftol(1e-7)
-        .with_xtol(1e-7)
-        .with_gtol(1e-9)
-        .with_patience(options.patience);
-    let mut starts = space.starts(init, &options.start_fractions);
-    if starts.len() > 1
-        && let Some(peak) = crate::starts::Peak::of(reference)
-    {
-        starts.pop();
-        starts.insert(1, peak.start(&space, &starts[0]));
-    }
-    let runs: Vec<Run> = starts
+    let fitter = Fitter::new(info, base, init, reference, options)?;
+    let runs: Vec<Run> = (0..fitter.starts())
         .into_par_iter()
-        .map(|start| {
-            let mut problem = Problem {
-                space: &space,
-                reference,
-                metric: options.metric,
-                x: DVector::from_vec(start.clone()),
-                residuals: None,
-                evaluations: 0,
-                jacobians: AtomicUsize::new(0),
-                max_iterations: options.max_iterations,
-            };
-            problem.set_params(&DVector::from_vec(start));
-            let (problem, report) = solver.minimize(problem);
-            // The error at the returned coordinates, whatever LM tried last.
-            let error = problem
-                .residuals_at(problem.x.as_slice())
-                .map_or(f64::INFINITY, |r| norm(&r));
-            let jacobians = problem.jacobians.load(Ordering::Relaxed);
-            Run {
-                x: problem.x.as_slice().to_vec(),
-                error: if error.is_finite() {
-                    error
-                } else {
-                    f64::INFINITY
-                },
-                evaluations: problem.evaluations + 1 + 2 * n * jacobians,
-                iterations: jacobians,
-                termination: termination_text(&report.termination),
-            }
-        })
+        .map(|index| fitter.run_start(index, reference))
         .collect();
-    let starts = runs.len();
-    let evaluations = runs.iter().map(|r| r.evaluations).sum();
-    let errors: Vec<f64> = runs.iter().map(|r| r.error).collect();
-    let (best_start, best) = runs
-        .into_iter()
-        .enumerate()
-        .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
-        .expect("at least one start");
-    let Run {
-        x,
-        error,
-        iterations,
-        termination,
-        ..
-    } = best;
-    let values = space.values(&x).map_err(|e| e.to_string())?;
-    let at_bounds = space.at_bounds(&x);
-    Ok(Fit {
-        model: info,
-        metric: options.metric,
-        values,
-        error,
-        evaluations,
-        iterations,
-        starts,
-        best_start,
-        termination,
-        seconds: started.elapsed().as_secs_f64(),
-        at_bounds,
-        untied: None,
-        other_minima: other_minima(&errors, error),
-    })
+    fitter.finish(runs)
 }
 
 /// `info` fitted to isotropic data (every MERL table): a model with an anisotropic pair
@@ -421,5 +579,92 @@ mod tests {
         let errors = [0.5, 0.100_01, 0.1, 0.2, 0.201, 0.35];
         assert_eq!(other_minima(&errors, 0.1), [(3, 0.2), (5, 0.35), (0, 0.5)]);
         assert!(other_minima(&[0.1, 0.1005], 0.1).is_empty());
+    }
+
+    /// GGX (α 0.3, diffuse 0.2) on a coarse grid (12 × 12 × 24 cells), and GGX's info.
+    fn ggx_reference() -> (&'static ModelInfo, Reference) {
+        let info = brdfx_core::models::lookup("ggx").unwrap();
+        let mut truth = info.defaults();
+        truth.set_text("alpha", "0.3").unwrap();
+        truth.set_text("diffuse", "0.2").unwrap();
+        let model = info.instantiate(&truth).unwrap();
+        let grid = crate::Grid::new(12, 24, 80.0).unwrap();
+        (info, Reference::sample(model.as_ref(), &|_, _| true, &grid))
+    }
+
+    fn watched(progress: &Arc<Progress>) -> FitOptions {
+        FitOptions {
+            progress: Some(Arc::clone(progress)),
+            ..FitOptions::default()
+        }
+    }
+
+    #[test]
+    fn the_progress_counts_what_the_fit_did() {
+        let (info, reference) = ggx_reference();
+        let progress = Arc::new(Progress::default());
+        let defaults = info.defaults();
+        let found = fit(info, &defaults, &defaults, &reference, &watched(&progress)).unwrap();
+        assert_eq!(progress.starts(), found.starts);
+        assert_eq!(progress.starts_done(), found.starts);
+        assert!(progress.iterations() >= found.iterations && found.iterations > 0);
+        // The lowest error evaluated is the winner's, or a trial step's at most as low.
+        let lowest = progress.lowest_error().unwrap();
+        assert!(
+            lowest <= found.error * (1.0 + 1e-12),
+            "{lowest} {}",
+            found.error
+        );
+        assert!(!progress.is_cancelled());
+    }
+
+    #[test]
+    fn a_cancel_between_starts_runs_no_further_start() {
+        let (info, reference) = ggx_reference();
+        let progress = Arc::new(Progress::default());
+        let defaults = info.defaults();
+        let fitter =
+            Fitter::new(info, &defaults, &defaults, &reference, &watched(&progress)).unwrap();
+        assert_eq!(progress.starts(), fitter.starts());
+        let first = fitter.run_start(0, &reference);
+        assert!(first.error.is_finite() && first.iterations > 0);
+        let after_one = progress.iterations();
+        progress.cancel();
+        let second = fitter.run_start(1, &reference);
+        assert_eq!((second.evaluations, second.iterations), (0, 0));
+        assert_eq!(second.termination, "cancelled");
+        assert_eq!(progress.iterations(), after_one);
+        assert_eq!(progress.starts_done(), 1);
+        assert_eq!(fitter.finish(vec![first, second]).unwrap_err(), CANCELLED);
+    }
+
+    /// A cancel from another thread while the starts run: the fit returns [`CANCELLED`], the
+    /// running starts stop at their next iteration and the others do not run.
+    #[test]
+    fn a_cancel_from_another_thread_stops_a_running_fit() {
+        let (info, reference) = ggx_reference();
+        let defaults = info.defaults();
+        let whole = Arc::new(Progress::default());
+        fit(info, &defaults, &defaults, &reference, &watched(&whole)).unwrap();
+        let progress = Arc::new(Progress::default());
+        let options = watched(&progress);
+        let (result, at_cancel) = std::thread::scope(|scope| {
+            let running = scope.spawn(|| fit(info, &defaults, &defaults, &reference, &options));
+            while progress.iterations() == 0 {
+                std::thread::yield_now();
+            }
+            let at_cancel = progress.iterations();
+            progress.cancel();
+            (running.join().unwrap(), at_cancel)
+        });
+        assert_eq!(result.unwrap_err(), CANCELLED);
+        // At most one more iteration per start that was running (one per thread).
+        let threads = rayon::current_num_threads();
+        assert!(
+            progress.iterations() <= at_cancel + threads,
+            "{} iterations after the cancel at {at_cancel}",
+            progress.iterations()
+        );
+        assert!(progress.iterations() < whole.iterations());
     }
 }

@@ -11,7 +11,8 @@
 //!   ties (`nu=nv`) and grey colours, and the values a fit leaves at a bound;
 //! * [`starts`]: a start from the data's own peak (width, height, floor);
 //! * [`fit`](mod@fit): Levenberg–Marquardt from several starts, on the equivalent
-//!   `n + 1`-row system of [`compact`];
+//!   `n + 1`-row system of [`compact`]; a running fit's [`Progress`] and cancel, and the fit
+//!   taken apart into its starts ([`Fitter`]) for a caller without threads;
 //! * [`table`]: every model fitted to each material, ranked, as CSV and Markdown;
 //! * [`report`]: a fit as a `--set` line and as TOML;
 //! * [`bench`]: timings for `brdfx bench --fit`.
@@ -31,6 +32,6 @@ pub mod table;
 #[cfg(test)]
 mod tests;
 
-pub use fit::{Fit, FitOptions, fit, fit_isotropic};
+pub use fit::{CANCELLED, Fit, FitOptions, Fitter, Progress, fit, fit_isotropic};
 pub use grid::{Grid, Reference};
 pub use metric::{Errors, Metric};
