@@ -9,7 +9,8 @@
 //! browser reads files asynchronously): they go to an [`Inbox`] that the app empties at the
 //! start of each frame. GPU work (a device, a read-back) is a future: [`run`] finishes it at
 //! once on the desktop and lets the page's event loop finish it in a browser, and its
-//! [`Job`] is looked at again in a later frame.
+//! [`Job`] is looked at again in a later frame. Long work in [`Steps`] (a fit) goes to
+//! [`background`]: a thread of its own on the desktop; in a browser, one step per frame.
 
 pub mod files;
 
@@ -23,8 +24,8 @@ mod web;
 use web as imp;
 
 pub use imp::{
-    address_fragment, flag, page_address, pick_files, publish, run, save, set_address_fragment,
-    take_dropped_files, view_png,
+    address_fragment, background, flag, page_address, pick_files, publish, run, save,
+    set_address_fragment, take_dropped_files, view_png,
 };
 #[cfg(target_arch = "wasm32")]
 pub use web::install;
@@ -90,11 +91,61 @@ impl<T> Job<T> {
     }
 
     /// A job without its result yet, and the slot the work puts it in (the web's [`run`],
-    /// and tests of code that waits on a job).
-    #[cfg_attr(not(any(test, target_arch = "wasm32")), allow(dead_code))]
+    /// the desktop's [`background`], and tests of code that waits on a job).
     pub(crate) fn pending() -> (Job<T>, Arc<Mutex<Option<T>>>) {
         let slot = Arc::new(Mutex::new(None));
         (Job(Arc::clone(&slot)), slot)
+    }
+}
+
+/// Work done in steps, too long for one frame (a fit), handed to [`background`].
+pub trait Steps: Send + 'static {
+    type Output: Send + 'static;
+
+    /// Does the next piece of the work; the result once the work is done.
+    fn step(&mut self) -> Option<Self::Output>;
+
+    /// Does all the work that is left (on a thread of its own); by default step after step.
+    fn run_to_end(mut self) -> Self::Output
+    where
+        Self: Sized,
+    {
+        loop {
+            if let Some(output) = self.step() {
+                return output;
+            }
+        }
+    }
+}
+
+/// Work started by [`background`]: on the desktop a thread does it and [`Background::poll`]
+/// collects the result; in a browser (no threads) each [`Background::poll`] does one step, in
+/// the frame that calls it.
+pub struct Background<T> {
+    result: Job<T>,
+    stepper: Option<Box<dyn FnMut() -> Option<T>>>,
+}
+
+impl<T: 'static> Background<T> {
+    /// Work that [`Background::poll`] does a step at a time (the web's [`background`]).
+    #[cfg_attr(not(any(test, target_arch = "wasm32")), allow(dead_code))]
+    pub(crate) fn stepped<S: Steps<Output = T>>(mut work: S) -> Background<T> {
+        Background {
+            result: Job(Arc::new(Mutex::new(None))),
+            stepper: Some(Box::new(move || work.step())),
+        }
+    }
+
+    /// The result, once, when the work is done (in a browser, after doing its next step).
+    pub fn poll(&mut self) -> Option<T> {
+        if let Some(step) = self.stepper.as_mut() {
+            let output = step();
+            if output.is_some() {
+                self.stepper = None;
+            }
+            return output;
+        }
+        self.result.take()
     }
 }
 
@@ -126,6 +177,36 @@ mod tests {
         assert_eq!(waiting.take(), None);
         *slot.lock().unwrap() = Some(1);
         assert_eq!(waiting.take(), Some(1));
+    }
+
+    /// Counts to three, a step at a time.
+    struct Count(u8);
+
+    impl Steps for Count {
+        type Output = u8;
+        fn step(&mut self) -> Option<u8> {
+            self.0 += 1;
+            (self.0 == 3).then_some(self.0)
+        }
+    }
+
+    #[test]
+    fn background_work_hands_over_its_result_once() {
+        let mut stepped = Background::stepped(Count(0));
+        assert_eq!(
+            (stepped.poll(), stepped.poll(), stepped.poll()),
+            (None, None, Some(3))
+        );
+        assert_eq!(stepped.poll(), None);
+        let mut work = background(Count(0));
+        let result = loop {
+            if let Some(result) = work.poll() {
+                break result;
+            }
+            std::thread::yield_now();
+        };
+        assert_eq!(result, 3);
+        assert_eq!(work.poll(), None);
     }
 
     #[test]

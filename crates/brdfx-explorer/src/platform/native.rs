@@ -1,5 +1,5 @@
 //! The desktop's side of [`crate::platform`]: the file system, rfd's dialog, GPU work finished
-//! at once, no address bar.
+//! at once, long work on a thread, no address bar.
 
 use super::{Arrival, Inbox};
 use brdfx_io::ReadError;
@@ -53,6 +53,22 @@ pub fn take_dropped_files(ctx: &egui::Context, inbox: &Inbox) {
 /// read-backs poll the device until done).
 pub fn run<T: 'static>(work: impl Future<Output = T> + 'static) -> super::Job<T> {
     super::Job::done(pollster::block_on(work))
+}
+
+/// Does `work` on a thread of its own, all at once ([`super::Steps::run_to_end`]); the
+/// result waits for [`super::Background::poll`].
+pub fn background<S: super::Steps>(work: S) -> super::Background<S::Output> {
+    let (job, slot) = super::Job::pending();
+    std::thread::spawn(move || {
+        let output = work.run_to_end();
+        *slot
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(output);
+    });
+    super::Background {
+        result: job,
+        stepper: None,
+    }
 }
 
 /// The desktop has no address bar: no workspace link to read.

@@ -221,6 +221,12 @@ pub fn run<T: 'static>(work: impl Future<Output = T> + 'static) -> super::Job<T>
     job
 }
 
+/// A page has no threads: `work` is done a step per [`super::Background::poll`], in the
+/// frames that call it (a step holds its frame up while it runs).
+pub fn background<S: super::Steps>(work: S) -> super::Background<S::Output> {
+    super::Background::stepped(work)
+}
+
 /// The address bar's fragment, without its `#`; `None` when there is none.
 pub fn address_fragment() -> Option<String> {
     let hash = window().ok()?.location().hash().ok()?;
