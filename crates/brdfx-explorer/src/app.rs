@@ -1,12 +1,13 @@
 //! The explorer application: the BRDF list and global controls on the left, the views as
-//! tabs in the middle, the error panel at the bottom; files open from the command line, the
+//! tabs in the middle, the fit panel on the right (while the list holds measured data), the
+//! error panel at the bottom; files open from the command line, the
 //! file dialog or by dropping them on the window; workspaces save and load as TOML, and (in a
 //! browser) live in the address bar as a link ([`crate::link`]). What differs in a browser is
 //! behind [`crate::platform`].
 
 use crate::entry::{BrdfEntry, PALETTE};
 use crate::gpu::SharedGpu;
-use crate::panels::{brdf_list::BrdfList, errors, global_controls};
+use crate::panels::{brdf_list::BrdfList, errors, fit::FitPanel, global_controls};
 use crate::platform::{self, Arrival, Inbox};
 use crate::state::AppState;
 use crate::views::{View, ViewContext, all_views};
@@ -28,6 +29,8 @@ pub struct ExplorerApp {
     pub state: AppState,
     views: Vec<Box<dyn View>>,
     list: BrdfList,
+    /// The fit panel: its choices, and the fit it runs or ran.
+    pub fit: FitPanel,
     gpu: SharedGpu,
     /// The workspace file the save and load buttons use.
     pub workspace_path: String,
@@ -52,6 +55,7 @@ impl ExplorerApp {
             state: AppState::default(),
             views: all_views(),
             list: BrdfList::default(),
+            fit: FitPanel::default(),
             gpu: SharedGpu::default(),
             workspace_path: "workspace.toml".to_string(),
             inbox: Inbox::default(),
@@ -241,6 +245,12 @@ impl ExplorerApp {
         true
     }
 
+    /// Draws the fit panel alone (for headless screenshots).
+    pub fn show_fit_panel(&mut self, ui: &mut egui::Ui) {
+        crate::fonts::install(ui.ctx());
+        egui::CentralPanel::default().show(ui, |ui| self.fit.ui(ui, &mut self.state));
+    }
+
     /// Draws the whole application into `ui`.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let started = Instant::now();
@@ -281,6 +291,14 @@ impl ExplorerApp {
                     }
                 });
             });
+        if self.fit.wanted(&self.state) {
+            egui::Panel::right("fit")
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.fit.ui(ui, &mut self.state));
+                });
+        }
         egui::CentralPanel::default().show(ui, |ui| {
             self.view_tabs(ui);
             ui.separator();

@@ -8,7 +8,7 @@
 //!
 //! Layout: [`state`] is the plain data every view reads ([`entry`] one BRDF of the list);
 //! [`views`] one file per view behind the [`views::View`] trait, as egui's demo library;
-//! [`panels`] the list, global controls and error panel ([`ranges`] every numeric control's range); [`curves`] the plots' data (pure
+//! [`panels`] the list, global controls, error panel and fit panel ([`ranges`] every numeric control's range); [`curves`] the plots' data (pure
 //! functions, tested against `Brdf::f`) and [`albedo_curve`] the albedo plot's, estimated a
 //! slice per frame; [`lit`] the lit views' progressive renders (GPU renderer, CPU fallback)
 //! and [`zone_overlay`] the two-piece zones drawn over them; [`workspace`] TOML files and

@@ -1,5 +1,6 @@
-//! Every view drawn headless through egui's wgpu renderer (lavapipe in CI), and the lit
-//! sphere's pixels against the CPU renderer's image of the same sphere.
+//! Every view drawn headless through egui's wgpu renderer (lavapipe in CI), the lit sphere's
+//! pixels against the CPU renderer's image of the same sphere, and a fit driven through the
+//! fit panel's controls, with the panel's golden picture.
 
 use brdfx_explorer::ExplorerApp;
 use brdfx_explorer::entry::BrdfEntry;
@@ -49,6 +50,14 @@ fn differing_pixels(image: &image::RgbaImage, golden: &image::RgbaImage) -> usiz
         .count()
 }
 
+/// The description of the adapter the pictures are drawn on.
+fn adapter() -> String {
+    SharedGpu::default()
+        .context()
+        .map(|c| c.adapter_description())
+        .unwrap_or_default()
+}
+
 /// Whether `adapter` (its description) is Mesa's lavapipe, where the goldens were drawn.
 fn is_lavapipe(adapter: &str) -> bool {
     adapter.contains("llvmpipe")
@@ -66,6 +75,52 @@ fn report_skipped_comparisons(count: usize, adapter: &str) {
     );
 }
 
+/// How a picture compared with its golden screenshot.
+enum Golden {
+    /// `BRDFX_UPDATE_SNAPSHOTS` is set: the picture is the golden now.
+    Written,
+    /// Not on lavapipe: not compared.
+    Skipped,
+    Matches,
+    /// Why not (the picture is saved for a look).
+    Differs(String),
+}
+
+/// `image` against its golden screenshot `tests/snapshots/{name}.png`: written instead when
+/// `BRDFX_UPDATE_SNAPSHOTS` is set, skipped off lavapipe; a picture that differs is saved in
+/// `failed`.
+fn check_golden(
+    name: &str,
+    image: &image::RgbaImage,
+    on_lavapipe: bool,
+    failed: &std::path::Path,
+) -> Golden {
+    let golden_path = std::path::Path::new(SNAPSHOTS).join(format!("{name}.png"));
+    if std::env::var_os("BRDFX_UPDATE_SNAPSHOTS").is_some() {
+        std::fs::create_dir_all(SNAPSHOTS).unwrap();
+        image.save(&golden_path).unwrap();
+        return Golden::Written;
+    }
+    if !on_lavapipe {
+        return Golden::Skipped;
+    }
+    let golden = image::open(&golden_path)
+        .unwrap_or_else(|e| panic!("{}: {e}", golden_path.display()))
+        .to_rgba8();
+    assert_eq!(golden.dimensions(), image.dimensions(), "{name}");
+    let differing = differing_pixels(image, &golden);
+    let (width, height) = image.dimensions();
+    let allowed = (DIFFERING_SHARE * f64::from(width * height)) as usize;
+    if differing <= allowed {
+        return Golden::Matches;
+    }
+    image.save(failed.join(format!("{name}.png"))).unwrap();
+    Golden::Differs(format!(
+        "{name}: {differing} pixels differ from {} (at most {allowed})",
+        golden_path.display()
+    ))
+}
+
 /// Every view, drawn headless, is a picture (not blank) and, on lavapipe, the picture of its
 /// golden screenshot: a change that moves a control, a curve or the lit image fails here.
 /// On lavapipe (what CI has) the comparison cannot be skipped; on any other adapter the
@@ -78,12 +133,8 @@ fn every_view_renders_its_golden_picture_headless() {
     if !gpu_or_skip() {
         return;
     }
-    let adapter = SharedGpu::default()
-        .context()
-        .map(|c| c.adapter_description())
-        .unwrap_or_default();
+    let adapter = adapter();
     let on_lavapipe = is_lavapipe(&adapter);
-    let update = std::env::var_os("BRDFX_UPDATE_SNAPSHOTS").is_some();
     let dir = tempfile::tempdir().unwrap();
     let mut failures = Vec::new();
     let mut skipped = 0;
@@ -93,29 +144,10 @@ fn every_view_renders_its_golden_picture_headless() {
         assert_eq!(image.dimensions(), (640, 420), "{view}");
         let s = spread(&image);
         assert!(s > 5.0, "{view}: the picture is blank (spread {s})");
-        let golden_path = std::path::Path::new(SNAPSHOTS).join(format!("{view}.png"));
-        if update {
-            std::fs::create_dir_all(SNAPSHOTS).unwrap();
-            image.save(&golden_path).unwrap();
-            continue;
-        }
-        if !on_lavapipe {
-            skipped += 1;
-            continue;
-        }
-        let golden = image::open(&golden_path)
-            .unwrap_or_else(|e| panic!("{}: {e}", golden_path.display()))
-            .to_rgba8();
-        assert_eq!(golden.dimensions(), image.dimensions(), "{view}");
-        let differing = differing_pixels(&image, &golden);
-        let allowed = (DIFFERING_SHARE * f64::from(640 * 420)) as usize;
-        if differing > allowed {
-            let actual = dir.path().join(format!("{view}.png"));
-            image.save(&actual).unwrap();
-            failures.push(format!(
-                "{view}: {differing} pixels differ from {} (at most {allowed})",
-                golden_path.display()
-            ));
+        match check_golden(view, &image, on_lavapipe, dir.path()) {
+            Golden::Skipped => skipped += 1,
+            Golden::Differs(message) => failures.push(message),
+            Golden::Written | Golden::Matches => {}
         }
     }
     if skipped > 0 {
@@ -264,4 +296,163 @@ fn the_active_view_exports_as_png() {
         .to_rgba8();
     assert_eq!(image.dimensions(), (1000, 700));
     assert!(spread(&image) > 5.0);
+}
+
+/// The GGX material of brdfx-fit's recovery tests: α 0.2, diffuse 0.1, specular 0.7 (ior 1.5,
+/// GGX's default).
+fn ggx_truth() -> brdfx_core::ParamValues {
+    let mut truth = brdfx_core::models::lookup("ggx").unwrap().defaults();
+    truth
+        .apply_assignments(&["alpha=0.2", "diffuse=0.1", "specular=0.7"])
+        .unwrap();
+    truth
+}
+
+/// [`ggx_truth`] tabulated into the MERL file `ggx-alpha-0.2.binary` in `dir` (no noise), as
+/// `brdfx tabulate` writes it; its path.
+fn tabulated_ggx_file(dir: &std::path::Path) -> String {
+    let truth = ggx_truth();
+    let model = brdfx_core::models::lookup("ggx")
+        .unwrap()
+        .instantiate(&truth)
+        .unwrap();
+    let path = dir.join("ggx-alpha-0.2.binary");
+    std::fs::write(
+        &path,
+        brdfx_core::measured::tabulate(model.as_ref()).to_bytes(),
+    )
+    .unwrap();
+    path.display().to_string()
+}
+
+/// A tabulated GGX material opened, GGX fitted to it through the fit panel's "Fit" button
+/// (frames stepped while it runs in the background): the fitted model joins the list and is
+/// drawn with the data, α and every other value come back within 2 % (the tolerance of
+/// brdfx-fit's recovery tests),
+/// the errors and the `--set` arguments are shown; on lavapipe the panel is its golden
+/// picture (`tests/snapshots/fit-panel.png`).
+#[test]
+fn a_fit_in_the_explorer_recovers_ggx_and_shows_its_errors() {
+    use brdfx_core::ParamValue;
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable;
+    let dir = tempfile::tempdir().unwrap();
+    let data = tabulated_ggx_file(dir.path());
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            |ui, app: &mut ExplorerApp| app.show(ui),
+            ExplorerApp::new(&[data]),
+        );
+    h.run_steps(2);
+    // GGX and Ngan's metric are the panel's choices at first.
+    h.get_by_label("Fit").click();
+    h.run_steps(2);
+    assert!(h.state().fit.is_running());
+    h.get_by_label("Cancel");
+    let started = std::time::Instant::now();
+    while h.state().fit.is_running() {
+        assert!(
+            started.elapsed().as_secs() < 900,
+            "the fit did not finish in 15 minutes"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.run_steps(1);
+    }
+    h.run_steps(2);
+    let state = &h.state().state;
+    assert!(state.errors.is_empty(), "{:?}", state.errors);
+    let labels: Vec<&str> = state.entries.iter().map(|e| e.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        ["ggx-alpha-0.2.binary", "ggx fit of ggx-alpha-0.2.binary"]
+    );
+    // Every value within 2 % of the truth, α included.
+    let fitted = &state.entries[1].values;
+    let truth = ggx_truth();
+    for (spec, (want, got)) in truth
+        .specs()
+        .iter()
+        .zip(truth.values().iter().zip(fitted.values()))
+    {
+        let pairs: Vec<(f32, f32)> = match (*want, *got) {
+            (ParamValue::Float(a), ParamValue::Float(b)) => vec![(a, b)],
+            (ParamValue::Colour(a), ParamValue::Colour(b)) => a.into_iter().zip(b).collect(),
+            _ => continue,
+        };
+        for (a, b) in pairs {
+            assert!((a - b).abs() <= 0.02 * a, "{} = {b}, truth {a}", spec.name);
+        }
+    }
+    // Both are drawn by every view.
+    assert_eq!(state.plotted_entries().count(), 2);
+    // The list's group and the panel name the fit; the panel shows every metric's error.
+    assert!(
+        h.get_all_by_label("ggx fit of ggx-alpha-0.2.binary")
+            .count()
+            >= 2
+    );
+    for metric in brdfx_fit::Metric::ALL {
+        h.get_by_label(metric.name());
+    }
+    h.get_by_label_contains("--set alpha=");
+    h.get_by_label("no value at a bound of its admissible range");
+
+    if !gpu_or_skip() {
+        return;
+    }
+    let app = std::mem::replace(h.state_mut(), ExplorerApp::new(&[]));
+    let mut shot = Harness::builder()
+        .with_size(egui::vec2(420.0, 520.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut ExplorerApp| app.show_fit_panel(ui), app);
+    shot.run_steps(3);
+    let image = shot.render().unwrap();
+    let adapter = adapter();
+    match check_golden("fit-panel", &image, is_lavapipe(&adapter), dir.path()) {
+        Golden::Skipped => report_skipped_comparisons(1, &adapter),
+        Golden::Differs(message) => {
+            let kept = dir.keep();
+            panic!(
+                "{message}\nthe picture drawn is in {}; BRDFX_UPDATE_SNAPSHOTS=1 accepts it",
+                kept.display()
+            );
+        }
+        Golden::Written | Golden::Matches => {}
+    }
+}
+
+/// "Cancel", pressed while the fit runs, ends it without a result: nothing joins the list and
+/// the panel says so.
+#[test]
+fn a_fit_cancelled_in_the_explorer_adds_nothing() {
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable;
+    let dir = tempfile::tempdir().unwrap();
+    let data = tabulated_ggx_file(dir.path());
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            |ui, app: &mut ExplorerApp| app.show(ui),
+            ExplorerApp::new(&[data]),
+        );
+    h.run_steps(2);
+    h.get_by_label("Fit").click();
+    h.run_steps(1);
+    h.get_by_label("Cancel").click();
+    h.run_steps(1);
+    let started = std::time::Instant::now();
+    while h.state().fit.is_running() {
+        assert!(started.elapsed().as_secs() < 900, "the fit did not end");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.run_steps(1);
+    }
+    h.run_steps(1);
+    assert_eq!(h.state().state.entries.len(), 1);
+    assert!(
+        h.state().state.errors.is_empty(),
+        "{:?}",
+        h.state().state.errors
+    );
+    h.get_by_label(brdfx_fit::CANCELLED);
 }
