@@ -397,6 +397,23 @@ fn a_fit_in_the_explorer_recovers_ggx_and_shows_its_errors() {
     }
     h.get_by_label_contains("--set alpha=");
     h.get_by_label("no value at a bound of its admissible range");
+    // "save fit .bparam" writes the fitted values, which open again as they were to the six
+    // decimals of Disney's format.
+    h.state_mut().state.export_dir = dir.path().display().to_string();
+    h.get_by_label("save fit .bparam").click();
+    h.run_steps(2);
+    let bparam = dir.path().join("ggx_fit_of_ggx-alpha-0_2_binary.bparam");
+    let reopened = BrdfEntry::open(&bparam.display().to_string(), [0; 3])
+        .unwrap_or_else(|e| panic!("{e}; {:?}", h.state().state.notices));
+    let fitted = h.state().state.entries[1].values.to_floats();
+    let read = reopened.values.to_floats();
+    assert_eq!(read.len(), fitted.len());
+    for (a, b) in read.iter().zip(&fitted) {
+        assert!(
+            (a - b).abs() <= 1e-6,
+            "{read:?} read back, {fitted:?} fitted"
+        );
+    }
 
     if !gpu_or_skip() {
         return;
