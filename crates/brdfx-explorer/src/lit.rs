@@ -39,6 +39,36 @@ pub const CPU_BUDGET: Duration = Duration::from_millis(40);
 /// pixels).
 const PREVIEW_MAX_DIVISOR: u32 = 8;
 
+/// Which renderer the lit views use: `Auto` is the GPU renderer unless the GPU is a
+/// software one (`wgpu::DeviceType::Cpu`, e.g. Mesa's lavapipe), where brdfx's own CPU
+/// renderer is faster (a 640² sphere: 0.06 s against 0.53 s on lavapipe, measured once on
+/// this project's 2-core VM) and keeps to its budget; a `.brdf` file always takes the GPU.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LitRenderer {
+    #[default]
+    Auto,
+    Gpu,
+    Cpu,
+}
+
+impl LitRenderer {
+    pub const ALL: [LitRenderer; 3] = [LitRenderer::Auto, LitRenderer::Gpu, LitRenderer::Cpu];
+
+    /// The name a workspace and the control use.
+    pub fn name(self) -> &'static str {
+        match self {
+            LitRenderer::Auto => "auto",
+            LitRenderer::Gpu => "gpu",
+            LitRenderer::Cpu => "cpu",
+        }
+    }
+
+    /// The renderer of a name, if it is one.
+    pub fn parse(name: &str) -> Option<LitRenderer> {
+        LitRenderer::ALL.into_iter().find(|r| r.name() == name)
+    }
+}
+
 /// Where a frame was rendered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Device {
@@ -68,8 +98,11 @@ pub struct LitImage {
     pub waiting: bool,
     /// A CPU frame rendered a few rows per call.
     cpu_frame: Option<CpuFrame>,
-    /// The CPU renderer's time per call ([`CPU_BUDGET`] where `None`).
+    /// The CPU renderer's time per call (the views set [`CPU_BUDGET`]); `None` renders a
+    /// whole frame in one call (headless screenshots).
     pub cpu_budget: Option<Duration>,
+    /// Which renderer draws the image.
+    pub renderer: LitRenderer,
     /// The CPU renderer's last measured cost, seconds per pixel (what picks the rows per
     /// call and the preview's size).
     cpu_seconds_per_pixel: Option<f64>,
@@ -216,11 +249,26 @@ impl LitImage {
         sampling: Sampling,
         seed: u32,
     ) -> Result<Rendered, String> {
+        if self.renderer == LitRenderer::Cpu {
+            let chosen = "the CPU renderer is chosen".to_string();
+            return self.render_cpu(scene, entry, gpu, sampling, seed, chosen);
+        }
         let ctx = match gpu.context() {
             Ok(ctx) => ctx,
             Err(_) if gpu.starting() => return Ok(Rendered::Pending),
             Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, e),
         };
+        let software = ctx.adapter_info.device_type == wgpu::DeviceType::Cpu;
+        if self.renderer == LitRenderer::Auto
+            && software
+            && !matches!(entry.source, Source::File { .. })
+        {
+            let why = format!(
+                "{} is a software GPU, slower than the CPU renderer (\"render on\" picks)",
+                ctx.adapter_info.name
+            );
+            return self.render_cpu(scene, entry, gpu, sampling, seed, why);
+        }
         let job = self.start_gpu(ctx, scene, entry, sampling, seed);
         self.collect(job, scene, entry, gpu, sampling)
     }
@@ -323,7 +371,7 @@ impl LitImage {
             seed,
             ..RenderOptions::default()
         };
-        let first_frame = self.frames == 0;
+        let first_frame = self.frames == 0 && self.cpu_budget.is_some();
         let cost = self.cpu_seconds_per_pixel;
         let started = Instant::now();
         let mut pixels_rendered = 0u64;
@@ -344,9 +392,13 @@ impl LitImage {
         }
         let cpu = self.cpu_frame.as_mut().expect("made above");
         let spent = started.elapsed().as_secs_f64();
-        let budget = self.cpu_budget.unwrap_or(CPU_BUDGET).as_secs_f64();
-        let left = (budget - spent).max(0.0);
-        let rows = rows_within(left, cost, scene.camera.width);
+        let rows = match self.cpu_budget {
+            Some(budget) => {
+                let left = (budget.as_secs_f64() - spent).max(0.0);
+                rows_within(left, cost, scene.camera.width)
+            }
+            None => scene.camera.height,
+        };
         let first_row = cpu.rows_done;
         let part = render_rows(
             scene,
@@ -499,6 +551,7 @@ mod tests {
         let scene = crate::views::lit_sphere::sphere_scene(0.0, 0.0, 96);
         let mut image = LitImage {
             cpu_budget: Some(Duration::ZERO),
+            renderer: LitRenderer::Cpu,
             ..LitImage::default()
         };
         let band = brdfx_render::render::BAND_HEIGHT;
@@ -538,6 +591,13 @@ mod tests {
         let bits =
             |f: &Frame| -> Vec<u32> { f.pixels.iter().flatten().map(|c| c.to_bits()).collect() };
         assert_eq!(bits(&image.frame()), bits(&whole));
+        // Without a budget (a headless screenshot) the frame is whole in one call.
+        let mut at_once = LitImage::default();
+        at_once
+            .update("k".into(), &scene, &mut entry, &gpu, Sampling::Mis, false)
+            .unwrap();
+        assert_eq!(at_once.frames, 1);
+        assert_eq!(bits(&at_once.frame()), bits(&image.frame()));
     }
 
     #[test]

@@ -132,6 +132,9 @@ pub struct ViewSettings {
     pub lit_gamma: f32,
     /// Lit views: overlay the zones of a two-piece BRDF (`f416`, `fab`).
     pub lit_zones: bool,
+    /// Lit views: which renderer draws them (see [`crate::lit::LitRenderer`]).
+    #[serde(with = "crate::workspace::named")]
+    pub lit_renderer: crate::lit::LitRenderer,
     /// Lit sphere: the direction the light comes from (θ, φ in degrees, camera frame: θ from
     /// the axis towards the camera).
     pub sphere_light_theta_deg: f32,
@@ -175,6 +178,7 @@ impl Default for ViewSettings {
             lit_exposure: 0.0,
             lit_gamma: 2.2,
             lit_zones: true,
+            lit_renderer: crate::lit::LitRenderer::Auto,
             sphere_light_theta_deg: 45.0,
             sphere_light_phi_deg: 135.0,
             sphere_double_theta: false,

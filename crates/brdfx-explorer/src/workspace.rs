@@ -399,6 +399,15 @@ impl named::Named for brdfx_core::albedo::AlbedoStrategy {
     }
 }
 
+impl named::Named for crate::lit::LitRenderer {
+    fn to_name(&self) -> String {
+        self.name().to_string()
+    }
+    fn from_name(name: &str) -> Option<Self> {
+        Self::parse(name)
+    }
+}
+
 impl named::Named for brdfx_render::Sampling {
     fn to_name(&self) -> String {
         self.name().to_string()

@@ -3,7 +3,7 @@
 
 use super::ViewContext;
 use crate::entry::{BrdfEntry, Source};
-use crate::lit::{Device, LitImage, MAX_FRAMES};
+use crate::lit::{CPU_BUDGET, Device, LitImage, LitRenderer, MAX_FRAMES};
 use crate::ranges;
 use crate::zone_overlay::{ZoneClassifier, overlay_image, zone_map};
 use brdfx_render::Scene;
@@ -56,6 +56,17 @@ pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         ui.checkbox(&mut s.lit_zones, "zones").on_hover_text(
             "f416 and fab: shade the epicentre, outline the merge and the cut (θH of the light)",
         );
+        egui::ComboBox::from_label("render on")
+            .selected_text(s.lit_renderer.name())
+            .show_ui(ui, |ui| {
+                for r in LitRenderer::ALL {
+                    ui.selectable_value(&mut s.lit_renderer, r, r.name());
+                }
+            })
+            .response
+            .on_hover_text(
+                "auto: the GPU, or the CPU renderer where the GPU is a software one (lavapipe)",
+            );
     });
 }
 
@@ -287,8 +298,11 @@ fn render(
     scene: &Scene,
     progressive: bool,
 ) -> bool {
-    let key = scene_key(scene, &ctx.state.entries[index], extra);
+    let renderer = ctx.state.settings.lit_renderer;
+    let key = scene_key(scene, &ctx.state.entries[index], extra) + renderer.name();
     let sampling = ctx.state.settings.object_sampling;
+    image.renderer = renderer;
+    image.cpu_budget = ctx.state.frame_budget.map(|_| CPU_BUDGET);
     let result = image.update(
         key,
         scene,
