@@ -118,6 +118,17 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         crate::sampling::columns::sample_plan_columns(self, draws, out);
     }
 
+    /// [`Brdf::pdf`] over many pairs in structure-of-arrays form: `out[i]` the density (sr⁻¹)
+    /// with which [`Brdf::sample`] draws `pairs.l[i]` for `pairs.v[i]` (either of any length;
+    /// zero for a zero, non-finite or below-horizon vector), within float rounding of `pdf`,
+    /// from loops over this model's [`Brdf::sampling_plan`] that the compiler vectorises
+    /// ([`crate::sampling::columns::pdf_plan_columns`]). Pairs beyond the shorter of `pairs` and
+    /// `out` are left alone. A model that overrides [`Brdf::pdf_local`] must override this too
+    /// (with [`crate::sampling::columns::pdf_by_pairs`] at least).
+    fn pdf_columns(&self, pairs: &PairColumns, out: &mut [f32]) {
+        crate::sampling::columns::pdf_plan_columns(self, pairs, out);
+    }
+
     /// A sample of `L` for any `v` and `u`: `v` is normalised, `u` clamped to `[0, 1]`; a zero,
     /// non-finite or below-horizon `v` gives `None`, as does a draw that carries no weight.
     /// Never returns a NaN pdf or weight.

@@ -1,4 +1,4 @@
-//! `exp`, `ln`, `pow`, `atan2`, `sin_cos`, `ln_1p` and `exp_m1` in plain `f32` arithmetic (no call, no table, no branch), so
+//! `exp`, `ln`, `pow`, `atan2`, `sin_cos`, `tan`, `ln_1p` and `exp_m1` in plain `f32` arithmetic (no call, no table, no branch), so
 //! that a loop calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form
 //! gives the same bits ([`crate::Brdf::f`]).
 //!
@@ -167,6 +167,14 @@ pub fn sin_cos(x: f32) -> (f32, f32) {
     (s, c)
 }
 
+/// `tan x` for `|x| ≤ 2¹⁵` as the ratio of [`sin_cos`]'s two values (each within 2 ulp, so
+/// the ratio within about 4 ulp, or `10⁻⁷` absolute near its zeros; tested).
+#[inline(always)]
+pub fn tan(x: f32) -> f32 {
+    let (s, c) = sin_cos(x);
+    s / c
+}
+
 /// `ln(1 + y)` for `y ≥ −1`, accurate for small `|y|`: `ln(w) · y/(w − 1)` with `w = 1 + y`
 /// (Goldberg 1991, Theorem 4), `y` itself where `w` rounds to 1; `−∞` at `−1`, NaN below.
 #[inline(always)]
@@ -209,9 +217,11 @@ pub trait Maths {
     fn exp(x: f32) -> f32;
     fn pow(x: f32, y: f32) -> f32;
     fn atan2(y: f32, x: f32) -> f32;
+    fn tan(x: f32) -> f32;
+    fn atan(x: f32) -> f32;
 }
 
-/// libm's functions (`f32::sin_cos`, `ln_1p`, `exp_m1`, `exp`, `powf`, `atan2`).
+/// libm's functions (`f32::sin_cos`, `ln_1p`, `exp_m1`, `exp`, `powf`, `atan2`, `tan`, `atan`).
 pub struct Libm;
 
 impl Maths for Libm {
@@ -238,6 +248,14 @@ impl Maths for Libm {
     #[inline(always)]
     fn atan2(y: f32, x: f32) -> f32 {
         y.atan2(x)
+    }
+    #[inline(always)]
+    fn tan(x: f32) -> f32 {
+        x.tan()
+    }
+    #[inline(always)]
+    fn atan(x: f32) -> f32 {
+        x.atan()
     }
 }
 
@@ -268,6 +286,14 @@ impl Maths for Vectorised {
     #[inline(always)]
     fn atan2(y: f32, x: f32) -> f32 {
         atan2(y, x)
+    }
+    #[inline(always)]
+    fn tan(x: f32) -> f32 {
+        tan(x)
+    }
+    #[inline(always)]
+    fn atan(x: f32) -> f32 {
+        atan2(x, 1.0)
     }
 }
 
@@ -415,6 +441,28 @@ mod tests {
         assert!((atan2(-1.0, 0.0) + FRAC_PI_2).abs() <= 1e-7);
         assert_eq!(atan2(0.0, 0.0), 0.0);
         assert!(atan2(f32::NAN, 1.0).is_nan() && atan2(1.0, f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn tan_and_atan_follow_f64_over_a_quarter_turn() {
+        // The Ashikhmin-Shirley azimuth's range: tan on [0, π/2), atan of what it gives.
+        let n = 4000;
+        for i in 0..n {
+            let x = (i as f64 + 0.5) / n as f64 * std::f64::consts::FRAC_PI_2;
+            let want = x.tan();
+            let got = f64::from(tan(x as f32));
+            let exact = (x as f32 as f64).tan();
+            assert!(
+                (got - exact).abs() <= 5.0 * f64::from(f32::EPSILON) * exact.abs() + 1e-7,
+                "tan({x}) = {got}, want {want}"
+            );
+            let y = want as f32;
+            let angle = f64::from(<Vectorised as Maths>::atan(y));
+            assert!(
+                (angle - f64::from(y).atan()).abs() <= 3e-7,
+                "atan({y}) = {angle}"
+            );
+        }
     }
 
     #[test]

@@ -231,6 +231,11 @@ impl Brdf for Measured {
         self.sampler().map_or(0.0, |s| s.pdf(v, l))
     }
 
+    /// Pair by pair, as [`Brdf::pdf_local`] is overridden.
+    fn pdf_columns(&self, pairs: &crate::columns::PairColumns, out: &mut [f32]) {
+        crate::sampling::columns::pdf_by_pairs(self, pairs, out);
+    }
+
     /// Draw by draw: the table has no vectorised form.
     fn sample_columns(
         &self,

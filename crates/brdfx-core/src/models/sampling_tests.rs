@@ -3,6 +3,7 @@
 
 use super::REGISTRY;
 use super::sampling_cases::{SAMPLING_CASES, sampling_case, sampling_case_models};
+use crate::columns::PairColumns;
 use crate::geometry::direction_from_spherical;
 use crate::model::Brdf;
 use crate::sampling::Sample;
@@ -138,7 +139,10 @@ fn a_skewed_sampler_fails_the_chi2_test() {
 /// corners of the square: both give no sample, or both give one with the same direction (within
 /// `10⁻⁴` per component: GGX's far tail at `α = 0.03` moves `2·10⁻⁵` with the azimuth's last ulp), density and weight (within `10⁻³` of the larger, or `10⁻⁶`, where
 /// `L` and `V` are both at least 0.05 above the horizon; within 5 % nearer it, where reflecting
-/// about the half vector magnifies a few ulp in `L.z` into the density). A draw within `10⁻⁴`
+/// about the half vector magnifies a few ulp in `L.z` into the density; within 20 % where `L`
+/// is within 0.01 of `−V` (back-scattered at grazing view: the half vector is the normalised
+/// `L + V`, a difference of nearly equal numbers, and one ulp of `L` moves the density by up to
+/// 12 % there: Beckmann's half vectors of Ward and Cook-Torrance at `α = 0.05`). A draw within `10⁻⁴`
 /// of the horizon may be kept by one and refused by the other (rounding of `L.z` there); at
 /// most 0.1 % of the draws are.
 #[test]
@@ -175,7 +179,14 @@ fn columns_and_scalar_samplers_agree_draw_by_draw() {
                 (None, None) => true,
                 (Some(w), Some(g)) => {
                     let grazing = w.l.z.min(v.normalize().z) < 0.05;
-                    let relative = if grazing { 0.05 } else { 1e-3 };
+                    let cancelling = (w.l + v.normalize()).length() < 0.01;
+                    let relative = if cancelling {
+                        0.2
+                    } else if grazing {
+                        0.05
+                    } else {
+                        1e-3
+                    };
                     (w.l - g.l).abs().max_element() <= 1e-4
                         && close(w.pdf, g.pdf, relative)
                         && (0..3).all(|k| close(w.weight[k], g.weight[k], relative))
@@ -193,6 +204,58 @@ fn columns_and_scalar_samplers_agree_draw_by_draw() {
             horizon * 1000 <= draws.len(),
             "{label}: {horizon} draws kept by one only"
         );
+    }
+    assert!(
+        failures.is_empty(),
+        "{} disagreements:\n{}",
+        failures.len(),
+        failures[..failures.len().min(20)].join("\n")
+    );
+}
+
+/// `Brdf::pdf_columns` agrees with `Brdf::pdf` pair by pair, for every model and parameter set,
+/// at the χ² test's views, the edge views and refused ones, for the directions the scalar
+/// sampler draws (4096 uniform pairs per view) and a grid over the whole sphere (below the
+/// horizon and zero included): within `10⁻³` of the larger, or `10⁻⁶`, where `L` and `V` are
+/// both at least 0.05 above the horizon, within 5 % nearer it (the draw-by-draw test's
+/// tolerances, for the same reason).
+#[test]
+fn pdf_columns_agrees_with_pdf_pair_by_pair() {
+    let views: Vec<Vec3> = VIEW_THETA_DEGREES
+        .iter()
+        .map(|&t| view(t))
+        .chain(edge_views())
+        .chain([Vec3::ZERO, -Vec3::Z, Vec3::splat(f32::NAN)])
+        .collect();
+    let grid: Vec<Vec3> = (0..24)
+        .flat_map(|i| {
+            (0..16).map(move |j| {
+                let theta = (i as f32 + 0.5) / 24.0 * std::f32::consts::PI;
+                direction_from_spherical(theta, j as f32 * 0.4)
+            })
+        })
+        .chain([Vec3::ZERO, Vec3::splat(f32::NAN), Vec3::new(2.0, 0.0, 1e-7)])
+        .collect();
+    let close =
+        |a: f32, b: f32, relative: f32| (a - b).abs() <= relative * a.abs().max(b.abs()) + 1e-6;
+    let mut failures = Vec::new();
+    for (label, model) in sampling_case_models() {
+        let mut pairs = Vec::new();
+        for &v in &views {
+            let drawn = (0..4096).filter_map(|k| model.sample(v, uniform_pair(5, 0, k, 0)));
+            pairs.extend(drawn.map(|s| (s.l, v)));
+            pairs.extend(grid.iter().map(|&l| (l, v)));
+        }
+        let mut got = vec![f32::NAN; pairs.len()];
+        model.pdf_columns(&PairColumns::from_pairs(&pairs), &mut got);
+        for (&(l, v), &got) in pairs.iter().zip(&got) {
+            let want = model.pdf(v, l);
+            let grazing = l.normalize_or_zero().z.min(v.normalize_or_zero().z) < 0.05;
+            let relative = if grazing { 0.05 } else { 1e-3 };
+            if !(got >= 0.0 && close(want, got, relative)) {
+                failures.push(format!("{label} v={v} l={l}: pdf {want} vs columns {got}"));
+            }
+        }
     }
     assert!(
         failures.is_empty(),

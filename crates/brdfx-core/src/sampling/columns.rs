@@ -14,10 +14,14 @@
 //!    `f cos θ_L / pdf` with [`Sample::new`]'s checks.
 //!
 //! The results equal the scalar sampler's within those functions' rounding (a few ulp, see
-//! [`crate::vector_math`]); the tests compare them draw by draw for every model. Strategies
-//! without a vectorising form (Beckmann's and Ashikhmin-Shirley's half vectors, the mirror
-//! lobe, tabulated sampling) and models that override [`crate::Brdf::sample_local`] draw one
-//! sample at a time ([`sample_by_draws`]).
+//! [`crate::vector_math`]); the tests compare them draw by draw for every model. Every strategy
+//! runs in these loops; the tabulated one keeps libm's functions and its table lookups, so its
+//! loop is batched but not vectorised. Models that override [`crate::Brdf::sample_local`] draw
+//! one sample at a time ([`sample_by_draws`]).
+//!
+//! [`crate::Brdf::pdf_columns`] ([`pdf_plan_columns`]) evaluates the plan's density over
+//! columns of pairs in two such loops (the mixture per view, then the density), as
+//! [`crate::Brdf::pdf`] does pair by pair ([`pdf_by_pairs`]).
 
 use super::Sample;
 use super::half_vector::HalfVectorDensity;
@@ -27,6 +31,83 @@ use crate::Brdf;
 use crate::columns::{PairColumns, RgbColumns, VectorLoop, run_widest};
 use crate::vector_math::Vectorised;
 use glam::Vec3;
+
+/// `$run` called with a closure that makes the plan's strategy `$strategy` anew (its variant,
+/// and a half-vector density's variant, a constant of the loop `$run` builds, so that the loop
+/// has no branch on it and vectorises).
+macro_rules! with_fixed_strategy {
+    ($strategy:expr, |$fixed:ident| $run:expr) => {
+        match $strategy {
+            SpecularStrategy::Diffuse => {
+                let $fixed = || SpecularStrategy::Diffuse;
+                $run
+            }
+            SpecularStrategy::GgxVisible { alpha } => {
+                let $fixed = move || SpecularStrategy::GgxVisible { alpha };
+                $run
+            }
+            SpecularStrategy::HalfVector(HalfVectorDensity::Power { n }) => {
+                let $fixed = move || SpecularStrategy::HalfVector(HalfVectorDensity::Power { n });
+                $run
+            }
+            SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s)) => {
+                let $fixed =
+                    move || SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s));
+                $run
+            }
+            SpecularStrategy::HalfVector(HalfVectorDensity::Schlick { n }) => {
+                let $fixed = move || SpecularStrategy::HalfVector(HalfVectorDensity::Schlick { n });
+                $run
+            }
+            SpecularStrategy::HalfVector(HalfVectorDensity::Rayleigh { n }) => {
+                let $fixed =
+                    move || SpecularStrategy::HalfVector(HalfVectorDensity::Rayleigh { n });
+                $run
+            }
+            SpecularStrategy::Beckmann { alpha_x, alpha_y } => {
+                let $fixed = move || SpecularStrategy::Beckmann { alpha_x, alpha_y };
+                $run
+            }
+            SpecularStrategy::AshikhminShirley { nu, nv } => {
+                let $fixed = move || SpecularStrategy::AshikhminShirley { nu, nv };
+                $run
+            }
+            SpecularStrategy::MirrorLobe { n } => {
+                let $fixed = move || SpecularStrategy::MirrorLobe { n };
+                $run
+            }
+            SpecularStrategy::Tabulated(table) => {
+                let $fixed = move || SpecularStrategy::Tabulated(table);
+                $run
+            }
+        }
+    };
+}
+
+/// `$run` called with a closure that makes the plan's view factor `$factor` anew (its variant
+/// a constant of the loop, as [`with_fixed_strategy`]).
+macro_rules! with_fixed_view_factor {
+    ($factor:expr, |$fixed:ident| $run:expr) => {
+        match $factor {
+            ViewFactor::One => {
+                let $fixed = || ViewFactor::One;
+                $run
+            }
+            ViewFactor::Schlick { f0 } => {
+                let $fixed = move || ViewFactor::Schlick { f0 };
+                $run
+            }
+            ViewFactor::Dielectric { ior } => {
+                let $fixed = move || ViewFactor::Dielectric { ior };
+                $run
+            }
+            ViewFactor::MirrorLobe { n } => {
+                let $fixed = move || ViewFactor::MirrorLobe { n };
+                $run
+            }
+        }
+    };
+}
 
 /// `n` draws: the view `V` (three columns, any length or direction: checked as
 /// [`crate::Brdf::sample`] checks it) and the two uniform numbers `u` (clamped to `[0, 1]`, NaN
@@ -157,75 +238,94 @@ pub fn sample_plan_columns<B: Brdf + ?Sized>(
 ) {
     let plan = model.sampling_plan();
     let n = draws.len().min(out.len());
-    macro_rules! directions {
-        ($strategy:expr) => {
-            run_widest(Directions {
-                plan: &plan,
-                strategy: $strategy,
-                draws,
-                out: &mut *out,
-                n,
-            })
-        };
-    }
-    if matches!(
-        plan.strategy,
-        SpecularStrategy::Beckmann { .. }
-            | SpecularStrategy::AshikhminShirley { .. }
-            | SpecularStrategy::MirrorLobe { .. }
-            | SpecularStrategy::Tabulated(_)
-    ) {
-        return sample_by_draws(model, draws, out);
-    }
     views_and_mixtures(&plan, draws, out, n);
-    match plan.strategy {
-        SpecularStrategy::Diffuse => directions!(|| SpecularStrategy::Diffuse),
-        SpecularStrategy::GgxVisible { alpha } => {
-            directions!(move || SpecularStrategy::GgxVisible { alpha })
-        }
-        SpecularStrategy::HalfVector(density) => match density {
-            HalfVectorDensity::Power { n } => directions!(move || {
-                SpecularStrategy::HalfVector(HalfVectorDensity::Power { n })
-            }),
-            HalfVectorDensity::CosinePower(s) => directions!(move || {
-                SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s))
-            }),
-            HalfVectorDensity::Schlick { n } => directions!(move || {
-                SpecularStrategy::HalfVector(HalfVectorDensity::Schlick { n })
-            }),
-            HalfVectorDensity::Rayleigh { n } => directions!(move || {
-                SpecularStrategy::HalfVector(HalfVectorDensity::Rayleigh { n })
-            }),
-        },
-        SpecularStrategy::Beckmann { .. }
-        | SpecularStrategy::AshikhminShirley { .. }
-        | SpecularStrategy::MirrorLobe { .. }
-        | SpecularStrategy::Tabulated(_) => unreachable!("drawn one at a time above"),
-    }
+    with_fixed_strategy!(plan.strategy, |strategy| run_widest(Directions {
+        plan: &plan,
+        strategy,
+        draws,
+        out: &mut *out,
+        n,
+    }));
     model.f_columns(&out.pairs, &mut out.weight);
     run_widest(Weights { out, n });
+}
+
+/// [`crate::Brdf::pdf`] pair by pair into `out` (`out[i]` the density of drawing `pairs.l[i]`
+/// for `pairs.v[i]`): the fallback for models that override `pdf_local`.
+pub fn pdf_by_pairs<B: Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &mut [f32]) {
+    for (i, p) in out.iter_mut().enumerate().take(pairs.len()) {
+        let [l, v] = [&pairs.l, &pairs.v].map(|c| Vec3::new(c[0][i], c[1][i], c[2][i]));
+        *p = model.pdf(v, l);
+    }
+}
+
+/// [`crate::Brdf::pdf`] over columns for a model sampled by its [`SamplingPlan`] (the default
+/// [`crate::Brdf::pdf_columns`]): `out[i]` the density (sr⁻¹) of drawing `pairs.l[i]` for
+/// `pairs.v[i]` (any lengths; zero for a zero, non-finite or below-horizon vector), in two loops:
+/// the mixture's probability per view, then the plan's density
+/// ([`SamplingPlan::pdf_with`] with [`Vectorised`]). Pairs beyond the shorter of `pairs` and
+/// `out` are left alone.
+pub fn pdf_plan_columns<B: Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &mut [f32]) {
+    let plan = model.sampling_plan();
+    let n = pairs.len().min(out.len());
+    let out = &mut out[..n];
+    with_fixed_view_factor!(plan.view_factor, |factor| run_widest(Mixtures {
+        plan: &plan,
+        factor,
+        v: &pairs.v,
+        q: &mut *out,
+    }));
+    with_fixed_strategy!(plan.strategy, |strategy| run_widest(Densities {
+        plan: &plan,
+        strategy,
+        pairs,
+        pdf: &mut *out,
+    }));
 }
 
 /// Loop 1: `pairs.v` the unit views (zero where [`crate::Brdf::sample`] refuses the view) and
 /// `pdf` the mixture's specular probability for each, with the view factor fixed for the loop.
 fn views_and_mixtures(plan: &SamplingPlan, draws: &DrawColumns, out: &mut SampleColumns, n: usize) {
-    macro_rules! views {
-        ($factor:expr) => {
-            run_widest(Views {
-                plan,
-                factor: $factor,
-                draws,
-                out: &mut *out,
-                n,
-            })
-        };
-    }
-    match plan.view_factor {
-        ViewFactor::One => views!(|| ViewFactor::One),
-        ViewFactor::Schlick { f0 } => views!(move || ViewFactor::Schlick { f0 }),
-        ViewFactor::Dielectric { ior } => views!(move || ViewFactor::Dielectric { ior }),
-        ViewFactor::MirrorLobe { n } => views!(move || ViewFactor::MirrorLobe { n }),
-    }
+    with_fixed_view_factor!(plan.view_factor, |factor| run_widest(Views {
+        plan,
+        factor,
+        draws,
+        out: &mut *out,
+        n,
+    }));
+}
+
+/// `v` normalised as [`crate::Brdf::sample`] and [`crate::Brdf::pdf`] check it
+/// (`try_normalize().filter(|v| v.z > 0.0)`, without a branch; zero where they refuse it), and
+/// the mixture's specular probability for it under `plan` with the view factor `factor()`.
+#[inline(always)]
+fn unit_view_and_mixture(
+    plan: &SamplingPlan,
+    factor: impl Fn() -> ViewFactor,
+    v: Vec3,
+) -> (Vec3, f32) {
+    let unit = unit_above(v);
+    let plan = SamplingPlan {
+        view_factor: factor(),
+        ..*plan
+    };
+    let specular = plan.specular_albedo * plan.view_factor.at(unit.z);
+    let mixture = LobeMixture::from_albedos(plan.diffuse_albedo, specular);
+    let q = if plan.strategy == SpecularStrategy::Diffuse {
+        0.0
+    } else {
+        mixture.specular_probability
+    };
+    (unit, q)
+}
+
+/// `v.try_normalize().filter(|v| v.z > 0.0)` without a branch, zero where that is `None`.
+#[inline(always)]
+fn unit_above(v: Vec3) -> Vec3 {
+    let recip = v.length_recip();
+    let unit = v * recip;
+    let valid = recip.is_finite() && recip > 0.0 && unit.z > 0.0;
+    if valid { unit } else { Vec3::ZERO }
 }
 
 /// Loop 1 (see [`views_and_mixtures`]); `factor` makes the plan's view factor anew for each
@@ -245,26 +345,64 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Views<'_, F> {
         let [vx, vy, vz] = self.draws.v.each_ref().map(|c| &c[..n]);
         let [ox, oy, oz] = self.out.pairs.v.each_mut().map(|c| &mut c[..n]);
         let q = &mut self.out.pdf[..n];
-        let diffuse_only = self.plan.strategy == SpecularStrategy::Diffuse;
         for i in 0..n {
-            // `Brdf::sample`'s `try_normalize().filter(|v| v.z > 0.0)`, without a branch.
             let v = Vec3::new(vx[i], vy[i], vz[i]);
-            let recip = v.length_recip();
-            let unit = v * recip;
-            let valid = recip.is_finite() && recip > 0.0 && unit.z > 0.0;
-            let unit = if valid { unit } else { Vec3::ZERO };
+            let (unit, specular_probability) = unit_view_and_mixture(self.plan, &self.factor, v);
+            q[i] = specular_probability;
+            (ox[i], oy[i], oz[i]) = (unit.x, unit.y, unit.z);
+        }
+    }
+}
+
+/// Loop 1 of [`pdf_plan_columns`]: `q` the mixture's specular probability for each view of `v`
+/// (as [`Views`], without keeping the unit views).
+struct Mixtures<'a, F> {
+    plan: &'a SamplingPlan<'a>,
+    factor: F,
+    v: &'a [Vec<f32>; 3],
+    q: &'a mut [f32],
+}
+
+impl<F: Fn() -> ViewFactor> VectorLoop for Mixtures<'_, F> {
+    #[inline(always)]
+    fn run(self) {
+        let n = self.q.len();
+        let [vx, vy, vz] = self.v.each_ref().map(|c| &c[..n]);
+        for (i, q) in self.q.iter_mut().enumerate() {
+            let v = Vec3::new(vx[i], vy[i], vz[i]);
+            *q = unit_view_and_mixture(self.plan, &self.factor, v).1;
+        }
+    }
+}
+
+/// Loop 2 of [`pdf_plan_columns`]: the density of each pair under the plan with the mixture's
+/// probability loop 1 left in `pdf`, zero where [`crate::Brdf::pdf`] gives zero.
+struct Densities<'a, S> {
+    plan: &'a SamplingPlan<'a>,
+    strategy: S,
+    pairs: &'a PairColumns,
+    pdf: &'a mut [f32],
+}
+
+impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
+    #[inline(always)]
+    fn run(self) {
+        let n = self.pdf.len();
+        let [lx, ly, lz] = self.pairs.l.each_ref().map(|c| &c[..n]);
+        let [vx, vy, vz] = self.pairs.v.each_ref().map(|c| &c[..n]);
+        for (i, pdf) in self.pdf.iter_mut().enumerate() {
             let plan = SamplingPlan {
-                view_factor: (self.factor)(),
+                strategy: (self.strategy)(),
                 ..*self.plan
             };
-            let specular = plan.specular_albedo * plan.view_factor.at(unit.z);
-            let mixture = LobeMixture::from_albedos(plan.diffuse_albedo, specular);
-            q[i] = if diffuse_only {
-                0.0
-            } else {
-                mixture.specular_probability
+            let v = unit_above(Vec3::new(vx[i], vy[i], vz[i]));
+            let l = unit_above(Vec3::new(lx[i], ly[i], lz[i]));
+            let mixture = LobeMixture {
+                specular_probability: *pdf,
             };
-            (ox[i], oy[i], oz[i]) = (unit.x, unit.y, unit.z);
+            let p = plan.pdf_with::<Vectorised>(mixture, v, l);
+            let valid = v.z > 0.0 && l.z > 0.0 && p.is_finite() && p > 0.0;
+            *pdf = if valid { p } else { 0.0 };
         }
     }
 }

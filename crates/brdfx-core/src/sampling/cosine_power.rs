@@ -106,10 +106,19 @@ impl PowerPiece {
     /// [`Self::sample`] with the `ln_1p` and `exp_m1` of `M` ([`crate::vector_math::Maths`]).
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: f32) -> f32 {
-        let a = self.a;
-        let x = self.x0 - a * self.t0 * M::exp_m1(M::ln_1p(-u * self.q) / (a + 1.0));
-        x.clamp(self.x0, self.x1)
+        invert::<M>(self.x0, self.x1, self.t0, self.q, self.a, u)
     }
+}
+
+/// The inversion of [`PowerPiece::sample_with`] on the piece's numbers: `x0, x1, t0, q, a` as
+/// [`PowerPiece`]'s fields. `x` is kept in `[x0, x1]` by two selects rather than `f32::clamp`
+/// (whose check of its bounds is a branch to a panic), so that a loop whose draws use different
+/// pieces vectorises; the same value as `clamp` for `x0 ≤ x1`, NaN included.
+#[inline(always)]
+fn invert<M: Maths>(x0: f32, x1: f32, t0: f32, q: f32, a: f32, u: f32) -> f32 {
+    let x = x0 - a * t0 * M::exp_m1(M::ln_1p(-u * q) / (a + 1.0));
+    let x = if x < x0 { x0 } else { x };
+    if x > x1 { x1 } else { x }
 }
 
 /// The exact half-vector cosine sampler of a (one- or two-piece) cosine-power lobe, density
@@ -167,29 +176,39 @@ impl CosinePowerSampler {
         self.sample_x_with::<Libm>(u)
     }
 
-    /// [`Self::sample_x`] with the functions of `M`; the piece is picked by selecting its
-    /// numbers, so that a loop over it vectorises.
+    /// [`Self::sample_x`] with the functions of `M`. The piece is picked number by number (each
+    /// of its five numbers selected, not the piece), so that a loop whose draws fall in
+    /// different pieces vectorises; the value is the picked piece's [`PowerPiece::sample_with`].
     #[inline(always)]
     pub fn sample_x_with<M: Maths>(&self, u: f32) -> f32 {
         let p = self.near_probability;
         let near = u < p || p >= 1.0;
-        let (piece, u) = if near {
-            (self.pieces[0], (u / p).min(1.0))
+        let [n, f] = &self.pieces;
+        let u = if near {
+            (u / p).min(1.0)
         } else {
-            (self.pieces[1], ((u - p) / (1.0 - p)).clamp(0.0, 1.0))
+            ((u - p) / (1.0 - p)).clamp(0.0, 1.0)
         };
-        piece.sample_with::<M>(u)
+        let pick = |a: f32, b: f32| if near { a } else { b };
+        invert::<M>(
+            pick(n.x0, f.x0),
+            pick(n.x1, f.x1),
+            pick(n.t0, f.t0),
+            pick(n.q, f.q),
+            pick(n.a, f.a),
+            u,
+        )
     }
 
     /// The density of `x` (per unit `x`), `lobe(x)/I`; the density per unit `c` is `n` times it.
+    /// Both members are evaluated and the one that applies at `x` selected (the same value as
+    /// evaluating that one alone), so that each member is fixed for a loop over draws and the
+    /// loop vectorises.
     #[inline(always)]
     pub fn density_x(&self, x: f32) -> f32 {
-        let member = if x <= self.x_merge {
-            self.near
-        } else {
-            self.far
-        };
-        let lobe = member.eval_x_by_value(x);
+        let near = self.near.eval_x_by_value(x);
+        let far = self.far.eval_x_by_value(x);
+        let lobe = if x <= self.x_merge { near } else { far };
         let outside = !(0.0..=self.n).contains(&x) || self.integral_x <= 0.0;
         if outside { 0.0 } else { lobe / self.integral_x }
     }

@@ -50,44 +50,64 @@ pub fn ggx_visible_normal_pdf(v: Vec3, h: Vec3, alpha: f32) -> f32 {
 /// We use `D·cos` sampling rather than Beckmann's visible normals, whose inversion needs an
 /// iterative `erf⁻¹` (Jakob 2014); the weight stays bounded by the shadowing term.
 pub fn beckmann_half_vector(alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
-    let angle = 2.0 * PI * u[1];
-    let phi = (alpha_y * angle.sin()).atan2(alpha_x * angle.cos());
-    let (sp, cp) = phi.sin_cos();
-    let denom = cp * cp / (alpha_x * alpha_x) + sp * sp / (alpha_y * alpha_y);
-    let tan2 = -(-u[0]).ln_1p() / denom;
-    if !tan2.is_finite() {
-        return Vec3::new(cp, sp, 0.0);
-    }
-    let cos = 1.0 / (1.0 + tan2).sqrt();
-    let sin = (tan2 / (1.0 + tan2)).sqrt();
-    Vec3::new(sin * cp, sin * sp, cos)
+    beckmann_half_vector_with::<Libm>(alpha_x, alpha_y, u)
 }
 
-/// The density per unit solid angle of [`beckmann_half_vector`]: `D(H) (N·H)`.
-pub fn beckmann_half_vector_pdf(h: Vec3, alpha_x: f32, alpha_y: f32) -> f32 {
-    if h.z <= 0.0 {
-        return 0.0;
+/// [`beckmann_half_vector`] with the functions of `M` ([`crate::vector_math::Maths`]); the
+/// horizontal half vector of `u₀ = 1` is selected, not returned early, so that a loop over it
+/// vectorises.
+#[inline(always)]
+pub fn beckmann_half_vector_with<M: Maths>(alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
+    let (sin_angle, cos_angle) = M::sin_cos(2.0 * PI * u[1]);
+    let phi = M::atan2(alpha_y * sin_angle, alpha_x * cos_angle);
+    let (sp, cp) = M::sin_cos(phi);
+    let denom = cp * cp / (alpha_x * alpha_x) + sp * sp / (alpha_y * alpha_y);
+    let tan2 = -M::ln_1p(-u[0]) / denom;
+    let cos = 1.0 / (1.0 + tan2).sqrt();
+    let sin = (tan2 / (1.0 + tan2)).sqrt();
+    if tan2.is_finite() {
+        Vec3::new(sin * cp, sin * sp, cos)
+    } else {
+        Vec3::new(cp, sp, 0.0)
     }
-    beckmann(h, alpha_x, alpha_y) * h.z
+}
+
+/// The density per unit solid angle of [`beckmann_half_vector`]: `D(H) (N·H)` (its
+/// exponential [`crate::vector_math::exp`], so that it vectorises as it is).
+#[inline(always)]
+pub fn beckmann_half_vector_pdf(h: Vec3, alpha_x: f32, alpha_y: f32) -> f32 {
+    let pdf = beckmann(h, alpha_x, alpha_y) * h.z;
+    if h.z <= 0.0 { 0.0 } else { pdf }
 }
 
 /// The Ashikhmin-Shirley half vector (Ashikhmin & Shirley, "An Anisotropic Phong BRDF Model",
 /// JGT 5(2), 2000, eq. 9): `φ = atan(√((nu+1)/(nv+1)) tan(πu₁/2))` in each quadrant,
 /// `cos θ = (1 − u₀)^(1/(nu cos²φ + nv sin²φ + 1))`.
 pub fn ashikhmin_shirley_half_vector(nu: f32, nv: f32, u: [f32; 2]) -> Vec3 {
+    ashikhmin_shirley_half_vector_with::<Libm>(nu, nv, u)
+}
+
+/// [`ashikhmin_shirley_half_vector`] with the functions of `M`
+/// ([`crate::vector_math::Maths`]); the quadrant's azimuth is selected, not matched, so that a
+/// loop over it vectorises.
+#[inline(always)]
+pub fn ashikhmin_shirley_half_vector_with<M: Maths>(nu: f32, nv: f32, u: [f32; 2]) -> Vec3 {
     let quarter = (u[1] * 4.0).min(3.999_999);
     let quadrant = quarter as u32;
     let t = quarter - quadrant as f32;
-    let base = (((nu + 1.0) / (nv + 1.0)).sqrt() * (FRAC_PI_2 * t).tan()).atan();
-    let phi = match quadrant {
-        0 => base,
-        1 => PI - base,
-        2 => PI + base,
-        _ => 2.0 * PI - base,
+    let base = M::atan(((nu + 1.0) / (nv + 1.0)).sqrt() * M::tan(FRAC_PI_2 * t));
+    let phi = if quadrant == 0 {
+        base
+    } else if quadrant == 1 {
+        PI - base
+    } else if quadrant == 2 {
+        PI + base
+    } else {
+        2.0 * PI - base
     };
-    let (sp, cp) = phi.sin_cos();
+    let (sp, cp) = M::sin_cos(phi);
     let exponent = nu * cp * cp + nv * sp * sp;
-    let cos = (1.0 - u[0]).max(0.0).powf(1.0 / (exponent + 1.0));
+    let cos = M::pow((1.0 - u[0]).max(0.0), 1.0 / (exponent + 1.0));
     let sin = (1.0 - cos * cos).max(0.0).sqrt();
     Vec3::new(sin * cp, sin * sp, cos)
 }
@@ -95,20 +115,25 @@ pub fn ashikhmin_shirley_half_vector(nu: f32, nv: f32, u: [f32; 2]) -> Vec3 {
 /// The density per unit solid angle of [`ashikhmin_shirley_half_vector`]:
 /// `√((nu+1)(nv+1))/(2π) · (N·H)^(nu cos²φ + nv sin²φ)` (Ashikhmin & Shirley 2000, eq. 9).
 pub fn ashikhmin_shirley_half_vector_pdf(h: Vec3, nu: f32, nv: f32) -> f32 {
-    if h.z <= 0.0 {
-        return 0.0;
-    }
+    ashikhmin_shirley_half_vector_pdf_with::<Libm>(h, nu, nv)
+}
+
+/// [`ashikhmin_shirley_half_vector_pdf`] with the `pow` of `M`.
+#[inline(always)]
+pub fn ashikhmin_shirley_half_vector_pdf_with<M: Maths>(h: Vec3, nu: f32, nv: f32) -> f32 {
     let sin2 = h.x * h.x + h.y * h.y;
     let exponent = if sin2 > 1e-12 {
         (nu * h.x * h.x + nv * h.y * h.y) / sin2
     } else {
         0.5 * (nu + nv)
     };
-    ((nu + 1.0) * (nv + 1.0)).sqrt() / (2.0 * PI) * h.z.min(1.0).powf(exponent)
+    let pdf = ((nu + 1.0) * (nv + 1.0)).sqrt() / (2.0 * PI) * M::pow(h.z.min(1.0), exponent);
+    if h.z <= 0.0 { 0.0 } else { pdf }
 }
 
 /// A unit vector `t, b` pair completing `axis` (unit) to an orthonormal frame (Duff et al.,
 /// "Building an Orthonormal Basis, Revisited", JCGT 6(1), 2017).
+#[inline]
 pub fn frame_around(axis: Vec3) -> (Vec3, Vec3) {
     let sign = 1.0f32.copysign(axis.z);
     let a = -1.0 / (sign + axis.z);
@@ -122,20 +147,30 @@ pub fn frame_around(axis: Vec3) -> (Vec3, Vec3) {
 /// A direction around `axis` with density `(n + 1)/(2π) · cos^n α`, `α` the angle to `axis`
 /// (Lafortune & Willems 1994, the Phong lobe around the mirror direction; `cos α = u₀^(1/(n+1))`).
 pub fn cosine_lobe_around(axis: Vec3, n: f32, u: [f32; 2]) -> Vec3 {
-    let cos = u[0].powf(1.0 / (n + 1.0));
+    cosine_lobe_around_with::<Libm>(axis, n, u)
+}
+
+/// [`cosine_lobe_around`] with the functions of `M` ([`crate::vector_math::Maths`]).
+#[inline(always)]
+pub fn cosine_lobe_around_with<M: Maths>(axis: Vec3, n: f32, u: [f32; 2]) -> Vec3 {
+    let cos = M::pow(u[0], 1.0 / (n + 1.0));
     let sin = (1.0 - cos * cos).max(0.0).sqrt();
-    let phi = 2.0 * PI * u[1];
+    let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
     let (t, b) = frame_around(axis);
-    (cos * axis + sin * (phi.cos() * t + phi.sin() * b)).normalize()
+    (cos * axis + sin * (cos_phi * t + sin_phi * b)).normalize()
 }
 
 /// The density of [`cosine_lobe_around`] at `l` (sr⁻¹); zero behind the axis.
 pub fn cosine_lobe_around_pdf(axis: Vec3, n: f32, l: Vec3) -> f32 {
+    cosine_lobe_around_pdf_with::<Libm>(axis, n, l)
+}
+
+/// [`cosine_lobe_around_pdf`] with the `pow` of `M`.
+#[inline(always)]
+pub fn cosine_lobe_around_pdf_with<M: Maths>(axis: Vec3, n: f32, l: Vec3) -> f32 {
     let cos = axis.dot(l);
-    if cos <= 0.0 {
-        return 0.0;
-    }
-    (n + 1.0) / (2.0 * PI) * cos.min(1.0).powf(n)
+    let pdf = (n + 1.0) / (2.0 * PI) * M::pow(cos.min(1.0), n);
+    if cos <= 0.0 { 0.0 } else { pdf }
 }
 
 #[cfg(test)]

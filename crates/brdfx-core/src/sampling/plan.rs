@@ -11,9 +11,9 @@
 
 use super::half_vector::HalfVectorDensity;
 use super::microfacet::{
-    ashikhmin_shirley_half_vector, ashikhmin_shirley_half_vector_pdf, beckmann_half_vector,
-    beckmann_half_vector_pdf, cosine_lobe_around, cosine_lobe_around_pdf, ggx_visible_normal_pdf,
-    ggx_visible_normal_with,
+    ashikhmin_shirley_half_vector_pdf_with, ashikhmin_shirley_half_vector_with,
+    beckmann_half_vector_pdf, beckmann_half_vector_with, cosine_lobe_around_pdf_with,
+    cosine_lobe_around_with, ggx_visible_normal_pdf, ggx_visible_normal_with,
 };
 use super::mixture::LobeMixture;
 use super::tabulated::TabulatedSampler;
@@ -124,9 +124,8 @@ impl<'a> SamplingPlan<'a> {
     }
 
     /// [`Self::sample`] with the mixture `mixture` (`self.mixture(v)`, computed by the caller)
-    /// and the functions of `M` ([`crate::vector_math::Maths`]) in the strategies that have a
-    /// vectorising form (cosine-weighted, GGX visible normals, the half-vector densities); the
-    /// others keep libm's.
+    /// and the functions of `M` ([`crate::vector_math::Maths`]) in every strategy but the
+    /// tabulated one, which keeps libm's (its table lookup does not vectorise).
     #[inline(always)]
     pub fn sample_with<M: Maths>(
         &self,
@@ -156,18 +155,18 @@ impl<'a> SamplingPlan<'a> {
                 v,
                 u,
                 #[inline(always)]
-                |u| beckmann_half_vector(alpha_x, alpha_y, u),
+                |u| beckmann_half_vector_with::<M>(alpha_x, alpha_y, u),
             ),
             SpecularStrategy::AshikhminShirley { nu, nv } => mixture.sample_reflected_with::<M>(
                 v,
                 u,
                 #[inline(always)]
-                |u| ashikhmin_shirley_half_vector(nu, nv, u),
+                |u| ashikhmin_shirley_half_vector_with::<M>(nu, nv, u),
             ),
             SpecularStrategy::MirrorLobe { n } => mixture.sample_with::<M>(
                 u,
                 #[inline(always)]
-                |u| Some(cosine_lobe_around(mirror(v), n, u)),
+                |u| Some(cosine_lobe_around_with::<M>(mirror(v), n, u)),
             ),
             SpecularStrategy::Tabulated(table) => mixture.sample_with::<M>(
                 u,
@@ -214,12 +213,12 @@ impl<'a> SamplingPlan<'a> {
                 v,
                 l,
                 #[inline(always)]
-                |h| ashikhmin_shirley_half_vector_pdf(h, nu, nv),
+                |h| ashikhmin_shirley_half_vector_pdf_with::<M>(h, nu, nv),
             ),
             SpecularStrategy::MirrorLobe { n } => mixture.pdf(
                 l,
                 #[inline(always)]
-                || cosine_lobe_around_pdf(mirror(v), n, l),
+                || cosine_lobe_around_pdf_with::<M>(mirror(v), n, l),
             ),
             SpecularStrategy::Tabulated(table) => mixture.pdf(
                 l,
