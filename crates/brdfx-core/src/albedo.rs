@@ -6,11 +6,17 @@
 //! * [`estimate_albedo`]: Monte Carlo with a chosen [`AlbedoStrategy`] (uniform, cosine, the
 //!   model's own sampler, or multiple importance sampling of cosine and model sampling with
 //!   Veach's power heuristic), with the standard error of the mean per channel. Random numbers
-//!   come from [`crate::sampling::random::uniform_pair`], so a seed fixes the result.
+//!   come from [`crate::sampling::random::uniform_pair`], so a seed fixes the result. The
+//!   model's samples are drawn [`BATCH`] estimates at a time by [`Brdf::sample_columns`] (and,
+//!   for MIS, the densities of the cosine draws by [`Brdf::pdf_columns`]), which give each
+//!   draw's value whatever the batch, so the result does not depend on how the estimates are
+//!   split between calls; it equals the draw-by-draw estimate within those kernels' rounding.
 //! * [`directional_albedo`]: deterministic quasi-Monte Carlo, cosine-weighted (Malley's method)
 //!   over a rank-1 (Fibonacci) lattice, for invariant tests and plots.
 
+use crate::columns::PairColumns;
 use crate::model::Brdf;
+use crate::sampling::columns::{DrawColumns, SampleColumns};
 use crate::sampling::{
     cosine_hemisphere_pdf, power_heuristic, random::uniform_pair, uniform_hemisphere,
     uniform_hemisphere_pdf,
@@ -146,12 +152,86 @@ impl AlbedoSums {
         seed: u32,
         indices: std::ops::Range<usize>,
     ) {
+        if matches!(strategy, AlbedoStrategy::Brdf | AlbedoStrategy::Mis) {
+            return self.add_sampled(model, v, strategy, seed, indices);
+        }
         for k in indices {
-            let u = |dimension| uniform_pair(seed, 0, k as u32, dimension);
-            let x = one_estimate(model, v, strategy, u).as_dvec3();
-            self.sum += x;
-            self.sum_sq += x * x;
-            self.count += 1;
+            let u = uniform_pair(seed, 0, k as u32, 0);
+            self.push(one_estimate(
+                model,
+                v,
+                strategy == AlbedoStrategy::Uniform,
+                u,
+            ));
+        }
+    }
+
+    fn push(&mut self, x: Vec3) {
+        let x = x.as_dvec3();
+        self.sum += x;
+        self.sum_sq += x * x;
+        self.count += 1;
+    }
+
+    /// [`Self::add`] for the strategies that draw from the model: [`BATCH`] estimates at a
+    /// time, the model's draws by one [`Brdf::sample_columns`] call and (MIS) the model's
+    /// density of the cosine draws by one [`Brdf::pdf_columns`] call; the estimates are summed
+    /// in index order, as one at a time.
+    fn add_sampled(
+        &mut self,
+        model: &dyn Brdf,
+        v: Vec3,
+        strategy: AlbedoStrategy,
+        seed: u32,
+        indices: std::ops::Range<usize>,
+    ) {
+        let mut draws = DrawColumns::default();
+        let mut samples = SampleColumns::default();
+        let mut cosine_pairs = PairColumns::default();
+        let mut cosine_pdfs = Vec::new();
+        let mut start = indices.start;
+        while start < indices.end {
+            let batch = start..(start + BATCH).min(indices.end);
+            let count = batch.len();
+            draws.resize(count);
+            samples.resize(count);
+            for (i, k) in batch.clone().enumerate() {
+                let u = uniform_pair(seed, 0, k as u32, 0);
+                for axis in 0..3 {
+                    draws.v[axis][i] = v[axis];
+                }
+                (draws.u[0][i], draws.u[1][i]) = (u[0], u[1]);
+            }
+            model.sample_columns(&draws, &mut samples);
+            if strategy == AlbedoStrategy::Mis {
+                cosine_pairs.resize(count);
+                cosine_pdfs.resize(count, 0.0);
+                for (i, k) in batch.clone().enumerate() {
+                    let l = crate::sampling::cosine_hemisphere(uniform_pair(seed, 0, k as u32, 1));
+                    for axis in 0..3 {
+                        cosine_pairs.l[axis][i] = l[axis];
+                        cosine_pairs.v[axis][i] = v[axis];
+                    }
+                }
+                model.pdf_columns(&cosine_pairs, &mut cosine_pdfs);
+            }
+            for (i, k) in batch.clone().enumerate() {
+                let drawn = samples.get(i);
+                let x = if strategy == AlbedoStrategy::Mis {
+                    let from_brdf = drawn.map_or(Vec3::ZERO, |s| {
+                        s.weight * power_heuristic(s.pdf, cosine_hemisphere_pdf(s.l.z))
+                    });
+                    let cosine_pdf = cosine_hemisphere_pdf(cosine_pairs.l[2][i]);
+                    let u = uniform_pair(seed, 0, k as u32, 1);
+                    let from_cosine = one_estimate(model, v, false, u)
+                        * power_heuristic(cosine_pdf, cosine_pdfs[i]);
+                    from_brdf + from_cosine
+                } else {
+                    drawn.map_or(Vec3::ZERO, |s| s.weight)
+                };
+                self.push(x);
+            }
+            start = batch.end;
         }
     }
 
@@ -172,36 +252,20 @@ impl AlbedoSums {
     }
 }
 
-/// One independent estimate of `ρ(V)` from the uniform pairs `u(0)`, `u(1)`.
-fn one_estimate(
-    model: &dyn Brdf,
-    v: Vec3,
-    strategy: AlbedoStrategy,
-    u: impl Fn(u32) -> [f32; 2],
-) -> Vec3 {
-    let cosine_draw = |u: [f32; 2]| {
+/// The estimates [`AlbedoSums::add`] draws from the model in one call of
+/// [`Brdf::sample_columns`].
+pub const BATCH: usize = 256;
+
+/// One independent estimate of `ρ(V)` from the uniform pair `u`, with `L` uniform over the
+/// hemisphere (`uniform`) or cosine-weighted (the strategies that do not draw from the model;
+/// [`AlbedoSums::add_sampled`] does the others).
+fn one_estimate(model: &dyn Brdf, v: Vec3, uniform: bool, u: [f32; 2]) -> Vec3 {
+    if uniform {
+        let l = uniform_hemisphere(u);
+        model.f(l, v) * (l.z / uniform_hemisphere_pdf(l.z))
+    } else {
         let l = crate::sampling::cosine_hemisphere(u);
-        (l, cosine_hemisphere_pdf(l.z))
-    };
-    match strategy {
-        AlbedoStrategy::Uniform => {
-            let l = uniform_hemisphere(u(0));
-            model.f(l, v) * (l.z / uniform_hemisphere_pdf(l.z))
-        }
-        AlbedoStrategy::Cosine => {
-            let (l, pdf) = cosine_draw(u(0));
-            divide(model.f(l, v) * l.z, pdf)
-        }
-        AlbedoStrategy::Brdf => model.sample(v, u(0)).map_or(Vec3::ZERO, |s| s.weight),
-        AlbedoStrategy::Mis => {
-            let from_brdf = model.sample(v, u(0)).map_or(Vec3::ZERO, |s| {
-                s.weight * power_heuristic(s.pdf, cosine_hemisphere_pdf(s.l.z))
-            });
-            let (l, pdf) = cosine_draw(u(1));
-            let from_cosine =
-                divide(model.f(l, v) * l.z, pdf) * power_heuristic(pdf, model.pdf(v, l));
-            from_brdf + from_cosine
-        }
+        divide(model.f(l, v) * l.z, cosine_hemisphere_pdf(l.z))
     }
 }
 
