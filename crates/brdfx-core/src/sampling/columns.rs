@@ -297,18 +297,10 @@ fn views_and_mixtures(plan: &SamplingPlan, draws: &DrawColumns, out: &mut Sample
 
 /// `v` normalised as [`crate::Brdf::sample`] and [`crate::Brdf::pdf`] check it
 /// (`try_normalize().filter(|v| v.z > 0.0)`, without a branch; zero where they refuse it), and
-/// the mixture's specular probability for it under `plan` with the view factor `factor()`.
+/// the mixture's specular probability for it under `plan`.
 #[inline(always)]
-fn unit_view_and_mixture(
-    plan: &SamplingPlan,
-    factor: impl Fn() -> ViewFactor,
-    v: Vec3,
-) -> (Vec3, f32) {
+fn unit_view_and_mixture(plan: &SamplingPlan, v: Vec3) -> (Vec3, f32) {
     let unit = unit_above(v);
-    let plan = SamplingPlan {
-        view_factor: factor(),
-        ..*plan
-    };
     let specular = plan.specular_albedo * plan.view_factor.at(unit.z);
     let mixture = LobeMixture::from_albedos(plan.diffuse_albedo, specular);
     let q = if plan.strategy == SpecularStrategy::Diffuse {
@@ -317,6 +309,33 @@ fn unit_view_and_mixture(
         mixture.specular_probability
     };
     (unit, q)
+}
+
+/// A copy of `plan` with the view factor `factor()`, made before a loop: a value of the loop
+/// rather than a load through `plan` (which the loop's stores might alias, for all the compiler
+/// knows, so that it would not vectorise), with the factor's variant a constant of the loop.
+#[inline(always)]
+fn plan_with_factor<'a>(
+    plan: &SamplingPlan<'a>,
+    factor: impl Fn() -> ViewFactor,
+) -> SamplingPlan<'a> {
+    SamplingPlan {
+        view_factor: factor(),
+        ..*plan
+    }
+}
+
+/// A copy of `plan` with the strategy `strategy()`, made before a loop (as
+/// [`plan_with_factor`]).
+#[inline(always)]
+fn plan_with_strategy<'a>(
+    plan: &SamplingPlan<'a>,
+    strategy: impl Fn() -> SpecularStrategy<'a>,
+) -> SamplingPlan<'a> {
+    SamplingPlan {
+        strategy: strategy(),
+        ..*plan
+    }
 }
 
 /// `v.try_normalize().filter(|v| v.z > 0.0)` without a branch, zero where that is `None`.
@@ -345,9 +364,10 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Views<'_, F> {
         let [vx, vy, vz] = self.draws.v.each_ref().map(|c| &c[..n]);
         let [ox, oy, oz] = self.out.pairs.v.each_mut().map(|c| &mut c[..n]);
         let q = &mut self.out.pdf[..n];
+        let plan = plan_with_factor(self.plan, &self.factor);
         for i in 0..n {
             let v = Vec3::new(vx[i], vy[i], vz[i]);
-            let (unit, specular_probability) = unit_view_and_mixture(self.plan, &self.factor, v);
+            let (unit, specular_probability) = unit_view_and_mixture(&plan, v);
             q[i] = specular_probability;
             (ox[i], oy[i], oz[i]) = (unit.x, unit.y, unit.z);
         }
@@ -368,9 +388,10 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Mixtures<'_, F> {
     fn run(self) {
         let n = self.q.len();
         let [vx, vy, vz] = self.v.each_ref().map(|c| &c[..n]);
+        let plan = plan_with_factor(self.plan, &self.factor);
         for (i, q) in self.q.iter_mut().enumerate() {
             let v = Vec3::new(vx[i], vy[i], vz[i]);
-            *q = unit_view_and_mixture(self.plan, &self.factor, v).1;
+            *q = unit_view_and_mixture(&plan, v).1;
         }
     }
 }
@@ -390,11 +411,8 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
         let n = self.pdf.len();
         let [lx, ly, lz] = self.pairs.l.each_ref().map(|c| &c[..n]);
         let [vx, vy, vz] = self.pairs.v.each_ref().map(|c| &c[..n]);
+        let plan = plan_with_strategy(self.plan, &self.strategy);
         for (i, pdf) in self.pdf.iter_mut().enumerate() {
-            let plan = SamplingPlan {
-                strategy: (self.strategy)(),
-                ..*self.plan
-            };
             let v = unit_above(Vec3::new(vx[i], vy[i], vz[i]));
             let l = unit_above(Vec3::new(lx[i], ly[i], lz[i]));
             let mixture = LobeMixture {
@@ -426,11 +444,8 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Directions<'a, S> {
         let [vx, vy, vz] = self.out.pairs.v.each_ref().map(|c| &c[..n]);
         let [lx, ly, lz] = self.out.pairs.l.each_mut().map(|c| &mut c[..n]);
         let pdf = &mut self.out.pdf[..n];
+        let plan = plan_with_strategy(self.plan, &self.strategy);
         for i in 0..n {
-            let plan = SamplingPlan {
-                strategy: (self.strategy)(),
-                ..*self.plan
-            };
             let v = Vec3::new(vx[i], vy[i], vz[i]);
             let u = [clamp_unit(u0[i]), clamp_unit(u1[i])];
             let mixture = LobeMixture {

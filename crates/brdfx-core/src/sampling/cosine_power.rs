@@ -182,13 +182,12 @@ impl CosinePowerSampler {
     #[inline(always)]
     pub fn sample_x_with<M: Maths>(&self, u: f32) -> f32 {
         let p = self.near_probability;
-        let near = u < p || p >= 1.0;
+        // Without `||`'s branch, and both rescalings made, then one selected.
+        let near = (u < p) | (p >= 1.0);
         let [n, f] = &self.pieces;
-        let u = if near {
-            (u / p).min(1.0)
-        } else {
-            ((u - p) / (1.0 - p)).clamp(0.0, 1.0)
-        };
+        let u_near = (u / p).min(1.0);
+        let u_far = ((u - p) / (1.0 - p)).clamp(0.0, 1.0);
+        let u = if near { u_near } else { u_far };
         let pick = |a: f32, b: f32| if near { a } else { b };
         invert::<M>(
             pick(n.x0, f.x0),
@@ -214,6 +213,7 @@ impl CosinePowerSampler {
     }
 
     /// The shininess `n`.
+    #[inline(always)]
     pub fn n(&self) -> f32 {
         self.n
     }

@@ -56,7 +56,13 @@ pub fn one_minus_cos(h: Vec3) -> f32 {
 
 /// An isotropic density of the half vector's cosine `c = N·H` on `[0, 1]`, with a uniform
 /// azimuth; `p_h(H) = p(c)/(2π)` per unit solid angle.
+///
+/// `repr(u8)`: the variant is a tag of its own, not a niche in a field's value (without it,
+/// the variant is read from the `CosinePower` members inside [`CosinePowerSampler`]), so that
+/// where a loop makes one variant ([`crate::sampling::columns`]) the compiler knows it and the
+/// loop has no switch on it, which would keep it from vectorising.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(u8)]
 pub enum HalfVectorDensity {
     /// `p(c) = (n + 1) c^n`, inverted as `c = u^(1/(n+1))` with `powf`: proportional to Blinn's
     /// lobe (the classic Blinn-Phong half-vector sampler, e.g. Walter 2005 / pbrt-v3's
@@ -86,17 +92,19 @@ impl HalfVectorDensity {
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: [f32; 2]) -> Vec3 {
         let phi = 2.0 * PI * u[1];
-        let one_minus_c = match *self {
-            HalfVectorDensity::Power { n } => 1.0 - M::pow(u[0], 1.0 / (n + 1.0)),
+        // By reference: a copy of the cosine-power sampler per draw would stay in memory and
+        // keep a loop over draws from vectorising.
+        let one_minus_c = match self {
+            &HalfVectorDensity::Power { n } => 1.0 - M::pow(u[0], 1.0 / (n + 1.0)),
             HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u[0]) / s.n(),
-            HalfVectorDensity::Schlick { n } => {
+            &HalfVectorDensity::Schlick { n } => {
                 if n - 1.0 > 1e-4 {
                     M::exp_m1(u[0] * n.ln()) / (n - 1.0)
                 } else {
                     u[0]
                 }
             }
-            HalfVectorDensity::Rayleigh { n } => {
+            &HalfVectorDensity::Rayleigh { n } => {
                 let m = -M::exp_m1(-n * PI * PI / 8.0);
                 let gamma = (-2.0 * M::ln_1p(-u[0] * m) / n).max(0.0).sqrt();
                 let gamma = gamma.min(FRAC_PI_2);
@@ -116,10 +124,10 @@ impl HalfVectorDensity {
     /// [`Self::cosine_density`] with the functions of `M`.
     #[inline(always)]
     pub fn cosine_density_with<M: Maths>(&self, h: Vec3) -> f32 {
-        let density = match *self {
-            HalfVectorDensity::Power { n } => (n + 1.0) * M::pow(h.z, n),
+        let density = match self {
+            &HalfVectorDensity::Power { n } => (n + 1.0) * M::pow(h.z, n),
             HalfVectorDensity::CosinePower(s) => s.n() * s.density_x(s.n() * one_minus_cos(h)),
-            HalfVectorDensity::Schlick { n } => {
+            &HalfVectorDensity::Schlick { n } => {
                 let k = n - 1.0;
                 if k > 1e-4 {
                     k / ((n - k * h.z) * n.ln())
@@ -127,7 +135,7 @@ impl HalfVectorDensity {
                     1.0
                 }
             }
-            HalfVectorDensity::Rayleigh { n } => {
+            &HalfVectorDensity::Rayleigh { n } => {
                 let sin = (h.x * h.x + h.y * h.y).sqrt();
                 let gamma = M::atan2(sin, h.z);
                 let m = -M::exp_m1(-n * PI * PI / 8.0);

@@ -23,8 +23,10 @@ use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 use std::f32::consts::PI;
 
-/// The strategy chosen with probability `q` (the rest is cosine-weighted).
+/// The strategy chosen with probability `q` (the rest is cosine-weighted). `repr(u8)`, a tag
+/// of its own, for the reason [`HalfVectorDensity`]'s is.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(u8)]
 pub enum SpecularStrategy<'a> {
     /// None: the plan is cosine-weighted hemisphere sampling alone (Lambert, Oren-Nayar, and
     /// any model without a better sampler).
@@ -133,13 +135,15 @@ impl<'a> SamplingPlan<'a> {
         v: Vec3,
         u: [f32; 2],
     ) -> Option<Vec3> {
+        // `ref density`: a copy of a cosine-power sampler per draw would stay in memory and
+        // keep the loop over columns from vectorising.
         match self.strategy {
             SpecularStrategy::Diffuse => mixture.sample_with::<M>(
                 u,
                 #[inline(always)]
                 |_| None,
             ),
-            SpecularStrategy::HalfVector(density) => mixture.sample_reflected_with::<M>(
+            SpecularStrategy::HalfVector(ref density) => mixture.sample_reflected_with::<M>(
                 v,
                 u,
                 #[inline(always)]
@@ -191,7 +195,7 @@ impl<'a> SamplingPlan<'a> {
                 #[inline(always)]
                 || 0.0,
             ),
-            SpecularStrategy::HalfVector(density) => mixture.pdf_reflected(
+            SpecularStrategy::HalfVector(ref density) => mixture.pdf_reflected(
                 v,
                 l,
                 #[inline(always)]
