@@ -39,26 +39,25 @@ pub const CPU_BUDGET: Duration = Duration::from_millis(40);
 /// pixels).
 const PREVIEW_MAX_DIVISOR: u32 = 8;
 
-/// Which renderer the lit views use: `Auto` is the GPU renderer unless the GPU is a
-/// software one (`wgpu::DeviceType::Cpu`, e.g. Mesa's lavapipe), where brdfx's own CPU
-/// renderer is faster (a 640² sphere: 0.06 s against 0.53 s on lavapipe, measured once on
-/// this project's 2-core VM) and keeps to its budget; a `.brdf` file always takes the GPU.
+/// Which renderer the lit views use: `Auto` is the GPU renderer where there is a GPU (the
+/// CPU renderer otherwise, with a notice), `Cpu` always brdfx's own CPU renderer (a `.brdf`
+/// file still takes the GPU). On a software GPU such as Mesa's lavapipe the CPU renderer is
+/// the faster (a 640² sphere: 0.06 s against 0.53 s on lavapipe, `brdfx render`, measured
+/// once on this project's 2-core VM) and keeps to its budget.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LitRenderer {
     #[default]
     Auto,
-    Gpu,
     Cpu,
 }
 
 impl LitRenderer {
-    pub const ALL: [LitRenderer; 3] = [LitRenderer::Auto, LitRenderer::Gpu, LitRenderer::Cpu];
+    pub const ALL: [LitRenderer; 2] = [LitRenderer::Auto, LitRenderer::Cpu];
 
     /// The name a workspace and the control use.
     pub fn name(self) -> &'static str {
         match self {
             LitRenderer::Auto => "auto",
-            LitRenderer::Gpu => "gpu",
             LitRenderer::Cpu => "cpu",
         }
     }
@@ -249,7 +248,7 @@ impl LitImage {
         sampling: Sampling,
         seed: u32,
     ) -> Result<Rendered, String> {
-        if self.renderer == LitRenderer::Cpu {
+        if self.renderer == LitRenderer::Cpu && !matches!(entry.source, Source::File { .. }) {
             let chosen = "the CPU renderer is chosen".to_string();
             return self.render_cpu(scene, entry, gpu, sampling, seed, chosen);
         }
@@ -258,17 +257,6 @@ impl LitImage {
             Err(_) if gpu.starting() => return Ok(Rendered::Pending),
             Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, e),
         };
-        let software = ctx.adapter_info.device_type == wgpu::DeviceType::Cpu;
-        if self.renderer == LitRenderer::Auto
-            && software
-            && !matches!(entry.source, Source::File { .. })
-        {
-            let why = format!(
-                "{} is a software GPU, slower than the CPU renderer (\"render on\" picks)",
-                ctx.adapter_info.name
-            );
-            return self.render_cpu(scene, entry, gpu, sampling, seed, why);
-        }
         let job = self.start_gpu(ctx, scene, entry, sampling, seed);
         self.collect(job, scene, entry, gpu, sampling)
     }

@@ -200,10 +200,7 @@ fn the_lit_sphere_on_the_gpu_matches_the_cpu_renderer() {
     for model in ["ggx", "f416", "lambert"] {
         let mut entry = BrdfEntry::open(model, [0, 0, 0]).unwrap();
         let scene = sphere_scene(40.0, 120.0, 128);
-        let mut image = LitImage {
-            renderer: brdfx_explorer::lit::LitRenderer::Gpu,
-            ..LitImage::default()
-        };
+        let mut image = LitImage::default();
         image
             .update(
                 "k".into(),

@@ -47,7 +47,7 @@ impl LitTarget {
 /// Exposure and gamma sliders of the lit views, and the zone overlay's switch.
 pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
     let s = &mut ctx.state.settings;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.add(
             egui::Slider::new(&mut s.lit_exposure, ranges::EXPOSURE.inclusive())
                 .text("exposure (stops)"),
@@ -65,7 +65,7 @@ pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
             })
             .response
             .on_hover_text(
-                "auto: the GPU, or the CPU renderer where the GPU is a software one (lavapipe)",
+                "auto: the GPU renderer where there is a GPU; cpu: brdfx's CPU renderer, faster on a software GPU (lavapipe)",
             );
     });
 }
