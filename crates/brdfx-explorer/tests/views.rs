@@ -325,6 +325,33 @@ fn tabulated_ggx_file(dir: &std::path::Path) -> String {
     path.display().to_string()
 }
 
+/// The whole explorer at 1280 × 800 with the MERL file `data` open, two frames drawn.
+fn fit_harness(data: String) -> egui_kittest::Harness<'static, ExplorerApp> {
+    let mut h = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            |ui, app: &mut ExplorerApp| app.show(ui),
+            ExplorerApp::new(&[data]),
+        );
+    h.run_steps(2);
+    h
+}
+
+/// Steps frames, `pause_ms` apart, while the fit panel's fit runs in the background; fails
+/// with `what` after 15 minutes.
+fn step_until_the_fit_ends(
+    h: &mut egui_kittest::Harness<'static, ExplorerApp>,
+    pause_ms: u64,
+    what: &str,
+) {
+    let started = std::time::Instant::now();
+    while h.state().fit.is_running() {
+        assert!(started.elapsed().as_secs() < 900, "{what}");
+        std::thread::sleep(std::time::Duration::from_millis(pause_ms));
+        h.run_steps(1);
+    }
+}
+
 /// A tabulated GGX material opened, GGX fitted to it through the fit panel's "Fit" button
 /// (frames stepped while it runs in the background): the fitted model joins the list and is
 /// drawn with the data, α and every other value come back within 2 % (the tolerance of
@@ -338,27 +365,13 @@ fn a_fit_in_the_explorer_recovers_ggx_and_shows_its_errors() {
     use egui_kittest::kittest::Queryable;
     let dir = tempfile::tempdir().unwrap();
     let data = tabulated_ggx_file(dir.path());
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .build_ui_state(
-            |ui, app: &mut ExplorerApp| app.show(ui),
-            ExplorerApp::new(&[data]),
-        );
-    h.run_steps(2);
+    let mut h = fit_harness(data);
     // GGX and Ngan's metric are the panel's choices at first.
     h.get_by_label("Fit").click();
     h.run_steps(2);
     assert!(h.state().fit.is_running());
     h.get_by_label("Cancel");
-    let started = std::time::Instant::now();
-    while h.state().fit.is_running() {
-        assert!(
-            started.elapsed().as_secs() < 900,
-            "the fit did not finish in 15 minutes"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(50));
-        h.run_steps(1);
-    }
+    step_until_the_fit_ends(&mut h, 50, "the fit did not finish in 15 minutes");
     h.run_steps(2);
     let state = &h.state().state;
     assert!(state.errors.is_empty(), "{:?}", state.errors);
@@ -443,27 +456,15 @@ fn a_fit_in_the_explorer_recovers_ggx_and_shows_its_errors() {
 /// the panel says so.
 #[test]
 fn a_fit_cancelled_in_the_explorer_adds_nothing() {
-    use egui_kittest::Harness;
     use egui_kittest::kittest::Queryable;
     let dir = tempfile::tempdir().unwrap();
     let data = tabulated_ggx_file(dir.path());
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .build_ui_state(
-            |ui, app: &mut ExplorerApp| app.show(ui),
-            ExplorerApp::new(&[data]),
-        );
-    h.run_steps(2);
+    let mut h = fit_harness(data);
     h.get_by_label("Fit").click();
     h.run_steps(1);
     h.get_by_label("Cancel").click();
     h.run_steps(1);
-    let started = std::time::Instant::now();
-    while h.state().fit.is_running() {
-        assert!(started.elapsed().as_secs() < 900, "the fit did not end");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-        h.run_steps(1);
-    }
+    step_until_the_fit_ends(&mut h, 20, "the fit did not end");
     h.run_steps(1);
     assert_eq!(h.state().state.entries.len(), 1);
     assert!(
