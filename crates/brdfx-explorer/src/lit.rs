@@ -39,25 +39,29 @@ pub const CPU_BUDGET: Duration = Duration::from_millis(40);
 /// pixels).
 const PREVIEW_MAX_DIVISOR: u32 = 8;
 
-/// Which renderer the lit views use: `Auto` is the GPU renderer where there is a GPU (the
-/// CPU renderer otherwise, with a notice), `Cpu` always brdfx's own CPU renderer (a `.brdf`
-/// file still takes the GPU). On a software GPU such as Mesa's lavapipe the CPU renderer is
-/// the faster (a 640² sphere: 0.06 s against 0.53 s on lavapipe, `brdfx render`, measured
-/// once on this project's 2-core VM) and keeps to its budget.
+/// Which renderer the lit views use: `Auto` is the GPU renderer on a hardware GPU and the CPU
+/// renderer otherwise (no GPU, with a notice; or a software GPU such as Mesa's lavapipe,
+/// where the CPU renderer is the faster: a 640² sphere 0.06 s against 0.53 s through
+/// lavapipe, `brdfx render`, measured once on this project's 2-core VM, and keeps to its
+/// budget); `Gpu` the GPU renderer on any GPU (a software one too; the CPU renderer, with a
+/// notice, where there is none); `Cpu` always brdfx's own CPU renderer. A `.brdf` file takes
+/// the GPU whatever the choice.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LitRenderer {
     #[default]
     Auto,
+    Gpu,
     Cpu,
 }
 
 impl LitRenderer {
-    pub const ALL: [LitRenderer; 2] = [LitRenderer::Auto, LitRenderer::Cpu];
+    pub const ALL: [LitRenderer; 3] = [LitRenderer::Auto, LitRenderer::Gpu, LitRenderer::Cpu];
 
     /// The name a workspace and the control use.
     pub fn name(self) -> &'static str {
         match self {
             LitRenderer::Auto => "auto",
+            LitRenderer::Gpu => "gpu",
             LitRenderer::Cpu => "cpu",
         }
     }
@@ -102,6 +106,8 @@ pub struct LitImage {
     pub cpu_budget: Option<Duration>,
     /// Which renderer draws the image.
     pub renderer: LitRenderer,
+    /// Why the CPU renderer draws it though a GPU is there (the status line says so).
+    cpu_chosen: Option<&'static str>,
     /// The CPU renderer's last measured cost, seconds per pixel (what picks the rows per
     /// call and the preview's size).
     cpu_seconds_per_pixel: Option<f64>,
@@ -169,9 +175,10 @@ impl LitImage {
                 100 * cpu.rows_done / self.height.max(1)
             ),
             (_, frames) => {
-                let device = match self.device {
-                    Some(Device::Gpu) => "GPU",
-                    _ => "CPU",
+                let device = match (self.device, self.cpu_chosen) {
+                    (Some(Device::Gpu), _) => "GPU".to_string(),
+                    (_, Some(why)) => format!("CPU ({why})"),
+                    (_, None) => "CPU".to_string(),
                 };
                 format!("{frames} frame(s), {device}")
             }
@@ -248,15 +255,21 @@ impl LitImage {
         sampling: Sampling,
         seed: u32,
     ) -> Result<Rendered, String> {
-        if self.renderer == LitRenderer::Cpu && !matches!(entry.source, Source::File { .. }) {
-            let chosen = "the CPU renderer is chosen".to_string();
-            return self.render_cpu(scene, entry, gpu, sampling, seed, chosen);
+        let needs_gpu = matches!(entry.source, Source::File { .. });
+        self.cpu_chosen = None;
+        if self.renderer == LitRenderer::Cpu && !needs_gpu {
+            self.cpu_chosen = Some("chosen");
+            return self.render_cpu(scene, entry, gpu, sampling, seed, None);
         }
         let ctx = match gpu.context() {
             Ok(ctx) => ctx,
             Err(_) if gpu.starting() => return Ok(Rendered::Pending),
-            Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, e),
+            Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, Some(e)),
         };
+        if self.renderer == LitRenderer::Auto && ctx.is_software() && !needs_gpu {
+            self.cpu_chosen = Some("faster than this software GPU");
+            return self.render_cpu(scene, entry, gpu, sampling, seed, None);
+        }
         let job = self.start_gpu(ctx, scene, entry, sampling, seed);
         self.collect(job, scene, entry, gpu, sampling)
     }
@@ -313,12 +326,12 @@ impl LitImage {
         }
         match done.frame {
             Ok(frame) => Ok(Rendered::Frame(frame, Device::Gpu, None)),
-            Err(failure) => self.render_cpu(scene, entry, gpu, sampling, done.seed, failure),
+            Err(failure) => self.render_cpu(scene, entry, gpu, sampling, done.seed, Some(failure)),
         }
     }
 
-    /// A frame from the CPU renderer, where the GPU could not draw it (`gpu_failure` says
-    /// why, in the notice), or nothing yet: a call renders the rows [`CPU_BUDGET`] allows
+    /// A frame from the CPU renderer, chosen (`gpu_failure` `None`) or where the GPU could
+    /// not draw it (`gpu_failure` says why, in the notice), or nothing yet: a call renders the rows [`CPU_BUDGET`] allows
     /// (and first a preview), and the frame is there once its last row is. A `.brdf` file has
     /// no CPU model.
     fn render_cpu(
@@ -328,10 +341,11 @@ impl LitImage {
         gpu: &SharedGpu,
         sampling: Sampling,
         seed: u32,
-        gpu_failure: String,
+        gpu_failure: Option<String>,
     ) -> Result<Rendered, String> {
         if let Source::File { path, .. } = &entry.source {
-            return Err(format!("{path}: a .brdf file needs the GPU: {gpu_failure}"));
+            let why = gpu_failure.unwrap_or_default();
+            return Err(format!("{path}: a .brdf file needs the GPU: {why}"));
         }
         let reflectance = entry.reflectance(gpu)?;
         let brdf = reflectance
@@ -417,7 +431,7 @@ impl LitImage {
         Ok(Rendered::Frame(
             frame,
             Device::Cpu,
-            Some(format!("rendered on the CPU: {gpu_failure}")),
+            gpu_failure.map(|why| format!("rendered on the CPU: {why}")),
         ))
     }
 
@@ -565,7 +579,7 @@ mod tests {
         }
         assert_eq!(image.frames, 1);
         assert_eq!(image.device, Some(Device::Cpu));
-        assert_eq!(image.status(), "1 frame(s), CPU");
+        assert_eq!(image.status(), "1 frame(s), CPU (chosen)");
         let reflectance = entry.reflectance(&gpu).unwrap();
         let (mesh, _) = scene.object.build_mesh().unwrap();
         let whole = render_mesh(

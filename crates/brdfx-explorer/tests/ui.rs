@@ -451,6 +451,10 @@ fn lit_sphere_pixels(model: &str, zones: bool) -> Option<image::RgbaImage> {
             |ui, app: &mut ExplorerApp| app.show(ui),
             ExplorerApp::new(&[model.to_string()]),
         );
+    // Whole frames in one step (a CPU render, as "auto" picks on a software GPU, would
+    // otherwise be spread over frames by its time budget, and the two pictures caught at
+    // different points of it).
+    h.state_mut().state.frame_budget = None;
     h.run_steps(2);
     h.get_by_label("Lit sphere").click();
     h.run_steps(3);

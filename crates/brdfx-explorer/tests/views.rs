@@ -5,7 +5,7 @@
 use brdfx_explorer::ExplorerApp;
 use brdfx_explorer::entry::BrdfEntry;
 use brdfx_explorer::gpu::SharedGpu;
-use brdfx_explorer::lit::{Device, LitImage};
+use brdfx_explorer::lit::{Device, LitImage, LitRenderer};
 use brdfx_explorer::screenshot::render_view;
 use brdfx_explorer::views::lit_sphere::sphere_scene;
 use brdfx_explorer::views::view_names;
@@ -200,7 +200,9 @@ fn the_lit_sphere_on_the_gpu_matches_the_cpu_renderer() {
     for model in ["ggx", "f416", "lambert"] {
         let mut entry = BrdfEntry::open(model, [0, 0, 0]).unwrap();
         let scene = sphere_scene(40.0, 120.0, 128);
+        // The GPU renderer on any GPU ("auto" takes the CPU on a software one).
         let mut image = LitImage::default();
+        image.renderer = LitRenderer::Gpu;
         image
             .update(
                 "k".into(),

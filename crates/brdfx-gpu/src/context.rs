@@ -293,6 +293,12 @@ impl GpuContext {
         })
     }
 
+    /// Whether the adapter is a software rasteriser on the CPU (Mesa's lavapipe, SwiftShader,
+    /// WARP), as the driver reports it.
+    pub fn is_software(&self) -> bool {
+        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+    }
+
     /// `"name (backend, driver)"`, for reports.
     pub fn adapter_description(&self) -> String {
         let info = &self.adapter_info;

@@ -15,6 +15,9 @@ a sub-path (relative URLs must hold) and checks that:
     workspace;
   * a `.brdf` file and a MERL file given to the page's file input join the BRDF list, the
     `.brdf` file evaluated on WebGPU (or, without it, a notice that it needs WebGPU);
+  * (first configuration) the fit panel's "Fit" button fits GGX to the MERL file (expected
+    to be `brdfx tabulate ggx --set alpha=0.2`): the fit joins the list, its errors shown,
+    α within 2 %;
   * the address bar's link, opened in a new page, reopens the same workspace, lists the
     files it could not carry, and takes them back (with their values) when given;
   * an export becomes a download, "copy shader" fills the clipboard, and an OBJ file dropped
@@ -539,6 +542,31 @@ def run_backend(backend, site, args, report):
                 errors,
             )
 
+        # A fit of the MERL file in the page, through the fit panel's button (in the first
+        # configuration only: the fit is the same single-threaded CPU work in each).
+        if backend == args.backends[0]:
+            button = page.wait_for("the Fit button", lambda: page.published("rect.fit"))
+            page.click(button)
+            started = time.monotonic()
+            result = page.wait_for(
+                "the fit's result",
+                lambda: (page.wake(), page.published("fit_result"))[1],
+                timeout=300,
+            )
+            results["fit_s"] = round(time.monotonic() - started, 1)
+            fitted = dict(
+                a.split("=", 1) for a in result.split() if "=" in a and not a.startswith("--")
+            )
+            alpha = float(fitted.get("alpha", "nan"))
+            listed = (page.published("entries") or "").split("\n")
+            check(
+                "a GGX fit of the MERL file joins the list with its errors",
+                any(f"fit of {merl_name}" in e for e in listed)
+                and "ngan" in result
+                and abs(alpha / 0.2 - 1) < 0.02,
+                f"alpha {alpha} (tabulated 0.2) in {results['fit_s']} s; {result.splitlines()[-1]}",
+            )
+
         # The address bar's link reopens the same workspace in a new page.
         time.sleep(0.6)
         page.wake()
@@ -689,9 +717,9 @@ def main():
     parser.add_argument("--out", default="target/web/browser-test")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    backends = args.config or ["webgpu", "webgl-webgpu", "webgl"]
+    args.backends = args.config or ["webgpu", "webgl-webgpu", "webgl"]
     report = {}
-    ok = all([run_backend(b, args.site, args, report) for b in backends])
+    ok = all([run_backend(b, args.site, args, report) for b in args.backends])
     with open(os.path.join(args.out, "report.json"), "w") as f:
         json.dump(report, f, indent=2)
     print(json.dumps({b: {k: v for k, v in r.items() if k != "checks"} for b, r in report.items()}))

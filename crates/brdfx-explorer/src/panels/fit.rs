@@ -453,7 +453,9 @@ impl FitPanel {
             );
         }
         let idle = self.running.is_none();
-        if ui.add_enabled(idle, egui::Button::new("Fit")).clicked() {
+        let fit = ui.add_enabled(idle, egui::Button::new("Fit"));
+        platform::publish_rect("fit", fit.rect);
+        if fit.clicked() {
             self.start(picked.1.clone(), Arc::clone(&picked.2));
         }
     }
@@ -531,6 +533,8 @@ fn outcome_ui(ui: &mut egui::Ui, outcome: &Outcome) -> Option<(String, String)> 
         ));
     }
     let arguments = set_arguments(&fit.values);
+    let ngan = outcome.fitted.errors.get(Metric::Ngan);
+    platform::publish("fit_result", &format!("{arguments}\nngan {ngan:.6e}"));
     ui.add(egui::Label::new(egui::RichText::new(&arguments).monospace()).selectable(true));
     let mut export = None;
     ui.horizontal(|ui| {

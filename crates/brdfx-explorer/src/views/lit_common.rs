@@ -65,7 +65,7 @@ pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
             })
             .response
             .on_hover_text(
-                "auto: the GPU renderer where there is a GPU; cpu: brdfx's CPU renderer, faster on a software GPU (lavapipe)",
+                "auto: the GPU renderer on a hardware GPU, brdfx's CPU renderer otherwise (faster than a software GPU such as lavapipe); gpu: the GPU renderer on any GPU; cpu: the CPU renderer",
             );
     });
 }
