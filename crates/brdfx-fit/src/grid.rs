@@ -97,7 +97,8 @@ impl Grid {
 }
 
 /// One grid point: the directions, the trigonometry the metrics weigh by, and the cell's
-/// measure `Δθi Δθo Δφo` (radians³).
+/// measure `Δθi Δθo Δφo` (radians³; for a point at a MERL bin, the measure in those coordinates
+/// that the bins it stands for cover, [`crate::bins`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pair {
     pub l: Vec3,

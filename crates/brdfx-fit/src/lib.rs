@@ -5,6 +5,8 @@
 //!
 //! * [`grid`]: the regular grid of incident and outgoing directions, with the grazing cut-off,
 //!   and the reference values sampled on it;
+//! * [`bins`]: a MERL table's own bin centres as the points, without interpolation;
+//! * [`points`]: which of the two a fit sums over ([`FitPoints`]);
 //! * [`metric`]: the error metrics of Ngan et al. 2005 and Löw et al. 2012 and a relative L2,
 //!   each with its formula and unit;
 //! * [`space`]: free parameters as unbounded coordinates mapped into the admissible ranges,
@@ -20,10 +22,12 @@
 //! Conventions as in `brdfx-core`: `f` in sr⁻¹ without the cosine, angles in radians.
 
 pub mod bench;
+pub mod bins;
 pub mod compact;
 pub mod fit;
 pub mod grid;
 pub mod metric;
+pub mod points;
 pub mod report;
 pub mod space;
 pub mod starts;
@@ -32,6 +36,8 @@ pub mod table;
 #[cfg(test)]
 mod tests;
 
+pub use bins::Bins;
 pub use fit::{CANCELLED, Fit, FitOptions, Fitter, Progress, fit, fit_isotropic};
 pub use grid::{Grid, Reference};
 pub use metric::{Errors, Metric};
+pub use points::FitPoints;

@@ -2,6 +2,7 @@
 //! back by the same model from its default start; every free parameter must come back within 2 %,
 //! and the reported error is recomputed here without the optimiser's code.
 
+use crate::bins::Bins;
 use crate::grid::{Grid, Reference};
 use crate::metric::Metric;
 use crate::space::Tie;
@@ -122,6 +123,7 @@ fn recovers_from(
         found.error
     );
     let truth_error = ngan_error(info.instantiate(&truth).unwrap().as_ref(), data, reference);
+    let mut worst = (0.0f32, "");
     for (spec, (&want, &got)) in info
         .params
         .iter()
@@ -133,6 +135,9 @@ fn recovers_from(
             _ => continue,
         };
         for (a, b) in pairs {
+            if (a - b).abs() > worst.0 * a.abs() {
+                worst = ((a - b).abs() / a.abs(), spec.name);
+            }
             assert!(
                 (a - b).abs() <= tolerance * a.abs(),
                 "{}: {} = {b}, truth {a} (fitted {}, truth {truth_error})",
@@ -143,9 +148,11 @@ fn recovers_from(
         }
     }
     eprintln!(
-        "{}: E_ngan {:.4e} (truth {truth_error:.4e}), {} iterations, {} evaluations, {:.2} s, start {}, {}",
+        "{}: E_ngan {:.4e} (truth {truth_error:.4e}), worst {} {:.2} % off, {} iterations, {} evaluations, {:.2} s, start {}, {}",
         info.id,
         found.error,
+        worst.1,
+        100.0 * worst.0,
         found.iterations,
         found.evaluations,
         found.seconds,
@@ -340,13 +347,10 @@ fn peak(values: &ParamValues) -> f32 {
 }
 
 /// A sharp material, far outside the sliders' ranges (`α ≥ 0.01`, `specular ≤ 1`, `n ≤ 10⁴`),
-/// fitted within the admissible ranges (issue 23), on [`SHARP_GRID`]: from the analytic model
-/// itself, every parameter within 2 %; from its noisy MERL table, within `tabulated_tolerance`.
-/// The table's trilinear interpolation in `√θh` widens a peak a few bins wide (the fitted
-/// error is half the truth's: the fit matches the interpolated table better than the truth
-/// does), so α (and Ward's diffuse, in a flat valley with the lobe's tail) come back up to 6 % off there; fitting at the bin centres instead of
-/// interpolating is the cure (docs/fitting.md).
-fn recovers_sharp(truth: ParamValues, fixed: &[&str], tabulated_tolerance: f32) {
+/// fitted within the admissible ranges (issue 23): from the analytic model itself on
+/// [`SHARP_GRID`], and from its noisy MERL table at the table's own bins ([`Bins::DEFAULT`]),
+/// every parameter within 2 %.
+fn recovers_sharp(truth: ParamValues, fixed: &[&str]) {
     let model = lookup(truth.model_id())
         .unwrap()
         .instantiate(&truth)
@@ -354,8 +358,10 @@ fn recovers_sharp(truth: ParamValues, fixed: &[&str], tabulated_tolerance: f32) 
     let exact = Reference::sample(model.as_ref(), &|_, _| true, &SHARP_GRID);
     recovers_from(model.as_ref(), &exact, truth.clone(), fixed, &[], 0.02);
     let data = noisy_measurement(&truth);
-    let tabulated = Reference::measured(&data, &SHARP_GRID).unwrap();
-    recovers_from(&data, &tabulated, truth, fixed, &[], tabulated_tolerance);
+    let tabulated = Reference::bins(data.table(), &Bins::DEFAULT).unwrap();
+    // Each point reads the bin it falls in (`bins`' tests), as the reference lookup does.
+    let in_the_bin = Measured::new(Arc::clone(data.table()), Interpolation::Nearest);
+    recovers_from(&in_the_bin, &tabulated, truth, fixed, &[], 0.02);
 }
 
 #[test]
@@ -370,7 +376,7 @@ fn recovers_a_sharp_ggx() {
         ],
     );
     assert!(peak(&truth) > 1000.0, "{}", peak(&truth));
-    recovers_sharp(truth, &["ior"], 0.05);
+    recovers_sharp(truth, &["ior"]);
 }
 
 #[test]
@@ -379,7 +385,7 @@ fn recovers_a_sharp_f416() {
         "f416",
         &[("n", "20000"), ("diffuse", "0.1"), ("specular", "500")],
     );
-    recovers_sharp(truth, &[], 0.02);
+    recovers_sharp(truth, &[]);
 }
 
 #[test]
@@ -388,7 +394,7 @@ fn recovers_a_sharp_ward() {
         "ward",
         &[("alpha", "0.005"), ("diffuse", "0.1"), ("specular", "0.7")],
     );
-    recovers_sharp(truth, &[], 0.06);
+    recovers_sharp(truth, &[]);
 }
 
 #[test]
