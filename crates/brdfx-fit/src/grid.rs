@@ -14,6 +14,7 @@ use brdfx_core::glam::Vec3;
 use brdfx_core::measured::Measured;
 use rayon::prelude::*;
 use std::f32::consts::{FRAC_PI_2, PI};
+use std::ops::Range;
 
 /// The grid's resolution and cut-off.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,17 +67,35 @@ impl Grid {
         })
     }
 
-    /// Every grid point below the cut-off.
-    pub fn pairs(&self) -> Vec<Pair> {
+    /// The `θ` cell centres below the cut-off (radians), in order.
+    fn thetas(&self) -> Vec<f32> {
         let d_theta = FRAC_PI_2 / self.theta as f32;
-        let d_phi = 2.0 * PI / self.phi as f32;
         let cutoff = self.cutoff_degrees.to_radians();
-        let thetas: Vec<f32> = (0..self.theta)
+        (0..self.theta)
             .map(|i| (i as f32 + 0.5) * d_theta)
             .filter(|&t| t <= cutoff)
-            .collect();
-        let mut pairs = Vec::with_capacity(thetas.len() * thetas.len() * self.phi);
-        for &theta_i in &thetas {
+            .collect()
+    }
+
+    /// The rows of `θi` below the cut-off.
+    pub fn rows(&self) -> usize {
+        self.thetas().len()
+    }
+
+    /// Every grid point below the cut-off.
+    pub fn pairs(&self) -> Vec<Pair> {
+        self.row_pairs(0..self.rows())
+    }
+
+    /// The grid points of the `θi` rows `rows` (below the cut-off, counted from `θi = 0`), in
+    /// the order of [`Self::pairs`]: `θi`, then `θo`, then `φo`.
+    pub fn row_pairs(&self, rows: Range<usize>) -> Vec<Pair> {
+        let d_theta = FRAC_PI_2 / self.theta as f32;
+        let d_phi = 2.0 * PI / self.phi as f32;
+        let thetas = self.thetas();
+        let rows = rows.start.min(thetas.len())..rows.end.min(thetas.len());
+        let mut pairs = Vec::with_capacity(rows.len() * thetas.len() * self.phi);
+        for &theta_i in &thetas[rows] {
             let l = direction_from_spherical(theta_i, 0.0);
             for &theta_o in &thetas {
                 for k in 0..self.phi {
@@ -109,6 +128,28 @@ pub struct Pair {
     pub cell: f32,
 }
 
+/// The `pairs` for which `measured(L, V)` holds, with `data` there, in order.
+pub(crate) fn sample_pairs(
+    data: &dyn Brdf,
+    measured: &(dyn Fn(Vec3, Vec3) -> bool + Sync),
+    pairs: Vec<Pair>,
+) -> (Vec<Pair>, Vec<Vec3>) {
+    pairs
+        .into_par_iter()
+        .filter(|p| measured(p.l, p.v))
+        .map(|p| (p, data.f(p.l, p.v)))
+        .unzip()
+}
+
+/// `1/W` of the relative metric ([`crate::metric`]), `W = 3 Σ sin θi sin θo Δ` over `pairs`.
+pub(crate) fn relative_weight(pairs: &[Pair]) -> f32 {
+    let total: f64 = pairs
+        .iter()
+        .map(|p| (p.sin_i * p.sin_o * p.cell) as f64)
+        .sum();
+    (1.0 / (3.0 * total)) as f32
+}
+
 /// Reference values on a grid: the pairs where the data are measured and `f_ref` there (sr⁻¹),
 /// with the same points in the metrics' columns ([`MetricColumns`]), made once here because every
 /// residual evaluation of a fit reads them.
@@ -126,12 +167,7 @@ impl Reference {
         measured: &(dyn Fn(Vec3, Vec3) -> bool + Sync),
         grid: &Grid,
     ) -> Self {
-        let (pairs, values) = grid
-            .pairs()
-            .into_par_iter()
-            .filter(|p| measured(p.l, p.v))
-            .map(|p| (p, data.f(p.l, p.v)))
-            .unzip();
+        let (pairs, values) = sample_pairs(data, measured, grid.pairs());
         Self::new(pairs, values)
     }
 
@@ -140,17 +176,22 @@ impl Reference {
         let n = pairs.len().min(values.len());
         pairs.truncate(n);
         values.truncate(n);
-        // `1/W` of the relative metric (crate::metric).
-        let total: f64 = pairs
-            .iter()
-            .map(|p| (p.sin_i * p.sin_o * p.cell) as f64)
-            .sum();
-        let relative_weight = (1.0 / (3.0 * total)) as f32;
+        let relative_weight = relative_weight(&pairs);
         let columns = pairs
             .par_chunks(CHUNK)
             .zip(values.par_chunks(CHUNK))
             .map(|(pairs, values)| MetricColumns::new(pairs, values, relative_weight))
             .collect();
+        Self::from_columns(pairs, values, columns)
+    }
+
+    /// The reference of `pairs`, `values` (as long) and their columns, made from them chunk by
+    /// chunk as [`Self::new`] makes them.
+    pub(crate) fn from_columns(
+        pairs: Vec<Pair>,
+        values: Vec<Vec3>,
+        columns: Vec<MetricColumns>,
+    ) -> Self {
         Self {
             pairs,
             values,
@@ -204,6 +245,18 @@ mod tests {
             ..Grid::FIT
         };
         assert_eq!(all.pairs().len(), 30 * 30 * 60);
+    }
+
+    #[test]
+    fn rows_are_slices_of_the_whole() {
+        let grid = Grid::FIT;
+        assert_eq!(grid.rows(), 27);
+        let whole = grid.pairs();
+        let rows: Vec<Pair> = [0..5, 5..6, 6..27, 27..40]
+            .into_iter()
+            .flat_map(|rows| grid.row_pairs(rows))
+            .collect();
+        assert_eq!(rows, whole);
     }
 
     #[test]

@@ -15,6 +15,8 @@
 //! * [`fit`](mod@fit): Levenberg–Marquardt from several starts, on the equivalent
 //!   `n + 1`-row system of [`compact`]; a running fit's [`Progress`] and cancel, and the fit
 //!   taken apart into its starts ([`Fitter`]) for a caller without threads;
+//! * [`stepped`]: a model's errors on a grid over measured data in bounded pieces, for a caller
+//!   without threads ([`SteppedErrors`]);
 //! * [`table`]: every model fitted to each material, ranked, as CSV and Markdown;
 //! * [`report`]: a fit as a `--set` line and as TOML;
 //! * [`bench`]: timings for `brdfx bench --fit`.
@@ -31,6 +33,7 @@ pub mod points;
 pub mod report;
 pub mod space;
 pub mod starts;
+pub mod stepped;
 pub mod table;
 
 #[cfg(test)]
@@ -41,3 +44,4 @@ pub use fit::{CANCELLED, Fit, FitOptions, Fitter, Progress, fit, fit_isotropic};
 pub use grid::{Grid, Reference};
 pub use metric::{Errors, Metric};
 pub use points::FitPoints;
+pub use stepped::SteppedErrors;

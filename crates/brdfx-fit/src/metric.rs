@@ -183,22 +183,31 @@ impl Reference {
         let chunks: Vec<[f64; 4]> = self
             .columns()
             .par_iter()
-            .map(|columns| {
-                let fs = columns.model_values(model);
-                Metric::ALL.map(|metric| {
-                    let mut sum = 0.0f64;
-                    for (k, f) in fs.rgb.iter().enumerate() {
-                        columns.channel_residuals(metric, k, f, |_, r| sum += (r as f64).powi(2));
-                    }
-                    sum
-                })
-            })
+            .map(|columns| columns.squared_sums(model))
             .collect();
-        let sums = chunks
-            .into_iter()
-            .fold([0.0; 4], |a, b| std::array::from_fn(|k| a[k] + b[k]));
-        Errors(sums.map(f64::sqrt))
+        Errors::from_squared_sums(add_in_order([0.0; 4], &chunks))
     }
+}
+
+impl MetricColumns {
+    /// `Σ r²` of `model` over these points under each metric, in the order of [`Metric::ALL`].
+    pub(crate) fn squared_sums(&self, model: &dyn Brdf) -> [f64; 4] {
+        let fs = self.model_values(model);
+        Metric::ALL.map(|metric| {
+            let mut sum = 0.0f64;
+            for (k, f) in fs.rgb.iter().enumerate() {
+                self.channel_residuals(metric, k, f, |_, r| sum += (r as f64).powi(2));
+            }
+            sum
+        })
+    }
+}
+
+/// `sums` added to `start` one after another, in order (so that sums added in pieces, each
+/// piece's start the last one's result, give the whole's bits).
+pub(crate) fn add_in_order(start: [f64; 4], sums: &[[f64; 4]]) -> [f64; 4] {
+    sums.iter()
+        .fold(start, |a, b| std::array::from_fn(|k| a[k] + b[k]))
 }
 
 /// A model's error `E` under each metric, in the order of [`Metric::ALL`].
@@ -206,6 +215,11 @@ impl Reference {
 pub struct Errors(pub [f64; 4]);
 
 impl Errors {
+    /// The errors `E = √(Σ r²)` of the sums of squares, in the order of [`Metric::ALL`].
+    pub(crate) fn from_squared_sums(sums: [f64; 4]) -> Self {
+        Errors(sums.map(f64::sqrt))
+    }
+
     pub fn get(&self, metric: Metric) -> f64 {
         self.0[Metric::ALL.iter().position(|&m| m == metric).unwrap()]
     }
