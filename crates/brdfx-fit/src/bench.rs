@@ -1,10 +1,12 @@
 //! Timings of the fitting pipeline for `brdfx bench --fit`: one evaluation of every metric on the
-//! report grid, one full fit, and every model fitted to ten tabulated materials. Medians of one
+//! report grid, one full fit, and every model fitted to ten tabulated materials, on the points
+//! `brdfx fit` fits by default ([`FitPoints::default`], the tables' own bins). Medians of one
 //! run; no assertion is made about them here.
 
 use crate::fit::{FitOptions, fit};
 use crate::grid::{Grid, Reference};
 use crate::metric::Metric;
+use crate::points::FitPoints;
 use crate::table::fit_material;
 use brdfx_core::ModelInfo;
 use brdfx_core::measured::{Interpolation, Measured, tabulate};
@@ -22,12 +24,14 @@ pub struct FitBenchmark {
     pub all_metrics_ms: f64,
     /// Median milliseconds of one metric's residual vector of GGX on the report grid.
     pub residuals_ms: f64,
-    /// Seconds of one GGX fit to tabulated GGX data on the default fitting grid, 4 starts.
+    /// Points of the default fit ([`FitPoints::default`]) on a tabulated table.
+    pub fit_points: usize,
+    /// Seconds of one GGX fit to tabulated GGX data on the default points, 4 starts.
     pub fit_seconds: f64,
     /// Its LM iterations and residual evaluations.
     pub fit_iterations: usize,
     pub fit_evaluations: usize,
-    /// Materials and models of the `fit --all` run, and its seconds (fits on the fitting grid,
+    /// Materials and models of the `fit --all` run, and its seconds (fits on the default points,
     /// errors on the report grid, as `brdfx fit --all` does).
     pub all_materials: usize,
     pub all_models: usize,
@@ -79,6 +83,13 @@ fn reference(data: &Measured, grid: &Grid) -> Reference {
     Reference::measured(data, grid).expect("the benchmark's tables are measured")
 }
 
+/// `data` on the default points of a fit.
+fn fit_reference(data: &Measured) -> Reference {
+    FitPoints::default()
+        .reference(data)
+        .expect("the benchmark's tables are measured")
+}
+
 /// A benchmark material's label: its model and values, `ggx alpha=0.05 diffuse=0.05`.
 fn label(id: &str, assignments: &[(&str, &str)]) -> String {
     let values: Vec<String> = assignments
@@ -109,11 +120,12 @@ pub fn run(quick: bool, on_material: &mut dyn FnMut(&str, f64)) -> FitBenchmark 
 
     let info = lookup("ggx").unwrap();
     let defaults = info.defaults();
+    let ggx_points = fit_reference(&ggx);
     let one = fit(
         info,
         &defaults,
         &defaults,
-        &reference(&ggx, &Grid::FIT),
+        &ggx_points,
         &FitOptions::default(),
     )
     .expect("the benchmark fit runs");
@@ -135,7 +147,7 @@ pub fn run(quick: bool, on_material: &mut dyn FnMut(&str, f64)) -> FitBenchmark 
         let data = material(id, assignments);
         let (rows, _) = fit_material(
             id,
-            &reference(&data, &Grid::FIT),
+            &fit_reference(&data),
             &reference(&data, &Grid::REPORT),
             &models,
             &FitOptions::default(),
@@ -148,6 +160,7 @@ pub fn run(quick: bool, on_material: &mut dyn FnMut(&str, f64)) -> FitBenchmark 
     }
     FitBenchmark {
         report_pairs: report.len(),
+        fit_points: ggx_points.len(),
         all_metrics_ms,
         residuals_ms,
         fit_seconds: one.seconds,
