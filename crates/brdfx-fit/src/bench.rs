@@ -1,6 +1,6 @@
 //! Timings of the fitting pipeline for `brdfx bench --fit`: one evaluation of every metric on the
-//! report grid, one full fit, and every model fitted to ten tabulated materials, on the points
-//! `brdfx fit` fits by default ([`FitPoints::default`], the tables' own bins). Medians of one
+//! report grid, one full fit, and every model fitted to ten tabulated materials, on the default
+//! points of a fit ([`FitPoints::default`], the tables' own bins). Medians of one
 //! run; no assertion is made about them here.
 
 use crate::fit::{FitOptions, fit};
