@@ -14,10 +14,11 @@
 //! which is faster one value at a time.
 //!
 //! `sin_cos` is Cephes' `sinf.c`/`cosf.c` (reduction by `π/2` in three Cody–Waite parts,
-//! degree-7 and degree-8 polynomials on `[−π/4, π/4]`); `ln_1p` and `exp_m1` are Kahan's
-//! compensated forms over `ln` and `exp` (Goldberg, "What every computer scientist should know
-//! about floating-point arithmetic", 1991, Theorem 4, and Kahan's `expm1` note): both keep a
-//! small argument's relative accuracy, which `ln(1 + y)` and `exp(z) − 1` lose. They serve the
+//! degree-7 and degree-8 polynomials on `[−π/4, π/4]`); `ln_1p` is Kahan's
+//! compensated form over `ln` (Goldberg, "What every computer scientist should know about
+//! floating-point arithmetic", 1991, Theorem 4) and `exp_m1` is `exp`'s reduction with `e^r − 1`
+//! kept apart from the 1: both keep a small argument's relative accuracy, which `ln(1 + y)` and
+//! `exp(z) − 1` lose. They serve the
 //! vectorised samplers ([`crate::sampling::columns`]), whose scalar twins call libm.
 //!
 //! `exp` and `ln` evaluate their polynomials by Estrin's scheme (pairs of terms combined with
@@ -186,17 +187,33 @@ pub fn ln_1p(y: f32) -> f32 {
     if w == f32::INFINITY { w } else { value }
 }
 
-/// `eˣ − 1`, accurate for small `|x|`: `(e − 1) · x/ln e` with `e = eˣ` (Kahan), `x` itself
-/// where `e` rounds to 1, `−1` where it rounds to 0 and `+∞` where it overflows.
+/// `eˣ − 1`, accurate for small `|x|`: [`exp`]'s reduction `x = n ln 2 + r` and its
+/// polynomial `e^r = 1 + r + r² P(r)`, with `e^r − 1 = r + r² P(r)` kept apart from the 1
+/// (no cancellation), so that `eˣ − 1 = 2ⁿ (r + r² P(r)) + (2ⁿ − 1)`, where `2ⁿ − 1` is exact
+/// for `|n| ≤ 24` and the sum has no cancellation (`n = 0` for `|x| ≤ ln 2 / 2`); `−1` below
+/// `ln(2⁻¹²⁶)`, `+∞` above `ln(f32::MAX)`, NaN for NaN. One `exp`'s work, where Kahan's
+/// `(e − 1) · x/ln e` takes an `exp`, an `ln` and a division.
 #[inline(always)]
 pub fn exp_m1(x: f32) -> f32 {
-    let e = exp(x);
-    let d = e - 1.0;
-    let l = ln(e);
-    let value = d * (x / if l == 0.0 || !l.is_finite() { 1.0 } else { l });
-    let value = if e == 1.0 { x } else { value };
-    let value = if e == 0.0 { -1.0 } else { value };
-    if e == f32::INFINITY { e } else { value }
+    const LN_2_HI: f32 = 0.693_359_4;
+    const LN_2_LO: f32 = -2.121_944_4e-4;
+    let clamped = x.clamp(-87.0, 88.0);
+    let shifted = clamped * LOG2_E + ROUND;
+    let n = shifted - ROUND;
+    let r = (clamped - n * LN_2_HI) - n * LN_2_LO;
+    // `exp`'s polynomial, without its final `+ 1`.
+    let r2 = r * r;
+    let p01 = 1.666_666_5e-1 * r + 0.5;
+    let p23 = 8.333_452e-3 * r + 4.166_579_6e-2;
+    let p45 = 1.987_569_1e-4 * r + 1.398_199_9e-3;
+    let p = (p45 * r2 + p23) * r2 + p01;
+    let e_r_minus_1 = p * r2 + r;
+    let n_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    let scale = f32::from_bits(n_bits.wrapping_add(127) << 23);
+    let value = scale * e_r_minus_1 + (scale - 1.0);
+    let value = if x < -87.336_54 { -1.0 } else { value };
+    let value = if x > 88.722_84 { f32::INFINITY } else { value };
+    if x.is_nan() { x } else { value }
 }
 
 /// The angle between `a` and `b` (any lengths), in `[0, π]`, by [`atan2`] of `|a × b|` and

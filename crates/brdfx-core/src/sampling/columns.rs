@@ -246,6 +246,9 @@ pub fn sample_plan_columns<B: Brdf + ?Sized>(
         out: &mut *out,
         n,
     }));
+    // `f_columns`, not `eval_local_columns` on pairs that are unit already: renormalising
+    // them, as `f` does, moves a value severalfold where `L` is nearly `−V` at a grazing view
+    // (Cook-Torrance at roughness 0.05) or where a lobe ends (`f_4`'s support at n = 500).
     model.f_columns(&out.pairs, &mut out.weight);
     run_widest(Weights { out, n });
 }
@@ -452,7 +455,9 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Directions<'a, S> {
                 specular_probability: pdf[i],
             };
             let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
-            // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it.
+            // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it (not
+            // to be skipped: where `L` is nearly `−V`, at a grazing view, the half vector is
+            // the rounding of `L + V`, and that ulp of `L` moves the density severalfold).
             let l = drawn.unwrap_or(Vec3::ZERO);
             let recip = l.length_recip();
             let l = l * recip;

@@ -106,17 +106,27 @@ impl PowerPiece {
     /// [`Self::sample`] with the `ln_1p` and `exp_m1` of `M` ([`crate::vector_math::Maths`]).
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: f32) -> f32 {
-        invert::<M>(self.x0, self.x1, self.t0, self.q, self.a, u)
+        invert::<M>(
+            self.x0,
+            self.x1,
+            self.t0,
+            self.q,
+            self.a,
+            (self.a + 1.0).recip(),
+            u,
+        )
     }
 }
 
 /// The inversion of [`PowerPiece::sample_with`] on the piece's numbers: `x0, x1, t0, q, a` as
-/// [`PowerPiece`]'s fields. `x` is kept in `[x0, x1]` by two selects rather than `f32::clamp`
+/// [`PowerPiece`]'s fields, and `1/(a + 1)` (a multiplication in the loop: where the piece is
+/// fixed for a loop over draws, so is this reciprocal, which the compiler then takes once, and
+/// a division costs several multiplications). `x` is kept in `[x0, x1]` by two selects rather than `f32::clamp`
 /// (whose check of its bounds is a branch to a panic), so that a loop whose draws use different
 /// pieces vectorises; the same value as `clamp` for `x0 ≤ x1`, NaN included.
 #[inline(always)]
-fn invert<M: Maths>(x0: f32, x1: f32, t0: f32, q: f32, a: f32, u: f32) -> f32 {
-    let x = x0 - a * t0 * M::exp_m1(M::ln_1p(-u * q) / (a + 1.0));
+fn invert<M: Maths>(x0: f32, x1: f32, t0: f32, q: f32, a: f32, recip_a1: f32, u: f32) -> f32 {
+    let x = x0 - a * t0 * M::exp_m1(M::ln_1p(-u * q) * recip_a1);
     let x = if x < x0 { x0 } else { x };
     if x > x1 { x1 } else { x }
 }
@@ -185,16 +195,21 @@ impl CosinePowerSampler {
         // Without `||`'s branch, and both rescalings made, then one selected.
         let near = (u < p) | (p >= 1.0);
         let [n, f] = &self.pieces;
-        let u_near = (u / p).min(1.0);
-        let u_far = ((u - p) / (1.0 - p)).clamp(0.0, 1.0);
-        let u = if near { u_near } else { u_far };
         let pick = |a: f32, b: f32| if near { a } else { b };
+        // `u/p` or `(u − p)/(1 − p)`, with one division (both would be made).
+        let rescaled = pick(u, u - p) / pick(p, 1.0 - p);
+        let u = if near {
+            rescaled.min(1.0)
+        } else {
+            rescaled.clamp(0.0, 1.0)
+        };
         invert::<M>(
             pick(n.x0, f.x0),
             pick(n.x1, f.x1),
             pick(n.t0, f.t0),
             pick(n.q, f.q),
             pick(n.a, f.a),
+            pick((n.a + 1.0).recip(), (f.a + 1.0).recip()),
             u,
         )
     }
@@ -209,7 +224,12 @@ impl CosinePowerSampler {
         let far = self.far.eval_x_by_value(x);
         let lobe = if x <= self.x_merge { near } else { far };
         let outside = !(0.0..=self.n).contains(&x) || self.integral_x <= 0.0;
-        if outside { 0.0 } else { lobe / self.integral_x }
+        // A multiplication by the reciprocal, which a loop over draws takes once.
+        if outside {
+            0.0
+        } else {
+            lobe * self.integral_x.recip()
+        }
     }
 
     /// The shininess `n`.

@@ -10,7 +10,7 @@
 use super::cosine_power::CosinePowerSampler;
 use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
-use std::f32::consts::{FRAC_PI_2, PI};
+use std::f32::consts::{FRAC_1_PI, FRAC_PI_2, PI};
 
 /// `L = 2(V·H)H − V`, the reflection of `v` about the unit `h`.
 #[inline]
@@ -96,7 +96,7 @@ impl HalfVectorDensity {
         // keep a loop over draws from vectorising.
         let one_minus_c = match self {
             &HalfVectorDensity::Power { n } => 1.0 - M::pow(u[0], 1.0 / (n + 1.0)),
-            HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u[0]) / s.n(),
+            HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u[0]) * s.n().recip(),
             &HalfVectorDensity::Schlick { n } => {
                 if n - 1.0 > 1e-4 {
                     M::exp_m1(u[0] * n.ln()) / (n - 1.0)
@@ -174,7 +174,7 @@ impl HalfVectorDensity {
     /// [`Self::pdf_h`] with the functions of `M`.
     #[inline(always)]
     pub fn pdf_h_with<M: Maths>(&self, h: Vec3) -> f32 {
-        self.cosine_density_with::<M>(h) / (2.0 * PI)
+        self.cosine_density_with::<M>(h) * (0.5 * FRAC_1_PI)
     }
 }
 

@@ -19,7 +19,8 @@ pub fn ggx_visible_normal_with<M: Maths>(v: Vec3, alpha_x: f32, alpha_y: f32, u:
     let vh = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
     let lensq = vh.x * vh.x + vh.y * vh.y;
     let t1 = if lensq > 0.0 {
-        Vec3::new(-vh.y, vh.x, 0.0) / lensq.sqrt()
+        // One division, not three (a vector divided by a scalar divides each member).
+        Vec3::new(-vh.y, vh.x, 0.0) * lensq.sqrt().recip()
     } else {
         Vec3::X
     };
@@ -34,14 +35,34 @@ pub fn ggx_visible_normal_with<M: Maths>(v: Vec3, alpha_x: f32, alpha_y: f32, u:
 }
 
 /// The density per unit solid angle of the GGX visible normals of `v` (isotropic `α`):
-/// `D_V(H) = G1(V) max(0, V·H) D(H)/(N·V)`, `G1 = 1/(1 + Λ(V))` (Heitz 2018, eq. 3); reflected,
-/// `L`'s density is `G1(V) D(H)/(4 N·V)`.
+/// `D_V(H) = G1(V) max(0, V·H) D(H)/(N·V)`, `G1 = 1/(1 + Λ(V))` (Heitz 2018, eq. 3).
 #[inline(always)]
 pub fn ggx_visible_normal_pdf(v: Vec3, h: Vec3, alpha: f32) -> f32 {
     let vh = v.dot(h);
     let g1 = 1.0 / (1.0 + ggx_lambda(v.z, alpha));
     let pdf = g1 * vh * ggx(h.z, alpha) / v.z;
     if vh <= 0.0 || h.z <= 0.0 { 0.0 } else { pdf }
+}
+
+/// The density per unit solid angle of `L = reflect(V, H)` for `H` a GGX visible normal of unit
+/// `v` ([`ggx_visible_normal_pdf`] times the reflection's Jacobian `1/(4 V·H)`), at unit `l`:
+/// `G1(V) D(H)/(4 N·V)` (Heitz 2018, eq. 17), zero where `V·H ≤ 0`, `N·H ≤ 0` or `l = −v`.
+/// Written, as GGX's `f` is (`models/ggx.rs`), from the unnormalised half vector `h = l + v`
+/// (`s = |h|²`, `t = α² h_z² + h_x² + h_y²`, `D = α² s²/(π t²)`, no cancellation near the
+/// peak) and `G1(V)/(4 N·V) = 1/(2 (N·V + √(α² + (1 − α²)(N·V)²)))` (from
+/// `1 + Λ = (N·V + √(α² + (1 − α²)(N·V)²))/(2 N·V)`): one square root and one division, where
+/// normalising `h`, `Λ`, `G1`, `D` and the Jacobian take three and five.
+#[inline(always)]
+pub fn ggx_visible_reflection_pdf(v: Vec3, l: Vec3, alpha: f32) -> f32 {
+    let a2 = alpha * alpha;
+    let h = l + v;
+    let s = h.length_squared();
+    let t = a2 * h.z * h.z + (h.x * h.x + h.y * h.y);
+    let c = v.z;
+    let visible = c + (a2 + (1.0 - a2) * (c * c).min(1.0)).sqrt();
+    let pdf = a2 * s * s / (2.0 * PI * t * t * visible);
+    let valid = v.dot(h) > 0.0 && h.z > 0.0 && s > 0.0;
+    if valid { pdf } else { 0.0 }
 }
 
 /// A half vector with density `D_Beckmann(H) · (N·H)` for anisotropic slopes `αx`, `αy`:
@@ -185,6 +206,32 @@ mod tests {
                 assert!(p.dot(q).abs() < 1e-6);
             }
             assert!((t.length() - 1.0).abs() < 1e-6 && (b.length() - 1.0).abs() < 1e-6);
+        }
+    }
+
+    /// The reflected density in one square root and one division equals the visible normals'
+    /// density (Λ, G1 and D as written in the paper) times the Jacobian `1/(4 V·H)`.
+    #[test]
+    fn reflected_visible_normal_density_is_the_density_over_the_jacobian() {
+        let directions: Vec<Vec3> = (0..30)
+            .map(|k| crate::albedo::cosine_sample(crate::albedo::fibonacci_point(k, 30)))
+            .collect();
+        for alpha in [1e-3f32, 0.03, 0.3, 1.0] {
+            for &v in &directions {
+                for &l in &directions {
+                    let h = (l + v).normalize();
+                    let want = ggx_visible_normal_pdf(v, h, alpha) / (4.0 * v.dot(h));
+                    let got = ggx_visible_reflection_pdf(v, l, alpha);
+                    assert!(
+                        (got - want).abs() <= 1e-4 * want,
+                        "α={alpha} v={v} l={l}: {got} vs {want}"
+                    );
+                }
+            }
+            assert_eq!(
+                ggx_visible_reflection_pdf(directions[3], -directions[3], alpha),
+                0.0
+            );
         }
     }
 

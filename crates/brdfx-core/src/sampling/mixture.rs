@@ -46,11 +46,22 @@ impl LobeMixture {
         specular: impl FnOnce([f32; 2]) -> Option<Vec3>,
     ) -> Option<Vec3> {
         let q = self.specular_probability;
-        if q > 0.0 && (u[0] < q || q >= 1.0) {
-            specular([(u[0] / q).min(1.0), u[1]])
+        let chosen = q > 0.0 && (u[0] < q || q >= 1.0);
+        // The rescaled `u[0]`, `u[0]/q` or `(u[0] − q)/(1 − q)`, with one division: a loop over
+        // columns computes both branches, and a division costs as much as the rest of a branch.
+        let (above, width) = if chosen {
+            (u[0], q)
         } else {
-            let u0 = ((u[0] - q) / (1.0 - q)).clamp(0.0, 1.0);
-            Some(cosine_hemisphere_with::<M>([u0, u[1]]))
+            (u[0] - q, 1.0 - q)
+        };
+        let rescaled = above / width;
+        if chosen {
+            specular([rescaled.min(1.0), u[1]])
+        } else {
+            Some(cosine_hemisphere_with::<M>([
+                rescaled.clamp(0.0, 1.0),
+                u[1],
+            ]))
         }
     }
 

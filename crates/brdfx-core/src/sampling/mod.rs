@@ -105,13 +105,14 @@ pub fn concentric_disc(u: [f32; 2]) -> Vec2 {
 #[inline(always)]
 pub fn concentric_disc_with<M: Maths>(u: [f32; 2]) -> Vec2 {
     let p = Vec2::new(2.0 * u[0] - 1.0, 2.0 * u[1] - 1.0);
-    let (r, theta) = if p.x.abs() > p.y.abs() {
-        (p.x, std::f32::consts::FRAC_PI_4 * (p.y / p.x))
+    // One division, its operands selected (a loop over columns computes both branches).
+    let wide = p.x.abs() > p.y.abs();
+    let (r, across) = if wide { (p.x, p.y) } else { (p.y, p.x) };
+    let angle = std::f32::consts::FRAC_PI_4 * (across / r);
+    let theta = if wide {
+        angle
     } else {
-        (
-            p.y,
-            std::f32::consts::FRAC_PI_2 - std::f32::consts::FRAC_PI_4 * (p.x / p.y),
-        )
+        std::f32::consts::FRAC_PI_2 - angle
     };
     let (sin, cos) = M::sin_cos(theta);
     let d = r * Vec2::new(cos, sin);

@@ -13,7 +13,7 @@ use super::half_vector::HalfVectorDensity;
 use super::microfacet::{
     ashikhmin_shirley_half_vector_pdf_with, ashikhmin_shirley_half_vector_with,
     beckmann_half_vector_pdf, beckmann_half_vector_with, cosine_lobe_around_pdf_with,
-    cosine_lobe_around_with, ggx_visible_normal_pdf, ggx_visible_normal_with,
+    cosine_lobe_around_with, ggx_visible_normal_with, ggx_visible_reflection_pdf,
 };
 use super::mixture::LobeMixture;
 use super::tabulated::TabulatedSampler;
@@ -201,11 +201,10 @@ impl<'a> SamplingPlan<'a> {
                 #[inline(always)]
                 |h| density.pdf_h_with::<M>(h),
             ),
-            SpecularStrategy::GgxVisible { alpha } => mixture.pdf_reflected(
-                v,
+            SpecularStrategy::GgxVisible { alpha } => mixture.pdf(
                 l,
                 #[inline(always)]
-                |h| ggx_visible_normal_pdf(v, h, alpha),
+                || ggx_visible_reflection_pdf(v, l, alpha),
             ),
             SpecularStrategy::Beckmann { alpha_x, alpha_y } => mixture.pdf_reflected(
                 v,
