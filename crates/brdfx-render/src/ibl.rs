@@ -15,6 +15,7 @@
 
 use crate::environment::EnvironmentMap;
 use brdfx_core::Brdf;
+use brdfx_core::sampling::Sample;
 use brdfx_core::sampling::power_heuristic;
 use glam::Vec3;
 use std::fmt;
@@ -88,8 +89,11 @@ impl ShadingFrame {
 pub type Evaluate<'a> = &'a dyn Fn(Vec3, Vec3) -> Vec3;
 
 /// One estimate of the environment light reflected towards `v` (local, unit, above the
-/// horizon) at a point with shading `frame`; `visible(d)` says whether world direction `d`
-/// reaches the environment unoccluded. Never NaN: samples without weight are skipped.
+/// horizon) at a point with shading `frame`, from `brdf_sample` (the model's sample for `v`,
+/// `brdf.sample(v, u_brdf)` or the same drawn over columns with `Brdf::sample_columns`; not
+/// read when `sampling` is [`Sampling::Light`]) and a light sample for `u_light`; `visible(d)`
+/// says whether world direction `d` reaches the environment unoccluded. Never NaN: samples
+/// without weight are skipped.
 #[allow(clippy::too_many_arguments)]
 pub fn estimate(
     environment: &EnvironmentMap,
@@ -98,13 +102,13 @@ pub fn estimate(
     sampling: Sampling,
     frame: &ShadingFrame,
     v: Vec3,
-    u_brdf: [f32; 2],
+    brdf_sample: Option<Sample>,
     u_light: [f32; 2],
     visible: &dyn Fn(Vec3) -> bool,
 ) -> Vec3 {
     let mut sum = Vec3::ZERO;
     if sampling != Sampling::Light
-        && let Some(s) = brdf.sample(v, u_brdf)
+        && let Some(s) = brdf_sample
     {
         let d = frame.to_world(s.l);
         let radiance = environment.radiance(d);
@@ -196,7 +200,7 @@ mod tests {
                         s,
                         &frame,
                         v,
-                        uniform_pair(9, 0, k, 0),
+                        brdf.sample(v, uniform_pair(9, 0, k, 0)),
                         uniform_pair(9, 0, k, 1),
                         &|_| true,
                     )

@@ -13,6 +13,8 @@ use crate::output::LitSample;
 use crate::render::RenderOptions;
 use crate::scene::{Light, Scene};
 use brdfx_core::Brdf;
+use brdfx_core::sampling::Sample;
+use brdfx_core::sampling::columns::{DrawColumns, SampleColumns};
 use brdfx_core::sampling::random::uniform_pair;
 use glam::Vec3;
 
@@ -225,18 +227,12 @@ impl<'a> Shader<'a> {
         }
     }
 
-    /// Shades triangle `triangle` at barycentrics `(u, v)` (weights `1 − u − v`, `u`, `v` of its
-    /// corners); `pixel` and `sample` select the random numbers of the environment's
-    /// estimator.
-    #[inline]
-    pub fn shade(&self, triangle: u32, u: f32, v: f32, pixel: u32, sample: u32) -> Shaded {
-        if self.mode == ShadingMode::Constant {
-            return Shaded {
-                radiance: Vec3::ONE,
-                first_light: None,
-            };
-        }
-        let [i0, i1, i2] = self.mesh.triangles[triangle as usize].map(|i| i as usize);
+    /// The shading geometry of `hit`: the point, the geometric normal and the local frame
+    /// from the interpolated normal (and tangent, for anisotropic models), both turned
+    /// towards the viewer, and the view in that frame.
+    fn point(&self, hit: &Hit) -> ShadingPoint {
+        let (u, v) = (hit.u, hit.v);
+        let [i0, i1, i2] = self.mesh.triangles[hit.triangle as usize].map(|i| i as usize);
         let w = 1.0 - u - v;
         let m = self.mesh;
         let p = w * m.positions[i0] + u * m.positions[i1] + v * m.positions[i2];
@@ -245,7 +241,7 @@ impl<'a> Shader<'a> {
             Some(eye) => (eye - p).normalize_or_zero(),
             None => self.view_direction,
         };
-        let mut ng = self.face_normals[triangle as usize];
+        let mut ng = self.face_normals[hit.triangle as usize];
         if n == Vec3::ZERO {
             n = ng;
         }
@@ -265,9 +261,30 @@ impl<'a> Shader<'a> {
         } else {
             n.any_orthonormal_pair()
         };
-        let to_local = |d: Vec3| Vec3::new(d.dot(t), d.dot(b), d.dot(n));
-        let v_local = to_local(view);
+        let frame = ShadingFrame { t, b, n };
+        ShadingPoint {
+            triangle: hit.triangle,
+            weights: (w, u, v),
+            p,
+            ng,
+            frame,
+            view,
+            v_local: frame.to_local(view),
+        }
+    }
 
+    /// The light of the scene's lights (not the environment's) reflected at `point`.
+    fn direct(&self, point: &ShadingPoint) -> Shaded {
+        let ShadingPoint {
+            triangle,
+            weights,
+            p,
+            ng,
+            frame,
+            view,
+            v_local,
+        } = *point;
+        let n = frame.n;
         let mut radiance = Vec3::ZERO;
         let mut first_light = None;
         for (k, light) in self.lights.iter().enumerate() {
@@ -303,11 +320,11 @@ impl<'a> Shader<'a> {
             }
             if shadows
                 && let Some(bvh) = &self.bvh
-                && !self.unoccluded(bvh, triangle, (w, u, v), p, ng, towards, distance)
+                && !self.unoccluded(bvh, triangle, weights, p, ng, towards, distance)
             {
                 continue;
             }
-            let f = eval_above_horizon(self.brdf, to_local(towards), v_local);
+            let f = eval_above_horizon(self.brdf, frame.to_local(towards), v_local);
             radiance += f * irradiance * cos_l;
             if k == 0 && self.record_first_light {
                 first_light = Some(LitSample {
@@ -317,34 +334,136 @@ impl<'a> Shader<'a> {
                 });
             }
         }
-        if let Some(environment) = self.environment
-            && v_local.z > 0.0
-        {
-            let frame = ShadingFrame { t, b, n };
-            let bvh = self.bvh.as_ref().filter(|_| self.environment_shadows);
-            let visible = |d: Vec3| {
-                bvh.is_none_or(|bvh| {
-                    self.unoccluded(bvh, triangle, (w, u, v), p, ng, d, f32::INFINITY)
-                })
-            };
-            let evaluate = |l: Vec3, v: Vec3| eval_above_horizon(self.brdf, l, v);
-            radiance += ibl::estimate(
-                environment,
-                self.brdf,
-                &evaluate,
-                self.sampling,
-                &frame,
-                v_local,
-                uniform_pair(self.seed, pixel, sample, DIMENSION_BRDF),
-                uniform_pair(self.seed, pixel, sample, DIMENSION_LIGHT),
-                &visible,
-            );
-        }
         Shaded {
             radiance,
             first_light,
         }
     }
+
+    /// The environment's light reflected at `point` (seen from above its horizon) by
+    /// [`ibl::estimate`], with the model's sample `brdf_sample` and the light sample of `hit`'s
+    /// random numbers.
+    fn environment_light(
+        &self,
+        environment: &EnvironmentMap,
+        point: &ShadingPoint,
+        brdf_sample: Option<Sample>,
+        hit: &Hit,
+    ) -> Vec3 {
+        let bvh = self.bvh.as_ref().filter(|_| self.environment_shadows);
+        let visible = |d: Vec3| {
+            bvh.is_none_or(|bvh| {
+                self.unoccluded(
+                    bvh,
+                    point.triangle,
+                    point.weights,
+                    point.p,
+                    point.ng,
+                    d,
+                    f32::INFINITY,
+                )
+            })
+        };
+        let evaluate = |l: Vec3, v: Vec3| eval_above_horizon(self.brdf, l, v);
+        ibl::estimate(
+            environment,
+            self.brdf,
+            &evaluate,
+            self.sampling,
+            &point.frame,
+            point.v_local,
+            brdf_sample,
+            uniform_pair(self.seed, hit.pixel, hit.sample, DIMENSION_LIGHT),
+            &visible,
+        )
+    }
+
+    /// Shades every hit of `hits` into `out` (cleared first; one [`Shaded`] per hit, in
+    /// order): the scene's lights hit by hit, and the environment's light with the model's
+    /// samples of all the hits drawn at once, over columns ([`Brdf::sample_columns`], the
+    /// vectorised form of [`Brdf::sample`]: its samples within float rounding), with the
+    /// random numbers of each hit's pixel and sample. `scratch` keeps its allocations from
+    /// call to call.
+    pub fn shade_hits(&self, hits: &[Hit], scratch: &mut HitScratch, out: &mut Vec<Shaded>) {
+        out.clear();
+        if self.mode == ShadingMode::Constant {
+            out.extend(hits.iter().map(|_| Shaded {
+                radiance: Vec3::ONE,
+                first_light: None,
+            }));
+            return;
+        }
+        let HitScratch {
+            points,
+            draws,
+            samples,
+        } = scratch;
+        points.clear();
+        points.extend(hits.iter().map(|hit| self.point(hit)));
+        out.extend(points.iter().map(|point| self.direct(point)));
+        let Some(environment) = self.environment else {
+            return;
+        };
+        let sampled = self.sampling != Sampling::Light;
+        if sampled {
+            draws.resize(hits.len());
+            samples.resize(hits.len());
+            for (i, (hit, point)) in hits.iter().zip(points.iter()).enumerate() {
+                let u = uniform_pair(self.seed, hit.pixel, hit.sample, DIMENSION_BRDF);
+                for (column, x) in draws.v.iter_mut().zip(point.v_local.to_array()) {
+                    column[i] = x;
+                }
+                for (column, x) in draws.u.iter_mut().zip(u) {
+                    column[i] = x;
+                }
+            }
+            self.brdf.sample_columns(draws, samples);
+        }
+        for (i, ((hit, point), shaded)) in hits.iter().zip(points.iter()).zip(out).enumerate() {
+            if point.v_local.z > 0.0 {
+                let brdf_sample = if sampled { samples.get(i) } else { None };
+                shaded.radiance += self.environment_light(environment, point, brdf_sample, hit);
+            }
+        }
+    }
+}
+
+/// A visible sample as the frame loop finds it: triangle `triangle` at barycentrics `(u, v)`
+/// (weights `1 − u − v`, `u`, `v` of its corners), in pixel `pixel` (its index in the whole
+/// frame, row by row), the pixel's sample `sample`; the last two select the random numbers of
+/// the environment's estimator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    pub triangle: u32,
+    pub u: f32,
+    pub v: f32,
+    pub pixel: u32,
+    pub sample: u32,
+}
+
+/// The shading geometry of a [`Hit`] ([`Shader::point`]).
+#[derive(Clone, Copy, Debug)]
+struct ShadingPoint {
+    triangle: u32,
+    /// The barycentric weights `(1 − u − v, u, v)`.
+    weights: (f32, f32, f32),
+    p: Vec3,
+    /// The geometric normal, on the viewer's side.
+    ng: Vec3,
+    frame: ShadingFrame,
+    /// Unit direction towards the viewer (world).
+    view: Vec3,
+    /// `view` in `frame`.
+    v_local: Vec3,
+}
+
+/// What [`Shader::shade_hits`] reuses from call to call: the hits' geometry and the columns
+/// of their BRDF draws and samples.
+#[derive(Default)]
+pub struct HitScratch {
+    points: Vec<ShadingPoint>,
+    draws: DrawColumns,
+    samples: SampleColumns,
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@ use crate::obj::ObjReport;
 use crate::output::{AuxBuffers, Frame, LitSample, OutputError};
 use crate::raster::{VisibilityBuffer, bin_into_bands, setup_triangles};
 use crate::scene::{Scene, SceneError};
-use crate::shade::{Shader, ShadingMode};
+use crate::shade::{Hit, HitScratch, Shaded, Shader, ShadingMode};
 use brdfx_core::Brdf;
 use rayon::prelude::*;
 use std::fmt;
@@ -347,17 +347,23 @@ impl<'a> FrameWork<'a> {
                 .zip(lists.par_iter())
                 .enumerate()
                 .for_each_init(
-                    VisibilityBuffer::new,
-                    |vis, (band, ((pixels, mut aux), list))| {
+                    || (VisibilityBuffer::new(), RowShading::default()),
+                    |(vis, shading), (band, ((pixels, mut aux), list))| {
                         let y0 = (first_band + band) as u32 * BAND_HEIGHT;
                         let w = width as usize;
                         let rows = (pixels.len() / w) as u32;
+                        let RowShading {
+                            hits,
+                            scratch,
+                            shaded,
+                        } = shading;
                         for s in start..end {
                             let offset = offsets[s as usize];
                             vis.reset(width, rows);
                             vis.rasterise(setups, list, y0, offset);
                             for (row, ids) in vis.triangle.chunks_exact(w).enumerate() {
                                 let y = (y0 + row as u32) as f32 + offset.1;
+                                hits.clear();
                                 for (col, &triangle) in ids.iter().enumerate() {
                                     let k = row * w + col;
                                     let x = col as f32 + offset.0;
@@ -377,7 +383,19 @@ impl<'a> FrameWork<'a> {
                                     };
                                     let (u, v) = setup.barycentrics(x, y);
                                     let pixel = (y0 as usize * w + k) as u32;
-                                    let shaded = shader.shade(triangle, u, v, pixel, s);
+                                    hits.push(Hit {
+                                        triangle,
+                                        u,
+                                        v,
+                                        pixel,
+                                        sample: s,
+                                    });
+                                }
+                                // The row's hits shaded together: their BRDF samples drawn
+                                // over columns.
+                                shader.shade_hits(hits, scratch, shaded);
+                                for (hit, shaded) in hits.iter().zip(shaded.iter()) {
+                                    let k = hit.pixel as usize - y0 as usize * w;
                                     for (sum, c) in
                                         pixels[k].iter_mut().zip(shaded.radiance.to_array())
                                     {
@@ -414,6 +432,15 @@ impl<'a> FrameWork<'a> {
         }
         frame
     }
+}
+
+/// What a rayon task of the frame loop reuses from row to row: a row's hits, the scratch of
+/// their shading and its results.
+#[derive(Default)]
+struct RowShading {
+    hits: Vec<Hit>,
+    scratch: HitScratch,
+    shaded: Vec<Shaded>,
 }
 
 #[cfg(test)]
