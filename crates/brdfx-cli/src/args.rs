@@ -111,8 +111,10 @@ pub struct FitArgs {
     /// Starts: the defaults, then every float parameter spread over its range.
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=16))]
     pub starts: u32,
-    /// The fitting grid, THETAxPHI cells (errors are reported on 90x180).
-    #[arg(long, default_value = "30x60")]
+    /// The points fitted: the table's own bins (bins, or bins:DxP for one θd bin in D and one
+    /// φd bin in P; default bins = bins:3x5), or a regular grid of THETAxPHI cells over the
+    /// interpolated table (e.g. 30x60). Errors are reported on the 90x180 grid either way.
+    #[arg(long, default_value = "bins")]
     pub grid: String,
     /// Grazing cut-off, degrees: grid points with θi or θo above it are left out.
     #[arg(long, default_value_t = 80.0)]

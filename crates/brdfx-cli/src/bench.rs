@@ -269,6 +269,7 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
         let out = json!({
             "threads": threads,
             "report_grid_pairs": b.report_pairs,
+            "fit_points": b.fit_points,
             "all_metrics_ms": b.all_metrics_ms,
             "one_metric_residuals_ms": b.residuals_ms,
             "fit_seconds": b.fit_seconds,
@@ -297,7 +298,8 @@ fn bench_fit(args: &BenchArgs) -> CliResult {
             b.residuals_ms * 1e6 / b.report_pairs as f64
         );
         say!(
-            "  one GGX fit (30x60 grid, 4 starts):              {:.2} s, {} iterations, {} evaluations",
+            "  one GGX fit (MERL bins, {} points, 4 starts):  {:.2} s, {} iterations, {} evaluations",
+            b.fit_points,
             b.fit_seconds,
             b.fit_iterations,
             b.fit_evaluations

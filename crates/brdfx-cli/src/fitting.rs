@@ -11,7 +11,7 @@ use brdfx_core::models::{REGISTRY, lookup};
 use brdfx_fit::report::{fit_toml, set_arguments};
 use brdfx_fit::space::Tie;
 use brdfx_fit::table::{csv, fit_material, markdown};
-use brdfx_fit::{FitOptions, Grid, Metric, Reference, fit, fit_isotropic};
+use brdfx_fit::{FitOptions, FitPoints, Grid, Metric, Reference, fit, fit_isotropic};
 use std::path::{Path, PathBuf};
 
 /// Whether a model argument names a MERL `.binary` file.
@@ -59,26 +59,15 @@ pub fn tabulate_command(args: &TabulateArgs) -> CliResult {
     Ok(())
 }
 
-/// The grid given as `THETAxPHI` (cells along θi and θo, and along φo).
-fn grid(text: &str, cutoff_degrees: f32) -> Result<Grid, String> {
-    let bad = || format!("--grid expects THETAxPHI, e.g. 30x60, got '{text}'");
-    let (theta, phi) = text.split_once('x').ok_or_else(bad)?;
-    let (theta, phi): (usize, usize) = (
-        theta.trim().parse().map_err(|_| bad())?,
-        phi.trim().parse().map_err(|_| bad())?,
-    );
-    Grid::new(theta, phi, cutoff_degrees)
-}
-
 pub fn fit_command(args: &FitArgs) -> CliResult {
     let metric = Metric::parse(&args.metric)?;
-    let fit_grid = grid(&args.grid, args.cutoff)?;
+    let fit_points = FitPoints::parse(&args.grid, args.cutoff)?;
     let report_grid = Grid {
         cutoff_degrees: args.cutoff,
         ..Grid::REPORT
     };
     if args.all {
-        return fit_all(args, metric, &fit_grid, &report_grid);
+        return fit_all(args, metric, &fit_points, &report_grid);
     }
     let [model, data] = args.inputs.as_slice() else {
         return Err(
@@ -110,14 +99,20 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
         start_fractions: FitOptions::start_fractions_for(args.starts as usize),
         ..FitOptions::default()
     };
-    let fit_reference = Reference::measured(&measured, &fit_grid)?;
+    let fit_reference = fit_points.reference(&measured)?;
     let found = if args.isotropic {
         fit_isotropic(info, &base, &init, &fit_reference, &options)?
     } else {
         fit(info, &base, &init, &fit_reference, &options)?
     };
     let errors = found.errors(&Reference::measured(&measured, &report_grid)?);
-    say!("{} fitted to {} ({} metric)", info.id, data, metric.name());
+    say!(
+        "{} fitted to {} ({} metric, on the {})",
+        info.id,
+        data,
+        metric.name(),
+        fit_points.describe()
+    );
     say!("{}", set_arguments(&found.values));
     for (start, error) in &found.other_minima {
         say!(
@@ -129,7 +124,7 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
     }
     if let Some((error, values)) = &found.untied {
         say!(
-            "untied from this isotropic optimum: {} {error:.6e} on the fitting grid against {:.6e} ({}); not kept, the data are isotropic (docs/fitting.md)",
+            "untied from this isotropic optimum: {} {error:.6e} on the fitted points against {:.6e} ({}); not kept, the data are isotropic (docs/fitting.md)",
             metric.name(),
             found.error,
             brdfx_fit::report::set_line(values)
@@ -171,7 +166,12 @@ pub fn fit_command(args: &FitArgs) -> CliResult {
     Ok(())
 }
 
-fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) -> CliResult {
+fn fit_all(
+    args: &FitArgs,
+    metric: Metric,
+    fit_points: &FitPoints,
+    report_grid: &Grid,
+) -> CliResult {
     if args.inputs.is_empty() {
         return Err("brdfx fit --all takes one or more DATA.binary files".to_string());
     }
@@ -196,12 +196,11 @@ fn fit_all(args: &FitArgs, metric: Metric, fit_grid: &Grid, report_grid: &Grid) 
         // long run costs only itself.
         // Every reason names the file: `load_measured`'s do already.
         let result = load_measured(data).and_then(|measured| {
-            let reference =
-                |grid| Reference::measured(&measured, grid).map_err(|e| format!("{data}: {e}"));
+            let named = |e: String| format!("{data}: {e}");
             Ok(fit_material(
                 &material_name(data),
-                &reference(fit_grid)?,
-                &reference(report_grid)?,
+                &fit_points.reference(&measured).map_err(named)?,
+                &Reference::measured(&measured, report_grid).map_err(named)?,
                 &models,
                 &options,
             ))

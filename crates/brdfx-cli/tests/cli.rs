@@ -646,6 +646,23 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
         "{written}"
     );
 
+    // At the table's own bins (a coarse stride): the output names the points.
+    let o = brdfx(&[
+        "fit",
+        "blinn",
+        path,
+        "--grid",
+        "bins:15x45",
+        "--starts",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("on the MERL bins (θd 1 in 15, φd 1 in 45)") && out.contains("--set n="),
+        "{out}"
+    );
+
     // A grey specular: one value in all three channels; a tie of a colour is refused.
     let o = brdfx(&[
         "fit", "blinn", path, "--grid", "8x16", "--starts", "1", "--grey", "specular",
@@ -736,6 +753,7 @@ fn merl_files_are_written_evaluated_fitted_and_refused() {
         "unknown metric 'l3'",
     );
     refused(&["fit", "ggx", path, "--grid", "0x5"], "θ cells");
+    refused(&["fit", "ggx", path, "--grid", "bins:2x5"], "must be odd");
     refused(&["fit", "ggx"], "MODEL DATA.binary");
     refused(
         &[
