@@ -11,7 +11,6 @@ use crate::strided::{ChunkColumns, FloatArray, Output, map_chunks};
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
 use brdfx_core::columns::{PairColumns, RgbColumns, write_triples};
 use brdfx_core::geometry::direction_from_spherical;
-use brdfx_core::glam::Vec3;
 use brdfx_core::measured::Measured;
 use brdfx_core::models::{REGISTRY, lookup};
 use brdfx_core::sampling::columns::{DrawColumns, SampleColumns};
@@ -181,14 +180,6 @@ impl Model {
             brdf,
         })
     }
-
-    fn vectors<'a>(
-        l: &'a numpy::PyReadonlyArrayDyn<'_, f32>,
-        v: &'a numpy::PyReadonlyArrayDyn<'_, f32>,
-        names: [&'a str; 2],
-    ) -> PyResult<Inputs<'a, f32, 2>> {
-        Inputs::new([(l.as_array(), names[0], 3), (v.as_array(), names[1], 3)])
-    }
 }
 
 /// A chunk's pairs and values for [`Model::eval`], reused chunk after chunk.
@@ -201,6 +192,19 @@ struct EvalColumns {
 impl ChunkColumns<3, 3> for EvalColumns {
     fn inputs(&mut self) -> (&mut [Vec<f32>; 3], &mut [Vec<f32>; 3]) {
         (&mut self.pairs.l, &mut self.pairs.v)
+    }
+}
+
+/// A chunk's pairs and densities for [`Model::pdf`], reused chunk after chunk.
+#[derive(Default)]
+struct PdfColumns {
+    pairs: PairColumns,
+    pdf: Vec<f32>,
+}
+
+impl ChunkColumns<3, 3> for PdfColumns {
+    fn inputs(&mut self) -> (&mut [Vec<f32>; 3], &mut [Vec<f32>; 3]) {
+        (&mut self.pairs.v, &mut self.pairs.l)
     }
 }
 
@@ -226,10 +230,6 @@ type SampleArrays<'py> = (
 
 /// What [`Model::albedo`] returns: `(albedo, stderr)`.
 type AlbedoArrays<'py> = (Bound<'py, PyArrayDyn<f32>>, Bound<'py, PyArrayDyn<f32>>);
-
-fn vec3(x: &[f32]) -> Vec3 {
-    Vec3::new(x[0], x[1], x[2])
-}
 
 #[pymethods]
 impl Model {
@@ -427,20 +427,37 @@ impl Model {
     }
 
     /// The density per unit solid angle (sr⁻¹) with which :meth:`sample` draws ``l`` for
-    /// ``v``; both ``(..., 3)``, broadcasting. Returns float32 ``(...)``; zero below the horizon.
+    /// ``v``; both ``(..., 3)``, broadcasting, float32 or float64, any strides, read in place.
+    /// Returns float32 ``(...)``; zero below the horizon. Evaluated over many pairs at once by
+    /// the vectorised ``Brdf::pdf_columns`` (``Brdf::pdf``'s densities within float rounding),
+    /// in parallel with the GIL released for large arrays. Raises ``ValueError`` for a wrong
+    /// shape or a NaN/infinite component.
     fn pdf<'py>(
         &self,
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
         l: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-        let (v, l) = (float_array::<f32>(v, "v")?, float_array::<f32>(l, "l")?);
-        let inputs = Self::vectors(&v, &l, ["v", "l"])?;
+        let (v, l) = (FloatArray::extract(v, "v")?, FloatArray::extract(l, "l")?);
+        let shape = broadcast_shape(&[("v", v.leading("v", 3)?), ("l", l.leading("l", 3)?)])?;
+        let (v, l) = (v.rows::<3>("v", &shape)?, l.rows::<3>("l", &shape)?);
+        let output = Output::new(py, None, &shape, 0)?;
         let brdf = &*self.brdf;
-        let out = map_elements(py, &inputs, 1, |[v, l], out: &mut [f32]| {
-            out[0] = brdf.pdf(vec3(v), vec3(l));
+        output.write(|pdf| {
+            map_chunks(
+                py,
+                (&v, &l),
+                &shape,
+                [(pdf, 0)],
+                PdfColumns::default,
+                |s, [pdf]| {
+                    s.pdf.resize(s.pairs.len(), 0.0);
+                    brdf.pdf_columns(&s.pairs, &mut s.pdf);
+                    pdf.copy_from_slice(&s.pdf);
+                },
+            )
         })?;
-        to_numpy(py, out, &inputs.shape, 0)
+        output.finish()
     }
 
     /// The directional albedo ``ρ(v) = ∫ f(l, v) cos θ_l dω_l`` (dimensionless, RGB) for the

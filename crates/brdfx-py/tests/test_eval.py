@@ -156,6 +156,49 @@ def test_sample_and_pdf():
     assert m.pdf([0, 0, 1], [0, 0, -1]) == 0
 
 
+def ggx_mixture_pdf(v, l, alpha, ior, diffuse, specular):
+    """GGX's sampling density in float64 as the paper and the model's doc write it: a one-sample
+    mixture of visible normals (Heitz 2018: ``G1(V) D(H) / (4 N·V)`` reflected) chosen with
+    ``q = A_s/(A_s + A_d)``, ``A_s = specular · F_Schlick(F0, N·V)``, ``A_d = diffuse``, and
+    cosine-weighted directions."""
+    v = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    l = l / np.linalg.norm(l, axis=-1, keepdims=True)
+    cv, cl = v[..., 2], l[..., 2]
+    f0 = ((ior - 1) / (ior + 1)) ** 2
+    a_s = specular * (f0 + (1 - f0) * (1 - cv) ** 5)
+    q = a_s / (a_s + diffuse)
+    h = l + v
+    h /= np.linalg.norm(h, axis=-1, keepdims=True)
+    a2 = alpha * alpha
+    d = a2 / (math.pi * (h[..., 2] ** 2 * (a2 - 1) + 1) ** 2)
+    lam = 0.5 * (-1 + np.sqrt(1 + a2 * (1 - cv**2) / cv**2))
+    visible = d / (1 + lam) / (4 * cv)
+    pdf = q * visible + (1 - q) * cl / math.pi
+    return np.where((cl > 0) & (cv > 0), pdf, 0.0)
+
+
+def test_pdf_is_ggx_mixture_density_over_strided_float64_arrays():
+    m = brdfx.Model("ggx", alpha=0.3, ior=1.5, diffuse=(0.2, 0.2, 0.2), specular=(0.8, 0.8, 0.8))
+    rng = np.random.default_rng(11)
+    count = 2 * brdfx.PARALLEL_MIN + 7  # in parallel, a chunk left over
+    big = rng.normal(size=(2 * count, 4))
+    big[:, 0] = np.abs(big[:, 0]) + 0.1  # l.z, once reversed below
+    l = big[::2, 2::-1]  # float64, every other row, three of four columns, reversed
+    v = rng.normal(size=(3, count)).T  # float64, transposed
+    v[:, 2] = np.abs(v[:, 2]) + 0.1
+    got = m.pdf(v, l)
+    assert got.dtype == np.float32 and got.shape == (count,)
+    np.testing.assert_allclose(got, ggx_mixture_pdf(v, l, 0.3, 1.5, 0.2, 0.8), rtol=2e-4)
+    # Read in place: the same numbers as from contiguous float32 copies, and broadcasting.
+    assert np.array_equal(got, m.pdf(np.ascontiguousarray(v, np.float32), np.ascontiguousarray(l, np.float32)))
+    assert np.array_equal(m.pdf(v[5], l[:50]), m.pdf(np.repeat(v[5:6], 50, axis=0), l[:50]))
+    assert np.all(m.pdf(v[:3], -l[:3]) == 0)
+    bad = v.copy()
+    bad[9, 1] = np.nan
+    with pytest.raises(ValueError, match=r"v holds NaN at index \(9,\)"):
+        m.pdf(bad, l)
+
+
 def test_eval_writes_into_out():
     m = brdfx.Model("ggx", alpha=0.3, diffuse=0.1)
     rng = np.random.default_rng(5)
