@@ -15,6 +15,7 @@ use brdfx_core::Brdf;
 use brdfx_core::glam::Vec3;
 use brdfx_core::measured::Measured;
 use rayon::prelude::*;
+use std::sync::Arc;
 
 /// Where a [`SteppedErrors`] has got to.
 enum Stage {
@@ -41,7 +42,7 @@ enum Stage {
 
 /// `model`'s errors on `grid` over the measured bins of `data`, a piece per [`Self::step`].
 pub struct SteppedErrors {
-    data: Measured,
+    data: Arc<Measured>,
     model: Box<dyn Brdf>,
     grid: Grid,
     rows_per_step: usize,
@@ -52,7 +53,12 @@ pub struct SteppedErrors {
 impl SteppedErrors {
     /// The errors of `model` on `grid` over `data`, `rows_per_step` rows of `θi` a step (at
     /// least 1), and as many points a step in the later stages.
-    pub fn new(data: Measured, model: Box<dyn Brdf>, grid: Grid, rows_per_step: usize) -> Self {
+    pub fn new(
+        data: Arc<Measured>,
+        model: Box<dyn Brdf>,
+        grid: Grid,
+        rows_per_step: usize,
+    ) -> Self {
         let rows_per_step = rows_per_step.max(1);
         let points_per_row = grid.rows() * grid.phi;
         Self {
@@ -79,7 +85,7 @@ impl SteppedErrors {
                 mut values,
             } => {
                 let end = (next_row + self.rows_per_step).min(self.grid.rows());
-                let data = &self.data;
+                let data = self.data.as_ref();
                 let (mut row_pairs, mut row_values) = sample_pairs(
                     data,
                     &|l, v| data.is_measured(l, v),
@@ -167,12 +173,14 @@ mod tests {
     use super::*;
     use brdfx_core::measured::{Interpolation, tabulate};
     use brdfx_core::models::lookup;
-    use std::sync::Arc;
 
     #[test]
     fn the_pieces_give_the_whole_bit_for_bit() {
         let truth = lookup("ggx").unwrap().default_model();
-        let data = Measured::new(Arc::new(tabulate(truth.as_ref())), Interpolation::Trilinear);
+        let data = Arc::new(Measured::new(
+            Arc::new(tabulate(truth.as_ref())),
+            Interpolation::Trilinear,
+        ));
         let mut values = lookup("ggx").unwrap().defaults();
         values.set_text("alpha", "0.31").unwrap();
         values.set_text("diffuse", "0.2,0.1,0.3").unwrap();
@@ -184,7 +192,7 @@ mod tests {
         assert!(chunks > 5, "{chunks}");
         let whole = reference.errors(model().as_ref());
         for rows_per_step in [1, 4, 21, 100] {
-            let mut stepped = SteppedErrors::new(data.clone(), model(), grid, rows_per_step);
+            let mut stepped = SteppedErrors::new(Arc::clone(&data), model(), grid, rows_per_step);
             let mut steps = 1;
             let errors = loop {
                 if let Some(result) = stepped.step() {

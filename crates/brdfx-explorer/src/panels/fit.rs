@@ -20,13 +20,18 @@ use brdfx_fit::fit::Run;
 use brdfx_fit::report::set_arguments;
 use brdfx_fit::space::{Tie, isotropic_ties};
 use brdfx_fit::{
-    CANCELLED, Errors, Fit, FitOptions, Fitter, Grid, Metric, Progress, Reference, fit,
+    CANCELLED, Errors, Fit, FitOptions, FitPoints, Fitter, Grid, Metric, Progress, Reference,
+    SteppedErrors, fit,
 };
 use std::sync::Arc;
 use web_time::Duration;
 
 /// How often the panel looks at a running fit (and, in a browser, does its next step).
 const POLL_INTERVAL: Duration = Duration::from_millis(50);
+
+/// Rows of `θi` of the report grid whose errors a step computes (the grid's 90 rows in
+/// pieces of some tens of milliseconds natively, so that a page's frame stays short).
+const ERROR_ROWS_PER_STEP: usize = 4;
 
 /// What a fit is given.
 #[derive(Clone)]
@@ -37,8 +42,9 @@ pub struct FitRequest {
     pub model: &'static ModelInfo,
     /// Metric, ties, grey colours, starts; the progress that the panel watches.
     pub options: FitOptions,
-    /// The grid the fit minimises over ([`Grid::FIT`] in the panel).
-    pub grid: Grid,
+    /// The points the fit minimises over (the table's bins, [`FitPoints::default`], in the
+    /// panel, as `brdfx fit` does).
+    pub points: FitPoints,
 }
 
 /// A finished fit: the result, and its error under every metric on [`Grid::REPORT`].
@@ -58,12 +64,12 @@ enum Stage {
         fitter: Fitter,
         runs: Vec<Run>,
     },
-    /// The fit, whose errors on the report grid are to be computed.
-    Errors(Fit),
+    /// The fit, whose errors on the report grid are being computed, some rows a step.
+    Errors { fit: Fit, errors: SteppedErrors },
 }
 
-/// A fit as [`Steps`]: the data sampled on the fitting grid, then one start per step, then the
-/// errors on the report grid. [`Steps::run_to_end`] (a thread on the desktop) runs the starts
+/// A fit as [`Steps`]: the data sampled on the fitting points, then one start per step, then the
+/// errors on the report grid, [`ERROR_ROWS_PER_STEP`] rows a step. [`Steps::run_to_end`] (a thread on the desktop) runs the starts
 /// in parallel as [`brdfx_fit::fit`] does; the result is the same.
 pub struct FitJob {
     request: FitRequest,
@@ -86,8 +92,9 @@ impl FitJob {
             .is_some_and(Progress::is_cancelled)
     }
 
-    fn reference(&self, grid: &Grid) -> Result<Reference, String> {
-        Reference::measured(&self.request.data, grid)
+    /// The data on the fitting points.
+    fn reference(&self) -> Result<Reference, String> {
+        self.request.points.reference(&self.request.data)
     }
 
     /// The starting values: the model's defaults (every float and colour free).
@@ -100,7 +107,7 @@ impl FitJob {
         if self.cancelled() {
             return Err(CANCELLED.to_string());
         }
-        let errors = fit.errors(&self.reference(&Grid::REPORT)?);
+        let errors = fit.errors(&Reference::measured(&self.request.data, &Grid::REPORT)?);
         Ok(Fitted { fit, errors })
     }
 
@@ -113,7 +120,7 @@ impl FitJob {
         match stage {
             Stage::Sample => {
                 let defaults = self.defaults();
-                let started = self.reference(&request.grid).and_then(|reference| {
+                let started = self.reference().and_then(|reference| {
                     let fitter = Fitter::new(
                         request.model,
                         &defaults,
@@ -141,11 +148,28 @@ impl FitJob {
                     runs,
                 })
             }
-            Stage::Starts { fitter, runs, .. } => fitter.finish(runs).map_or_else(
-                |e| Next::Done(Err(e)),
-                |fit| Next::Stage(Stage::Errors(fit)),
-            ),
-            Stage::Errors(fit) => Next::Done(self.finish(fit)),
+            Stage::Starts { fitter, runs, .. } => {
+                let errors = fitter.finish(runs).and_then(|fit| {
+                    let model = fit
+                        .model
+                        .instantiate(&fit.values)
+                        .map_err(|e| e.to_string())?;
+                    let data = Arc::clone(&request.data);
+                    let errors = SteppedErrors::new(data, model, Grid::REPORT, ERROR_ROWS_PER_STEP);
+                    Ok(Stage::Errors { fit, errors })
+                });
+                errors.map_or_else(|e| Next::Done(Err(e)), Next::Stage)
+            }
+            Stage::Errors {
+                fit,
+                errors: mut stepped,
+            } => match stepped.step() {
+                Some(errors) => Next::Done(errors.map(|errors| Fitted { fit, errors })),
+                None => Next::Stage(Stage::Errors {
+                    fit,
+                    errors: stepped,
+                }),
+            },
         }
     }
 }
@@ -173,7 +197,7 @@ impl Steps for FitJob {
     fn run_to_end(self) -> Self::Output {
         let request = &self.request;
         let defaults = self.defaults();
-        let reference = self.reference(&request.grid)?;
+        let reference = self.reference()?;
         let found = fit(
             request.model,
             &defaults,
@@ -298,7 +322,7 @@ impl FitPanel {
             data_label: data_label.clone(),
             model: self.model,
             options: self.options(&progress),
-            grid: Grid::FIT,
+            points: FitPoints::default(),
         };
         self.failure = None;
         self.running = Some(Running {
@@ -585,7 +609,7 @@ mod tests {
             model: panel.model,
             options: panel.options(progress),
             // Coarse, to keep the test short.
-            grid: Grid::new(12, 24, Grid::DEFAULT_CUTOFF_DEGREES).unwrap(),
+            points: FitPoints::Grid(Grid::new(12, 24, Grid::DEFAULT_CUTOFF_DEGREES).unwrap()),
         }
     }
 
@@ -601,8 +625,10 @@ mod tests {
             }
             steps += 1;
         };
-        // Sample, two starts, finish, errors.
-        assert_eq!(steps, 5);
+        // Sample, two starts, finish; then the report grid's errors in three stages (the data,
+        // the metrics' columns, the sums) of its rows over ERROR_ROWS_PER_STEP pieces each.
+        let pieces = Grid::REPORT.rows().div_ceil(ERROR_ROWS_PER_STEP);
+        assert_eq!(steps, 4 + 3 * pieces);
         assert_eq!(progress.starts_done(), 2);
         let whole = FitJob::new(request(&Arc::new(Progress::default())))
             .run_to_end()
