@@ -542,31 +542,6 @@ def run_backend(backend, site, args, report):
                 errors,
             )
 
-        # A fit of the MERL file in the page, through the fit panel's button (in the first
-        # configuration only: the fit is the same single-threaded CPU work in each).
-        if backend == args.backends[0]:
-            button = page.wait_for("the Fit button", lambda: page.published("rect.fit"))
-            page.click(button)
-            started = time.monotonic()
-            result = page.wait_for(
-                "the fit's result",
-                lambda: (page.wake(), page.published("fit_result"))[1],
-                timeout=300,
-            )
-            results["fit_s"] = round(time.monotonic() - started, 1)
-            fitted = dict(
-                a.split("=", 1) for a in result.split() if "=" in a and not a.startswith("--")
-            )
-            alpha = float(fitted.get("alpha", "nan"))
-            listed = (page.published("entries") or "").split("\n")
-            check(
-                "a GGX fit of the MERL file joins the list with its errors",
-                any(f"fit of {merl_name}" in e for e in listed)
-                and "ngan" in result
-                and abs(alpha / 0.2 - 1) < 0.02,
-                f"alpha {alpha} (tabulated 0.2) in {results['fit_s']} s; {result.splitlines()[-1]}",
-            )
-
         # The address bar's link reopens the same workspace in a new page.
         time.sleep(0.6)
         page.wake()
@@ -661,6 +636,32 @@ def run_backend(backend, site, args, report):
         )
         mesh = [line for line in workspace.splitlines() if obj_name in line]
         check("a dropped OBJ file becomes the lit object", bool(mesh), str(mesh))
+
+        # A fit of the MERL file in the page, through the fit panel's button (in the first
+        # configuration only: the fit is the same single-threaded CPU work in each; after the
+        # link checks, whose lists it would lengthen).
+        if backend == args.backends[0]:
+            button = page.wait_for("the Fit button", lambda: page.published("rect.fit"))
+            page.click(button)
+            started = time.monotonic()
+            result = page.wait_for(
+                "the fit's result",
+                lambda: (page.wake(), page.published("fit_result"))[1],
+                timeout=300,
+            )
+            results["fit_s"] = round(time.monotonic() - started, 1)
+            fitted = dict(
+                a.split("=", 1) for a in result.split() if "=" in a and not a.startswith("--")
+            )
+            alpha = float(fitted.get("alpha", "nan"))
+            listed = (page.published("entries") or "").split("\n")
+            check(
+                "a GGX fit of the MERL file joins the list with its errors",
+                any(f"fit of {merl_name}" in e for e in listed)
+                and "ngan" in result
+                and abs(alpha / 0.2 - 1) < 0.02,
+                f"alpha {alpha} (tabulated 0.2) in {results['fit_s']} s; {result.splitlines()[-1]}",
+            )
 
         # Frame times, the app repainting continuously.
         timings = {}
