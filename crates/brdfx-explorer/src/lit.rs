@@ -40,10 +40,10 @@ pub const CPU_BUDGET: Duration = Duration::from_millis(40);
 const PREVIEW_MAX_DIVISOR: u32 = 8;
 
 /// Which renderer the lit views use: `Auto` is the GPU renderer on a hardware GPU and the CPU
-/// renderer otherwise (no GPU, with a notice; or a software GPU such as Mesa's lavapipe,
-/// where the CPU renderer is the faster: a 640² sphere 0.06 s against 0.53 s through
-/// lavapipe, `brdfx render`, measured once on this project's 2-core VM, and keeps to its
-/// budget); `Gpu` the GPU renderer on any GPU (a software one too; the CPU renderer, with a
+/// renderer otherwise (no GPU, with a notice; or, natively, a software GPU such as Mesa's
+/// lavapipe, where the CPU renderer is the faster: a 640² sphere 0.06 s against 0.53 s
+/// through lavapipe, `brdfx render`, measured once on this project's 2-core VM, and keeps to
+/// its budget; in a page, see [`platform::CPU_RENDERER_THREADED`]); `Gpu` the GPU renderer on any GPU (a software one too; the CPU renderer, with a
 /// notice, where there is none); `Cpu` always brdfx's own CPU renderer. A `.brdf` file takes
 /// the GPU whatever the choice.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -266,7 +266,8 @@ impl LitImage {
             Err(_) if gpu.starting() => return Ok(Rendered::Pending),
             Err(e) => return self.render_cpu(scene, entry, gpu, sampling, seed, Some(e)),
         };
-        if self.renderer == LitRenderer::Auto && ctx.is_software() && !needs_gpu {
+        let cpu_faster = ctx.is_software() && platform::CPU_RENDERER_THREADED;
+        if self.renderer == LitRenderer::Auto && cpu_faster && !needs_gpu {
             self.cpu_chosen = Some("faster than this software GPU");
             return self.render_cpu(scene, entry, gpu, sampling, seed, None);
         }

@@ -35,6 +35,11 @@ use std::sync::{Arc, Mutex, PoisonError};
 /// Whether this build runs in a browser (shown where the web build differs).
 pub const IN_BROWSER: bool = cfg!(target_arch = "wasm32");
 
+/// Whether brdfx's CPU renderer runs on every core here (natively, through rayon); in a page
+/// it has one thread, and a software WebGPU adapter (SwiftShader) is as fast for the lit
+/// views (measured in the browser test: 78–94 ms against 73–105 ms a lit-sphere frame).
+pub const CPU_RENDERER_THREADED: bool = !IN_BROWSER;
+
 /// A file that reached the explorer from outside the frame loop.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Arrival {

@@ -65,7 +65,7 @@ pub fn exposure_controls(ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
             })
             .response
             .on_hover_text(
-                "auto: the GPU renderer on a hardware GPU, brdfx's CPU renderer otherwise (faster than a software GPU such as lavapipe); gpu: the GPU renderer on any GPU; cpu: the CPU renderer",
+                "auto: the GPU renderer on a hardware GPU, brdfx's CPU renderer without one and, on the desktop, on a software GPU such as lavapipe (the faster there); gpu: the GPU renderer on any GPU; cpu: the CPU renderer",
             );
     });
 }
