@@ -29,7 +29,7 @@ use web_time::Duration;
 /// How often the panel looks at a running fit (and, in a browser, does its next step).
 const POLL_INTERVAL: Duration = Duration::from_millis(50);
 
-/// Rows of `θi` of the report grid whose errors a step computes (the grid's 90 rows in
+/// Rows of `θi` of the report grid whose errors a step computes (its 80 rows below the cut-off in
 /// pieces of some tens of milliseconds natively, so that a page's frame stays short).
 const ERROR_ROWS_PER_STEP: usize = 4;
 
