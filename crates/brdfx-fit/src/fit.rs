@@ -3,8 +3,10 @@
 //! theory", 1978) on the residuals of [`crate::metric`], in the bounded coordinates of
 //! [`crate::space`], from several starts run in parallel; the best start wins.
 //!
-//! The Jacobian is taken by central differences (step [`STEP`] in the unbounded coordinates) and
-//! handed to LM as the equivalent `n + 1`-row system of [`crate::compact`].
+//! The Jacobian is taken by forward differences from the residuals LM already has (step [`STEP`]
+//! in the unbounded coordinates, `n` evaluations an iteration, as MINPACK's `lmdif` does) and
+//! handed to LM as the equivalent `n + 1`-row system of [`crate::compact`]. A start whose error
+//! falls below [`EXACT_FRACTION`] of the data's own is exact at `f32` resolution and stops.
 //! The models evaluate in `f32`, so the tolerances are set at `f32` resolution.
 
 use crate::compact;
@@ -19,8 +21,17 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use web_time::Instant;
 
-/// Central-difference step in the unbounded coordinates.
-pub const STEP: f64 = 1e-4;
+/// Forward-difference step in the unbounded coordinates: `√ε` of the models' `f32` arithmetic
+/// (`f32::EPSILON.sqrt()`), the step that balances the difference's truncation and rounding
+/// errors (MINPACK's `lmdif` takes `√ε` of its own arithmetic). The coordinates are of order one.
+pub const STEP: f64 = 3.452_669_8e-4;
+
+/// A start stops as exact once its error `E` is at most this fraction of the data's own (the
+/// `E` of a BRDF that is zero everywhere): about ten `f32` roundings, far below any noise in
+/// measured data. Without it a start on data the model matches exactly (a tabulated Lambert
+/// table fitted by a model with a lobe) runs to the iteration limit: the lobe's scale decays
+/// geometrically and every step still lowers the error by a constant fraction.
+pub const EXACT_FRACTION: f64 = 1e-6;
 
 /// The default [`FitOptions::max_iterations`]. Every model but one converges in 6–17 iterations
 /// on the benchmark's materials; Beard–Maxwell (15 free parameters, 30 evaluations an iteration)
@@ -157,7 +168,7 @@ pub struct Fit {
     pub values: ParamValues,
     /// The minimised metric's `E` at [`Self::values`], on the fitting grid.
     pub error: f64,
-    /// Residual evaluations over all starts (each Jacobian counts as `2 ·` free parameters).
+    /// Residual evaluations over all starts (each Jacobian counts as the free parameters).
     pub evaluations: usize,
     /// LM iterations (Jacobians) of the winning start.
     pub iterations: usize,
@@ -175,7 +186,9 @@ pub struct Fit {
     pub untied: Option<(f64, ParamValues)>,
     /// Starts that ended in a different minimum: `(start, error)` for each start whose error is
     /// more than [`DISTINCT_MINIMUM`] above the best and above every such start before it in
-    /// the list (one per distinct level, lowest first).
+    /// the list (one per distinct level, lowest first), and above it by more than the exact
+    /// level ([`EXACT_FRACTION`] of the data's error: starts that differ by less are all exact
+    /// at `f32` resolution).
     pub other_minima: Vec<(usize, f64)>,
 }
 
@@ -183,14 +196,15 @@ pub struct Fit {
 /// minimum: 1 %, well above the spread of starts that converge to the same one (`10⁻⁵`).
 pub const DISTINCT_MINIMUM: f64 = 1e-2;
 
-/// The distinct minima among `errors` other than the lowest, `best` (see [`Fit::other_minima`]).
-fn other_minima(errors: &[f64], best: f64) -> Vec<(usize, f64)> {
+/// The distinct minima among `errors` other than the lowest, `best`, where errors closer than
+/// `exact_below` are one (see [`Fit::other_minima`]).
+fn other_minima(errors: &[f64], best: f64, exact_below: f64) -> Vec<(usize, f64)> {
     let mut order: Vec<(usize, f64)> = errors.iter().copied().enumerate().collect();
     order.sort_by(|a, b| a.1.total_cmp(&b.1));
     let mut level = best;
     let mut minima = Vec::new();
     for (start, error) in order {
-        if error > (1.0 + DISTINCT_MINIMUM) * level {
+        if error > (1.0 + DISTINCT_MINIMUM) * level && error - level > exact_below {
             minima.push((start, error));
             level = error;
         }
@@ -221,6 +235,9 @@ struct Problem<'a> {
     evaluations: usize,
     jacobians: AtomicUsize,
     max_iterations: usize,
+    /// The error at or below which the start is exact ([`EXACT_FRACTION`]), and whether it was.
+    exact_below: f64,
+    exact: AtomicBool,
     progress: Option<&'a Progress>,
 }
 
@@ -232,6 +249,9 @@ pub struct Run {
     iterations: usize,
     termination: String,
 }
+
+/// Why a start stopped whose error fell below [`EXACT_FRACTION`] of the data's.
+pub const EXACT: &str = "exact at f32 resolution";
 
 /// Why LM stopped, in words.
 fn termination_text(reason: &TerminationReason) -> String {
@@ -262,16 +282,16 @@ impl Problem<'_> {
         Some(out)
     }
 
-    /// `JᵀJ` and `Jᵀr` at `x` by central differences, chunk by chunk over the grid, in parallel.
+    /// `JᵀJ` and `Jᵀr` at `x` (whose residuals are `r`) by forward differences, chunk by chunk
+    /// over the grid, in parallel.
     fn normal_equations(&self, r: &[f64]) -> Option<(DMatrix<f64>, DVector<f64>)> {
         let n = self.x.len();
-        let perturbed = |j: usize, step: f64| {
-            let mut x = self.x.as_slice().to_vec();
-            x[j] += step;
-            self.model_at(&x)
-        };
-        let models: Vec<(Box<dyn Brdf>, Box<dyn Brdf>)> = (0..n)
-            .map(|j| Some((perturbed(j, STEP)?, perturbed(j, -STEP)?)))
+        let models: Vec<Box<dyn Brdf>> = (0..n)
+            .map(|j| {
+                let mut x = self.x.as_slice().to_vec();
+                x[j] += STEP;
+                self.model_at(&x)
+            })
             .collect::<Option<_>>()?;
         let zero = || (DMatrix::zeros(n, n), DVector::zeros(n));
         // Each chunk's sums in parallel, then added in the grid's order, so that a fit gives the
@@ -284,12 +304,10 @@ impl Problem<'_> {
             .map(|(columns, r)| {
                 let m = r.len();
                 let mut rows = vec![0.0; n * m];
-                let mut minus = vec![0.0; m];
-                for (column, (plus, minus_model)) in rows.chunks_exact_mut(m).zip(&models) {
-                    columns.residuals(plus.as_ref(), self.metric, column);
-                    columns.residuals(minus_model.as_ref(), self.metric, &mut minus);
-                    for (c, m) in column.iter_mut().zip(&minus) {
-                        *c = (*c - m) / (2.0 * STEP);
+                for (column, model) in rows.chunks_exact_mut(m).zip(&models) {
+                    columns.residuals(model.as_ref(), self.metric, column);
+                    for (c, at_x) in column.iter_mut().zip(r) {
+                        *c = (*c - at_x) / STEP;
                     }
                 }
                 let (mut jtj, mut jtr) = zero();
@@ -336,13 +354,18 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         {
             return None;
         }
+        let r = self.residuals.as_ref()?;
+        let error = norm(r);
+        if error <= self.exact_below {
+            self.exact.store(true, Ordering::Relaxed);
+            return None;
+        }
         self.jacobians.fetch_add(1, Ordering::Relaxed);
         if let Some(progress) = self.progress {
             progress.iterations.fetch_add(1, Ordering::Relaxed);
         }
-        let r = self.residuals.as_ref()?;
         let (jtj, jtr) = self.normal_equations(r)?;
-        Some(compact::jacobian(&jtj, &jtr, norm(r)))
+        Some(compact::jacobian(&jtj, &jtr, error))
     }
 }
 
@@ -363,8 +386,20 @@ pub struct Fitter {
     starts: Vec<Vec<f64>>,
     metric: Metric,
     max_iterations: usize,
+    /// [`EXACT_FRACTION`] of the data's own error.
+    exact_below: f64,
     progress: Option<Arc<Progress>>,
     started: Instant,
+}
+
+/// The data's own `E` under `metric`: the error of a BRDF that is zero everywhere.
+fn data_error(reference: &Reference, metric: Metric) -> f64 {
+    let zero = brdfx_core::models::lambert::Lambert {
+        diffuse: brdfx_core::glam::Vec3::ZERO,
+    };
+    let mut r = vec![0.0; 3 * reference.len()];
+    reference.residuals(&zero, metric, &mut r);
+    norm(&r)
 }
 
 impl Fitter {
@@ -412,6 +447,7 @@ impl Fitter {
             starts,
             metric: options.metric,
             max_iterations: options.max_iterations,
+            exact_below: EXACT_FRACTION * data_error(reference, options.metric),
             progress: options.progress.clone(),
             started,
         })
@@ -445,6 +481,8 @@ impl Fitter {
             evaluations: 0,
             jacobians: AtomicUsize::new(0),
             max_iterations: self.max_iterations,
+            exact_below: self.exact_below,
+            exact: AtomicBool::new(false),
             progress: self.progress.as_deref(),
         };
         problem.set_params(&DVector::from_vec(start));
@@ -464,9 +502,13 @@ impl Fitter {
             } else {
                 f64::INFINITY
             },
-            evaluations: problem.evaluations + 1 + 2 * n * jacobians,
+            evaluations: problem.evaluations + 1 + n * jacobians,
             iterations: jacobians,
-            termination: termination_text(&report.termination),
+            termination: if problem.exact.load(Ordering::Relaxed) {
+                EXACT.to_string()
+            } else {
+                termination_text(&report.termination)
+            },
         }
     }
 
@@ -506,7 +548,7 @@ impl Fitter {
             seconds: self.started.elapsed().as_secs_f64(),
             at_bounds,
             untied: None,
-            other_minima: other_minima(&errors, error),
+            other_minima: other_minima(&errors, error, self.exact_below),
         })
     }
 }
@@ -577,8 +619,14 @@ mod tests {
     #[test]
     fn starts_within_one_percent_share_a_minimum() {
         let errors = [0.5, 0.100_01, 0.1, 0.2, 0.201, 0.35];
-        assert_eq!(other_minima(&errors, 0.1), [(3, 0.2), (5, 0.35), (0, 0.5)]);
-        assert!(other_minima(&[0.1, 0.1005], 0.1).is_empty());
+        assert_eq!(
+            other_minima(&errors, 0.1, 0.0),
+            [(3, 0.2), (5, 0.35), (0, 0.5)]
+        );
+        assert!(other_minima(&[0.1, 0.1005], 0.1, 0.0).is_empty());
+        // Errors at the exact level differ by more than 1 % and are still one minimum.
+        let exact = [8.2e-8, 8.4e-8, 1.08e-7, 0.2];
+        assert_eq!(other_minima(&exact, 8.2e-8, 1e-7), [(3, 0.2)]);
     }
 
     /// GGX (α 0.3, diffuse 0.2) on a coarse grid (12 × 12 × 24 cells), and GGX's info.

@@ -317,6 +317,41 @@ fn the_iteration_limit_stops_a_fit_at_its_last_accepted_values() {
     assert!(full.iterations > 2 && full.error <= found.error);
 }
 
+/// A lobe model fitted to a table with no lobe (Lambert, without noise) stops as exact once its
+/// error is below [`crate::fit::EXACT_FRACTION`] of the data's own, long before the iteration
+/// limit, and its error then is that small when recomputed from the definition.
+#[test]
+fn a_model_that_matches_the_data_exactly_stops_as_exact() {
+    let truth = values("lambert", &[("diffuse", "0.5,0.4,0.3")]);
+    let lambert = lookup("lambert").unwrap().instantiate(&truth).unwrap();
+    let data = Measured::new(
+        Arc::new(tabulate(lambert.as_ref())),
+        Interpolation::Trilinear,
+    );
+    let reference = reference(&data);
+    let info = lookup("blinn").unwrap();
+    let options = FitOptions {
+        start_fractions: Vec::new(),
+        ..FitOptions::default()
+    };
+    let found = fit_from_defaults(info, &reference, &options);
+    assert_eq!(found.termination, crate::fit::EXACT);
+    assert!(
+        found.iterations < options.max_iterations / 2,
+        "{} iterations",
+        found.iterations
+    );
+    let zero = values("lambert", &[("diffuse", "0")]);
+    let zero = lookup("lambert").unwrap().instantiate(&zero).unwrap();
+    let own = ngan_error(zero.as_ref(), &data, &reference);
+    let model = info.instantiate(&found.values).unwrap();
+    let recomputed = ngan_error(model.as_ref(), &data, &reference);
+    assert!(
+        recomputed <= 2.0 * crate::fit::EXACT_FRACTION * own,
+        "E {recomputed} against the data's {own}"
+    );
+}
+
 /// The same fit twice gives the same numbers, bit for bit: the parallel sums are added in the
 /// grid's order, whatever the scheduling.
 #[test]
