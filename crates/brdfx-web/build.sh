@@ -4,12 +4,13 @@
 #
 #   crates/brdfx-web/build.sh [OUTPUT]        (default OUTPUT: target/web/site)
 #
-# BRDFX_WEB_PROFILE=release (default: the `web` profile, then wasm-opt -Oz) or dev (faster to
-# build, larger, no wasm-opt; CI uses it). The tools are pinned and installed once, from the
-# registries, into BRDFX_TOOLS (default ~/.cache/brdfx-tools):
+# BRDFX_WEB_PROFILE=release (default, and what CI builds: the `web` profile, then wasm-opt -Oz)
+# or dev (faster to build, larger, no wasm-opt). The tools are pinned and installed once, from
+# the registries, into BRDFX_TOOLS (default ~/.cache/brdfx-tools):
 #   * wasm-bindgen-cli 0.2.130, the version of the wasm-bindgen crate in Cargo.lock (the two
-#     must match). Installed without --locked: its own lock file pins a webpki-roots that the
-#     registry mirror lacks.
+#     must match): its `wasm-bindgen` binary alone, without default features (their TLS stack
+#     serves only the test runner's webdriver downloads; 2 min 41 s to install on a 2-core VM).
+#     Installed without --locked: its own lock file pins a webpki-roots the registry mirror lacks.
 #   * binaryen 132's wasm-opt, from npm (tools/package-lock.json), run by node. Debian's
 #     binaryen 108 writes modules that fail to load.
 set -euo pipefail
@@ -33,7 +34,7 @@ wasm_bindgen=$tools/wasm-bindgen-cli-$wasm_bindgen_version/bin/wasm-bindgen
 if [ ! -x "$wasm_bindgen" ]; then
     echo "installing wasm-bindgen-cli $wasm_bindgen_version into $tools (once; a few minutes)" >&2
     cargo install --quiet wasm-bindgen-cli --version "$wasm_bindgen_version" \
-        --root "$tools/wasm-bindgen-cli-$wasm_bindgen_version"
+        --no-default-features --bin wasm-bindgen --root "$tools/wasm-bindgen-cli-$wasm_bindgen_version"
 fi
 
 case $profile in
