@@ -36,6 +36,14 @@ const ROUND: f32 = 12_582_912.0;
 /// for NaN.
 #[inline(always)]
 pub fn exp(x: f32) -> f32 {
+    let (e_r_minus_1, scale) = exp_reduced(x);
+    exp_ends(x, (e_r_minus_1 + 1.0) * scale, 0.0)
+}
+
+/// `exp`'s work on `x` clamped to `[−87, 88]`: `(e^r − 1, 2ⁿ)` for `x = n ln 2 + r`,
+/// `|r| ≤ ln 2 / 2` (Cody & Waite's reduction), `e^r − 1 = r + r² P(r)` by Cephes' polynomial.
+#[inline(always)]
+fn exp_reduced(x: f32) -> (f32, f32) {
     // ln 2 split so that n · LN_2_HI is exact for |n| < 2⁹ (Cody & Waite).
     const LN_2_HI: f32 = 0.693_359_4;
     const LN_2_LO: f32 = -2.121_944_4e-4;
@@ -51,13 +59,17 @@ pub fn exp(x: f32) -> f32 {
     let p23 = 8.333_452e-3 * r + 4.166_579_6e-2;
     let p45 = 1.987_569_1e-4 * r + 1.398_199_9e-3;
     let p = (p45 * r2 + p23) * r2 + p01;
-    let e_r = p * r2 + r + 1.0;
-    // 2ⁿ from those bits, with no float-to-integer conversion.
+    // 2ⁿ from those bits, with no float-to-integer conversion (the clamp keeps it normal).
     let n_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
     let scale = f32::from_bits(n_bits.wrapping_add(127) << 23);
-    let value = e_r * scale;
-    // The clamp keeps `scale` a normal number; the ends are set here.
-    let value = if x < -87.336_54 { 0.0 } else { value };
+    (p * r2 + r, scale)
+}
+
+/// `value` (computed on the clamped argument) with the ends of `exp` and `exp_m1` set:
+/// `below` under `ln(2⁻¹²⁶)`, `+∞` above `ln(f32::MAX)`, NaN for NaN.
+#[inline(always)]
+fn exp_ends(x: f32, value: f32, below: f32) -> f32 {
+    let value = if x < -87.336_54 { below } else { value };
     let value = if x > 88.722_84 { f32::INFINITY } else { value };
     if x.is_nan() { x } else { value }
 }
@@ -195,25 +207,8 @@ pub fn ln_1p(y: f32) -> f32 {
 /// `(e − 1) · x/ln e` takes an `exp`, an `ln` and a division.
 #[inline(always)]
 pub fn exp_m1(x: f32) -> f32 {
-    const LN_2_HI: f32 = 0.693_359_4;
-    const LN_2_LO: f32 = -2.121_944_4e-4;
-    let clamped = x.clamp(-87.0, 88.0);
-    let shifted = clamped * LOG2_E + ROUND;
-    let n = shifted - ROUND;
-    let r = (clamped - n * LN_2_HI) - n * LN_2_LO;
-    // `exp`'s polynomial, without its final `+ 1`.
-    let r2 = r * r;
-    let p01 = 1.666_666_5e-1 * r + 0.5;
-    let p23 = 8.333_452e-3 * r + 4.166_579_6e-2;
-    let p45 = 1.987_569_1e-4 * r + 1.398_199_9e-3;
-    let p = (p45 * r2 + p23) * r2 + p01;
-    let e_r_minus_1 = p * r2 + r;
-    let n_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
-    let scale = f32::from_bits(n_bits.wrapping_add(127) << 23);
-    let value = scale * e_r_minus_1 + (scale - 1.0);
-    let value = if x < -87.336_54 { -1.0 } else { value };
-    let value = if x > 88.722_84 { f32::INFINITY } else { value };
-    if x.is_nan() { x } else { value }
+    let (e_r_minus_1, scale) = exp_reduced(x);
+    exp_ends(x, scale * e_r_minus_1 + (scale - 1.0), -1.0)
 }
 
 /// The angle between `a` and `b` (any lengths), in `[0, π]`, by [`atan2`] of `|a × b|` and
