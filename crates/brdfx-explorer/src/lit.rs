@@ -146,18 +146,14 @@ impl LitImage {
     /// The image averaged so far, linear radiance; before the first frame is whole, the CPU
     /// renderer's finished rows over its preview (black where neither is).
     pub fn frame(&self) -> Frame {
-        let mut frame = Frame::black(self.width, self.height);
         if self.frames == 0 {
+            let mut frame = Frame::black(self.width, self.height);
             if let Some(cpu) = &self.cpu_frame {
                 cpu.show(&mut frame);
             }
             return frame;
         }
-        let scale = 1.0 / f64::from(self.frames);
-        for (pixel, sum) in frame.pixels.iter_mut().zip(&self.sums) {
-            *pixel = sum.map(|c| (c * scale) as f32);
-        }
-        frame
+        Frame::averaged(self.width, self.height, &self.sums, self.frames)
     }
 
     /// Whether there is an image to show: a whole frame, or the CPU renderer's first under

@@ -176,6 +176,17 @@ impl Frame {
         }
     }
 
+    /// The frame of per-pixel radiance `sums` (row by row from the top, `width · height` of
+    /// them) averaged over `count` samples (`1` for `0`).
+    pub fn averaged(width: u32, height: u32, sums: &[[f64; 3]], count: u32) -> Frame {
+        let mut frame = Frame::black(width, height);
+        let scale = 1.0 / f64::from(count.max(1));
+        for (pixel, sum) in frame.pixels.iter_mut().zip(sums) {
+            *pixel = sum.map(|c| (c * scale) as f32);
+        }
+        frame
+    }
+
     /// The radiance at pixel `(x, y)`.
     pub fn pixel(&self, x: u32, y: u32) -> [f32; 3] {
         self.pixels[(y * self.width + x) as usize]

@@ -189,16 +189,6 @@ pub fn render_mesh(
     )
 }
 
-/// The frame of `sums` averaged over `count` samples.
-fn averaged(width: u32, height: u32, sums: &[[f64; 3]], count: u32) -> Frame {
-    let mut frame = Frame::black(width, height);
-    let scale = 1.0 / f64::from(count.max(1));
-    for (pixel, sum) in frame.pixels.iter_mut().zip(sums) {
-        *pixel = sum.map(|c| (c * scale) as f32);
-    }
-    frame
-}
-
 /// The sample counts at which a render of `spp` samples stops to report or hand over a
 /// frame: every checkpoint below `spp`, steps of at most `spp / 64` (for the progress bar),
 /// and `spp` itself.
@@ -416,11 +406,11 @@ impl<'a> FrameWork<'a> {
                     },
                 );
             if end < spp && checkpoints.contains(&end) {
-                on_frame(end, &averaged(width, height, &sums, end));
+                on_frame(end, &Frame::averaged(width, height, &sums, end));
             }
             start = end;
         }
-        let mut frame = averaged(width, height, &sums, spp);
+        let mut frame = Frame::averaged(width, height, &sums, spp);
         if checkpoints.contains(&spp) {
             on_frame(spp, &frame);
         }
