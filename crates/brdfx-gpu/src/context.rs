@@ -118,6 +118,34 @@ pub unsafe fn quiet_headless_window_probe() {
     });
 }
 
+/// The adapter [`GpuContext::new_async`] takes: the first that wgpu offers (high-performance
+/// preference) on the backends it documents, or `None` when there is none.
+async fn default_adapter() -> Option<wgpu::Adapter> {
+    let mut instance_descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
+    instance_descriptor.backends = if cfg!(target_arch = "wasm32") {
+        wgpu::Backends::BROWSER_WEBGPU
+    } else {
+        wgpu::Backends::PRIMARY
+    };
+    let instance = wgpu::Instance::new(instance_descriptor);
+    let options = wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        force_fallback_adapter: false,
+        compatible_surface: None,
+        ..Default::default()
+    };
+    instance.request_adapter(&options).await.ok()
+}
+
+/// Whether the adapter that [`GpuContext::new`] would take is a hardware GPU (`Some(true)`),
+/// a software rasteriser such as Mesa's lavapipe (`Some(false)`), or absent (`None`), found
+/// without creating a device.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn default_adapter_is_hardware() -> Option<bool> {
+    let adapter = pollster::block_on(default_adapter())?;
+    Some(adapter.get_info().device_type != wgpu::DeviceType::Cpu)
+}
+
 impl GpuContext {
     /// The first adapter wgpu offers (high-performance preference), or `None` when there is
     /// none. Timestamp queries are enabled when the adapter has them. Blocks until the device
@@ -129,19 +157,11 @@ impl GpuContext {
     /// [`GpuContext::new`] as a future, which a browser resolves from its event loop. In a
     /// browser only WebGPU is asked for (`navigator.gpu`): WebGL2 has neither the storage
     /// buffers nor the compute passes this crate needs, so without WebGPU there is no adapter.
+    /// Elsewhere only Vulkan, Metal and DX12 are asked for (`Backends::PRIMARY`): wgpu's OpenGL
+    /// backend lacks them too, and opening its EGL display beside a window that eframe draws
+    /// with glow panics inside wgpu-hal (`BadAccess`).
     pub async fn new_async() -> Result<Option<GpuContext>> {
-        let mut instance_descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
-        if cfg!(target_arch = "wasm32") {
-            instance_descriptor.backends = wgpu::Backends::BROWSER_WEBGPU;
-        }
-        let instance = wgpu::Instance::new(instance_descriptor);
-        let options = wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            ..Default::default()
-        };
-        let Ok(adapter) = instance.request_adapter(&options).await else {
+        let Some(adapter) = default_adapter().await else {
             return Ok(None);
         };
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
