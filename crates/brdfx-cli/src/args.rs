@@ -67,6 +67,10 @@ pub struct ExploreArgs {
     /// them and close it (needs a display; on a headless machine, Xvfb).
     #[arg(long)]
     pub bench_window: bool,
+    /// What draws the window (and --bench-window's): wgpu, glow (OpenGL), or auto: wgpu on a
+    /// hardware GPU, glow on a software one (Mesa's lavapipe/llvmpipe), where it is faster.
+    #[arg(long, default_value = "auto", value_parser = ["auto", "wgpu", "glow"])]
+    pub renderer: String,
 }
 
 #[derive(Args, Debug)]

@@ -28,16 +28,26 @@ pub fn explore(args: &ExploreArgs) -> CliResult {
         }
         return Ok(());
     }
+    let renderer = brdfx_explorer::window_renderer(&args.renderer, || {
+        brdfx_gpu::context::default_adapter_is_hardware() == Some(true)
+    })?;
     if args.bench_window {
-        let timings = brdfx_explorer::bench::window_timings()?;
-        say!("window 1280x800, wgpu: views,median_frame_ms,p99_frame_ms,frames");
+        let timings = brdfx_explorer::bench::window_timings(renderer)?;
+        say!(
+            "window 1280x800, {}: views,median_frame_ms,p99_frame_ms,frames",
+            brdfx_explorer::renderer_name(renderer)
+        );
         for (views, t) in timings {
             say!("{views},{:.1},{:.1},{}", t.median_ms, t.p99_ms, t.frames);
         }
         return Ok(());
     }
     let Some(view) = &args.screenshot else {
-        return brdfx_explorer::run_window(&args.files, args.workspace.as_deref());
+        eprintln!(
+            "brdfx explore: the window is drawn with {}",
+            brdfx_explorer::renderer_name(renderer)
+        );
+        return brdfx_explorer::run_window(&args.files, args.workspace.as_deref(), renderer);
     };
     let (width, height) = brdfx_render::parse_image_size(&args.size).map_err(|e| e.to_string())?;
     let mut app = ExplorerApp::new(&args.files);

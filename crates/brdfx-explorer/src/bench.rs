@@ -227,11 +227,11 @@ impl eframe::App for WindowBench {
     }
 }
 
-/// Opens the explorer's real window (1280 × 800, drawn by eframe's wgpu renderer), shows each
+/// Opens the explorer's real window (1280 × 800, drawn by eframe's `renderer`), shows each
 /// view of [`WINDOW_PLAN`] with four BRDFs for its frames, each frame after a change of
 /// `f416`'s `n`, closes it, and returns the time between frames per view. Needs a display
 /// (on a headless machine: Xvfb).
-pub fn window_timings() -> Result<Vec<(String, FrameTiming)>, String> {
+pub fn window_timings(renderer: eframe::Renderer) -> Result<Vec<(String, FrameTiming)>, String> {
     let files: Vec<String> = MODELS.iter().map(|m| m.to_string()).collect();
     let results = std::sync::Arc::default();
     let bench = WindowBench {
@@ -242,7 +242,7 @@ pub fn window_timings() -> Result<Vec<(String, FrameTiming)>, String> {
         times: Vec::new(),
         results: std::sync::Arc::clone(&results),
     };
-    crate::run_app(Box::new(bench), eframe::Renderer::Wgpu)?;
+    crate::run_app(Box::new(bench), renderer)?;
     let timings = std::mem::take(
         &mut *results
             .lock()

@@ -42,15 +42,55 @@ pub mod zone_overlay;
 
 pub use app::ExplorerApp;
 
-/// Opens the explorer's window (1280 × 800) with `files` opened (or a workspace loaded);
-/// returns when the window closes. Renders with wgpu.
+/// The window's renderers by name: `wgpu` (eframe's, on Vulkan, Metal or DX12) and `glow`
+/// (OpenGL); `auto` (the default) takes wgpu on a hardware GPU and glow on a software one or
+/// none, where it draws the window's frames 3–5× faster (Mesa's llvmpipe against lavapipe,
+/// README, "Explorer"). The lit views' GPU renderer and `.brdf` shaders take brdfx's own wgpu
+/// device either way.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_window(files: &[String], workspace: Option<&std::path::Path>) -> Result<(), String> {
+pub const WINDOW_RENDERERS: [&str; 3] = ["auto", "wgpu", "glow"];
+
+/// The window renderer called `name` (one of [`WINDOW_RENDERERS`]), `auto` resolved with
+/// `hardware_gpu` (which is only asked then), or a one-line error naming them.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn window_renderer(
+    name: &str,
+    hardware_gpu: impl FnOnce() -> bool,
+) -> Result<eframe::Renderer, String> {
+    match name {
+        "wgpu" => Ok(eframe::Renderer::Wgpu),
+        "glow" => Ok(eframe::Renderer::Glow),
+        "auto" if hardware_gpu() => Ok(eframe::Renderer::Wgpu),
+        "auto" => Ok(eframe::Renderer::Glow),
+        other => Err(format!(
+            "unknown window renderer '{other}' ({})",
+            WINDOW_RENDERERS.join(", ")
+        )),
+    }
+}
+
+/// The name of a window renderer, as [`WINDOW_RENDERERS`] spells it (`wgpu` or `glow`).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn renderer_name(renderer: eframe::Renderer) -> &'static str {
+    match renderer {
+        eframe::Renderer::Glow => "glow",
+        _ => "wgpu",
+    }
+}
+
+/// Opens the explorer's window (1280 × 800, drawn by `renderer`) with `files` opened (or a
+/// workspace loaded); returns when the window closes.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_window(
+    files: &[String],
+    workspace: Option<&std::path::Path>,
+    renderer: eframe::Renderer,
+) -> Result<(), String> {
     let mut app = ExplorerApp::new(files);
     if let Some(path) = workspace {
         app.load_workspace(path);
     }
-    run_app(Box::new(app), eframe::Renderer::Wgpu)
+    run_app(Box::new(app), renderer)
 }
 
 /// Runs `app` in the explorer's window (1280 × 800, drawn with `renderer`) until it closes.
@@ -65,4 +105,28 @@ pub fn run_app(app: Box<dyn eframe::App>, renderer: eframe::Renderer) -> Result<
     };
     eframe::run_native("brdfx explorer", options, Box::new(move |_| Ok(app)))
         .map_err(|e| format!("cannot open the explorer's window: {e}"))
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn window_renderers_resolve_by_name_and_auto_by_the_gpu() {
+        let never = || panic!("only 'auto' asks for the GPU");
+        assert_eq!(window_renderer("wgpu", never), Ok(eframe::Renderer::Wgpu));
+        assert_eq!(window_renderer("glow", never), Ok(eframe::Renderer::Glow));
+        assert_eq!(window_renderer("auto", || true), Ok(eframe::Renderer::Wgpu));
+        assert_eq!(
+            window_renderer("auto", || false),
+            Ok(eframe::Renderer::Glow)
+        );
+        for name in ["wgpu", "glow"] {
+            assert_eq!(renderer_name(window_renderer(name, never).unwrap()), name);
+        }
+        assert_eq!(
+            window_renderer("vulkan", never),
+            Err("unknown window renderer 'vulkan' (auto, wgpu, glow)".to_string())
+        );
+    }
 }
