@@ -69,7 +69,7 @@ pub struct ExploreArgs {
     pub bench_window: bool,
     /// What draws the window (and --bench-window's): wgpu, glow (OpenGL), or auto: wgpu on a
     /// hardware GPU, glow on a software one (Mesa's lavapipe/llvmpipe), where it is faster.
-    #[arg(long, default_value = "auto", value_parser = ["auto", "wgpu", "glow"])]
+    #[arg(long, default_value = "auto", value_parser = brdfx_explorer::WINDOW_RENDERERS)]
     pub renderer: String,
 }
 
