@@ -239,13 +239,27 @@ pub fn sample_plan_columns<B: Brdf + ?Sized>(
     let plan = model.sampling_plan();
     let n = draws.len().min(out.len());
     views_and_mixtures(&plan, draws, out, n);
-    with_fixed_strategy!(plan.strategy, |strategy| run_widest(Directions {
-        plan: &plan,
-        strategy,
-        draws,
-        out: &mut *out,
-        n,
-    }));
+    if all_specular(&out.pdf[..n]) {
+        with_fixed_strategy!(plan.strategy, |strategy| run_widest(
+            Directions::<_, true> {
+                plan: &plan,
+                strategy,
+                draws,
+                out: &mut *out,
+                n,
+            }
+        ));
+    } else {
+        with_fixed_strategy!(plan.strategy, |strategy| run_widest(
+            Directions::<_, false> {
+                plan: &plan,
+                strategy,
+                draws,
+                out: &mut *out,
+                n,
+            }
+        ));
+    }
     // `f_columns`, not `eval_local_columns` on pairs that are unit already: renormalising
     // them, as `f` does, moves a value severalfold where `L` is nearly `−V` at a grazing view
     // (Cook-Torrance at roughness 0.05) or where a lobe ends (`f_4`'s support at n = 500).
@@ -428,10 +442,20 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
     }
 }
 
+/// Whether every draw's selection probability `q` (loop 1's) is 1: a model without a diffuse
+/// term, such as GGX or `f416` at their defaults. Loop 2 then runs with `q = 1` a constant of
+/// the loop, computing the same numbers (the mixture's rescaling of `u₀` divides by 1 and its
+/// density adds `0 · cos θ/π`) without the cosine-weighted direction that a loop over a
+/// mixture computes for every draw and discards where the specular strategy was chosen.
+fn all_specular(q: &[f32]) -> bool {
+    q.iter().fold(true, |all, &q| all & (q == 1.0))
+}
+
 /// Loop 2: the direction of each draw into `pairs.l` and its density into `pdf` (over the
 /// selection probability loop 1 left there), zero where no direction is drawn; `strategy`
 /// makes the plan's strategy anew for each draw, so that its variant is a constant of the loop.
-struct Directions<'a, S> {
+/// With `ALL_SPECULAR` every draw's probability is 1 ([`all_specular`]).
+struct Directions<'a, S, const ALL_SPECULAR: bool> {
     plan: &'a SamplingPlan<'a>,
     strategy: S,
     draws: &'a DrawColumns,
@@ -439,7 +463,9 @@ struct Directions<'a, S> {
     n: usize,
 }
 
-impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Directions<'a, S> {
+impl<'a, S: Fn() -> SpecularStrategy<'a>, const ALL_SPECULAR: bool> VectorLoop
+    for Directions<'a, S, ALL_SPECULAR>
+{
     #[inline(always)]
     fn run(self) {
         let n = self.n;
@@ -452,7 +478,7 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Directions<'a, S> {
             let v = Vec3::new(vx[i], vy[i], vz[i]);
             let u = [clamp_unit(u0[i]), clamp_unit(u1[i])];
             let mixture = LobeMixture {
-                specular_probability: pdf[i],
+                specular_probability: if ALL_SPECULAR { 1.0 } else { pdf[i] },
             };
             let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
             // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it (not
