@@ -149,22 +149,15 @@ fn half_vector_pdf_h(h: vec3<f32>) -> f32 {
     return p / (2.0 * PI);
 }
 
-// microfacet::ggx_visible_normal (Heitz 2018, isotropic alpha).
+// microfacet::ggx_visible_normal (Heitz 2018's density by Dupuy & Benyoub 2023's spherical
+// caps, isotropic alpha).
 fn ggx_visible_normal(v: vec3<f32>, alpha: f32, u: vec2<f32>) -> vec3<f32> {
-    let vh = normalize(vec3<f32>(alpha * v.x, alpha * v.y, v.z));
-    let lensq = vh.x * vh.x + vh.y * vh.y;
-    var t1 = vec3<f32>(1.0, 0.0, 0.0);
-    if (lensq > 0.0) {
-        t1 = vec3<f32>(-vh.y, vh.x, 0.0) / sqrt(lensq);
-    }
-    let t2 = cross(vh, t1);
-    let r = sqrt(u.x);
+    let stretched = normalize(vec3<f32>(alpha * v.x, alpha * v.y, v.z));
     let phi = 2.0 * PI * u.y;
-    let p1 = r * cos(phi);
-    let s = 0.5 * (1.0 + vh.z);
-    let p2 = (1.0 - s) * sqrt(max(1.0 - p1 * p1, 0.0)) + s * r * sin(phi);
-    let nh = p1 * t1 + p2 * t2 + sqrt(max(1.0 - p1 * p1 - p2 * p2, 0.0)) * vh;
-    let m = vec3<f32>(alpha * nh.x, alpha * nh.y, max(nh.z, 0.0));
+    let z = (1.0 - u.x) * (1.0 + stretched.z) - stretched.z;
+    let sin_theta = sqrt(max(1.0 - z * z, 0.0));
+    let h = vec3<f32>(sin_theta * cos(phi), sin_theta * sin(phi), z) + stretched;
+    let m = vec3<f32>(alpha * h.x, alpha * h.y, max(h.z, 0.0));
     let len = length(m);
     if (len > 0.0) {
         return m / len;

@@ -7,8 +7,14 @@ use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
 use std::f32::consts::{FRAC_PI_2, PI};
 
-/// A visible normal of the GGX distribution for the view `v` (Heitz, "Sampling the GGX
-/// Distribution of Visible Normals", JCGT 7(4), 2018, listing 1), anisotropic roughness.
+/// A visible normal of the GGX distribution for the view `v`, anisotropic roughness: the
+/// density of Heitz, "Sampling the GGX Distribution of Visible Normals" (JCGT 7(4), 2018),
+/// drawn by Dupuy & Benyoub's spherical caps ("Sound and Complete Sampling of Visible GGX
+/// Normals with Spherical Caps", Computer Graphics Forum 42(8), 2023, listing 3). In the
+/// configuration stretched by `1/α` the view is `v'` and the visible normals are `c + v'` for
+/// `c` uniform on the part `z > −v'_z` of the unit sphere: `z = (1 − u₀)(1 + v'_z) − v'_z`,
+/// azimuth `2π u₁`; unstretched and normalised. Three square roots and two divisions where
+/// Heitz's orthonormal-basis construction takes six and three.
 pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
     ggx_visible_normal_with::<Libm>(v, alpha_x, alpha_y, u)
 }
@@ -16,22 +22,12 @@ pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> V
 /// [`ggx_visible_normal`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
 #[inline(always)]
 pub fn ggx_visible_normal_with<M: Maths>(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
-    let vh = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
-    let lensq = vh.x * vh.x + vh.y * vh.y;
-    let t1 = if lensq > 0.0 {
-        // One division, not three (a vector divided by a scalar divides each member).
-        Vec3::new(-vh.y, vh.x, 0.0) * lensq.sqrt().recip()
-    } else {
-        Vec3::X
-    };
-    let t2 = vh.cross(t1);
-    let r = u[0].sqrt();
+    let stretched = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
     let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
-    let p1 = r * cos_phi;
-    let s = 0.5 * (1.0 + vh.z);
-    let p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * r * sin_phi;
-    let nh = p1 * t1 + p2 * t2 + (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt() * vh;
-    Vec3::new(alpha_x * nh.x, alpha_y * nh.y, nh.z.max(0.0)).normalize_or(Vec3::Z)
+    let z = (1.0 - u[0]) * (1.0 + stretched.z) - stretched.z;
+    let sin_theta = (1.0 - z * z).max(0.0).sqrt();
+    let h = Vec3::new(sin_theta * cos_phi, sin_theta * sin_phi, z) + stretched;
+    Vec3::new(alpha_x * h.x, alpha_y * h.y, h.z.max(0.0)).normalize_or(Vec3::Z)
 }
 
 /// The density per unit solid angle of the GGX visible normals of `v` (isotropic `α`):

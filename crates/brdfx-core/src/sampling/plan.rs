@@ -34,7 +34,8 @@ pub enum SpecularStrategy<'a> {
     /// A half vector from an isotropic density of `N·H` (Blinn, the cosine-power lobes, Schlick,
     /// Gauss), reflected: [`HalfVectorDensity`].
     HalfVector(HalfVectorDensity),
-    /// GGX visible normals of `V` (Heitz 2018), reflected: [`ggx_visible_normal`].
+    /// GGX visible normals of `V` (Heitz 2018, drawn by Dupuy & Benyoub 2023's spherical
+    /// caps), reflected: [`ggx_visible_normal`].
     GgxVisible { alpha: f32 },
     /// Beckmann half vectors with density `D·(N·H)` (Walter 2005), reflected:
     /// [`beckmann_half_vector`].
