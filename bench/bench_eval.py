@@ -85,14 +85,22 @@ def timed(fn):
     return time.perf_counter() - start
 
 
+# Seconds of rest before each timed run. Mitsuba's worker threads keep spinning for tens of
+# milliseconds after its kernel returns and take one of a 2-core machine's cores from whatever
+# runs next: brdfx's eval(out=) measured 6.3 ns/pair straight after a Mitsuba call (and 1 or
+# 10 ms after it) but 3.3 after 0.1 s, as alone. So every contender starts on a quiet machine.
+PAUSE = 0.2
+
+
 def alternate(contenders, repeats):
     """Median seconds of each of ``contenders`` ({label: fn}), run in turn ``repeats`` times after
-    one warm-up round."""
+    one warm-up round, each run after a ``PAUSE``."""
     for fn in contenders.values():
         fn()
     times = {label: [] for label in contenders}
     for _ in range(repeats):
         for label, fn in contenders.items():
+            time.sleep(PAUSE)
             times[label].append(timed(fn))
     return {label: statistics.median(t) for label, t in times.items()}
 

@@ -369,6 +369,10 @@ where
 /// An output array that a kernel writes in place: a new C-order float32 array, or the
 /// caller's `out=` array (float32, the result's shape, writeable). A C-contiguous `out` is
 /// written directly; any other is filled from a C-order array once the kernel has run.
+/// A new array is not zeroed (as `np.empty`, not `np.zeros`: a pass over the whole output,
+/// on one thread, before the kernels run): its numbers must all be written by [`Output::write`]
+/// before [`Output::finish`] hands it out, as [`map_chunks`]' kernels write every element of
+/// their chunks (and a call that fails drops the array unseen).
 pub struct Output<'py> {
     array: Bound<'py, PyArrayDyn<f32>>,
     target: Option<Bound<'py, PyArrayDyn<f32>>>,
@@ -386,7 +390,9 @@ impl<'py> Output<'py> {
         if width > 0 {
             full.push(width);
         }
-        let fresh = || PyArrayDyn::<f32>::zeros(py, IxDyn(&full), false);
+        // SAFETY: float32 has no invalid values, and the numbers are written before they are
+        // read (the type's documentation: `write` fills the array, `finish` hands it out).
+        let fresh = || unsafe { PyArrayDyn::<f32>::new(py, IxDyn(&full), false) };
         let Some(out) = out else {
             return Ok(Self {
                 array: fresh(),
@@ -415,7 +421,8 @@ impl<'py> Output<'py> {
         })
     }
 
-    /// Runs `write` on the output's numbers in C order; `ValueError` if `out` is read-only or
+    /// Runs `write` on the output's numbers in C order (a new array's are not initialised:
+    /// `write` must set every one before returning `Ok`); `ValueError` if `out` is read-only or
     /// shares memory with an array being read.
     pub fn write<R>(&self, write: impl FnOnce(&mut [f32]) -> PyResult<R>) -> PyResult<R> {
         let refused = |_| {
