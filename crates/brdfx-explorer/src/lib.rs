@@ -22,6 +22,7 @@ pub mod app;
 pub mod bench;
 pub mod bparam;
 pub mod curves;
+pub mod display;
 pub mod entry;
 pub mod fonts;
 pub mod gpu;

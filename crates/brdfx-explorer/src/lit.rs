@@ -17,6 +17,7 @@
 //! the budget) with the finished rows over it. So a page without WebGPU, single-threaded,
 //! stays responsive while a large view renders, and a drag shows the preview at once.
 
+use crate::display::DisplayEncoding;
 use crate::entry::{BrdfEntry, Source};
 use crate::gpu::SharedGpu;
 use crate::platform::{self, Job};
@@ -113,7 +114,12 @@ pub struct LitImage {
     cpu_seconds_per_pixel: Option<f64>,
     /// The CPU renderer's environment map, built once per environment.
     cpu_environment: Option<(String, Option<EnvironmentMap>)>,
-    texture: Option<((f32, f32), egui::TextureHandle)>,
+    /// The display encoding of the last exposure and gamma shown.
+    encoding: Option<((f32, f32), DisplayEncoding)>,
+    /// The image's texture, its pixels replaced for each new image.
+    texture: Option<egui::TextureHandle>,
+    /// Whether `texture` shows the image as it is now, with `encoding`.
+    texture_current: bool,
 }
 
 /// A frame of the CPU renderer under way: its rows from the top so far and, before the first
@@ -201,7 +207,7 @@ impl LitImage {
             self.height = scene.camera.height;
             self.sums = vec![[0.0; 3]; (self.width * self.height) as usize];
             self.cpu_frame = None;
-            self.texture = None;
+            self.texture_current = false;
         }
         self.waiting = false;
         let mut notice = None;
@@ -239,7 +245,7 @@ impl LitImage {
         }
         self.frames += 1;
         self.device = Some(device);
-        self.texture = None;
+        self.texture_current = false;
         notice
     }
 
@@ -414,7 +420,7 @@ impl LitImage {
         if pixels_rendered > 0 {
             self.cpu_seconds_per_pixel = Some(seconds / pixels_rendered as f64);
         }
-        self.texture = None;
+        self.texture_current = false;
         if cpu.rows_done < scene.camera.height {
             return Ok(Rendered::Pending);
         }
@@ -442,8 +448,9 @@ impl LitImage {
         Ok(&self.mesh.as_ref().expect("built above").1)
     }
 
-    /// The texture of the image with `exposure` (stops) and display `gamma`, made again
-    /// after each new frame or change of either.
+    /// The texture of the image with `exposure` (stops) and display `gamma`, its pixels made
+    /// again after each new frame or change of either (the encoding's tables only after a
+    /// change of either).
     pub fn texture(
         &mut self,
         ctx: &egui::Context,
@@ -451,12 +458,21 @@ impl LitImage {
         gamma: f32,
     ) -> &egui::TextureHandle {
         let key = (exposure, gamma);
-        if self.texture.as_ref().is_none_or(|(k, _)| *k != key) {
-            let image = to_colour_image(&self.frame(), exposure, gamma);
-            let handle = ctx.load_texture("lit", image, egui::TextureOptions::LINEAR);
-            self.texture = Some((key, handle));
+        if self.encoding.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.encoding = Some((key, DisplayEncoding::new(exposure, gamma)));
+            self.texture_current = false;
         }
-        &self.texture.as_ref().expect("made above").1
+        if !self.texture_current || self.texture.is_none() {
+            let encoding = &self.encoding.as_ref().expect("made above").1;
+            let image = encoding.image(&self.frame());
+            let options = egui::TextureOptions::LINEAR;
+            match &mut self.texture {
+                Some(handle) => handle.set(image, options),
+                None => self.texture = Some(ctx.load_texture("lit", image, options)),
+            }
+            self.texture_current = true;
+        }
+        self.texture.as_ref().expect("made above")
     }
 }
 
@@ -514,26 +530,6 @@ fn rows_within(seconds: f64, cost: Option<f64>, width: u32) -> u32 {
     let rows = seconds / (cost * f64::from(width.max(1)));
     let bands = (rows / f64::from(band)).floor().clamp(1.0, 1e6) as u32;
     bands * band
-}
-
-/// Linear radiance to 8-bit: `(2^exposure · x)^(1/gamma)`, clamped (gamma 2.2 ≈ sRGB).
-pub fn to_colour_image(frame: &Frame, exposure: f32, gamma: f32) -> egui::ColorImage {
-    let scale = exposure.exp2();
-    let inverse_gamma = 1.0 / gamma.max(0.1);
-    let encode = |x: f32| {
-        let x = if x.is_finite() {
-            (x * scale).max(0.0)
-        } else {
-            0.0
-        };
-        (x.powf(inverse_gamma).min(1.0) * 255.0 + 0.5) as u8
-    };
-    let pixels = frame
-        .pixels
-        .iter()
-        .map(|p| egui::Color32::from_rgb(encode(p[0]), encode(p[1]), encode(p[2])))
-        .collect();
-    egui::ColorImage::new([frame.width as usize, frame.height as usize], pixels)
 }
 
 #[cfg(test)]

@@ -84,7 +84,8 @@ impl View for ImageSliceView {
                 aux: None,
             };
             let image =
-                crate::lit::to_colour_image(&frame, settings.slice_exposure, settings.slice_gamma);
+                crate::display::DisplayEncoding::new(settings.slice_exposure, settings.slice_gamma)
+                    .image(&frame);
             let handle = ui
                 .ctx()
                 .load_texture("image-slice", image, egui::TextureOptions::NEAREST);
