@@ -3,15 +3,20 @@
 //! the epicentre (`θH < merge(n)`), in the attenuation ring (`merge ≤ θH < lim(n)`), or past
 //! the cut (`θH ≥ lim`, where the lobe is zero) — the same boundaries the plots mark.
 //!
-//! The map is rendered by the CPU renderer with the lit view's own scene and a stand-in BRDF
-//! ([`ZoneClassifier`]) that reflects each zone in one primary colour, so normals,
-//! interpolation, lights and shadows are the renderer's; the hue of a pixel then names its
-//! zone (with several lights, the light whose zone reflects most wins). Pixels that no light
-//! reaches, and the background, belong to no zone. Environment light has no single half
-//! vector: the map needs a point or directional light.
+//! What the map is made from ([`HalfAngleMap`]) is rendered by the CPU renderer with the lit
+//! view's own scene, once per scene and not per BRDF value: each light alone, white, on a
+//! stand-in BRDF ([`HalfAngleProbe`]) whose reflected red over green is `cos θH + 2`, so
+//! normals, interpolation, lights and shadows are the renderer's, and the green is the
+//! renderer's geometric factor of that light (`cos θL`, shadowing, fall-off). A change of the
+//! boundaries (a drag of `n`) then classifies the pixels again without rendering
+//! ([`HalfAngleMap::zones`]): each light adds its colour's channel of its zone
+//! (red the epicentre, green the ring, blue the cut) times its factor, and the largest channel
+//! names the pixel's zone, as a render with a BRDF reflecting each zone in one primary colour
+//! would. Pixels that no light reaches, and the background, belong to no zone. Environment
+//! light has no single half vector: the map needs a point or directional light.
 
 use brdfx_core::Brdf;
-use brdfx_render::{Mesh, RenderOptions, Scene, render_mesh};
+use brdfx_render::{Light, Mesh, RenderOptions, Scene, render_mesh};
 use glam::Vec3;
 
 /// The zone of a shading point.
@@ -53,16 +58,131 @@ impl ZoneClassifier {
     }
 }
 
-impl Brdf for ZoneClassifier {
+/// A stand-in BRDF reflecting `(cos θH + 2, 1, 0)` sr⁻¹ (zero where `L = −V`): rendered under
+/// one white light, a pixel's red over its green is `cos θH + 2` and its green the light's
+/// geometric factor.
+#[derive(Clone, Copy, Debug)]
+pub struct HalfAngleProbe;
+
+impl Brdf for HalfAngleProbe {
     fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
-        let Some(h) = (l + v).try_normalize() else {
-            return Vec3::ZERO;
-        };
-        match self.zone(h.z) {
-            Zone::Epicentre => Vec3::X,
-            Zone::Attenuation => Vec3::Y,
-            Zone::Cut => Vec3::Z,
+        (l + v)
+            .try_normalize()
+            .map_or(Vec3::ZERO, |h| Vec3::new(h.z + 2.0, 1.0, 0.0))
+    }
+}
+
+/// Each light's `cos θH` and geometric factor at every pixel of a scene (see the module's
+/// documentation).
+pub struct HalfAngleMap {
+    pixels: usize,
+    /// Per light: its colour (intensity or irradiance, linear RGB) and, per pixel (row-major),
+    /// `[cos θH, factor]` (factor 0 where the light does not reach the pixel).
+    lights: Vec<(Vec3, Vec<[f32; 2]>)>,
+}
+
+impl HalfAngleMap {
+    /// The map of `scene` rendered with `mesh` (one render per light, one sample a pixel), or
+    /// why there is none.
+    pub fn new(scene: &Scene, mesh: &Mesh) -> Result<Self, String> {
+        if scene.environment.is_some() || scene.lights.is_empty() {
+            return Err("the zones need a point or directional light".to_string());
         }
+        let lights = scene
+            .lights
+            .iter()
+            .map(|light| {
+                let (alone, colour) = white(light);
+                let mut scene = scene.clone();
+                scene.samples_per_pixel = 1;
+                scene.lights = vec![alone];
+                let frame = render_mesh(
+                    &scene,
+                    mesh,
+                    &HalfAngleProbe,
+                    None,
+                    RenderOptions::default(),
+                    &|_| {},
+                );
+                let pixels = frame
+                    .pixels
+                    .iter()
+                    .map(|&[r, g, _]| {
+                        if g > 0.0 && g.is_finite() && r.is_finite() {
+                            [r / g - 2.0, g]
+                        } else {
+                            [0.0, 0.0]
+                        }
+                    })
+                    .collect();
+                (colour, pixels)
+            })
+            .collect();
+        Ok(Self {
+            pixels: (scene.camera.width * scene.camera.height) as usize,
+            lights,
+        })
+    }
+
+    /// The zone of every pixel (row-major) for the boundaries of `classifier`.
+    pub fn zones(&self, classifier: &ZoneClassifier) -> Vec<Option<Zone>> {
+        (0..self.pixels)
+            .map(|k| {
+                let mut channels = [0.0f32; 3];
+                for (colour, pixels) in &self.lights {
+                    let [cos_h, factor] = pixels[k];
+                    if factor > 0.0 {
+                        let channel = match classifier.zone(cos_h) {
+                            Zone::Epicentre => 0,
+                            Zone::Attenuation => 1,
+                            Zone::Cut => 2,
+                        };
+                        channels[channel] += colour[channel] * factor;
+                    }
+                }
+                let [r, g, b] = channels;
+                let peak = r.max(g).max(b);
+                if peak.is_nan() || peak <= 0.0 {
+                    None
+                } else if r == peak {
+                    Some(Zone::Epicentre)
+                } else if g == peak {
+                    Some(Zone::Attenuation)
+                } else {
+                    Some(Zone::Cut)
+                }
+            })
+            .collect()
+    }
+}
+
+/// `light` with a white colour of unit strength, and its own colour.
+fn white(light: &Light) -> (Light, Vec3) {
+    match *light {
+        Light::Point {
+            position,
+            intensity,
+            shadows,
+        } => (
+            Light::Point {
+                position,
+                intensity: Vec3::ONE,
+                shadows,
+            },
+            intensity,
+        ),
+        Light::Directional {
+            direction,
+            irradiance,
+            shadows,
+        } => (
+            Light::Directional {
+                direction,
+                irradiance: Vec3::ONE,
+                shadows,
+            },
+            irradiance,
+        ),
     }
 }
 
@@ -73,36 +193,7 @@ pub fn zone_map(
     mesh: &Mesh,
     classifier: &ZoneClassifier,
 ) -> Result<Vec<Option<Zone>>, String> {
-    if scene.environment.is_some() || scene.lights.is_empty() {
-        return Err("the zones need a point or directional light".to_string());
-    }
-    let mut scene = scene.clone();
-    scene.samples_per_pixel = 1;
-    let frame = render_mesh(
-        &scene,
-        mesh,
-        classifier,
-        None,
-        RenderOptions::default(),
-        &|_| {},
-    );
-    Ok(frame
-        .pixels
-        .iter()
-        .map(|&[r, g, b]| {
-            // A NaN radiance (none is expected) also belongs to no zone.
-            let peak = r.max(g).max(b);
-            if peak.is_nan() || peak <= 0.0 {
-                None
-            } else if r == peak {
-                Some(Zone::Epicentre)
-            } else if g == peak {
-                Some(Zone::Attenuation)
-            } else {
-                Some(Zone::Cut)
-            }
-        })
-        .collect())
+    Ok(HalfAngleMap::new(scene, mesh)?.zones(classifier))
 }
 
 /// The overlay drawn over a lit image: the epicentre tinted with `colour`, the attenuation
@@ -155,7 +246,77 @@ mod tests {
         assert_eq!(c.zone(29.9f32.to_radians().cos()), Zone::Attenuation);
         assert_eq!(c.zone(30.1f32.to_radians().cos()), Zone::Cut);
         assert_eq!(ZoneClassifier::new(10.0, None).zone(0.0), Zone::Attenuation);
-        assert_eq!(c.eval_local(Vec3::X, -Vec3::X), Vec3::ZERO);
+        assert_eq!(HalfAngleProbe.eval_local(Vec3::X, -Vec3::X), Vec3::ZERO);
+    }
+
+    /// A BRDF reflecting each zone in one primary colour: the direct way to the zones, one
+    /// render of the scene with all its lights (a pixel's largest channel names its zone).
+    #[derive(Debug)]
+    struct PrimaryPerZone(ZoneClassifier);
+
+    impl Brdf for PrimaryPerZone {
+        fn eval_local(&self, l: Vec3, v: Vec3) -> Vec3 {
+            let Some(h) = (l + v).try_normalize() else {
+                return Vec3::ZERO;
+            };
+            match self.0.zone(h.z) {
+                Zone::Epicentre => Vec3::X,
+                Zone::Attenuation => Vec3::Y,
+                Zone::Cut => Vec3::Z,
+            }
+        }
+    }
+
+    /// Under two lights of different colours (one point, one directional, shadows on), the
+    /// map's zones are those of a render with a BRDF that reflects each zone in one primary
+    /// colour, for two sets of boundaries from the same map, but at a few pixels on a
+    /// boundary (where `cos θH` recovered from the render's ratio differs by rounding).
+    #[test]
+    fn the_maps_zones_are_those_of_a_primary_colour_render() {
+        let mut scene = crate::views::lit_sphere::sphere_scene(30.0, 20.0, 96);
+        scene.lights.push(Light::Point {
+            position: Vec3::new(-2.0, 1.5, 3.0),
+            intensity: Vec3::new(4.0, 9.0, 2.0),
+            shadows: Some(true),
+        });
+        let (mesh, _) = scene.object.build_mesh().unwrap();
+        let map = HalfAngleMap::new(&scene, &mesh).unwrap();
+        for classifier in [
+            ZoneClassifier::new(12.0, Some(35.0)),
+            ZoneClassifier::new(25.0, None),
+        ] {
+            let mut direct = scene.clone();
+            direct.samples_per_pixel = 1;
+            let frame = render_mesh(
+                &direct,
+                &mesh,
+                &PrimaryPerZone(classifier),
+                None,
+                RenderOptions::default(),
+                &|_| {},
+            );
+            let want: Vec<Option<Zone>> = frame
+                .pixels
+                .iter()
+                .map(|&[r, g, b]| {
+                    let peak = r.max(g).max(b);
+                    if peak.is_nan() || peak <= 0.0 {
+                        None
+                    } else if r == peak {
+                        Some(Zone::Epicentre)
+                    } else if g == peak {
+                        Some(Zone::Attenuation)
+                    } else {
+                        Some(Zone::Cut)
+                    }
+                })
+                .collect();
+            let got = map.zones(&classifier);
+            let zoned = want.iter().filter(|z| z.is_some()).count();
+            let differ = got.iter().zip(&want).filter(|(a, b)| a != b).count();
+            assert!(zoned > 2000, "{zoned} pixels in zones");
+            assert!(differ <= zoned / 500, "{differ} of {zoned} pixels differ");
+        }
     }
 
     #[test]

@@ -5,7 +5,7 @@ use super::ViewContext;
 use crate::entry::{BrdfEntry, Source};
 use crate::lit::{CPU_BUDGET, Device, LitImage, LitRenderer, MAX_FRAMES};
 use crate::ranges;
-use crate::zone_overlay::{ZoneClassifier, overlay_image, zone_map};
+use crate::zone_overlay::{HalfAngleMap, ZoneClassifier, overlay_image};
 use brdfx_render::Scene;
 
 /// Which of the plotted BRDFs a lit view draws (one at a time, as Disney's lit views).
@@ -121,11 +121,18 @@ fn images_side_by_side(ctx: &ViewContext<'_>, index: usize) -> usize {
 
 /// What identifies a lit image: the scene, the BRDF's source and values, and `extra`.
 pub fn scene_key(scene: &Scene, entry: &BrdfEntry, extra: &[&str]) -> String {
-    format!(
-        "{:?}|{:?}|{:?}|{:?}|{extra:?}",
-        scene.camera, scene.lights, scene.environment, scene.object
-    ) + entry.source.key()
+    format!("{}|{extra:?}", geometry_key(scene))
+        + entry.source.key()
         + &format!("{:?}", entry.values)
+}
+
+/// What identifies `scene` itself (camera, lights, environment, object), whatever is drawn
+/// in it.
+fn geometry_key(scene: &Scene) -> String {
+    format!(
+        "{:?}|{:?}|{:?}|{:?}",
+        scene.camera, scene.lights, scene.environment, scene.object
+    )
 }
 
 /// A lit view's images: the drawn BRDF's and, in compare mode, the reference's.
@@ -139,6 +146,9 @@ pub struct LitImages {
     heat_map: Option<(String, egui::TextureHandle, f32)>,
     /// The zone overlay of the main image and what it was made for.
     zones: Option<(String, Result<egui::TextureHandle, String>)>,
+    /// What the zone overlay is made from, and the scene it was rendered for (kept while only
+    /// the BRDF's values change).
+    half_angles: Option<(String, Result<HalfAngleMap, String>)>,
 }
 
 impl LitImages {
@@ -178,13 +188,25 @@ impl LitImages {
         let key = scene_key(scene, entry, &["zones"]);
         if self.zones.as_ref().is_none_or(|(k, _)| *k != key) {
             let classifier = ZoneClassifier::new(merge_deg, lim_deg);
-            let overlay = self.main.mesh(scene).and_then(|mesh| {
-                let zones = zone_map(scene, mesh, &classifier)?;
+            let scene_only = geometry_key(scene);
+            if self
+                .half_angles
+                .as_ref()
+                .is_none_or(|(k, _)| *k != scene_only)
+            {
+                let map = self
+                    .main
+                    .mesh(scene)
+                    .and_then(|mesh| HalfAngleMap::new(scene, mesh));
+                self.half_angles = Some((scene_only, map));
+            }
+            let map = &self.half_angles.as_ref().expect("made above").1;
+            let overlay = map.as_ref().map_err(Clone::clone).map(|map| {
+                let zones = map.zones(&classifier);
                 let (w, h) = (scene.camera.width as usize, scene.camera.height as usize);
                 let image = overlay_image(&zones, w, h, entry.colour);
-                Ok(ui
-                    .ctx()
-                    .load_texture("zones", image, egui::TextureOptions::NEAREST))
+                ui.ctx()
+                    .load_texture("zones", image, egui::TextureOptions::NEAREST)
             });
             self.zones = Some((key, overlay));
         }
