@@ -186,16 +186,6 @@ fn white(light: &Light) -> (Light, Vec3) {
     }
 }
 
-/// The zone of every pixel of `scene` rendered with `mesh` (row-major), or why there is no
-/// map.
-pub fn zone_map(
-    scene: &Scene,
-    mesh: &Mesh,
-    classifier: &ZoneClassifier,
-) -> Result<Vec<Option<Zone>>, String> {
-    Ok(HalfAngleMap::new(scene, mesh)?.zones(classifier))
-}
-
 /// The overlay drawn over a lit image: the epicentre tinted with `colour`, the attenuation
 /// ring more lightly, nothing past the cut, and every pixel on a boundary between zones in
 /// `colour` itself.
@@ -328,7 +318,9 @@ mod tests {
         let scene = crate::views::lit_sphere::sphere_scene(0.0, 0.0, size);
         let (mesh, _) = scene.object.build_mesh().unwrap();
         let (merge, lim) = (20.0, 45.0);
-        let zones = zone_map(&scene, &mesh, &ZoneClassifier::new(merge, Some(lim))).unwrap();
+        let zones = HalfAngleMap::new(&scene, &mesh)
+            .unwrap()
+            .zones(&ZoneClassifier::new(merge, Some(lim)));
         let (mut checked, mut wrong) = (0, 0);
         for (k, zone) in zones.iter().enumerate() {
             let pixel = |i: usize| (i as f64 + 0.5) / f64::from(size) * 2.2 - 1.1;
@@ -367,8 +359,7 @@ mod tests {
             brdfx_render::EnvironmentSource::Sky(brdfx_render::Sky::default()),
         ));
         let (mesh, _) = scene.object.build_mesh().unwrap();
-        let classifier = ZoneClassifier::new(10.0, None);
-        assert!(zone_map(&scene, &mesh, &classifier).is_err());
+        assert!(HalfAngleMap::new(&scene, &mesh).is_err());
     }
 
     #[test]
