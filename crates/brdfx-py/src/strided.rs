@@ -21,9 +21,12 @@ use rayon::prelude::*;
 use std::marker::PhantomData;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Elements per chunk: the gathered columns and the kernel's own columns stay in the L1 and L2
-/// caches, and each chunk is one rayon work item.
-pub const CHUNK: usize = 1024;
+/// Elements per chunk: the gathered columns and the kernel's own columns (16 KB each) stay in
+/// the L2 cache, and each chunk is one rayon work item. 4 096 rather than 1 024: 5–20 % less
+/// time a pair (GGX `eval(out=)` 2.8–3.4 ns against 3.5–3.7, `sample` 7.2–7.5 against
+/// 7.7–7.8; 10⁶ pairs, three alternating runs on the 2-core VM of the README's figures); the
+/// longer runs of rows keep the loads of the gathering streaming.
+pub const CHUNK: usize = 4096;
 
 /// An input array as NumPy holds it: float32 or float64 used in place, any other real array or
 /// sequence converted to float32 by NumPy.
