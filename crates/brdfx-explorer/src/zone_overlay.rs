@@ -58,6 +58,33 @@ impl ZoneClassifier {
     }
 }
 
+impl Zone {
+    /// The colour channel that names the zone in a render: red the epicentre, green the ring,
+    /// blue the cut.
+    pub fn channel(self) -> usize {
+        match self {
+            Zone::Epicentre => 0,
+            Zone::Attenuation => 1,
+            Zone::Cut => 2,
+        }
+    }
+
+    /// The zone a pixel's channels name: that of the largest (the first of equal ones);
+    /// `None` where all are zero or one is NaN.
+    pub fn of_channels([r, g, b]: [f32; 3]) -> Option<Zone> {
+        let peak = r.max(g).max(b);
+        if peak.is_nan() || peak <= 0.0 {
+            None
+        } else if r == peak {
+            Some(Zone::Epicentre)
+        } else if g == peak {
+            Some(Zone::Attenuation)
+        } else {
+            Some(Zone::Cut)
+        }
+    }
+}
+
 /// A stand-in BRDF reflecting `(cos θH + 2, 1, 0)` sr⁻¹ (zero where `L = −V`): rendered under
 /// one white light, a pixel's red over its green is `cos θH + 2` and its green the light's
 /// geometric factor.
@@ -132,25 +159,11 @@ impl HalfAngleMap {
                 for (colour, pixels) in &self.lights {
                     let [cos_h, factor] = pixels[k];
                     if factor > 0.0 {
-                        let channel = match classifier.zone(cos_h) {
-                            Zone::Epicentre => 0,
-                            Zone::Attenuation => 1,
-                            Zone::Cut => 2,
-                        };
+                        let channel = classifier.zone(cos_h).channel();
                         channels[channel] += colour[channel] * factor;
                     }
                 }
-                let [r, g, b] = channels;
-                let peak = r.max(g).max(b);
-                if peak.is_nan() || peak <= 0.0 {
-                    None
-                } else if r == peak {
-                    Some(Zone::Epicentre)
-                } else if g == peak {
-                    Some(Zone::Attenuation)
-                } else {
-                    Some(Zone::Cut)
-                }
+                Zone::of_channels(channels)
             })
             .collect()
     }
@@ -249,11 +262,9 @@ mod tests {
             let Some(h) = (l + v).try_normalize() else {
                 return Vec3::ZERO;
             };
-            match self.0.zone(h.z) {
-                Zone::Epicentre => Vec3::X,
-                Zone::Attenuation => Vec3::Y,
-                Zone::Cut => Vec3::Z,
-            }
+            let mut primary = Vec3::ZERO;
+            primary[self.0.zone(h.z).channel()] = 1.0;
+            primary
         }
     }
 
@@ -285,22 +296,8 @@ mod tests {
                 RenderOptions::default(),
                 &|_| {},
             );
-            let want: Vec<Option<Zone>> = frame
-                .pixels
-                .iter()
-                .map(|&[r, g, b]| {
-                    let peak = r.max(g).max(b);
-                    if peak.is_nan() || peak <= 0.0 {
-                        None
-                    } else if r == peak {
-                        Some(Zone::Epicentre)
-                    } else if g == peak {
-                        Some(Zone::Attenuation)
-                    } else {
-                        Some(Zone::Cut)
-                    }
-                })
-                .collect();
+            let want: Vec<Option<Zone>> =
+                frame.pixels.iter().map(|&p| Zone::of_channels(p)).collect();
             let got = map.zones(&classifier);
             let zoned = want.iter().filter(|z| z.is_some()).count();
             let differ = got.iter().zip(&want).filter(|(a, b)| a != b).count();

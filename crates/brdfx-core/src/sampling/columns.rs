@@ -240,25 +240,9 @@ pub fn sample_plan_columns<B: Brdf + ?Sized>(
     let n = draws.len().min(out.len());
     views_and_mixtures(&plan, draws, out, n);
     if all_specular(&out.pdf[..n]) {
-        with_fixed_strategy!(plan.strategy, |strategy| run_widest(
-            Directions::<_, true> {
-                plan: &plan,
-                strategy,
-                draws,
-                out: &mut *out,
-                n,
-            }
-        ));
+        directions::<true>(&plan, draws, out, n);
     } else {
-        with_fixed_strategy!(plan.strategy, |strategy| run_widest(
-            Directions::<_, false> {
-                plan: &plan,
-                strategy,
-                draws,
-                out: &mut *out,
-                n,
-            }
-        ));
+        directions::<false>(&plan, draws, out, n);
     }
     // `f_columns`, not `eval_local_columns` on pairs that are unit already: renormalising
     // them, as `f` does, moves a value severalfold where `L` is nearly `−V` at a grazing view
@@ -440,6 +424,26 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
             *pdf = if valid { p } else { 0.0 };
         }
     }
+}
+
+/// Loop 2 ([`Directions`]) with the plan's strategy fixed, and with `q = 1` a constant of the
+/// loop where `ALL_SPECULAR` ([`all_specular`]).
+fn directions<const ALL_SPECULAR: bool>(
+    plan: &SamplingPlan,
+    draws: &DrawColumns,
+    out: &mut SampleColumns,
+    n: usize,
+) {
+    with_fixed_strategy!(plan.strategy, |strategy| run_widest(Directions::<
+        _,
+        ALL_SPECULAR,
+    > {
+        plan,
+        strategy,
+        draws,
+        out: &mut *out,
+        n,
+    }));
 }
 
 /// Whether every draw's selection probability `q` (loop 1's) is 1: a model without a diffuse
