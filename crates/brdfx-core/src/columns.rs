@@ -230,8 +230,8 @@ impl<B: PowerFormula + ?Sized> PairFormula for WithVectorPow<'_, B> {
 }
 
 /// The evaluation methods of a `Brdf` whose formula is a [`PowerFormula`], written inside its
-/// `impl Brdf` block: `eval_local` with [`LibmPow`], `f_columns` and `eval_local_columns` with
-/// [`VectorPow`] (through [`WithVectorPow`]).
+/// `impl Brdf` block: `eval_local` with [`LibmPow`]; `f_columns`, `f_triples` and
+/// `eval_local_columns` with [`VectorPow`] (through [`WithVectorPow`]).
 macro_rules! power_formula_evaluation {
     () => {
         /// With libm's `powf` ([`crate::columns::LibmPow`]).
@@ -247,6 +247,11 @@ macro_rules! power_formula_evaluation {
             out: &mut crate::columns::RgbColumns,
         ) {
             crate::columns::eval_columns(pairs, out, crate::columns::WithVectorPow(self));
+        }
+
+        /// With [`crate::vector_math::pow`], as `f_columns`.
+        fn f_triples(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [[f32; 3]]) {
+            crate::columns::eval_triples(l, v, out, crate::columns::WithVectorPow(self));
         }
 
         fn eval_local_columns(
@@ -359,14 +364,63 @@ impl<E: PairFormula, const GUARDED: bool> VectorLoop for EvalLoop<'_, E, GUARDED
     }
 }
 
-/// The loop compiled for the widest vector unit this CPU has.
+/// [`eval_triples_portable`] as a [`VectorLoop`].
+struct EvalTriplesLoop<'a, E, const GUARDED: bool> {
+    l: &'a [[f32; 3]],
+    v: &'a [[f32; 3]],
+    out: &'a mut [[f32; 3]],
+    eval: E,
+}
+
+impl<E: PairFormula, const GUARDED: bool> VectorLoop for EvalTriplesLoop<'_, E, GUARDED> {
+    #[inline(always)]
+    fn run(self) {
+        eval_triples_portable::<GUARDED>(self.l, self.v, self.out, &self.eval);
+    }
+}
+
+/// [`eval_portable`]'s loop over pairs held as triples: `out[i] = eval(l[i], v[i])`, the
+/// same arithmetic on each pair, so the same values bit for bit; the rows are read and written
+/// where they lie (the compiler loads and stores them as interleaved groups).
 #[inline(always)]
-fn eval_dispatch<const GUARDED: bool>(
-    pairs: &PairColumns,
-    out: &mut RgbColumns,
-    eval: impl PairFormula,
+fn eval_triples_portable<const GUARDED: bool>(
+    l: &[[f32; 3]],
+    v: &[[f32; 3]],
+    out: &mut [[f32; 3]],
+    eval: &impl PairFormula,
 ) {
-    run_widest(EvalLoop::<_, GUARDED> { pairs, out, eval });
+    for ((o, l), v) in out.iter_mut().zip(l).zip(v) {
+        let (l, v) = (Vec3::from_array(*l), Vec3::from_array(*v));
+        let value = if GUARDED {
+            guarded(l, v, eval)
+        } else {
+            eval.eval(l, v)
+        };
+        *o = value.to_array();
+    }
+}
+
+/// The loop over `data` compiled for the widest vector unit this CPU has.
+#[inline(always)]
+fn eval_dispatch<const GUARDED: bool>(data: PairsAndValues<'_>, eval: impl PairFormula) {
+    match data {
+        PairsAndValues::Columns(pairs, out) => {
+            run_widest(EvalLoop::<_, GUARDED> { pairs, out, eval });
+        }
+        PairsAndValues::Triples(l, v, out) => {
+            run_widest(EvalTriplesLoop::<_, GUARDED> { l, v, out, eval });
+        }
+    }
+}
+
+/// The pairs a loop over pairs reads and where it writes their values: structure-of-arrays
+/// columns ([`crate::Brdf::f_columns`]), or `x, y, z` triples in the layout of NumPy's `(N, 3)`
+/// arrays ([`crate::Brdf::f_triples`]: `l`, `v`, then `out`). A model's formula written over
+/// this is written once for both ([`Guards::run`]). Pairs beyond the shortest of the slices
+/// are left alone.
+pub enum PairsAndValues<'a> {
+    Columns(&'a PairColumns, &'a mut RgbColumns),
+    Triples(&'a [[f32; 3]], &'a [[f32; 3]], &'a mut [[f32; 3]]),
 }
 
 /// `out[i] = f(L_i, V_i)` for a model whose `eval_local` is `eval` (unit directions strictly
@@ -376,7 +430,15 @@ fn eval_dispatch<const GUARDED: bool>(
 /// left alone.
 #[inline(always)]
 pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
-    eval_dispatch::<true>(pairs, out, eval);
+    run_widest(EvalLoop::<_, true> { pairs, out, eval });
+}
+
+/// [`eval_columns`] over pairs held as triples ([`crate::Brdf::f_triples`]): `out[i] =
+/// f(l[i], v[i])`, the same guards and arithmetic, so the same values bit for bit, as many as
+/// all three slices hold.
+#[inline(always)]
+pub fn eval_triples(l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [[f32; 3]], eval: impl PairFormula) {
+    run_widest(EvalTriplesLoop::<_, true> { l, v, out, eval });
 }
 
 /// `out[i] = eval(L_i, V_i)` in [`eval_columns`]' loop, compiled alike, but with the pairs
@@ -386,13 +448,13 @@ pub fn eval_columns(pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFo
 /// alone. Pairs beyond the shorter of the two lengths are left alone.
 #[inline(always)]
 pub fn eval_columns_unguarded(pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
-    eval_dispatch::<false>(pairs, out, eval);
+    run_widest(EvalLoop::<_, false> { pairs, out, eval });
 }
 
-/// Which loop over columns runs a model's formula: the one with [`crate::Brdf::f`]'s guards
-/// ([`eval_columns`]), or the one that passes the pairs as they are ([`eval_columns_unguarded`],
-/// the arithmetic floor); for code that builds the same formula for both
-/// ([`crate::model::HalfVectorLobe::diffuse_plus_columns`]).
+/// Which loop over pairs runs a model's formula: the one with [`crate::Brdf::f`]'s guards
+/// ([`eval_columns`], [`eval_triples`]), or the one that passes the pairs as they are
+/// ([`eval_columns_unguarded`], the arithmetic floor); for code that builds the same formula
+/// for both ([`crate::model::HalfVectorLobe::diffuse_plus`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Guards {
     /// [`eval_columns`]: normalisation, horizon and finiteness guards, clamp.
@@ -402,12 +464,12 @@ pub enum Guards {
 }
 
 impl Guards {
-    /// `eval` over `pairs` into `out` in this loop.
+    /// `eval` over `data`'s pairs into its values in this loop.
     #[inline(always)]
-    pub fn run(self, pairs: &PairColumns, out: &mut RgbColumns, eval: impl PairFormula) {
+    pub fn run(self, data: PairsAndValues<'_>, eval: impl PairFormula) {
         match self {
-            Guards::Brdf => eval_columns(pairs, out, eval),
-            Guards::None => eval_columns_unguarded(pairs, out, eval),
+            Guards::Brdf => eval_dispatch::<true>(data, eval),
+            Guards::None => eval_dispatch::<false>(data, eval),
         }
     }
 }
@@ -424,6 +486,20 @@ pub fn by_pairs<B: crate::Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &m
         out.rgb[0][i] = value.x;
         out.rgb[1][i] = value.y;
         out.rgb[2][i] = value.z;
+    }
+}
+
+/// [`crate::Brdf::f`] pair by pair over triples: [`by_pairs`] for [`crate::Brdf::f_triples`].
+pub fn by_triples<B: crate::Brdf + ?Sized>(
+    model: &B,
+    l: &[[f32; 3]],
+    v: &[[f32; 3]],
+    out: &mut [[f32; 3]],
+) {
+    for ((o, l), v) in out.iter_mut().zip(l).zip(v) {
+        *o = model
+            .f(Vec3::from_array(*l), Vec3::from_array(*v))
+            .to_array();
     }
 }
 
@@ -497,6 +573,37 @@ mod tests {
                         info.id
                     );
                 }
+            }
+        }
+    }
+
+    /// Triples give every model's columns bit for bit (the same loop body on each pair), for
+    /// every parameter set of the sweep; values past the shortest slice are left alone.
+    #[test]
+    fn every_models_triples_equal_its_columns() {
+        let pairs = pairs();
+        let columns = PairColumns::from_pairs(&pairs);
+        let (l, v): (Vec<[f32; 3]>, Vec<[f32; 3]>) = pairs
+            .iter()
+            .map(|(l, v)| (l.to_array(), v.to_array()))
+            .unzip();
+        for info in REGISTRY {
+            for (params, model) in sweep(info).models {
+                let mut want = RgbColumns::zeros(pairs.len());
+                model.f_columns(&columns, &mut want);
+                let mut got = vec![[-1.0; 3]; pairs.len() + 1];
+                model.f_triples(&l, &v, &mut got);
+                for (i, got) in got[..pairs.len()].iter().enumerate() {
+                    let want = want.get(i).to_array();
+                    assert_eq!(
+                        got.map(f32::to_bits),
+                        want.map(f32::to_bits),
+                        "{} {params:?} at {:?}: triples {got:?} vs columns {want:?}",
+                        info.id,
+                        pairs[i]
+                    );
+                }
+                assert_eq!(got[pairs.len()], [-1.0; 3], "{}", info.id);
             }
         }
     }

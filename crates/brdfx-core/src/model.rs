@@ -6,7 +6,8 @@
 //! cosine factor `N·L`.
 
 use crate::columns::{
-    EvalLocal, Guards, PairColumns, RgbColumns, eval_columns, eval_columns_unguarded,
+    EvalLocal, Guards, PairColumns, PairsAndValues, RgbColumns, eval_columns,
+    eval_columns_unguarded, eval_triples,
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
@@ -66,6 +67,17 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// are left alone.
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
         eval_columns(pairs, out, EvalLocal(self));
+    }
+
+    /// [`Brdf::f_columns`] over pairs held as `x, y, z` triples (the layout of NumPy's `(N, 3)`
+    /// arrays), read and written where they lie: `out[i] = f(l[i], v[i])`, the same values bit
+    /// for bit, from the same loop over triples ([`crate::columns::eval_triples`]). For callers
+    /// whose pairs are rows, such as the Python package's `eval`: it saves the passes that
+    /// gather rows into columns and scatter the values back. Pairs beyond the shortest of the
+    /// three slices are left alone. A model that overrides `f_columns` overrides this with the
+    /// same form.
+    fn f_triples(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [[f32; 3]]) {
+        eval_triples(l, v, out, EvalLocal(self));
     }
 
     /// [`Brdf::eval_local`] over pairs that are already unit and strictly above the horizon,
@@ -261,19 +273,19 @@ pub fn lambert_term(diffuse: Vec3) -> Vec3 {
 pub trait HalfVectorLobe: Send + Sync + std::fmt::Debug {
     fn eval(&self, c: f32) -> f32;
 
-    /// [`Brdf::f_columns`] of `diffuse/π + specular · lobe(N·H)` (with [`Guards::Brdf`]), or
-    /// [`Brdf::eval_local_columns`] (with [`Guards::None`]). The default runs the lobe's
-    /// `eval` in the one vectorised loop (with `Guards::Brdf` bit for bit `f`'s values); a
-    /// lobe whose `eval` does not vectorise overrides it.
-    fn diffuse_plus_columns(
+    /// `diffuse/π + specular · lobe(N·H)` over `data`'s pairs: [`Brdf::f_columns`] or
+    /// [`Brdf::f_triples`] (with [`Guards::Brdf`]), or [`Brdf::eval_local_columns`] (with
+    /// [`Guards::None`]). The default runs the lobe's `eval` in the one vectorised loop (with
+    /// `Guards::Brdf` bit for bit `f`'s values); a lobe whose `eval` does not vectorise
+    /// overrides it.
+    fn diffuse_plus(
         &self,
         diffuse: Vec3,
         specular: Vec3,
-        pairs: &PairColumns,
-        out: &mut RgbColumns,
+        data: PairsAndValues<'_>,
         guards: Guards,
     ) {
-        guards.run(pairs, out, |l: Vec3, v: Vec3| {
+        guards.run(data, |l: Vec3, v: Vec3| {
             lambert_term(diffuse) + specular * self.eval((l + v).normalize().z)
         });
     }
@@ -332,17 +344,26 @@ impl<L: HalfVectorLobe> Brdf for DiffusePlusLobe<L> {
         lambert_term(self.diffuse) + self.specular * self.lobe.eval(c)
     }
 
-    /// [`HalfVectorLobe::diffuse_plus_columns`] with [`Guards::Brdf`].
+    /// [`HalfVectorLobe::diffuse_plus`] with [`Guards::Brdf`].
     fn f_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        let data = PairsAndValues::Columns(pairs, out);
         self.lobe
-            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out, Guards::Brdf);
+            .diffuse_plus(self.diffuse, self.specular, data, Guards::Brdf);
     }
 
-    /// [`HalfVectorLobe::diffuse_plus_columns`] with [`Guards::None`]: the same form of the
-    /// lobe as `f_columns`.
-    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+    /// [`HalfVectorLobe::diffuse_plus`] with [`Guards::Brdf`], as `f_columns`.
+    fn f_triples(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [[f32; 3]]) {
+        let data = PairsAndValues::Triples(l, v, out);
         self.lobe
-            .diffuse_plus_columns(self.diffuse, self.specular, pairs, out, Guards::None);
+            .diffuse_plus(self.diffuse, self.specular, data, Guards::Brdf);
+    }
+
+    /// [`HalfVectorLobe::diffuse_plus`] with [`Guards::None`]: the same form of the lobe as
+    /// `f_columns`.
+    fn eval_local_columns(&self, pairs: &PairColumns, out: &mut RgbColumns) {
+        let data = PairsAndValues::Columns(pairs, out);
+        self.lobe
+            .diffuse_plus(self.diffuse, self.specular, data, Guards::None);
     }
 
     fn sampling_plan(&self) -> SamplingPlan<'_> {

@@ -7,7 +7,7 @@ use crate::arrays::{
     to_numpy,
 };
 use crate::gpu::{context, direction_pairs, rgb_array};
-use crate::strided::{ChunkColumns, FloatArray, Output, map_chunks};
+use crate::strided::{ChunkColumns, FloatArray, Output, map_chunks, map_rows};
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
 use brdfx_core::columns::{PairColumns, RgbColumns, write_triples};
 use brdfx_core::geometry::direction_from_spherical;
@@ -296,10 +296,11 @@ impl Model {
     /// ``f(l, v)`` for arrays of shape ``(..., 3)`` that broadcast against each other
     /// (float32 or float64, any strides, read in place; computed in float32). Returns float32 of
     /// shape ``(..., 3)``: linear RGB in sr⁻¹, no cosine factor, evaluated by the vectorised
-    /// ``Brdf::f_columns`` (``f``'s values). With ``out=`` (a float32 array of the result's
-    /// shape) the result is written into it and ``out`` is returned. Large arrays are evaluated
-    /// in parallel with the GIL released. Raises ``ValueError`` for a wrong shape or a
-    /// NaN/infinite component.
+    /// ``Brdf::f_triples`` on float32 rows that lie one after another (a C-contiguous array)
+    /// and by ``Brdf::f_columns`` on the rows gathered otherwise (both ``f``'s values). With
+    /// ``out=`` (a float32 array of the result's shape) the result is written into it and
+    /// ``out`` is returned. Large arrays are evaluated in parallel with the GIL released.
+    /// Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
     /// With ``gpu=True`` the model's WGSL runs on the GPU instead (``brdfx eval --gpu``;
     /// ``RuntimeError`` without an adapter; built-in models only; no ``out=``).
     #[pyo3(signature = (l, v, *, out = None, gpu = false))]
@@ -328,8 +329,12 @@ impl Model {
         let (l, v) = (l.rows::<3>("l", &shape)?, v.rows::<3>("v", &shape)?);
         let output = Output::new(py, out, &shape, 3)?;
         let brdf = &*self.brdf;
-        output.write(|f| {
-            map_chunks(
+        let count = shape.iter().product();
+        output.write(|f| match (l.float32_rows(count), v.float32_rows(count)) {
+            (Some(rl), Some(rv)) => map_rows(py, (&l, rl), (&v, rv), &shape, f, |l, v, f| {
+                brdf.f_triples(l, v, f)
+            }),
+            _ => map_chunks(
                 py,
                 (&l, &v),
                 &shape,
@@ -340,7 +345,7 @@ impl Model {
                     brdf.f_columns(&s.pairs, &mut s.f);
                     s.f.write_rgb(f);
                 },
-            )
+            ),
         })?;
         output.finish()
     }

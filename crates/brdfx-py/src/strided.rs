@@ -8,8 +8,11 @@
 //! run. [`map_chunks`] splits the elements into chunks of [`CHUNK`], gathers each chunk's rows
 //! into structure-of-arrays columns that every thread reuses (allocated once per rayon task,
 //! not per chunk), and hands them to the kernel together with the chunk's part of each output
-//! array, which the kernel writes in place. Other dtypes (ints, bools, lists) are converted to
-//! float32 once by NumPy ([`crate::arrays::float_array`]).
+//! array, which the kernel writes in place. Float32 rows that lie one after another need no
+//! gathering for a kernel over triples: [`map_rows`] hands them to it where they lie (GGX
+//! `eval` of C-contiguous `(N, 3)` float32 arrays, 10⁶ pairs on the README's 2-core VM:
+//! 3.0–3.1 ns a pair through columns, 1.9–2.2 so). Other dtypes (ints, bools, lists) are
+//! converted to float32 once by NumPy ([`crate::arrays::float_array`]).
 
 use crate::arrays::{Float, PARALLEL_MIN, float_array, index_text, shape_text};
 use brdfx_core::columns::{VectorLoop, run_widest};
@@ -199,6 +202,21 @@ impl<'a, T: Float, const W: usize> Rows<'a, T, W> {
     }
 }
 
+impl<T, const W: usize> Rows<'_, T, W> {
+    /// All `count` rows, when they lie one after another in memory (`W` contiguous numbers
+    /// each: a C-contiguous `(N, W)` array or a slice of one along its first axis).
+    fn as_contiguous(&self, count: usize) -> Option<&[[T; W]]> {
+        let [(n, stride)] = self.axes.as_slice() else {
+            return None;
+        };
+        let contiguous = *n == count && *stride == W as isize && self.step == 1;
+        // SAFETY: `count` rows of `W` numbers one after another from `start`, inside the
+        // borrowed array (its broadcast view is that long along its one merged axis).
+        (contiguous && count > 0)
+            .then(|| unsafe { std::slice::from_raw_parts(self.start.cast::<[T; W]>(), count) })
+    }
+}
+
 /// [`Rows`] of either float type.
 pub enum Input<'a, const W: usize> {
     F32(Rows<'a, f32, W>),
@@ -233,24 +251,39 @@ impl<const W: usize> Input<'_, W> {
     }
 }
 
+impl<const W: usize> Input<'_, W> {
+    /// The `count` rows as float32 rows in place, when the array is float32 and they lie one
+    /// after another (see [`Rows::as_contiguous`]): what [`map_rows`] reads.
+    pub fn float32_rows(&self, count: usize) -> Option<&[[f32; W]]> {
+        match self {
+            Self::F32(r) => r.as_contiguous(count),
+            Self::F64(_) => None,
+        }
+    }
+}
+
 /// What holds a chunk's gathered input columns: `W_A` columns of the first input and `W_B` of
 /// the second (a kernel's own input type, e.g. `PairColumns`, so that nothing is copied twice).
 pub trait ChunkColumns<const W_A: usize, const W_B: usize>: Send {
     fn inputs(&mut self) -> (&mut [Vec<f32>; W_A], &mut [Vec<f32>; W_B]);
 }
 
+/// The largest magnitude's bits over `numbers`: at least the exponent's all-ones
+/// (`0x7f80_0000`) when one is an infinity or a NaN (a reduction that vectorises, unlike a
+/// search that stops early).
+#[inline(always)]
+fn largest_magnitude_bits<'a>(numbers: impl IntoIterator<Item = &'a [f32]>) -> u32 {
+    numbers.into_iter().fold(0, |m, c| {
+        c.iter()
+            .fold(m, |m: u32, x| m.max(x.to_bits() & 0x7fff_ffff))
+    })
+}
+
 /// The index of the first element of the chunk's `len` gathered elements that holds a
 /// non-finite number.
 #[inline(always)]
 fn first_non_finite<const W: usize>(columns: &[Vec<f32>; W], len: usize) -> Option<usize> {
-    // The largest magnitude's bits: at least the exponent's all-ones for an infinity or a NaN
-    // (a reduction that vectorises, unlike a search that stops early).
-    let largest = columns.iter().fold(0, |m, c| {
-        c[..len]
-            .iter()
-            .fold(m, |m: u32, x| m.max(x.to_bits() & 0x7fff_ffff))
-    });
-    if largest < 0x7f80_0000 {
+    if largest_magnitude_bits(columns.iter().map(|c| &c[..len])) < 0x7f80_0000 {
         return None;
     }
     columns
@@ -352,20 +385,88 @@ where
             .enumerate()
             .for_each(|chunk| run(&mut s, chunk));
     }
-    match first_bad.into_inner() {
-        usize::MAX => Ok(()),
-        bad => {
-            let (name, value) = a
-                .non_finite(bad)
-                .map(|x| (a.name(), x))
-                .or_else(|| b.non_finite(bad).map(|x| (b.name(), x)))
-                .unwrap_or(("an input", f32::NAN));
-            Err(PyValueError::new_err(format!(
-                "{name} holds {} at index {}: inputs must be finite",
-                f64::from(value),
-                index_text(shape, bad)
-            )))
+    non_finite_error((a, b), shape, first_bad.into_inner())
+}
+
+/// `Ok` when `first_bad` is `usize::MAX` (no chunk held a non-finite input), the call's
+/// `ValueError` naming the input and the index of element `first_bad` otherwise.
+fn non_finite_error<const W_A: usize, const W_B: usize>(
+    (a, b): (&Input<'_, W_A>, &Input<'_, W_B>),
+    shape: &[usize],
+    first_bad: usize,
+) -> PyResult<()> {
+    if first_bad == usize::MAX {
+        return Ok(());
+    }
+    let (name, value) = a
+        .non_finite(first_bad)
+        .map(|x| (a.name(), x))
+        .or_else(|| b.non_finite(first_bad).map(|x| (b.name(), x)))
+        .unwrap_or(("an input", f32::NAN));
+    Err(PyValueError::new_err(format!(
+        "{name} holds {} at index {}: inputs must be finite",
+        f64::from(value),
+        index_text(shape, first_bad)
+    )))
+}
+
+/// Rows per chunk of [`map_rows`]: both inputs' rows (24 KB) stay in the 48 KB L1 cache of
+/// the README's machine between the check that reads them first and the kernel.
+pub const ROW_CHUNK: usize = 1024;
+
+/// Runs `kernel` over two inputs' float32 rows of three read in place (`ra`, `rb`: the rows
+/// of `a` and `b` as [`Input::float32_rows`] gives them) and writes `out` (the call's C-order
+/// output, three numbers per element) in place, [`ROW_CHUNK`] rows at a time, in parallel
+/// (rayon, GIL released) from [`PARALLEL_MIN`] elements: the kernel gets the chunk's rows of
+/// each input and its part of `out`. No gathering into columns: for kernels over triples
+/// ([`brdfx_core::Brdf::f_triples`]). Errors as [`map_chunks`]'.
+pub fn map_rows(
+    py: Python<'_>,
+    (a, ra): (&Input<'_, 3>, &[[f32; 3]]),
+    (b, rb): (&Input<'_, 3>, &[[f32; 3]]),
+    shape: &[usize],
+    out: &mut [f32],
+    kernel: impl Fn(&[[f32; 3]], &[[f32; 3]], &mut [[f32; 3]]) + Sync + Send,
+) -> PyResult<()> {
+    let first_bad = AtomicUsize::new(usize::MAX);
+    let (out, _) = out.as_chunks_mut::<3>();
+    let run = |(c, out): (usize, &mut [[f32; 3]])| {
+        let start = c * ROW_CHUNK;
+        let rows = start..start + out.len();
+        let (la, lb) = (&ra[rows.clone()], &rb[rows]);
+        let mut largest = 0;
+        run_widest(LargestBits {
+            rows: [la, lb],
+            largest: &mut largest,
+        });
+        if largest < 0x7f80_0000 {
+            kernel(la, lb, out);
+        } else {
+            let bad = la
+                .iter()
+                .zip(lb)
+                .position(|(x, y)| x.iter().chain(y).any(|t| !t.is_finite()));
+            first_bad.fetch_min(start + bad.unwrap_or(0), Ordering::Relaxed);
         }
+    };
+    if out.len() >= PARALLEL_MIN {
+        py.detach(|| out.par_chunks_mut(ROW_CHUNK).enumerate().for_each(run));
+    } else {
+        out.chunks_mut(ROW_CHUNK).enumerate().for_each(run);
+    }
+    non_finite_error((a, b), shape, first_bad.into_inner())
+}
+
+/// [`largest_magnitude_bits`] of two chunks' rows, compiled for the widest vector unit.
+struct LargestBits<'a> {
+    rows: [&'a [[f32; 3]]; 2],
+    largest: &'a mut u32,
+}
+
+impl VectorLoop for LargestBits<'_> {
+    #[inline(always)]
+    fn run(self) {
+        *self.largest = largest_magnitude_bits(self.rows.map(|r| r.as_flattened()));
     }
 }
 

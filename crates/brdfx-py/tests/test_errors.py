@@ -51,6 +51,14 @@ def test_nan_directions_name_the_index():
     big[-1, 2] = np.nan
     with pytest.raises(ValueError, match=rf"l holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 1},\)"):
         m.eval(big, [0, 0, 1])
+    # Contiguous float32 rows are read where they lie (no gathering): the same errors.
+    rows = big.astype(np.float32)
+    with pytest.raises(ValueError, match=rf"l holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 1},\)"):
+        m.eval(rows, np.ones_like(rows))
+    rows[-1, 2] = 1.0
+    rows[5, 0] = -np.inf
+    with pytest.raises(ValueError, match=r"v holds -inf at index \(5,\)"):
+        m.eval(np.ones_like(rows), rows)
 
 
 @pytest.mark.parametrize(

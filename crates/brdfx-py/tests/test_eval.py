@@ -45,6 +45,20 @@ def direction(theta_deg: float, phi_deg: float) -> np.ndarray:
 
 
 @pytest.mark.parametrize("model_id", MODELS)
+def test_contiguous_float32_rows_equal_gathered_columns(model_id):
+    """``eval`` of C-contiguous float32 rows runs ``f_triples`` on them in place; any other
+    layout gathers columns for ``f_columns``: the same values bit for bit, every model."""
+    m = brdfx.Model(model_id)
+    rng = np.random.default_rng(11)
+    count = 2 * brdfx.PARALLEL_MIN + 7
+    l = rng.normal(size=(count, 3)).astype(np.float32)
+    v = rng.normal(size=(count, 3)).astype(np.float32)
+    rows = m.eval(l, v)
+    columns = m.eval(l.astype(np.float64), v.astype(np.float64))
+    assert np.array_equal(rows.view(np.uint32), columns.view(np.uint32))
+
+
+@pytest.mark.parametrize("model_id", MODELS)
 @pytest.mark.parametrize("configured", [False, True], ids=["defaults", "other"])
 def test_eval_equals_cli(cli, model_id, configured):
     info = next(m for m in brdfx.models() if m["id"] == model_id)

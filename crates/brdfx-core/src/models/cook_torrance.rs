@@ -12,7 +12,8 @@
 //! `A_d = mean(diffuse)`, `A_s = mean(specular) · F(N·V)`.
 
 use crate::columns::{
-    EvalLocal, PairColumns, PairFormula, RgbColumns, by_pairs, eval_columns, eval_columns_unguarded,
+    EvalLocal, PairColumns, PairFormula, RgbColumns, by_pairs, by_triples, eval_columns,
+    eval_columns_unguarded, eval_triples,
 };
 use crate::microfacet::{
     beckmann, f0_from_ior, fresnel_dielectric, fresnel_schlick, gaussian_angle, v_groove_g,
@@ -54,6 +55,14 @@ impl Brdf for CookTorrance {
         match self.distribution {
             Distribution::Beckmann => eval_columns(pairs, out, BeckmannFacets(self)),
             Distribution::Gaussian => by_pairs(self, pairs, out),
+        }
+    }
+
+    /// The same two forms as `f_columns`.
+    fn f_triples(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [[f32; 3]]) {
+        match self.distribution {
+            Distribution::Beckmann => eval_triples(l, v, out, BeckmannFacets(self)),
+            Distribution::Gaussian => by_triples(self, l, v, out),
         }
     }
 

@@ -7,7 +7,7 @@
 //! pieces' integrals ([`crate::sampling::cosine_power`], which states the derivation).
 
 use crate::batch::{dispatch_two_piece, two_piece_at};
-use crate::columns::{Guards, PairColumns, RgbColumns};
+use crate::columns::{Guards, PairsAndValues};
 use crate::join::JoinRule;
 use crate::lobe::{TwoPieceLobe, lobe_x};
 use crate::model::{
@@ -18,17 +18,16 @@ use crate::sampling::cosine_power::CosinePowerSampler;
 use crate::sampling::half_vector::HalfVectorDensity;
 use glam::Vec3;
 
-/// [`HalfVectorLobe::diffuse_plus_columns`] of a two-piece lobe with members `2^NEAR`, `2^FAR`.
-fn two_piece_columns<const NEAR: u32, const FAR: u32>(
+/// [`HalfVectorLobe::diffuse_plus`] of a two-piece lobe with members `2^NEAR`, `2^FAR`.
+fn two_piece_pairs<const NEAR: u32, const FAR: u32>(
     lobe: &TwoPieceLobe,
     diffuse: Vec3,
     specular: Vec3,
-    pairs: &PairColumns,
-    out: &mut RgbColumns,
+    data: PairsAndValues<'_>,
     guards: Guards,
 ) {
     let (n, x_merge) = (lobe.n, lobe.x_merge);
-    guards.run(pairs, out, |l: Vec3, v: Vec3| {
+    guards.run(data, |l: Vec3, v: Vec3| {
         let x = lobe_x((l + v).normalize().z, n);
         lambert_term(diffuse) + specular * two_piece_at::<NEAR, FAR>(x, x_merge)
     });
@@ -38,24 +37,14 @@ impl HalfVectorLobe for TwoPieceLobe {
     /// `eval` picks its members at run time (a `match` per call), which does not vectorise:
     /// here the members are dispatched once and each pair runs `batch`'s branch-free form,
     /// equal to `eval` within float rounding.
-    fn diffuse_plus_columns(
+    fn diffuse_plus(
         &self,
         diffuse: Vec3,
         specular: Vec3,
-        pairs: &PairColumns,
-        out: &mut RgbColumns,
+        data: PairsAndValues<'_>,
         guards: Guards,
     ) {
-        dispatch_two_piece!(
-            two_piece_columns,
-            self,
-            self,
-            diffuse,
-            specular,
-            pairs,
-            out,
-            guards
-        );
+        dispatch_two_piece!(two_piece_pairs, self, self, diffuse, specular, data, guards);
     }
 
     #[inline]
