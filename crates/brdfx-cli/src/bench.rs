@@ -96,7 +96,7 @@ pub fn bench(args: &BenchArgs) -> CliResult {
             .zip(&samplers)
             .zip(&sampler_columns)
             .zip(&bulk)
-            .map(|((((id, t), sample), sample_columns), bulk)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample, "sample_columns_ns": sample_columns, "sample_columns_over_columns": sample_columns / t.columns_ns, "bulk_columns_ns": bulk}))
+            .map(|((((id, t), sample), sample_columns), bulk)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "triples_ns": t.triples_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample, "sample_columns_ns": sample_columns, "sample_columns_over_columns": sample_columns / t.columns_ns, "bulk_columns_ns": bulk}))
             .collect();
         let half_vector_rows: Vec<_> = half_vectors
             .iter()
@@ -169,11 +169,12 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         " bulk: f_columns over {bulk_pairs} pairs in memory on {threads} threads, median of {bulk_repeats})"
     );
     say!(
-        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9} {:>8} {:>9} {:>7}",
+        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9} {:>8} {:>9} {:>7}",
         "model",
         "scalar",
         "batched",
         "columns",
+        "triples",
         "arith",
         "cols/arith",
         "sample",
@@ -189,10 +190,11 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         .zip(&bulk);
     for ((((id, t), sample), sample_columns), bulk) in rows {
         say!(
-            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2} {sample_columns:>8.2} {:>9.2} {bulk:>7.2}",
+            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2} {sample_columns:>8.2} {:>9.2} {bulk:>7.2}",
             t.scalar_ns,
             t.batch_ns,
             t.columns_ns,
+            t.triples_ns,
             t.arithmetic_ns,
             t.columns_over_arithmetic(),
             sample / t.scalar_ns,

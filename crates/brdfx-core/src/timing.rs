@@ -145,6 +145,9 @@ pub struct BrdfTiming {
     pub batch_ns: f64,
     /// [`crate::Brdf::f_columns`] over all pairs (structure of arrays, vectorised).
     pub columns_ns: f64,
+    /// [`crate::Brdf::f_triples`] over all pairs held as `x, y, z` rows (NumPy's `(N, 3)`
+    /// layout: the same loop reading and writing interleaved numbers).
+    pub triples_ns: f64,
     /// The arithmetic floor: [`crate::Brdf::eval_local_columns`] over the same pairs normalised
     /// beforehand (outside the timed region), i.e. the model's `eval_local` alone in the
     /// columns path's vectorised loop, with no normalisation, no horizon or finiteness check
@@ -197,10 +200,20 @@ pub fn time_brdf(
         .iter()
         .map(|&(l, v)| (unit_above_or_normal(l), unit_above_or_normal(v)));
     let arithmetic = time_columns(&unit.collect(), &|p, o| model.eval_local_columns(p, o));
+    let (l, v): (Vec<[f32; 3]>, Vec<[f32; 3]>) = pairs
+        .iter()
+        .map(|(l, v)| (l.to_array(), v.to_array()))
+        .unzip();
+    let mut triples = vec![[0.0; 3]; pairs.len()];
+    let by_triples = median_seconds(2, repeats, || {
+        model.f_triples(black_box(&l), black_box(&v), &mut triples);
+        black_box(&triples);
+    });
     BrdfTiming {
         scalar_ns: scalar * 1e9 / count,
         batch_ns: batched * 1e9 / count,
         columns_ns: by_columns * 1e9 / count,
+        triples_ns: by_triples * 1e9 / count,
         arithmetic_ns: arithmetic * 1e9 / count,
     }
 }
