@@ -283,14 +283,21 @@ fn eval_portable<const GUARDED: bool>(
     for i in 0..n {
         let l = Vec3::new(lx[i], ly[i], lz[i]);
         let v = Vec3::new(vx[i], vy[i], vz[i]);
-        let value = if GUARDED {
-            guarded(l, v, eval)
-        } else {
-            eval.eval(l, v)
-        };
+        let value = pair_value::<GUARDED>(l, v, eval);
         r[i] = value.x;
         g[i] = value.y;
         b[i] = value.z;
+    }
+}
+
+/// One pair's value in the loops over pairs, columns or triples alike (so that both compute
+/// the same numbers): [`guarded`] when `GUARDED`, `eval` on the pair as given otherwise.
+#[inline(always)]
+fn pair_value<const GUARDED: bool>(l: Vec3, v: Vec3, eval: &impl PairFormula) -> Vec3 {
+    if GUARDED {
+        guarded(l, v, eval)
+    } else {
+        eval.eval(l, v)
     }
 }
 
@@ -390,12 +397,7 @@ fn eval_triples_portable<const GUARDED: bool>(
     eval: &impl PairFormula,
 ) {
     for ((o, l), v) in out.iter_mut().zip(l).zip(v) {
-        let (l, v) = (Vec3::from_array(*l), Vec3::from_array(*v));
-        let value = if GUARDED {
-            guarded(l, v, eval)
-        } else {
-            eval.eval(l, v)
-        };
+        let value = pair_value::<GUARDED>(Vec3::from_array(*l), Vec3::from_array(*v), eval);
         *o = value.to_array();
     }
 }

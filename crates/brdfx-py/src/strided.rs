@@ -194,15 +194,6 @@ impl<'a, T: Float, const W: usize> Rows<'a, T, W> {
         }
     }
 
-    /// Number `w` of row `element`, as `f32`.
-    fn number(&self, element: usize, w: usize) -> f32 {
-        let (offset, _) = self.offset(element);
-        // SAFETY: the caller passes an element of the broadcast shape and `w < W`.
-        unsafe { *self.start.offset(offset + w as isize * self.step) }.to_f32()
-    }
-}
-
-impl<T, const W: usize> Rows<'_, T, W> {
     /// All `count` rows, when they lie one after another in memory (`W` contiguous numbers
     /// each: a C-contiguous `(N, W)` array or a slice of one along its first axis).
     fn as_contiguous(&self, count: usize) -> Option<&[[T; W]]> {
@@ -214,6 +205,13 @@ impl<T, const W: usize> Rows<'_, T, W> {
         // borrowed array (its broadcast view is that long along its one merged axis).
         (contiguous && count > 0)
             .then(|| unsafe { std::slice::from_raw_parts(self.start.cast::<[T; W]>(), count) })
+    }
+
+    /// Number `w` of row `element`, as `f32`.
+    fn number(&self, element: usize, w: usize) -> f32 {
+        let (offset, _) = self.offset(element);
+        // SAFETY: the caller passes an element of the broadcast shape and `w < W`.
+        unsafe { *self.start.offset(offset + w as isize * self.step) }.to_f32()
     }
 }
 
@@ -229,6 +227,15 @@ impl<const W: usize> Input<'_, W> {
         match self {
             Self::F32(r) => r.read(start, len, columns),
             Self::F64(r) => r.read(start, len, columns),
+        }
+    }
+
+    /// The `count` rows as float32 rows in place, when the array is float32 and they lie one
+    /// after another (see [`Rows::as_contiguous`]): what [`map_rows`] reads.
+    pub fn float32_rows(&self, count: usize) -> Option<&[[f32; W]]> {
+        match self {
+            Self::F32(r) => r.as_contiguous(count),
+            Self::F64(_) => None,
         }
     }
 
@@ -248,17 +255,6 @@ impl<const W: usize> Input<'_, W> {
                 Self::F64(r) => r.number(element, w),
             })
             .find(|x| !x.is_finite())
-    }
-}
-
-impl<const W: usize> Input<'_, W> {
-    /// The `count` rows as float32 rows in place, when the array is float32 and they lie one
-    /// after another (see [`Rows::as_contiguous`]): what [`map_rows`] reads.
-    pub fn float32_rows(&self, count: usize) -> Option<&[[f32; W]]> {
-        match self {
-            Self::F32(r) => r.as_contiguous(count),
-            Self::F64(_) => None,
-        }
     }
 }
 
