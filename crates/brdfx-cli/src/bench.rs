@@ -5,8 +5,8 @@ use crate::CliResult;
 use crate::args::BenchArgs;
 use brdfx_core::models::REGISTRY;
 use brdfx_core::timing::{
-    BrdfTiming, LobeBenchmark, direction_pairs, median_seconds, time_brdf, time_columns_threads,
-    time_half_vector_samplers, time_sampler, time_sampler_columns,
+    BrdfTiming, DrawLayout, LobeBenchmark, direction_pairs, median_seconds, time_brdf,
+    time_columns_threads, time_half_vector_samplers, time_sampler, time_sampler_batch,
 };
 use serde_json::json;
 
@@ -43,10 +43,14 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         .iter()
         .map(|info| time_sampler(info.default_model().as_ref(), &views, draws, sample_repeats))
         .collect();
-    let sampler_columns: Vec<f64> = REGISTRY
+    // Both layouts of one call per model, (columns, rows), timed one after the other.
+    let sampler_batches: Vec<(f64, f64)> = REGISTRY
         .iter()
         .map(|info| {
-            time_sampler_columns(info.default_model().as_ref(), &views, draws, sample_repeats)
+            let model = info.default_model();
+            let time =
+                |layout| time_sampler_batch(model.as_ref(), &views, draws, sample_repeats, layout);
+            (time(DrawLayout::Columns), time(DrawLayout::Rows))
         })
         .collect();
     // 10⁶ pairs in memory on every thread: what `Model.eval` from Python is set against.
@@ -94,9 +98,9 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         let model_rows: Vec<_> = models
             .iter()
             .zip(&samplers)
-            .zip(&sampler_columns)
+            .zip(&sampler_batches)
             .zip(&bulk)
-            .map(|((((id, t), sample), sample_columns), bulk)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "triples_ns": t.triples_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample, "sample_columns_ns": sample_columns, "sample_columns_over_columns": sample_columns / t.columns_ns, "bulk_columns_ns": bulk}))
+            .map(|((((id, t), sample), (sample_columns, sample_rows)), bulk)| json!({"model": id, "scalar_ns": t.scalar_ns, "batch_ns": t.batch_ns, "columns_ns": t.columns_ns, "triples_ns": t.triples_ns, "arithmetic_ns": t.arithmetic_ns, "columns_over_arithmetic": t.columns_over_arithmetic(), "sample_ns": sample, "sample_columns_ns": sample_columns, "sample_rows_ns": sample_rows, "sample_columns_over_columns": sample_columns / t.columns_ns, "bulk_columns_ns": bulk}))
             .collect();
         let half_vector_rows: Vec<_> = half_vectors
             .iter()
@@ -165,11 +169,12 @@ pub fn bench(args: &BenchArgs) -> CliResult {
     say!(
         " s.cols: Brdf::sample_columns over the same draws as sample, one call; s.cols/c: its cost in f_columns;"
     );
+    say!(" s.rows: Brdf::sample_rows over the same draws held as rows, one call;");
     say!(
         " bulk: f_columns over {bulk_pairs} pairs in memory on {threads} threads, median of {bulk_repeats})"
     );
     say!(
-        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9} {:>8} {:>9} {:>7}",
+        "{:<18} {:>8} {:>8} {:>8} {:>8} {:>8} {:>11} {:>8} {:>9} {:>8} {:>9} {:>8} {:>7}",
         "model",
         "scalar",
         "batched",
@@ -181,16 +186,17 @@ pub fn bench(args: &BenchArgs) -> CliResult {
         "sample/f",
         "s.cols",
         "s.cols/c",
+        "s.rows",
         "bulk"
     );
     let rows = models
         .iter()
         .zip(&samplers)
-        .zip(&sampler_columns)
+        .zip(&sampler_batches)
         .zip(&bulk);
-    for ((((id, t), sample), sample_columns), bulk) in rows {
+    for ((((id, t), sample), (sample_columns, sample_rows)), bulk) in rows {
         say!(
-            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2} {sample_columns:>8.2} {:>9.2} {bulk:>7.2}",
+            "{id:<18} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>11.2} {sample:>8.2} {:>9.2} {sample_columns:>8.2} {:>9.2} {sample_rows:>8.2} {bulk:>7.2}",
             t.scalar_ns,
             t.batch_ns,
             t.columns_ns,

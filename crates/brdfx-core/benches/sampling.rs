@@ -3,7 +3,7 @@
 //! Blinn's power, Beckmann's half vectors of Cook-Torrance and Ward, Ashikhmin-Shirley's, the
 //! mirror lobe of Phong; Lambert's cosine-weighted hemisphere as the floor): ns per pair or
 //! sample of `Brdf::f_columns`, `Brdf::sample` (one dynamic call per draw),
-//! `Brdf::sample_columns`, `Brdf::pdf` and `Brdf::pdf_columns`, one core, data in cache
+//! `Brdf::sample_columns`, `Brdf::sample_rows`, `Brdf::pdf` and `Brdf::pdf_columns`, one core, data in cache
 //! (4 views × 256 draws, as `brdfx bench`). The models and forms are timed in turn, round after
 //! round, and each figure is the median over the rounds of the medians within one, so drift on
 //! a shared machine touches every column alike. `cargo bench -p brdfx-core --bench sampling`;
@@ -14,7 +14,8 @@ use brdfx_core::columns::PairColumns;
 use brdfx_core::glam::Vec3;
 use brdfx_core::models::find;
 use brdfx_core::timing::{
-    direction_pairs, median_of, median_seconds, time_brdf, time_sampler, time_sampler_columns,
+    DrawLayout, direction_pairs, median_of, median_seconds, time_brdf, time_sampler,
+    time_sampler_batch,
 };
 use std::hint::black_box;
 
@@ -60,27 +61,36 @@ fn main() {
         .iter()
         .map(|id| find(id).expect("a registered model").default_model())
         .collect();
-    // [model][form][round]: f_columns, sample, sample_columns, pdf, pdf_columns.
-    let mut times = vec![[(); 5].map(|_| Vec::new()); MODELS.len()];
+    // [model][form][round]: f_columns, sample, sample_columns, pdf, pdf_columns, sample_rows.
+    let mut times = vec![[(); 6].map(|_| Vec::new()); MODELS.len()];
     for _ in 0..rounds {
         for (model, t) in models.iter().zip(&mut times) {
             let m = model.as_ref();
             t[0].push(time_brdf(m, &pairs, 21).columns_ns);
             t[1].push(time_sampler(m, &views, 256, 21));
-            t[2].push(time_sampler_columns(m, &views, 256, 21));
+            t[2].push(time_sampler_batch(m, &views, 256, 21, DrawLayout::Columns));
             t[3].push(time_pdf(m, &pairs, true));
             t[4].push(time_pdf(m, &pairs, false));
+            t[5].push(time_sampler_batch(m, &views, 256, 21, DrawLayout::Rows));
         }
     }
     println!(
         "ns per pair/sample, one core, medians of {rounds} interleaved rounds\n\
-         {:<18} {:>9} {:>8} {:>8} {:>11} {:>8} {:>8} {:>11}",
-        "model", "f_columns", "sample", "s.cols", "s.cols/f_c", "pdf", "p.cols", "sample/s.c"
+         {:<18} {:>9} {:>8} {:>8} {:>8} {:>11} {:>8} {:>8} {:>11}",
+        "model",
+        "f_columns",
+        "sample",
+        "s.cols",
+        "s.rows",
+        "s.cols/f_c",
+        "pdf",
+        "p.cols",
+        "sample/s.c"
     );
     for (id, t) in MODELS.iter().zip(&times) {
-        let [f, s, sc, p, pc] = [0, 1, 2, 3, 4].map(|k| median_of(&t[k]));
+        let [f, s, sc, p, pc, sr] = [0, 1, 2, 3, 4, 5].map(|k| median_of(&t[k]));
         println!(
-            "{id:<18} {f:>9.2} {s:>8.1} {sc:>8.2} {:>11.2} {p:>8.1} {pc:>8.2} {:>11.1}",
+            "{id:<18} {f:>9.2} {s:>8.1} {sc:>8.2} {sr:>8.2} {:>11.2} {p:>8.1} {pc:>8.2} {:>11.1}",
             sc / f,
             s / sc
         );

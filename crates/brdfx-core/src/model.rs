@@ -11,7 +11,7 @@ use crate::columns::{
 };
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
-use crate::sampling::columns::{DrawColumns, SampleColumns};
+use crate::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
 use crate::sampling::half_vector::HalfVectorDensity;
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
@@ -128,6 +128,20 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
     /// (with [`crate::sampling::columns::sample_by_draws`] at least).
     fn sample_columns(&self, draws: &DrawColumns, out: &mut SampleColumns) {
         crate::sampling::columns::sample_plan_columns(self, draws, out);
+    }
+
+    /// [`Brdf::sample_columns`] over draws held as rows (`draws.v[i]`, `draws.u[i]`: the layout
+    /// of NumPy's `(N, 3)` and `(N, 2)` arrays), read where they lie, with the samples written
+    /// as rows into `out`: the same numbers bit for bit, from the same loops, which read the
+    /// rows in place of the columns and write the last loop's results as rows
+    /// ([`crate::sampling::columns::sample_plan_rows`]). `scratch` holds the loops' columns
+    /// between them (resized to the batch, its allocation kept: reuse it across calls). For
+    /// callers whose draws are rows, such as the Python package's `sample`: it saves the passes
+    /// that gather rows into columns and scatter the samples back. Draws beyond the shortest
+    /// of the five slices are left alone. A model that overrides `sample_columns` overrides
+    /// this with the same form ([`crate::sampling::columns::sample_rows_by_draws`]).
+    fn sample_rows(&self, draws: DrawRows<'_>, out: SampleRows<'_>, scratch: &mut SampleColumns) {
+        crate::sampling::columns::sample_plan_rows(self, draws, out, scratch);
     }
 
     /// [`Brdf::pdf`] over many pairs in structure-of-arrays form: `out[i]` the density (sr⁻¹)

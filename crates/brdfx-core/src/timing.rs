@@ -253,15 +253,26 @@ pub fn time_sampler(
         / count
 }
 
-/// Nanoseconds per sample of [`crate::Brdf::sample_columns`] over the same `views × draws`
-/// pairs as [`time_sampler`], all in one call (structure of arrays); median of `repeats` runs.
-pub fn time_sampler_columns(
+/// How a batch of draws and its samples are held for [`time_sampler_batch`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawLayout {
+    /// Structure of arrays: [`crate::Brdf::sample_columns`].
+    Columns,
+    /// Rows (NumPy's `(N, 3)` and `(N, 2)`): [`crate::Brdf::sample_rows`].
+    Rows,
+}
+
+/// Nanoseconds per sample of [`crate::Brdf::sample_columns`] or [`crate::Brdf::sample_rows`]
+/// (`layout`) over the same `views × draws` pairs as [`time_sampler`], all in one call; median
+/// of `repeats` runs.
+pub fn time_sampler_batch(
     model: &dyn crate::Brdf,
     views: &[glam::Vec3],
     draws: u32,
     repeats: usize,
+    layout: DrawLayout,
 ) -> f64 {
-    use crate::sampling::columns::{DrawColumns, SampleColumns};
+    use crate::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
     use crate::sampling::random::uniform_pair;
     use std::hint::black_box;
     let pairs: Vec<(glam::Vec3, [f32; 2])> = views
@@ -269,12 +280,26 @@ pub fn time_sampler_columns(
         .flat_map(|&v| (0..draws).map(move |i| (v, uniform_pair(1, 0, i, 0))))
         .collect();
     let columns = DrawColumns::from_draws(&pairs);
-    let mut out = SampleColumns::zeros(pairs.len());
+    let v: Vec<[f32; 3]> = pairs.iter().map(|(v, _)| v.to_array()).collect();
+    let u: Vec<[f32; 2]> = pairs.iter().map(|&(_, u)| u).collect();
+    let n = pairs.len();
+    let mut out = SampleColumns::zeros(n);
+    let (mut l, mut pdf, mut weight) = (vec![[0.0; 3]; n], vec![0.0; n], vec![[0.0; 3]; n]);
     median_seconds(2, repeats, || {
-        model.sample_columns(black_box(&columns), &mut out);
-        black_box(&out);
+        match layout {
+            DrawLayout::Columns => model.sample_columns(black_box(&columns), &mut out),
+            DrawLayout::Rows => {
+                let rows = SampleRows {
+                    l: &mut l,
+                    pdf: &mut pdf,
+                    weight: &mut weight,
+                };
+                model.sample_rows(black_box(DrawRows { v: &v, u: &u }), rows, &mut out);
+            }
+        }
+        black_box((&out, &l, &pdf, &weight));
     }) * 1e9
-        / pairs.len().max(1) as f64
+        / n.max(1) as f64
 }
 
 /// Nanoseconds per pair of [`crate::Brdf::f_columns`] over `count` pairs ([`direction_pairs`])

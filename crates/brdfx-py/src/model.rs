@@ -13,7 +13,7 @@ use brdfx_core::columns::{PairColumns, RgbColumns, write_triples};
 use brdfx_core::geometry::direction_from_spherical;
 use brdfx_core::measured::Measured;
 use brdfx_core::models::{REGISTRY, lookup};
-use brdfx_core::sampling::columns::{DrawColumns, SampleColumns};
+use brdfx_core::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
 use brdfx_core::{Brdf, ModelInfo, ParamKind, ParamSpec, ParamValue, ParamValues};
 use numpy::PyArrayDyn;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
@@ -331,9 +331,15 @@ impl Model {
         let brdf = &*self.brdf;
         let count = shape.iter().product();
         output.write(|f| match (l.float32_rows(count), v.float32_rows(count)) {
-            (Some(rl), Some(rv)) => map_rows(py, (&l, rl), (&v, rv), &shape, f, |l, v, f| {
-                brdf.f_triples(l, v, f)
-            }),
+            (Some(rl), Some(rv)) => map_rows(
+                py,
+                (&l, rl),
+                (&v, rv),
+                &shape,
+                [(f, 3)],
+                || (),
+                |(), l, v, [f]| brdf.f_triples(l, v, f.as_chunks_mut().0),
+            ),
             _ => map_chunks(
                 py,
                 (&l, &v),
@@ -390,7 +396,9 @@ impl Model {
     /// direction is drawn (``v`` below the horizon, a draw that carries no weight) all three
     /// are zero. Each model's sampler is its best known strategy where one is implemented,
     /// cosine-weighted hemisphere sampling otherwise, run over many draws at once by the
-    /// vectorised ``Brdf::sample_columns`` (``Brdf::sample``'s samples within float rounding).
+    /// vectorised ``Brdf::sample_rows`` on float32 rows that lie one after another (both
+    /// arrays C-contiguous) and by ``Brdf::sample_columns`` on the rows gathered otherwise (the
+    /// same samples bit for bit; ``Brdf::sample``'s within float rounding).
     fn sample<'py>(
         &self,
         py: Python<'py>,
@@ -406,24 +414,43 @@ impl Model {
             Output::new(py, None, &shape, 3)?,
         ];
         let brdf = &*self.brdf;
+        let count = shape.iter().product();
         outputs[0].write(|l| {
             outputs[1].write(|pdf| {
                 outputs[2].write(|weight| {
                     let outs = [(l, 3), (pdf, 0), (weight, 3)];
-                    map_chunks(
-                        py,
-                        (&v, &u),
-                        &shape,
-                        outs,
-                        SampleScratch::default,
-                        |s, [l, pdf, weight]| {
-                            s.samples.resize(s.draws.len());
-                            brdf.sample_columns(&s.draws, &mut s.samples);
-                            write_triples(&s.samples.pairs.l, l);
-                            pdf.copy_from_slice(&s.samples.pdf);
-                            s.samples.weight.write_rgb(weight);
-                        },
-                    )
+                    match (v.float32_rows(count), u.float32_rows(count)) {
+                        (Some(rv), Some(ru)) => map_rows(
+                            py,
+                            (&v, rv),
+                            (&u, ru),
+                            &shape,
+                            outs,
+                            SampleColumns::default,
+                            |scratch, v, u, [l, pdf, weight]| {
+                                let out = SampleRows {
+                                    l: l.as_chunks_mut().0,
+                                    pdf,
+                                    weight: weight.as_chunks_mut().0,
+                                };
+                                brdf.sample_rows(DrawRows { v, u }, out, scratch);
+                            },
+                        ),
+                        _ => map_chunks(
+                            py,
+                            (&v, &u),
+                            &shape,
+                            outs,
+                            SampleScratch::default,
+                            |s, [l, pdf, weight]| {
+                                s.samples.resize(s.draws.len());
+                                brdf.sample_columns(&s.draws, &mut s.samples);
+                                write_triples(&s.samples.pairs.l, l);
+                                pdf.copy_from_slice(&s.samples.pdf);
+                                s.samples.weight.write_rgb(weight);
+                            },
+                        ),
+                    }
                 })
             })
         })?;

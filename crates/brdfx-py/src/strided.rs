@@ -336,14 +336,7 @@ where
 {
     let count: usize = shape.iter().product();
     let first_bad = AtomicUsize::new(usize::MAX);
-    let mut parts = outputs.map(|(out, width)| out.chunks_mut(CHUNK * width.max(1)));
-    let chunks: Vec<[&mut [f32]; K]> = (0..count.div_ceil(CHUNK))
-        .map(|_| {
-            parts
-                .each_mut()
-                .map(|p| p.next().expect("outputs hold count elements"))
-        })
-        .collect();
+    let chunks = output_chunks(outputs, count, CHUNK);
     let run = |s: &mut S, (c, out): (usize, [&mut [f32]; K])| {
         let start = c * CHUNK;
         let len = CHUNK.min(count - start);
@@ -367,20 +360,7 @@ where
             None => kernel(s, out),
         }
     };
-    if count >= PARALLEL_MIN {
-        py.detach(|| {
-            chunks
-                .into_par_iter()
-                .enumerate()
-                .for_each_init(&scratch, run)
-        });
-    } else {
-        let mut s = scratch();
-        chunks
-            .into_iter()
-            .enumerate()
-            .for_each(|chunk| run(&mut s, chunk));
-    }
+    for_each_chunk(py, count, chunks, scratch, run);
     non_finite_error((a, b), shape, first_bad.into_inner())
 }
 
@@ -406,37 +386,45 @@ fn non_finite_error<const W_A: usize, const W_B: usize>(
     )))
 }
 
-/// Rows per chunk of [`map_rows`]: both inputs' rows (24 KB) stay in the 48 KB L1 cache of
-/// the README's machine between the check that reads them first and the kernel.
+/// Rows per chunk of [`map_rows`]: both inputs' rows (24 KB for two of three numbers) stay
+/// in the 48 KB L1 cache of the README's machine between the check that reads them first and
+/// the kernel.
 pub const ROW_CHUNK: usize = 1024;
 
-/// Runs `kernel` over two inputs' float32 rows of three read in place (`ra`, `rb`: the rows
-/// of `a` and `b` as [`Input::float32_rows`] gives them) and writes `out` (the call's C-order
-/// output, three numbers per element) in place, [`ROW_CHUNK`] rows at a time, in parallel
-/// (rayon, GIL released) from [`PARALLEL_MIN`] elements: the kernel gets the chunk's rows of
-/// each input and its part of `out`. No gathering into columns: for kernels over triples
-/// ([`brdfx_core::Brdf::f_triples`]). Errors as [`map_chunks`]'.
-pub fn map_rows(
+/// Runs `kernel` over two inputs' float32 rows read in place (`ra`, `rb`: the rows of `a` and
+/// `b` as [`Input::float32_rows`] gives them), [`ROW_CHUNK`] rows at a time, in parallel
+/// (rayon, GIL released) from [`PARALLEL_MIN`] elements. `outputs` are the call's C-order
+/// output arrays with their numbers per element (width); for each chunk the kernel gets the
+/// scratch `S` (made by `scratch` once per rayon task), the chunk's rows of each input and
+/// its part of every output, which it writes in place. No gathering into columns: for
+/// kernels over rows ([`brdfx_core::Brdf::f_triples`], [`brdfx_core::Brdf::sample_rows`]).
+/// Errors as [`map_chunks`]'.
+pub fn map_rows<S, const W_A: usize, const W_B: usize, const K: usize>(
     py: Python<'_>,
-    (a, ra): (&Input<'_, 3>, &[[f32; 3]]),
-    (b, rb): (&Input<'_, 3>, &[[f32; 3]]),
+    (a, ra): (&Input<'_, W_A>, &[[f32; W_A]]),
+    (b, rb): (&Input<'_, W_B>, &[[f32; W_B]]),
     shape: &[usize],
-    out: &mut [f32],
-    kernel: impl Fn(&[[f32; 3]], &[[f32; 3]], &mut [[f32; 3]]) + Sync + Send,
-) -> PyResult<()> {
+    outputs: [(&mut [f32], usize); K],
+    scratch: impl Fn() -> S + Sync + Send,
+    kernel: impl Fn(&mut S, &[[f32; W_A]], &[[f32; W_B]], [&mut [f32]; K]) + Sync + Send,
+) -> PyResult<()>
+where
+    S: Send,
+{
+    let count: usize = shape.iter().product();
     let first_bad = AtomicUsize::new(usize::MAX);
-    let (out, _) = out.as_chunks_mut::<3>();
-    let run = |(c, out): (usize, &mut [[f32; 3]])| {
+    let chunks = output_chunks(outputs, count, ROW_CHUNK);
+    let run = |s: &mut S, (c, out): (usize, [&mut [f32]; K])| {
         let start = c * ROW_CHUNK;
-        let rows = start..start + out.len();
+        let rows = start..(start + ROW_CHUNK).min(count);
         let (la, lb) = (&ra[rows.clone()], &rb[rows]);
         let mut largest = 0;
         run_widest(LargestBits {
-            rows: [la, lb],
+            rows: [la.as_flattened(), lb.as_flattened()],
             largest: &mut largest,
         });
         if largest < 0x7f80_0000 {
-            kernel(la, lb, out);
+            kernel(s, la, lb, out);
         } else {
             let bad = la
                 .iter()
@@ -445,24 +433,62 @@ pub fn map_rows(
             first_bad.fetch_min(start + bad.unwrap_or(0), Ordering::Relaxed);
         }
     };
-    if out.len() >= PARALLEL_MIN {
-        py.detach(|| out.par_chunks_mut(ROW_CHUNK).enumerate().for_each(run));
-    } else {
-        out.chunks_mut(ROW_CHUNK).enumerate().for_each(run);
-    }
+    for_each_chunk(py, count, chunks, scratch, run);
     non_finite_error((a, b), shape, first_bad.into_inner())
 }
 
-/// [`largest_magnitude_bits`] of two chunks' rows, compiled for the widest vector unit.
+/// The outputs cut into the parts of chunks of `chunk` elements of `count` (each output's
+/// part with its width's numbers per element).
+fn output_chunks<const K: usize>(
+    outputs: [(&mut [f32], usize); K],
+    count: usize,
+    chunk: usize,
+) -> Vec<[&mut [f32]; K]> {
+    let mut parts = outputs.map(|(out, width)| out.chunks_mut(chunk * width.max(1)));
+    (0..count.div_ceil(chunk))
+        .map(|_| {
+            parts
+                .each_mut()
+                .map(|p| p.next().expect("outputs hold count elements"))
+        })
+        .collect()
+}
+
+/// `run` on every chunk with its index, in parallel (rayon, GIL released, one scratch `S` per
+/// rayon task) from [`PARALLEL_MIN`] elements of `count`, serially on one scratch otherwise.
+fn for_each_chunk<S, C: Send>(
+    py: Python<'_>,
+    count: usize,
+    chunks: Vec<C>,
+    scratch: impl Fn() -> S + Sync + Send,
+    run: impl Fn(&mut S, (usize, C)) + Sync + Send,
+) {
+    if count >= PARALLEL_MIN {
+        py.detach(|| {
+            chunks
+                .into_par_iter()
+                .enumerate()
+                .for_each_init(&scratch, run)
+        });
+    } else {
+        let mut s = scratch();
+        chunks
+            .into_iter()
+            .enumerate()
+            .for_each(|chunk| run(&mut s, chunk));
+    }
+}
+
+/// [`largest_magnitude_bits`] of two chunks' numbers, compiled for the widest vector unit.
 struct LargestBits<'a> {
-    rows: [&'a [[f32; 3]]; 2],
+    rows: [&'a [f32]; 2],
     largest: &'a mut u32,
 }
 
 impl VectorLoop for LargestBits<'_> {
     #[inline(always)]
     fn run(self) {
-        *self.largest = largest_magnitude_bits(self.rows.map(|r| r.as_flattened()));
+        *self.largest = largest_magnitude_bits(self.rows);
     }
 }
 

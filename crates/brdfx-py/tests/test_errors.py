@@ -59,6 +59,13 @@ def test_nan_directions_name_the_index():
     rows[5, 0] = -np.inf
     with pytest.raises(ValueError, match=r"v holds -inf at index \(5,\)"):
         m.eval(np.ones_like(rows), rows)
+    # sample's rows path (float32 C-contiguous v and u): the same errors, for either input.
+    u = np.full((rows.shape[0], 2), 0.5, np.float32)
+    with pytest.raises(ValueError, match=r"v holds -inf at index \(5,\)"):
+        m.sample(rows, u)
+    u[-2, 1] = np.nan
+    with pytest.raises(ValueError, match=rf"u holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 2},\)"):
+        m.sample(np.ones_like(rows), u)
 
 
 @pytest.mark.parametrize(

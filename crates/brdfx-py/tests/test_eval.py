@@ -59,6 +59,26 @@ def test_contiguous_float32_rows_equal_gathered_columns(model_id):
 
 
 @pytest.mark.parametrize("model_id", MODELS)
+def test_contiguous_float32_draws_sample_as_gathered_columns(model_id):
+    """``sample`` of C-contiguous float32 rows runs ``sample_rows`` on them in place; any other
+    layout gathers columns for ``sample_columns``: the same samples bit for bit, every model,
+    refused views (zero, below the horizon) and out-of-range ``u`` among them."""
+    m = brdfx.Model(model_id)
+    rng = np.random.default_rng(13)
+    count = 2 * brdfx.PARALLEL_MIN + 7
+    v = rng.normal(size=(count, 3)).astype(np.float32)
+    v[:5] = [[0, 0, 0], [0, 0, -1], [1, 0, 0], [0, 0, 1e-30], [3, -4, 1e-3]]
+    u = rng.uniform(-0.1, 1.1, size=(count, 2)).astype(np.float32)
+    rows = m.sample(v, u)
+    columns = m.sample(v.astype(np.float64), u.astype(np.float64))
+    for got, want in zip(rows, columns):
+        assert np.array_equal(got.view(np.uint32), want.view(np.uint32))
+    serial = m.sample(v[:100], u[:100])
+    for got, want in zip(serial, columns):
+        assert np.array_equal(got.view(np.uint32), want[:100].view(np.uint32))
+
+
+@pytest.mark.parametrize("model_id", MODELS)
 @pytest.mark.parametrize("configured", [False, True], ids=["defaults", "other"])
 def test_eval_equals_cli(cli, model_id, configured):
     info = next(m for m in brdfx.models() if m["id"] == model_id)

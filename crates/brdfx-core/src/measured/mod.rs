@@ -244,4 +244,14 @@ impl Brdf for Measured {
     ) {
         crate::sampling::columns::sample_by_draws(self, draws, out);
     }
+
+    /// Draw by draw, as `sample_columns`.
+    fn sample_rows(
+        &self,
+        draws: crate::sampling::columns::DrawRows<'_>,
+        out: crate::sampling::columns::SampleRows<'_>,
+        _scratch: &mut crate::sampling::columns::SampleColumns,
+    ) {
+        crate::sampling::columns::sample_rows_by_draws(self, draws, out);
+    }
 }

@@ -72,6 +72,20 @@ fn measured_sampler_passes_the_chi2_test() {
     );
 }
 
+/// The rows sampler (draw by draw, as the columns') gives the columns' samples bit for bit.
+#[test]
+fn rows_and_columns_samplers_agree_bit_for_bit() {
+    let draws: Vec<(Vec3, [f32; 2])> = [0.0, 45.0, 89.9]
+        .into_iter()
+        .map(view)
+        .chain([Vec3::ZERO, -Vec3::Z])
+        .flat_map(|v| (0..64).map(move |k| (v, uniform_pair(3, 0, k, 0))))
+        .collect();
+    for (label, model) in materials() {
+        crate::models::sampling_tests::assert_rows_equal_columns(label, model, &draws);
+    }
+}
+
 /// `sample`'s pdf is `pdf(v, l)` at the returned direction, its weight `f cos θ_L / pdf`, finite
 /// and non-negative, for views up to grazing and `u` over a grid that includes 0 and 1. Every
 /// draw returns a direction except `u₁ = 0`, which the table maps to the pole `θ_L = 0`, where

@@ -77,4 +77,4 @@ pub(crate) mod parameter_sweep;
 mod tests;
 
 #[cfg(test)]
-mod sampling_tests;
+pub(crate) mod sampling_tests;

@@ -10,7 +10,7 @@ use crate::sampling::Sample;
 use crate::sampling::chi2::{
     Chi2Config, chi2_test_brdf, chi2_test_brdf_columns, sidak_significance,
 };
-use crate::sampling::columns::{DrawColumns, SampleColumns};
+use crate::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
 use crate::sampling::random::uniform_pair;
 use glam::Vec3;
 use proptest::prelude::*;
@@ -110,6 +110,16 @@ impl Brdf for Skewed {
     ) {
         crate::sampling::columns::sample_by_draws(self, draws, out);
     }
+
+    /// Draw by draw, as `sample_columns`.
+    fn sample_rows(
+        &self,
+        draws: crate::sampling::columns::DrawRows<'_>,
+        out: crate::sampling::columns::SampleRows<'_>,
+        _scratch: &mut crate::sampling::columns::SampleColumns,
+    ) {
+        crate::sampling::columns::sample_rows_by_draws(self, draws, out);
+    }
 }
 
 #[test]
@@ -147,29 +157,11 @@ fn a_skewed_sampler_fails_the_chi2_test() {
 /// most 0.1 % of the draws are.
 #[test]
 fn columns_and_scalar_samplers_agree_draw_by_draw() {
-    let mut us: Vec<[f32; 2]> = (0..4096).map(|k| uniform_pair(9, 0, k, 0)).collect();
-    us.extend([
-        [0.0, 0.0],
-        [1.0, 1.0],
-        [0.0, 1.0],
-        [1.0, 0.0],
-        [0.5, 0.5],
-        [f32::NAN, 2.0],
-    ]);
-    let views: Vec<Vec3> = VIEW_THETA_DEGREES
-        .iter()
-        .map(|&t| view(t))
-        .chain(edge_views())
-        .chain([Vec3::ZERO, -Vec3::Z, Vec3::splat(f32::NAN)])
-        .collect();
+    let draws = draws_at_every_view();
     let close =
         |a: f32, b: f32, relative: f32| (a - b).abs() <= relative * a.abs().max(b.abs()) + 1e-6;
     let mut failures = Vec::new();
     for (label, model) in sampling_case_models() {
-        let draws: Vec<(Vec3, [f32; 2])> = views
-            .iter()
-            .flat_map(|&v| us.iter().map(move |&u| (v, u)))
-            .collect();
         let mut out = SampleColumns::zeros(draws.len());
         model.sample_columns(&DrawColumns::from_draws(&draws), &mut out);
         let mut horizon = 0;
@@ -210,6 +202,98 @@ fn columns_and_scalar_samplers_agree_draw_by_draw() {
         "{} disagreements:\n{}",
         failures.len(),
         failures[..failures.len().min(20)].join("\n")
+    );
+}
+
+/// 4096 uniform pairs, the corners of the square and out-of-range numbers, at each of the χ²
+/// test's views, the edge views and refused ones (zero, below the horizon, NaN).
+fn draws_at_every_view() -> Vec<(Vec3, [f32; 2])> {
+    let mut us: Vec<[f32; 2]> = (0..4096).map(|k| uniform_pair(9, 0, k, 0)).collect();
+    us.extend([
+        [0.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [1.0, 0.0],
+        [0.5, 0.5],
+        [f32::NAN, 2.0],
+    ]);
+    VIEW_THETA_DEGREES
+        .iter()
+        .map(|&t| view(t))
+        .chain(edge_views())
+        .chain([Vec3::ZERO, -Vec3::Z, Vec3::splat(f32::NAN)])
+        .flat_map(|v| us.iter().map(move |&u| (v, u)))
+        .collect()
+}
+
+/// `Brdf::sample_rows` gives `Brdf::sample_columns`' samples bit for bit for every model and
+/// parameter set, at every view of the draw-by-draw test.
+#[test]
+fn rows_and_columns_samplers_agree_bit_for_bit() {
+    let draws = draws_at_every_view();
+    for (label, model) in sampling_case_models() {
+        assert_rows_equal_columns(&label, &*model, &draws);
+    }
+}
+
+/// `model.sample_rows(draws)` gives `model.sample_columns(draws)` bit for bit, with scratch
+/// columns of another length holding NaN beforehand, and leaves the output rows beyond the
+/// draws alone.
+pub(crate) fn assert_rows_equal_columns(label: &str, model: &dyn Brdf, draws: &[(Vec3, [f32; 2])]) {
+    let n = draws.len();
+    let mut want = SampleColumns::zeros(n);
+    model.sample_columns(&DrawColumns::from_draws(draws), &mut want);
+    let v: Vec<[f32; 3]> = draws.iter().map(|(v, _)| v.to_array()).collect();
+    let u: Vec<[f32; 2]> = draws.iter().map(|&(_, u)| u).collect();
+    const UNTOUCHED: f32 = -7.0;
+    let (mut l, mut pdf, mut weight) = (
+        vec![[UNTOUCHED; 3]; n + 3],
+        vec![UNTOUCHED; n + 2],
+        vec![[UNTOUCHED; 3]; n + 1],
+    );
+    let mut scratch = SampleColumns::zeros(n + 17);
+    let SampleColumns {
+        pairs,
+        pdf: scratch_pdf,
+        weight: scratch_weight,
+    } = &mut scratch;
+    for column in [&mut pairs.l, &mut pairs.v, &mut scratch_weight.rgb]
+        .into_iter()
+        .flatten()
+        .chain([scratch_pdf])
+    {
+        column.fill(f32::NAN);
+    }
+    let out = SampleRows {
+        l: &mut l,
+        pdf: &mut pdf,
+        weight: &mut weight,
+    };
+    model.sample_rows(DrawRows { v: &v, u: &u }, out, &mut scratch);
+    let bits = |x: &[f32]| x.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for i in 0..n {
+        let want_l = want.pairs.l.each_ref().map(|c| c[i]);
+        let want_weight = want.weight.rgb.each_ref().map(|c| c[i]);
+        assert!(
+            bits(&l[i]) == bits(&want_l)
+                && pdf[i].to_bits() == want.pdf[i].to_bits()
+                && bits(&weight[i]) == bits(&want_weight),
+            "{label} draw {i} {:?}: rows {:?} {} {:?}, columns {want_l:?} {} {want_weight:?}",
+            draws[i],
+            l[i],
+            pdf[i],
+            weight[i],
+            want.pdf[i],
+        );
+    }
+    let mut untouched = l[n..]
+        .iter()
+        .flatten()
+        .chain(&pdf[n..])
+        .chain(weight[n..].iter().flatten());
+    assert!(
+        untouched.clone().count() == 14 && untouched.all(|&x| x == UNTOUCHED),
+        "{label}"
     );
 }
 

@@ -19,6 +19,13 @@
 //! loop is batched but not vectorised. Models that override [`crate::Brdf::sample_local`] draw
 //! one sample at a time ([`sample_by_draws`]).
 //!
+//! [`crate::Brdf::sample_rows`] ([`sample_plan_rows`]) runs the same loops on draws held as
+//! rows ([`DrawRows`]: loop 1 reads the views' rows, loop 2 the uniform numbers copied into
+//! spare columns, [`uniform_columns`]) and writes loop 3's results as rows ([`SampleRows`]);
+//! the columns between the loops are the caller's scratch. Loops 1 and 3 are each one per-draw
+//! function ([`unit_view_and_mixture`], [`weighed`]) run by a loop for each layout, and loop 2
+//! reads columns in both, so both layouts give the same numbers bit for bit.
+//!
 //! [`crate::Brdf::pdf_columns`] ([`pdf_plan_columns`]) evaluates the plan's density over
 //! columns of pairs in two such loops (the mixture per view, then the density), as
 //! [`crate::Brdf::pdf`] does pair by pair ([`pdf_by_pairs`]).
@@ -161,6 +168,61 @@ impl DrawColumns {
     }
 }
 
+/// `n` draws held as rows, read where they lie (the layout of NumPy's `(N, 3)` and `(N, 2)`
+/// arrays): `v[i]` the view and `u[i]` the two uniform numbers, as [`DrawColumns`] holds them.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawRows<'a> {
+    pub v: &'a [[f32; 3]],
+    pub u: &'a [[f32; 2]],
+}
+
+impl DrawRows<'_> {
+    /// The number of draws (the shorter slice's length).
+    pub fn len(&self) -> usize {
+        self.v.len().min(self.u.len())
+    }
+
+    /// Whether there is no draw.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// The samples of `n` draws as rows, written where they lie: `l[i]`, `pdf[i]` and `weight[i]`
+/// as [`SampleColumns`] holds them (zero in all three where [`crate::Brdf::sample`] gives
+/// `None`).
+#[derive(Debug)]
+pub struct SampleRows<'a> {
+    pub l: &'a mut [[f32; 3]],
+    pub pdf: &'a mut [f32],
+    pub weight: &'a mut [[f32; 3]],
+}
+
+impl SampleRows<'_> {
+    /// The number of samples there is room for.
+    pub fn len(&self) -> usize {
+        self.l.len().min(self.pdf.len()).min(self.weight.len())
+    }
+
+    /// Whether there is room for none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    fn set(&mut self, i: usize, sample: Option<Sample>) {
+        let (l, pdf, weight) =
+            sample.map_or((Vec3::ZERO, 0.0, Vec3::ZERO), |s| (s.l, s.pdf, s.weight));
+        (self.l[i], self.pdf[i], self.weight[i]) = (l.to_array(), pdf, weight.to_array());
+    }
+}
+
+/// Where the plan's loops read a batch's draws.
+#[derive(Clone, Copy)]
+enum Draws<'a> {
+    Columns(&'a DrawColumns),
+    Rows(DrawRows<'a>),
+}
+
 /// The samples of `n` draws: where [`crate::Brdf::sample`] gives a [`Sample`], its direction in
 /// `pairs.l`, its density in `pdf` and its weight in `weight`; zero in all three where it gives
 /// `None`. `pairs.v` holds the normalised views (scratch of the columns' evaluation of `f`).
@@ -228,6 +290,19 @@ pub fn sample_by_draws<B: Brdf + ?Sized>(model: &B, draws: &DrawColumns, out: &m
     }
 }
 
+/// [`crate::Brdf::sample`] draw by draw from rows into rows: the fallback of
+/// [`crate::Brdf::sample_rows`] for the models whose `sample_columns` is [`sample_by_draws`].
+pub fn sample_rows_by_draws<B: Brdf + ?Sized>(
+    model: &B,
+    draws: DrawRows<'_>,
+    mut out: SampleRows<'_>,
+) {
+    for i in 0..draws.len().min(out.len()) {
+        let v = Vec3::from_array(draws.v[i]);
+        out.set(i, model.sample(v, draws.u[i]));
+    }
+}
+
 /// [`crate::Brdf::sample`] over columns for a model sampled by its [`SamplingPlan`] (the
 /// default [`crate::Brdf::sample_columns`]; see the module's documentation). Draws beyond the
 /// shorter of `draws` and `out` are left alone.
@@ -236,19 +311,47 @@ pub fn sample_plan_columns<B: Brdf + ?Sized>(
     draws: &DrawColumns,
     out: &mut SampleColumns,
 ) {
-    let plan = model.sampling_plan();
     let n = draws.len().min(out.len());
+    sample_plan(model, Draws::Columns(draws), out, n, None);
+}
+
+/// [`sample_plan_columns`] over draws held as rows, into rows (the default
+/// [`crate::Brdf::sample_rows`]): the same loops, with loops 1 and 2 reading the rows and loop
+/// 3 writing its results as rows; `scratch` holds the columns between the loops (resized to
+/// the batch). Draws beyond the shortest of the five slices are left alone.
+pub fn sample_plan_rows<B: Brdf + ?Sized>(
+    model: &B,
+    draws: DrawRows<'_>,
+    out: SampleRows<'_>,
+    scratch: &mut SampleColumns,
+) {
+    let n = draws.len().min(out.len());
+    scratch.resize(n);
+    sample_plan(model, Draws::Rows(draws), scratch, n, Some(out));
+}
+
+/// The plan's three loops over `n` draws (see the module's documentation): the samples left in
+/// `out`, or written to `rows` where given (`out` then scratch).
+fn sample_plan<B: Brdf + ?Sized>(
+    model: &B,
+    draws: Draws<'_>,
+    out: &mut SampleColumns,
+    n: usize,
+    rows: Option<SampleRows<'_>>,
+) {
+    let plan = model.sampling_plan();
     views_and_mixtures(&plan, draws, out, n);
+    let u = uniform_columns(draws, &mut out.weight.rgb, n);
     if all_specular(&out.pdf[..n]) {
-        directions::<true>(&plan, draws, out, n);
+        directions::<true>(&plan, u, &mut out.pairs, &mut out.pdf, n);
     } else {
-        directions::<false>(&plan, draws, out, n);
+        directions::<false>(&plan, u, &mut out.pairs, &mut out.pdf, n);
     }
     // `f_columns`, not `eval_local_columns` on pairs that are unit already: renormalising
     // them, as `f` does, moves a value severalfold where `L` is nearly `−V` at a grazing view
     // (Cook-Torrance at roughness 0.05) or where a lobe ends (`f_4`'s support at n = 500).
     model.f_columns(&out.pairs, &mut out.weight);
-    run_widest(Weights { out, n });
+    run_widest(Weights { out, n, rows });
 }
 
 /// [`crate::Brdf::pdf`] pair by pair into `out` (`out[i]` the density of drawing `pairs.l[i]`
@@ -286,7 +389,7 @@ pub fn pdf_plan_columns<B: Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &
 
 /// Loop 1: `pairs.v` the unit views (zero where [`crate::Brdf::sample`] refuses the view) and
 /// `pdf` the mixture's specular probability for each, with the view factor fixed for the loop.
-fn views_and_mixtures(plan: &SamplingPlan, draws: &DrawColumns, out: &mut SampleColumns, n: usize) {
+fn views_and_mixtures(plan: &SamplingPlan, draws: Draws<'_>, out: &mut SampleColumns, n: usize) {
     with_fixed_view_factor!(plan.view_factor, |factor| run_widest(Views {
         plan,
         factor,
@@ -353,7 +456,7 @@ fn unit_above(v: Vec3) -> Vec3 {
 struct Views<'a, F> {
     plan: &'a SamplingPlan<'a>,
     factor: F,
-    draws: &'a DrawColumns,
+    draws: Draws<'a>,
     out: &'a mut SampleColumns,
     n: usize,
 }
@@ -362,13 +465,30 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Views<'_, F> {
     #[inline(always)]
     fn run(self) {
         let n = self.n;
-        let [vx, vy, vz] = self.draws.v.each_ref().map(|c| &c[..n]);
+        match self.draws {
+            Draws::Columns(draws) => {
+                let [vx, vy, vz] = draws.v.each_ref().map(|c| &c[..n]);
+                self.run_reading(|i| Vec3::new(vx[i], vy[i], vz[i]));
+            }
+            Draws::Rows(draws) => {
+                let v = &draws.v[..n];
+                self.run_reading(|i| Vec3::from_array(v[i]));
+            }
+        }
+    }
+}
+
+impl<F: Fn() -> ViewFactor> Views<'_, F> {
+    /// The loop, with `view(i)` draw `i`'s view (read from a slice of `n`, so that the loop
+    /// has no bounds check and vectorises).
+    #[inline(always)]
+    fn run_reading(self, view: impl Fn(usize) -> Vec3) {
+        let n = self.n;
         let [ox, oy, oz] = self.out.pairs.v.each_mut().map(|c| &mut c[..n]);
         let q = &mut self.out.pdf[..n];
         let plan = plan_with_factor(self.plan, &self.factor);
         for i in 0..n {
-            let v = Vec3::new(vx[i], vy[i], vz[i]);
-            let (unit, specular_probability) = unit_view_and_mixture(&plan, v);
+            let (unit, specular_probability) = unit_view_and_mixture(&plan, view(i));
             q[i] = specular_probability;
             (ox[i], oy[i], oz[i]) = (unit.x, unit.y, unit.z);
         }
@@ -430,8 +550,9 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
 /// loop where `ALL_SPECULAR` ([`all_specular`]).
 fn directions<const ALL_SPECULAR: bool>(
     plan: &SamplingPlan,
-    draws: &DrawColumns,
-    out: &mut SampleColumns,
+    u: [&[f32]; 2],
+    pairs: &mut PairColumns,
+    pdf: &mut [f32],
     n: usize,
 ) {
     with_fixed_strategy!(plan.strategy, |strategy| run_widest(Directions::<
@@ -440,8 +561,9 @@ fn directions<const ALL_SPECULAR: bool>(
     > {
         plan,
         strategy,
-        draws,
-        out: &mut *out,
+        u,
+        pairs: &mut *pairs,
+        pdf: &mut *pdf,
         n,
     }));
 }
@@ -462,8 +584,9 @@ fn all_specular(q: &[f32]) -> bool {
 struct Directions<'a, S, const ALL_SPECULAR: bool> {
     plan: &'a SamplingPlan<'a>,
     strategy: S,
-    draws: &'a DrawColumns,
-    out: &'a mut SampleColumns,
+    u: [&'a [f32]; 2],
+    pairs: &'a mut PairColumns,
+    pdf: &'a mut [f32],
     n: usize,
 }
 
@@ -473,71 +596,121 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>, const ALL_SPECULAR: bool> VectorLoop
     #[inline(always)]
     fn run(self) {
         let n = self.n;
-        let [u0, u1] = self.draws.u.each_ref().map(|c| &c[..n]);
-        let [vx, vy, vz] = self.out.pairs.v.each_ref().map(|c| &c[..n]);
-        let [lx, ly, lz] = self.out.pairs.l.each_mut().map(|c| &mut c[..n]);
-        let pdf = &mut self.out.pdf[..n];
+        let [u0, u1] = self.u.map(|c| &c[..n]);
+        let [vx, vy, vz] = self.pairs.v.each_ref().map(|c| &c[..n]);
+        let [lx, ly, lz] = self.pairs.l.each_mut().map(|c| &mut c[..n]);
+        let pdf = &mut self.pdf[..n];
         let plan = plan_with_strategy(self.plan, &self.strategy);
         for i in 0..n {
             let v = Vec3::new(vx[i], vy[i], vz[i]);
-            let u = [clamp_unit(u0[i]), clamp_unit(u1[i])];
-            let mixture = LobeMixture {
-                specular_probability: if ALL_SPECULAR { 1.0 } else { pdf[i] },
-            };
-            let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
-            // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it (not
-            // to be skipped: where `L` is nearly `−V`, at a grazing view, the half vector is
-            // the rounding of `L + V`, and that ulp of `L` moves the density severalfold).
-            let l = drawn.unwrap_or(Vec3::ZERO);
-            let recip = l.length_recip();
-            let l = l * recip;
-            let seen_recip = l.length_recip();
-            let seen = l * seen_recip;
-            let density = plan.pdf_with::<Vectorised>(mixture, v, seen);
-            let valid = v.z > 0.0
-                && recip.is_finite()
-                && recip > 0.0
-                && l.z > 0.0
-                && seen_recip.is_finite()
-                && seen_recip > 0.0
-                && seen.z > 0.0;
-            let l = if valid { l } else { Vec3::ZERO };
+            let q = if ALL_SPECULAR { 1.0 } else { pdf[i] };
+            let (l, density) = direction_and_density(&plan, q, v, [u0[i], u1[i]]);
             (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
-            pdf[i] = if valid { density } else { 0.0 };
+            pdf[i] = density;
         }
     }
 }
 
-/// Loop 3: `weight = f cos θ_L / pdf` from the values `f` that `f_columns` left in `weight`,
-/// and all of a draw zero where [`Sample::new`] or [`crate::Brdf::sample`] would refuse it.
-struct Weights<'a> {
-    out: &'a mut SampleColumns,
-    n: usize,
+/// The draws' uniform numbers as two columns of `n`: the draws' own columns, or for rows
+/// their numbers copied into `spare` (columns that loop 2 leaves alone: the weights' first
+/// two, which `f_columns` fills after it). Loop 2 reads columns either way: reading the rows
+/// in it, the compiler vectorised its body half as wide (GGX 11 ns a draw against 6.7).
+fn uniform_columns<'a>(draws: Draws<'a>, spare: &'a mut [Vec<f32>; 3], n: usize) -> [&'a [f32]; 2] {
+    match draws {
+        Draws::Columns(draws) => draws.u.each_ref().map(|c| &c[..n]),
+        Draws::Rows(draws) => {
+            let [c0, c1, _] = spare;
+            let (c0, c1) = (&mut c0[..n], &mut c1[..n]);
+            for ((a, b), &[u0, u1]) in c0.iter_mut().zip(c1.iter_mut()).zip(&draws.u[..n]) {
+                (*a, *b) = (u0, u1);
+            }
+            [c0, c1]
+        }
+    }
 }
 
-impl VectorLoop for Weights<'_> {
+/// One draw of loop 2: the direction drawn for the unit view `v` (zero where loop 1 refused
+/// it) with the uniform numbers `u` (clamped) and the mixture's specular probability `q`, and
+/// its density; both zero where no direction is drawn.
+#[inline(always)]
+fn direction_and_density(plan: &SamplingPlan, q: f32, v: Vec3, u: [f32; 2]) -> (Vec3, f32) {
+    let u = u.map(clamp_unit);
+    let mixture = LobeMixture {
+        specular_probability: q,
+    };
+    let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
+    // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it (not
+    // to be skipped: where `L` is nearly `−V`, at a grazing view, the half vector is
+    // the rounding of `L + V`, and that ulp of `L` moves the density severalfold).
+    let l = drawn.unwrap_or(Vec3::ZERO);
+    let recip = l.length_recip();
+    let l = l * recip;
+    let seen_recip = l.length_recip();
+    let seen = l * seen_recip;
+    let density = plan.pdf_with::<Vectorised>(mixture, v, seen);
+    let valid = v.z > 0.0
+        && recip.is_finite()
+        && recip > 0.0
+        && l.z > 0.0
+        && seen_recip.is_finite()
+        && seen_recip > 0.0
+        && seen.z > 0.0;
+    if valid {
+        (l, density)
+    } else {
+        (Vec3::ZERO, 0.0)
+    }
+}
+
+/// Loop 3: `weight = f cos θ_L / pdf` from the values `f` that `f_columns` left in `weight`,
+/// and all of a draw zero where [`Sample::new`] or [`crate::Brdf::sample`] would refuse it;
+/// written back into `out`'s columns, or as rows into `rows` where given.
+struct Weights<'a, 'r> {
+    out: &'a mut SampleColumns,
+    n: usize,
+    rows: Option<SampleRows<'r>>,
+}
+
+impl VectorLoop for Weights<'_, '_> {
     #[inline(always)]
     fn run(self) {
         let n = self.n;
         let [lx, ly, lz] = self.out.pairs.l.each_mut().map(|c| &mut c[..n]);
         let [r, g, b] = self.out.weight.rgb.each_mut().map(|c| &mut c[..n]);
         let pdf = &mut self.out.pdf[..n];
-        for i in 0..n {
-            let f = Vec3::new(r[i], g[i], b[i]);
-            let p = pdf[i];
-            let weight = f * (lz[i] / p);
-            let valid = lz[i] > 0.0
-                && p > 0.0
-                && p.is_finite()
-                && weight.is_finite()
-                && weight.min_element() >= 0.0;
-            let weight = if valid { weight } else { Vec3::ZERO };
-            (r[i], g[i], b[i]) = (weight.x, weight.y, weight.z);
-            pdf[i] = if valid { p } else { 0.0 };
-            let l = Vec3::new(lx[i], ly[i], lz[i]);
-            let l = if valid { l } else { Vec3::ZERO };
-            (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+        match self.rows {
+            None => {
+                for i in 0..n {
+                    let l = Vec3::new(lx[i], ly[i], lz[i]);
+                    let (l, p, weight) = weighed(l, pdf[i], Vec3::new(r[i], g[i], b[i]));
+                    (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+                    pdf[i] = p;
+                    (r[i], g[i], b[i]) = (weight.x, weight.y, weight.z);
+                }
+            }
+            Some(rows) => {
+                let (ol, op, ow) = (&mut rows.l[..n], &mut rows.pdf[..n], &mut rows.weight[..n]);
+                for i in 0..n {
+                    let l = Vec3::new(lx[i], ly[i], lz[i]);
+                    let (l, p, weight) = weighed(l, pdf[i], Vec3::new(r[i], g[i], b[i]));
+                    (ol[i], op[i], ow[i]) = (l.to_array(), p, weight.to_array());
+                }
+            }
         }
+    }
+}
+
+/// One draw of loop 3: the direction `l`, density `p` and weight `f cos θ_L / p` of a draw
+/// whose value is `f`, or all three zero where [`Sample::new`] would refuse it.
+#[inline(always)]
+fn weighed(l: Vec3, p: f32, f: Vec3) -> (Vec3, f32, Vec3) {
+    let weight = f * (l.z / p);
+    let valid =
+        l.z > 0.0 && p > 0.0 && p.is_finite() && weight.is_finite() && weight.min_element() >= 0.0;
+    if valid {
+        (l, p, weight)
+    } else {
+        (Vec3::ZERO, 0.0, Vec3::ZERO)
     }
 }
 
