@@ -296,8 +296,9 @@ impl Model {
     /// ``f(l, v)`` for arrays of shape ``(..., 3)`` that broadcast against each other
     /// (float32 or float64, any strides, read in place; computed in float32). Returns float32 of
     /// shape ``(..., 3)``: linear RGB in sr⁻¹, no cosine factor, evaluated by the vectorised
-    /// ``Brdf::f_triples`` on float32 rows that lie one after another (a C-contiguous array)
-    /// and by ``Brdf::f_columns`` on the rows gathered otherwise (both ``f``'s values). With
+    /// ``Brdf::f_triples`` on rows that lie one after another (C-contiguous arrays; float64
+    /// converted a chunk at a time) and by ``Brdf::f_columns`` on the rows gathered otherwise
+    /// (both ``f``'s values, bit for bit). With
     /// ``out=`` (a float32 array of the result's shape) the result is written into it and
     /// ``out`` is returned. Large arrays are evaluated in parallel with the GIL released.
     /// Raises ``ValueError`` for a wrong shape or a NaN/infinite component.
@@ -330,7 +331,7 @@ impl Model {
         let output = Output::new(py, out, &shape, 3)?;
         let brdf = &*self.brdf;
         let count = shape.iter().product();
-        output.write(|f| match (l.float32_rows(count), v.float32_rows(count)) {
+        output.write(|f| match (l.rows_in_place(count), v.rows_in_place(count)) {
             (Some(rl), Some(rv)) => map_rows(
                 py,
                 (&l, rl),
@@ -396,8 +397,8 @@ impl Model {
     /// direction is drawn (``v`` below the horizon, a draw that carries no weight) all three
     /// are zero. Each model's sampler is its best known strategy where one is implemented,
     /// cosine-weighted hemisphere sampling otherwise, run over many draws at once by the
-    /// vectorised ``Brdf::sample_rows`` on float32 rows that lie one after another (both
-    /// arrays C-contiguous) and by ``Brdf::sample_columns`` on the rows gathered otherwise (the
+    /// vectorised ``Brdf::sample_rows`` on rows that lie one after another (both arrays
+    /// C-contiguous) and by ``Brdf::sample_columns`` on the rows gathered otherwise (the
     /// same samples bit for bit; ``Brdf::sample``'s within float rounding).
     fn sample<'py>(
         &self,
@@ -419,7 +420,7 @@ impl Model {
             outputs[1].write(|pdf| {
                 outputs[2].write(|weight| {
                     let outs = [(l, 3), (pdf, 0), (weight, 3)];
-                    match (v.float32_rows(count), u.float32_rows(count)) {
+                    match (v.rows_in_place(count), u.rows_in_place(count)) {
                         (Some(rv), Some(ru)) => map_rows(
                             py,
                             (&v, rv),

@@ -1,5 +1,6 @@
-//! NumPy arrays read where they lie, for the kernels over columns (`Brdf::f_columns`,
-//! `Brdf::sample_columns`): the fast path of `Model.eval`, `Model.sample` and `Model.pdf`.
+//! NumPy arrays read where they lie, for the kernels over columns and rows (`Brdf::f_columns`,
+//! `Brdf::f_triples`, `Brdf::sample_columns`, `Brdf::sample_rows`): the fast path of
+//! `Model.eval`, `Model.sample` and `Model.pdf`.
 //!
 //! An input of shape `(..., W)` ([`Rows`]) is read straight from NumPy's memory, float32 or
 //! float64, with any strides (negative ones, a transposed or sliced view, zero strides for the
@@ -8,11 +9,12 @@
 //! run. [`map_chunks`] splits the elements into chunks of [`CHUNK`], gathers each chunk's rows
 //! into structure-of-arrays columns that every thread reuses (allocated once per rayon task,
 //! not per chunk), and hands them to the kernel together with the chunk's part of each output
-//! array, which the kernel writes in place. Float32 rows that lie one after another need no
-//! gathering for a kernel over triples: [`map_rows`] hands them to it where they lie (GGX
-//! `eval` of C-contiguous `(N, 3)` float32 arrays, 10⁶ pairs on the README's 2-core VM:
-//! 3.0–3.1 ns a pair through columns, 1.9–2.2 so). Other dtypes (ints, bools, lists) are
-//! converted to float32 once by NumPy ([`crate::arrays::float_array`]).
+//! array, which the kernel writes in place. Rows that lie one after another need no gathering
+//! for a kernel over rows: [`map_rows`] hands float32 rows to it where they lie, and float64
+//! rows converted chunk by chunk into one buffer per task (GGX `eval` of C-contiguous `(N, 3)`
+//! float32 arrays, 10⁶ pairs on the README's 2-core VM: 3.0–3.1 ns a pair through columns,
+//! 1.9–2.2 so; `sample` 6.8–6.9 through columns, 5.3–6.4 so). Other dtypes (ints, bools,
+//! lists) are converted to float32 once by NumPy ([`crate::arrays::float_array`]).
 
 use crate::arrays::{Float, PARALLEL_MIN, float_array, index_text, shape_text};
 use brdfx_core::columns::{VectorLoop, run_widest};
@@ -22,6 +24,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use std::marker::PhantomData;
+use std::ops::Range;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Elements per chunk: the gathered columns and the kernel's own columns (16 KB each) stay in
@@ -230,12 +233,12 @@ impl<const W: usize> Input<'_, W> {
         }
     }
 
-    /// The `count` rows as float32 rows in place, when the array is float32 and they lie one
-    /// after another (see [`Rows::as_contiguous`]): what [`map_rows`] reads.
-    pub fn float32_rows(&self, count: usize) -> Option<&[[f32; W]]> {
+    /// The `count` rows in place, when they lie one after another (see
+    /// [`Rows::as_contiguous`]): what [`map_rows`] reads.
+    pub fn rows_in_place(&self, count: usize) -> Option<RowsInPlace<'_, W>> {
         match self {
-            Self::F32(r) => r.as_contiguous(count),
-            Self::F64(_) => None,
+            Self::F32(r) => r.as_contiguous(count).map(RowsInPlace::F32),
+            Self::F64(r) => r.as_contiguous(count).map(RowsInPlace::F64),
         }
     }
 
@@ -255,6 +258,49 @@ impl<const W: usize> Input<'_, W> {
                 Self::F64(r) => r.number(element, w),
             })
             .find(|x| !x.is_finite())
+    }
+}
+
+/// An input's rows where they lie, one after another ([`Input::rows_in_place`]): float32 read
+/// as they are, float64 converted to float32 a chunk at a time (as NumPy's `astype` rounds).
+#[derive(Clone, Copy)]
+pub enum RowsInPlace<'a, const W: usize> {
+    F32(&'a [[f32; W]]),
+    F64(&'a [[f64; W]]),
+}
+
+impl<const W: usize> RowsInPlace<'_, W> {
+    /// Rows `rows` as float32: the rows themselves, or their conversion into `buffer`.
+    #[inline(always)]
+    fn float32<'b>(&'b self, rows: Range<usize>, buffer: &'b mut Vec<[f32; W]>) -> &'b [[f32; W]] {
+        match self {
+            Self::F32(r) => &r[rows],
+            Self::F64(r) => {
+                let r = &r[rows];
+                buffer.resize(r.len(), [0.0; W]);
+                run_widest(Narrow {
+                    from: r.as_flattened(),
+                    to: buffer.as_flattened_mut(),
+                });
+                buffer
+            }
+        }
+    }
+}
+
+/// Float64 numbers rounded to float32 (as NumPy's `astype` rounds them), compiled for the
+/// widest vector unit.
+struct Narrow<'a> {
+    from: &'a [f64],
+    to: &'a mut [f32],
+}
+
+impl VectorLoop for Narrow<'_> {
+    #[inline(always)]
+    fn run(self) {
+        for (to, &from) in self.to.iter_mut().zip(self.from) {
+            *to = from as f32;
+        }
     }
 }
 
@@ -391,18 +437,19 @@ fn non_finite_error<const W_A: usize, const W_B: usize>(
 /// the kernel.
 pub const ROW_CHUNK: usize = 1024;
 
-/// Runs `kernel` over two inputs' float32 rows read in place (`ra`, `rb`: the rows of `a` and
-/// `b` as [`Input::float32_rows`] gives them), [`ROW_CHUNK`] rows at a time, in parallel
-/// (rayon, GIL released) from [`PARALLEL_MIN`] elements. `outputs` are the call's C-order
-/// output arrays with their numbers per element (width); for each chunk the kernel gets the
-/// scratch `S` (made by `scratch` once per rayon task), the chunk's rows of each input and
-/// its part of every output, which it writes in place. No gathering into columns: for
-/// kernels over rows ([`brdfx_core::Brdf::f_triples`], [`brdfx_core::Brdf::sample_rows`]).
-/// Errors as [`map_chunks`]'.
+/// Runs `kernel` over two inputs' rows read in place (`ra`, `rb`: the rows of `a` and `b` as
+/// [`Input::rows_in_place`] gives them; float64 rows converted to float32 into a buffer of each
+/// rayon task, chunk by chunk), [`ROW_CHUNK`] rows at a time, in parallel (rayon, GIL
+/// released) from [`PARALLEL_MIN`] elements. `outputs` are the call's C-order output arrays
+/// with their numbers per element (width); for each chunk the kernel gets the scratch `S`
+/// (made by `scratch` once per rayon task), the chunk's float32 rows of each input and its
+/// part of every output, which it writes in place. No gathering into columns: for kernels
+/// over rows ([`brdfx_core::Brdf::f_triples`], [`brdfx_core::Brdf::sample_rows`]). Errors
+/// as [`map_chunks`]'.
 pub fn map_rows<S, const W_A: usize, const W_B: usize, const K: usize>(
     py: Python<'_>,
-    (a, ra): (&Input<'_, W_A>, &[[f32; W_A]]),
-    (b, rb): (&Input<'_, W_B>, &[[f32; W_B]]),
+    (a, ra): (&Input<'_, W_A>, RowsInPlace<'_, W_A>),
+    (b, rb): (&Input<'_, W_B>, RowsInPlace<'_, W_B>),
     shape: &[usize],
     outputs: [(&mut [f32], usize); K],
     scratch: impl Fn() -> S + Sync + Send,
@@ -414,10 +461,14 @@ where
     let count: usize = shape.iter().product();
     let first_bad = AtomicUsize::new(usize::MAX);
     let chunks = output_chunks(outputs, count, ROW_CHUNK);
-    let run = |s: &mut S, (c, out): (usize, [&mut [f32]; K])| {
+    let task_scratch = || (scratch(), Vec::new(), Vec::new());
+    let run = |(s, buffer_a, buffer_b): &mut (S, _, _), (c, out): (usize, [&mut [f32]; K])| {
         let start = c * ROW_CHUNK;
         let rows = start..(start + ROW_CHUNK).min(count);
-        let (la, lb) = (&ra[rows.clone()], &rb[rows]);
+        let (la, lb) = (
+            ra.float32(rows.clone(), buffer_a),
+            rb.float32(rows, buffer_b),
+        );
         let mut largest = 0;
         run_widest(LargestBits {
             rows: [la.as_flattened(), lb.as_flattened()],
@@ -433,7 +484,7 @@ where
             first_bad.fetch_min(start + bad.unwrap_or(0), Ordering::Relaxed);
         }
     };
-    for_each_chunk(py, count, chunks, scratch, run);
+    for_each_chunk(py, count, chunks, task_scratch, run);
     non_finite_error((a, b), shape, first_bad.into_inner())
 }
 

@@ -51,7 +51,14 @@ def test_nan_directions_name_the_index():
     big[-1, 2] = np.nan
     with pytest.raises(ValueError, match=rf"l holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 1},\)"):
         m.eval(big, [0, 0, 1])
-    # Contiguous float32 rows are read where they lie (no gathering): the same errors.
+    # Contiguous rows are read where they lie (no gathering): the same errors, float64
+    # (a number beyond float32's range reads as infinite, as NumPy converts it) and float32.
+    with pytest.raises(ValueError, match=rf"l holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 1},\)"):
+        m.eval(big, np.ones_like(big))
+    huge = np.ones_like(big)
+    huge[7, 1] = 1e39
+    with pytest.raises(ValueError, match=r"v holds inf at index \(7,\)"):
+        m.eval(np.ones_like(big), huge)
     rows = big.astype(np.float32)
     with pytest.raises(ValueError, match=rf"l holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 1},\)"):
         m.eval(rows, np.ones_like(rows))

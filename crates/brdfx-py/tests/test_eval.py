@@ -45,36 +45,48 @@ def direction(theta_deg: float, phi_deg: float) -> np.ndarray:
 
 
 @pytest.mark.parametrize("model_id", MODELS)
-def test_contiguous_float32_rows_equal_gathered_columns(model_id):
-    """``eval`` of C-contiguous float32 rows runs ``f_triples`` on them in place; any other
-    layout gathers columns for ``f_columns``: the same values bit for bit, every model."""
+def test_contiguous_rows_equal_gathered_columns(model_id):
+    """``eval`` of C-contiguous rows runs ``f_triples`` on them in place (float64 converted a
+    chunk at a time); any other layout (here Fortran order) gathers columns for ``f_columns``:
+    the same values bit for bit, every model, float32 and float64."""
     m = brdfx.Model(model_id)
     rng = np.random.default_rng(11)
     count = 2 * brdfx.PARALLEL_MIN + 7
-    l = rng.normal(size=(count, 3)).astype(np.float32)
-    v = rng.normal(size=(count, 3)).astype(np.float32)
+    l64 = rng.normal(size=(count, 3))
+    v64 = rng.normal(size=(count, 3))
+    l, v = l64.astype(np.float32), v64.astype(np.float32)
     rows = m.eval(l, v)
-    columns = m.eval(l.astype(np.float64), v.astype(np.float64))
-    assert np.array_equal(rows.view(np.uint32), columns.view(np.uint32))
+    for got in [
+        m.eval(l64, v64),
+        m.eval(np.asfortranarray(l), np.asfortranarray(v)),
+        m.eval(np.asfortranarray(l64), np.asfortranarray(v64)),
+        m.eval(l64, v),
+    ]:
+        assert np.array_equal(rows.view(np.uint32), got.view(np.uint32))
 
 
 @pytest.mark.parametrize("model_id", MODELS)
-def test_contiguous_float32_draws_sample_as_gathered_columns(model_id):
-    """``sample`` of C-contiguous float32 rows runs ``sample_rows`` on them in place; any other
-    layout gathers columns for ``sample_columns``: the same samples bit for bit, every model,
+def test_contiguous_draws_sample_as_gathered_columns(model_id):
+    """``sample`` of C-contiguous rows runs ``sample_rows`` on them in place (float64 converted
+    a chunk at a time); any other layout (here Fortran order) gathers columns for
+    ``sample_columns``: the same samples bit for bit, every model, float32 and float64,
     refused views (zero, below the horizon) and out-of-range ``u`` among them."""
     m = brdfx.Model(model_id)
     rng = np.random.default_rng(13)
     count = 2 * brdfx.PARALLEL_MIN + 7
-    v = rng.normal(size=(count, 3)).astype(np.float32)
-    v[:5] = [[0, 0, 0], [0, 0, -1], [1, 0, 0], [0, 0, 1e-30], [3, -4, 1e-3]]
-    u = rng.uniform(-0.1, 1.1, size=(count, 2)).astype(np.float32)
+    v64 = rng.normal(size=(count, 3))
+    v64[:5] = [[0, 0, 0], [0, 0, -1], [1, 0, 0], [0, 0, 1e-30], [3, -4, 1e-3]]
+    u64 = rng.uniform(-0.1, 1.1, size=(count, 2))
+    v, u = v64.astype(np.float32), u64.astype(np.float32)
     rows = m.sample(v, u)
-    columns = m.sample(v.astype(np.float64), u.astype(np.float64))
-    for got, want in zip(rows, columns):
-        assert np.array_equal(got.view(np.uint32), want.view(np.uint32))
-    serial = m.sample(v[:100], u[:100])
-    for got, want in zip(serial, columns):
+    for other in [
+        m.sample(v64, u64),
+        m.sample(np.asfortranarray(v), np.asfortranarray(u)),
+        m.sample(v, u64),
+    ]:
+        for got, want in zip(other, rows):
+            assert np.array_equal(got.view(np.uint32), want.view(np.uint32))
+    for got, want in zip(m.sample(v[:100], u[:100]), rows):
         assert np.array_equal(got.view(np.uint32), want[:100].view(np.uint32))
 
 
