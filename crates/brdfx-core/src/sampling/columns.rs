@@ -210,10 +210,15 @@ impl SampleRows<'_> {
     }
 
     fn set(&mut self, i: usize, sample: Option<Sample>) {
-        let (l, pdf, weight) =
-            sample.map_or((Vec3::ZERO, 0.0, Vec3::ZERO), |s| (s.l, s.pdf, s.weight));
+        let (l, pdf, weight) = parts_or_zero(sample);
         (self.l[i], self.pdf[i], self.weight[i]) = (l.to_array(), pdf, weight.to_array());
     }
+}
+
+/// A sample's direction, density and weight, all three zero for `None`: how both layouts
+/// store a draw that gives no sample.
+fn parts_or_zero(sample: Option<Sample>) -> (Vec3, f32, Vec3) {
+    sample.map_or((Vec3::ZERO, 0.0, Vec3::ZERO), |s| (s.l, s.pdf, s.weight))
 }
 
 /// Where the plan's loops read a batch's draws.
@@ -269,8 +274,7 @@ impl SampleColumns {
     }
 
     fn set(&mut self, i: usize, v: Vec3, sample: Option<Sample>) {
-        let (l, pdf, weight) =
-            sample.map_or((Vec3::ZERO, 0.0, Vec3::ZERO), |s| (s.l, s.pdf, s.weight));
+        let (l, pdf, weight) = parts_or_zero(sample);
         for k in 0..3 {
             self.pairs.l[k][i] = l[k];
             self.pairs.v[k][i] = v[k];
