@@ -24,6 +24,40 @@ pub fn spherical_from_direction(d: Vec3) -> (f32, f32) {
     (d.z.clamp(-1.0, 1.0).acos(), d.y.atan2(d.x))
 }
 
+/// How far from 1 a squared length may be for [`unit_vector`] to read the vector as unit
+/// already (2⁻¹⁹, sixteen ulps of 1): `d/|d|` in `f32` has a squared length within about 12
+/// half-ulps of 1 (rounding of `d·d`, the root, the reciprocal, the three products and the
+/// squared length itself), so every vector [`unit_vector`] returns is one it keeps as it is.
+pub const UNIT_TOLERANCE: f32 = 1.0 / 524_288.0;
+
+/// `d` as a unit vector, or `None` for a zero, non-finite or overflowing `d` (as glam's
+/// `try_normalize`): `d` itself where `|d|² − 1` is within [`UNIT_TOLERANCE`] (a unit vector to
+/// rounding), else `d/|d|` as glam computes it (`d` times `1/√(d·d)`). Normalising twice gives
+/// the vector normalising once gives (tested), so a sampler that returns a direction it
+/// normalised has its density computed, by [`crate::Brdf::pdf`], at that very direction.
+#[inline]
+pub fn unit_vector(d: Vec3) -> Option<Vec3> {
+    let unit = unit_or_zero(d);
+    (unit != Vec3::ZERO).then_some(unit)
+}
+
+/// [`unit_vector`] without a branch (so that a loop over it vectorises): zero where that is
+/// `None`.
+#[inline(always)]
+pub fn unit_or_zero(d: Vec3) -> Vec3 {
+    let s = d.length_squared();
+    let unit = if (s - 1.0).abs() <= UNIT_TOLERANCE {
+        d
+    } else {
+        d * (1.0 / s.sqrt())
+    };
+    if s > 0.0 && s.is_finite() {
+        unit
+    } else {
+        Vec3::ZERO
+    }
+}
+
 /// The normalised half vector `H = (L + V) / |L + V|`.
 ///
 /// Returns `None` when `L + V` is (numerically) zero, i.e. `L = −V`, where `H` is undefined.
@@ -96,6 +130,52 @@ impl HalfDiffAngles {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// Normalising twice gives what normalising once gives, over directions of every octant
+    /// at lengths from 10⁻¹⁸ to 10¹⁸ and within a few ulps of 1; away from unit length the
+    /// result is glam's `try_normalize`, within the tolerance it is the vector itself.
+    #[test]
+    fn unit_vectors_are_kept_as_they_are() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        for k in 0..1_000_000 {
+            let d = Vec3::new(next() - 0.5, next() - 0.5, next() - 0.5);
+            let scale = if k % 2 == 0 {
+                10f32.powf(36.0 * next() - 18.0)
+            } else {
+                1.0 + (next() - 0.5) * 8.0 * f32::EPSILON
+            };
+            let d = if k % 2 == 0 {
+                d * scale
+            } else {
+                d.normalize() * scale
+            };
+            let Some(once) = unit_vector(d) else {
+                assert!(d.try_normalize().is_none(), "{d}");
+                continue;
+            };
+            assert_eq!(unit_vector(once), Some(once), "{d:?}");
+            if (d.length_squared() - 1.0).abs() > UNIT_TOLERANCE {
+                assert_eq!(Some(once), d.try_normalize(), "{d:?}");
+            } else {
+                assert_eq!(once, d);
+            }
+        }
+        for d in [
+            Vec3::ZERO,
+            Vec3::splat(f32::NAN),
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+        ] {
+            assert_eq!(unit_vector(d), None);
+            assert_eq!(unit_or_zero(d), Vec3::ZERO);
+        }
+        assert_eq!(unit_vector(Vec3::splat(1e30)), None, "d·d overflows");
+    }
 
     #[test]
     fn spherical_axes() {

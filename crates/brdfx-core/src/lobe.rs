@@ -105,12 +105,15 @@ impl CosinePower {
 
     /// [`Self::eval_x`] with the member as a value rather than a branch to a type: the same
     /// multiplications (each of the six possible squarings applied or not), so the same bits,
-    /// and a loop over members that vary from element to element vectorises.
+    /// and a loop over members that vary from element to element vectorises. `x/a` is taken
+    /// as `x · (1/a)`, the same bits since `a` is a power of two (so `1/a` is exact and both
+    /// round the one value `x 2⁻ᵏ`), and a multiplication where a loop with the member fixed
+    /// takes the reciprocal once (the compiler, not knowing `a` a power of two, would divide).
     #[inline(always)]
     pub fn eval_x_by_value(self, x: f32) -> f32 {
         let squarings = self.squarings();
         let a = self.exponent() as f32;
-        let t = 1.0 - x / a;
+        let t = 1.0 - x * a.recip();
         let mut t = if t < f32::normal_power_floor(squarings) {
             0.0
         } else {

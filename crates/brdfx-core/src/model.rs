@@ -9,6 +9,7 @@ use crate::columns::{
     EvalLocal, Guards, PairColumns, PairsAndValues, RgbColumns, eval_columns,
     eval_columns_unguarded, eval_triples,
 };
+use crate::geometry::unit_vector;
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::sampling::Sample;
 use crate::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
@@ -155,20 +156,21 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         crate::sampling::columns::pdf_plan_columns(self, pairs, out);
     }
 
-    /// A sample of `L` for any `v` and `u`: `v` is normalised, `u` clamped to `[0, 1]`; a zero,
-    /// non-finite or below-horizon `v` gives `None`, as does a draw that carries no weight.
-    /// Never returns a NaN pdf or weight.
+    /// A sample of `L` for any `v` and `u`: `v` is normalised ([`crate::geometry::unit_vector`]),
+    /// `u` clamped to `[0, 1]`; a zero, non-finite or below-horizon `v` gives `None`, as does a
+    /// draw that carries no weight. Never returns a NaN pdf or weight.
     fn sample(&self, v: Vec3, u: [f32; 2]) -> Option<Sample> {
-        let v = v.try_normalize().filter(|v| v.z > 0.0)?;
+        let v = unit_vector(v).filter(|v| v.z > 0.0)?;
         let u = [clamp_unit(u[0]), clamp_unit(u[1])];
         self.sample_local(v, u)
             .filter(|s| s.l.is_finite() && s.pdf.is_finite() && s.weight.is_finite())
     }
 
-    /// The density (sr⁻¹) with which [`Brdf::sample`] draws `l` for `v`; zero for a zero,
-    /// non-finite or below-horizon vector. Never NaN or negative.
+    /// The density (sr⁻¹) with which [`Brdf::sample`] draws `l` for `v` (both normalised as
+    /// `sample` normalises `v`, [`crate::geometry::unit_vector`]); zero for a zero, non-finite
+    /// or below-horizon vector. Never NaN or negative.
     fn pdf(&self, v: Vec3, l: Vec3) -> f32 {
-        let (Some(l), Some(v)) = (l.try_normalize(), v.try_normalize()) else {
+        let (Some(l), Some(v)) = (unit_vector(l), unit_vector(v)) else {
             return 0.0;
         };
         if l.z <= 0.0 || v.z <= 0.0 {
@@ -189,13 +191,13 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
 }
 
 /// The [`Sample`] of a model's strategy that drew direction `l` (any length) for `v`: `l` is
-/// normalised, its density is [`Brdf::pdf_local`] at `l` normalised once more, exactly as
-/// [`Brdf::pdf`] will see the returned direction (so `sample` and `pdf` agree bit for bit), and
-/// its weight comes from [`Brdf::f`]; `None` for a zero or below-horizon `l`.
+/// normalised ([`crate::geometry::unit_vector`], which keeps a vector it normalised as it is),
+/// its density is [`Brdf::pdf_local`] at that `l`, the very direction [`Brdf::pdf`] will see
+/// (so `sample` and `pdf` agree bit for bit), and its weight comes from [`Brdf::f`]; `None` for
+/// a zero or below-horizon `l`.
 pub fn sample_towards<B: Brdf + ?Sized>(model: &B, v: Vec3, l: Option<Vec3>) -> Option<Sample> {
-    let l = l?.try_normalize().filter(|l| l.z > 0.0)?;
-    let seen_by_pdf = l.try_normalize().filter(|l| l.z > 0.0)?;
-    Sample::new(l, model.pdf_local(v, seen_by_pdf), model.f(l, v))
+    let l = unit_vector(l?).filter(|l| l.z > 0.0)?;
+    Sample::new(l, model.pdf_local(v, l), model.f(l, v))
 }
 
 /// `x` in `[0, 1]`, with NaN read as 0.

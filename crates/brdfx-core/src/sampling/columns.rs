@@ -36,6 +36,8 @@ use super::mixture::LobeMixture;
 use super::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
 use crate::Brdf;
 use crate::columns::{PairColumns, RgbColumns, VectorLoop, run_widest};
+use crate::geometry::unit_or_zero;
+use crate::lobe::CosinePower;
 use crate::vector_math::Vectorised;
 use glam::Vec3;
 
@@ -55,6 +57,16 @@ macro_rules! with_fixed_strategy {
             }
             SpecularStrategy::HalfVector(HalfVectorDensity::Power { n }) => {
                 let $fixed = move || SpecularStrategy::HalfVector(HalfVectorDensity::Power { n });
+                $run
+            }
+            SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s))
+                if s.members() == F416_MEMBERS =>
+            {
+                let $fixed = move || {
+                    SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(
+                        s.with_known_members(F416_MEMBERS),
+                    ))
+                };
                 $run
             }
             SpecularStrategy::HalfVector(HalfVectorDensity::CosinePower(s)) => {
@@ -90,6 +102,12 @@ macro_rules! with_fixed_strategy {
         }
     };
 }
+
+/// The members of the paper's `f_416` (`f_4` near the peak, `f_16` beyond): where a plan's
+/// cosine-power sampler has them, [`with_fixed_strategy`] makes them constants of the loop too
+/// (each member's squarings are otherwise selected one by one, [`CosinePower::eval_x_by_value`],
+/// about a nanosecond of `f416`'s 10 a sample).
+const F416_MEMBERS: (CosinePower, CosinePower) = (CosinePower::A4, CosinePower::A16);
 
 /// `$run` called with a closure that makes the plan's view factor `$factor` anew (its variant
 /// a constant of the loop, as [`with_fixed_strategy`]).
@@ -290,7 +308,7 @@ pub fn sample_by_draws<B: Brdf + ?Sized>(model: &B, draws: &DrawColumns, out: &m
     for i in 0..draws.len().min(out.len()) {
         let v = draws.view(i);
         let u = [draws.u[0][i], draws.u[1][i]];
-        out.set(i, v.normalize_or_zero(), model.sample(v, u));
+        out.set(i, unit_or_zero(v), model.sample(v, u));
     }
 }
 
@@ -446,13 +464,12 @@ fn plan_with_strategy<'a>(
     }
 }
 
-/// `v.try_normalize().filter(|v| v.z > 0.0)` without a branch, zero where that is `None`.
+/// `unit_vector(v).filter(|v| v.z > 0.0)` ([`crate::geometry::unit_vector`]) without a
+/// branch, zero where that is `None`.
 #[inline(always)]
 fn unit_above(v: Vec3) -> Vec3 {
-    let recip = v.length_recip();
-    let unit = v * recip;
-    let valid = recip.is_finite() && recip > 0.0 && unit.z > 0.0;
-    if valid { unit } else { Vec3::ZERO }
+    let unit = unit_or_zero(v);
+    if unit.z > 0.0 { unit } else { Vec3::ZERO }
 }
 
 /// Loop 1 (see [`views_and_mixtures`]); `factor` makes the plan's view factor anew for each
@@ -643,22 +660,12 @@ fn direction_and_density(plan: &SamplingPlan, q: f32, v: Vec3, u: [f32; 2]) -> (
         specular_probability: q,
     };
     let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
-    // `sample_towards`: `L` normalised, and normalised once more as `pdf` sees it (not
-    // to be skipped: where `L` is nearly `−V`, at a grazing view, the half vector is
-    // the rounding of `L + V`, and that ulp of `L` moves the density severalfold).
-    let l = drawn.unwrap_or(Vec3::ZERO);
-    let recip = l.length_recip();
-    let l = l * recip;
-    let seen_recip = l.length_recip();
-    let seen = l * seen_recip;
-    let density = plan.pdf_with::<Vectorised>(mixture, v, seen);
-    let valid = v.z > 0.0
-        && recip.is_finite()
-        && recip > 0.0
-        && l.z > 0.0
-        && seen_recip.is_finite()
-        && seen_recip > 0.0
-        && seen.z > 0.0;
+    // `sample_towards`: `L` normalised (by `unit_vector`, so that `pdf`, normalising it again,
+    // sees this very `L`: where `L` is nearly `−V`, at a grazing view, the half vector is the
+    // rounding of `L + V`, and one ulp of `L` moves the density severalfold).
+    let l = unit_above(drawn.unwrap_or(Vec3::ZERO));
+    let density = plan.pdf_with::<Vectorised>(mixture, v, l);
+    let valid = v.z > 0.0 && l.z > 0.0;
     if valid {
         (l, density)
     } else {

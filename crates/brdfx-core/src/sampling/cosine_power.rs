@@ -52,6 +52,9 @@ pub struct PowerPiece {
     integral: f32,
     /// The exponent `a` as a number.
     a: f32,
+    /// `1/(a + 1)`, kept rather than taken where it is used: a loop whose draws pick one of
+    /// two pieces would select between the two pieces' `a + 1` and divide by the one picked.
+    recip_a1: f32,
 }
 
 impl PowerPiece {
@@ -75,6 +78,7 @@ impl PowerPiece {
             q,
             integral,
             a,
+            recip_a1: (a + 1.0).recip(),
         }
     }
 
@@ -106,15 +110,7 @@ impl PowerPiece {
     /// [`Self::sample`] with the `ln_1p` and `exp_m1` of `M` ([`crate::vector_math::Maths`]).
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: f32) -> f32 {
-        invert::<M>(
-            self.x0,
-            self.x1,
-            self.t0,
-            self.q,
-            self.a,
-            (self.a + 1.0).recip(),
-            u,
-        )
+        invert::<M>(self.x0, self.x1, self.t0, self.q, self.a, self.recip_a1, u)
     }
 }
 
@@ -142,6 +138,9 @@ pub struct CosinePowerSampler {
     pieces: [PowerPiece; 2],
     /// Probability of the near piece.
     near_probability: f32,
+    /// `1/p` and `1/(1 − p)` of the near piece's probability `p`: the rescalings of the
+    /// uniform number into each piece, kept for the reason [`PowerPiece`] keeps `1/(a + 1)`.
+    recip_probabilities: [f32; 2],
     /// `I_near + I_far`, the lobe's integral over `x ∈ [0, n]`.
     integral_x: f32,
 }
@@ -172,8 +171,25 @@ impl CosinePowerSampler {
             x_merge,
             pieces,
             near_probability,
+            recip_probabilities: [near_probability.recip(), (1.0 - near_probability).recip()],
             integral_x,
         }
+    }
+
+    /// The near and far members (equal for a single member).
+    pub fn members(&self) -> (CosinePower, CosinePower) {
+        (self.near, self.far)
+    }
+
+    /// This sampler with its members written anew as `members`, which must be
+    /// [`Self::members`]: made inside a loop over draws from members the caller matched as
+    /// constants, so that each member's squarings are constants of the loop, not selected
+    /// (`f_416`'s loops over columns, [`crate::sampling::columns`]).
+    #[inline(always)]
+    pub(crate) fn with_known_members(self, members: (CosinePower, CosinePower)) -> Self {
+        debug_assert_eq!(members, self.members());
+        let (near, far) = members;
+        Self { near, far, ..self }
     }
 
     /// `∫₀¹ lobe(c) dc`.
@@ -196,8 +212,10 @@ impl CosinePowerSampler {
         let near = (u < p) | (p >= 1.0);
         let [n, f] = &self.pieces;
         let pick = |a: f32, b: f32| if near { a } else { b };
-        // `u/p` or `(u − p)/(1 − p)`, with one division (both would be made).
-        let rescaled = pick(u, u - p) / pick(p, 1.0 - p);
+        // `u/p` or `(u − p)/(1 − p)` as a multiplication by the piece's reciprocal width (a
+        // division per draw costs as much as the rest of the rescaling).
+        let [recip_near, recip_far] = self.recip_probabilities;
+        let rescaled = pick(u, u - p) * pick(recip_near, recip_far);
         let u = if near {
             rescaled.min(1.0)
         } else {
@@ -209,7 +227,7 @@ impl CosinePowerSampler {
             pick(n.t0, f.t0),
             pick(n.q, f.q),
             pick(n.a, f.a),
-            pick((n.a + 1.0).recip(), (f.a + 1.0).recip()),
+            pick(n.recip_a1, f.recip_a1),
             u,
         )
     }

@@ -11,23 +11,44 @@ use std::f32::consts::{FRAC_PI_2, PI};
 /// density of Heitz, "Sampling the GGX Distribution of Visible Normals" (JCGT 7(4), 2018),
 /// drawn by Dupuy & Benyoub's spherical caps ("Sound and Complete Sampling of Visible GGX
 /// Normals with Spherical Caps", Computer Graphics Forum 42(8), 2023, listing 3). In the
-/// configuration stretched by `1/α` the view is `v'` and the visible normals are `c + v'` for
-/// `c` uniform on the part `z > −v'_z` of the unit sphere: `z = (1 − u₀)(1 + v'_z) − v'_z`,
-/// azimuth `2π u₁`; unstretched and normalised. Three square roots and two divisions where
-/// Heitz's orthonormal-basis construction takes six and three.
+/// configuration stretched by `1/α` the view is `v'` and the visible normals are `c + v'/|v'|`
+/// for `c` uniform on the part `z > −v'_z/|v'|` of the unit sphere:
+/// `z = (1 − u₀)(1 + v'_z/|v'|) − v'_z/|v'|`, azimuth `2π u₁`; unstretched and normalised.
 pub fn ggx_visible_normal(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
-    ggx_visible_normal_with::<Libm>(v, alpha_x, alpha_y, u)
+    ggx_visible_normal_multiple_with::<Libm>(v, alpha_x, alpha_y, u).normalize()
 }
 
-/// [`ggx_visible_normal`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
+/// A positive multiple of [`ggx_visible_normal`] (`+Z` where the visible normal is the zero
+/// vector, as `normalize_or(Z)` reads it), with the trigonometry of `M`
+/// ([`crate::vector_math::Maths`]): the construction scaled by `|v'|`, so that the stretched
+/// view is never normalised (`|v'| c + v'`, with `|v'| z = (1 − u₀)(|v'| + v'_z) − v'_z` and
+/// `|v'| sin θ = √((|v'| − |v'| z)(|v'| + |v'| z))`), and the result left for
+/// [`reflect_about_multiple`]: two square roots and no division, where normalising `v'` and the
+/// normal takes two more and two divisions. `|v'|` is written as [`ggx_visible_reflection_pdf`]
+/// writes it, so that a loop computing both takes its square root once.
 #[inline(always)]
-pub fn ggx_visible_normal_with<M: Maths>(v: Vec3, alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
-    let stretched = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z).normalize();
+pub fn ggx_visible_normal_multiple_with<M: Maths>(
+    v: Vec3,
+    alpha_x: f32,
+    alpha_y: f32,
+    u: [f32; 2],
+) -> Vec3 {
+    let stretched = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z);
+    let r = stretched.length();
     let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
-    let z = (1.0 - u[0]) * (1.0 + stretched.z) - stretched.z;
-    let sin_theta = (1.0 - z * z).max(0.0).sqrt();
+    let z = (1.0 - u[0]) * (r + stretched.z) - stretched.z;
+    let sin_theta = ((r - z) * (r + z)).max(0.0).sqrt();
     let h = Vec3::new(sin_theta * cos_phi, sin_theta * sin_phi, z) + stretched;
-    Vec3::new(alpha_x * h.x, alpha_y * h.y, h.z.max(0.0)).normalize_or(Vec3::Z)
+    let h = Vec3::new(alpha_x * h.x, alpha_y * h.y, h.z.max(0.0));
+    let s = h.length_squared();
+    if s > 0.0 && s.is_finite() { h } else { Vec3::Z }
+}
+
+/// `L = 2(V·H)H/|H|² − V`: the reflection of `v` about the direction of `h` (any non-zero
+/// length), with one division where normalising `h` first takes a square root and a division.
+#[inline(always)]
+pub fn reflect_about_multiple(v: Vec3, h: Vec3) -> Vec3 {
+    (2.0 * v.dot(h) / h.length_squared()) * h - v
 }
 
 /// The density per unit solid angle of the GGX visible normals of `v` (isotropic `α`):
@@ -45,17 +66,17 @@ pub fn ggx_visible_normal_pdf(v: Vec3, h: Vec3, alpha: f32) -> f32 {
 /// `G1(V) D(H)/(4 N·V)` (Heitz 2018, eq. 17), zero where `V·H ≤ 0`, `N·H ≤ 0` or `l = −v`.
 /// Written, as GGX's `f` is (`models/ggx.rs`), from the unnormalised half vector `h = l + v`
 /// (`s = |h|²`, `t = α² h_z² + h_x² + h_y²`, `D = α² s²/(π t²)`, no cancellation near the
-/// peak) and `G1(V)/(4 N·V) = 1/(2 (N·V + √(α² + (1 − α²)(N·V)²)))` (from
-/// `1 + Λ = (N·V + √(α² + (1 − α²)(N·V)²))/(2 N·V)`): one square root and one division, where
-/// normalising `h`, `Λ`, `G1`, `D` and the Jacobian take three and five.
+/// peak) and `G1(V)/(4 N·V) = 1/(2 (N·V + |v'|))`, `v' = (α V_x, α V_y, V_z)` (from
+/// `1 + Λ = (N·V + √(α² + (1 − α²)(N·V)²))/(2 N·V)`, the root being `|v'|` for a unit `V`):
+/// one square root and one division, where normalising `h`, `Λ`, `G1`, `D` and the Jacobian
+/// take three and five. `|v'|` is written as [`ggx_visible_normal_multiple_with`] writes it.
 #[inline(always)]
 pub fn ggx_visible_reflection_pdf(v: Vec3, l: Vec3, alpha: f32) -> f32 {
     let a2 = alpha * alpha;
     let h = l + v;
     let s = h.length_squared();
     let t = a2 * h.z * h.z + (h.x * h.x + h.y * h.y);
-    let c = v.z;
-    let visible = c + (a2 + (1.0 - a2) * (c * c).min(1.0)).sqrt();
+    let visible = v.z + Vec3::new(alpha * v.x, alpha * v.y, v.z).length();
     let pdf = a2 * s * s / (2.0 * PI * t * t * visible);
     let valid = v.dot(h) > 0.0 && h.z > 0.0 && s > 0.0;
     if valid { pdf } else { 0.0 }

@@ -5,7 +5,7 @@
 //! documents its estimates); the density is the mixture `q p_s + (1 − q) cos θ/π`, so `pdf(V, L)`
 //! is the density of `sample` whichever strategy drew `L`.
 
-use super::half_vector::{light_pdf, reflect};
+use super::half_vector::reflect;
 use super::{cosine_hemisphere_pdf, cosine_hemisphere_with};
 use crate::vector_math::{Libm, Maths};
 use glam::Vec3;
@@ -18,11 +18,18 @@ pub struct LobeMixture {
 
 impl LobeMixture {
     /// `q = A_s/(A_s + A_d)` from albedo estimates (negative or non-finite ones read as 0); with
-    /// both zero the model reflects nothing and `q = 1/2`.
+    /// both zero the model reflects nothing and `q = 1/2`. Without a diffuse term `q = 1`, as
+    /// `A_s/A_s` is, selected rather than divided: a loop over views whose plan has no diffuse
+    /// term then takes no division per view.
+    #[inline(always)]
     pub fn from_albedos(diffuse: f32, specular: f32) -> Self {
         let clean = |x: f32| if x.is_finite() && x > 0.0 { x } else { 0.0 };
         let (d, s) = (clean(diffuse), clean(specular));
-        let q = if d + s > 0.0 { s / (d + s) } else { 0.5 };
+        let q = if d + s > 0.0 {
+            if d == 0.0 { 1.0 } else { s / (d + s) }
+        } else {
+            0.5
+        };
         Self {
             specular_probability: q,
         }
@@ -100,8 +107,12 @@ impl LobeMixture {
         )
     }
 
-    /// [`Self::pdf`] for [`Self::sample_reflected`], given the half vector's density `pdf_h`
-    /// (zero where `l` and `v` are opposite).
+    /// [`Self::pdf`] for [`Self::sample_reflected`] at unit `v` and `l`, given the half
+    /// vector's density `pdf_h` (zero where `l` and `v` are opposite). The reflection's
+    /// Jacobian `1/(4 V·H)` ([`super::half_vector::light_pdf`]) is taken as `1/(2 |L + V|)`:
+    /// for unit `L` and `V`, `V·H = cos θ_d = |L + V|/2` (Rusinkiewicz 1998's difference
+    /// angle), so the one reciprocal that normalises `H` gives it too, with no dot product and
+    /// no division, and without the cancellation of `V·H` computed where `L` is nearly `−V`.
     #[inline(always)]
     pub fn pdf_reflected(&self, v: Vec3, l: Vec3, pdf_h: impl FnOnce(Vec3) -> f32) -> f32 {
         self.pdf(
@@ -112,7 +123,7 @@ impl LobeMixture {
                 let sum = l + v;
                 let recip = sum.length_recip();
                 let h = sum * recip;
-                let pdf = light_pdf(pdf_h(h), v, h);
+                let pdf = pdf_h(h) * (0.5 * recip);
                 if recip.is_finite() && recip > 0.0 {
                     pdf
                 } else {

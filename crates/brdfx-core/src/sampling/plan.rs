@@ -13,7 +13,8 @@ use super::half_vector::HalfVectorDensity;
 use super::microfacet::{
     ashikhmin_shirley_half_vector_pdf_with, ashikhmin_shirley_half_vector_with,
     beckmann_half_vector_pdf, beckmann_half_vector_with, cosine_lobe_around_pdf_with,
-    cosine_lobe_around_with, ggx_visible_normal_with, ggx_visible_reflection_pdf,
+    cosine_lobe_around_with, ggx_visible_normal_multiple_with, ggx_visible_reflection_pdf,
+    reflect_about_multiple,
 };
 use super::mixture::LobeMixture;
 use super::tabulated::TabulatedSampler;
@@ -150,11 +151,13 @@ impl<'a> SamplingPlan<'a> {
                 #[inline(always)]
                 |u| density.sample_with::<M>(u),
             ),
-            SpecularStrategy::GgxVisible { alpha } => mixture.sample_reflected_with::<M>(
-                v,
+            SpecularStrategy::GgxVisible { alpha } => mixture.sample_with::<M>(
                 u,
                 #[inline(always)]
-                |u| ggx_visible_normal_with::<M>(v, alpha, alpha, u),
+                |u| {
+                    let h = ggx_visible_normal_multiple_with::<M>(v, alpha, alpha, u);
+                    Some(reflect_about_multiple(v, h))
+                },
             ),
             SpecularStrategy::Beckmann { alpha_x, alpha_y } => mixture.sample_reflected_with::<M>(
                 v,
