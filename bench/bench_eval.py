@@ -1,7 +1,7 @@
-"""Benchmark: ``Model.eval`` and ``Model.sample`` over 10⁶ direction pairs for every model, beside
-pure-NumPy versions of ``ggx`` and ``f416`` and, when ``mitsuba`` is importable, Mitsuba 3's
-``roughconductor`` (GGX) in its ``llvm_ad_rgb`` variant, all timed side by side in this one
-process, alternating, medians of the repeats.
+"""Benchmark: ``Model.eval``, ``Model.sample`` and ``Model.pdf`` over 10⁶ direction pairs for
+every model, beside pure-NumPy versions of ``ggx`` and ``f416`` and, when ``mitsuba`` is
+importable, Mitsuba 3's ``roughconductor`` (GGX) in its ``llvm_ad_rgb`` variant, all timed side
+by side in this one process, alternating, medians of the repeats.
 
 Run from an environment with the package installed (``pip install ./crates/brdfx-py``):
 
@@ -183,7 +183,7 @@ def main():
     ggx_times["numpy_eval"] = alternate({"numpy": lambda: numpy_ggx(l, v, alpha=0.3)}, 3)["numpy"]
     results["ggx_side_by_side_ns_per_pair"] = {k: t * per_pair for k, t in ggx_times.items()}
 
-    # Every model (or those asked for): eval (new array, and into out=) and sample.
+    # Every model (or those asked for): eval (new array, and into out=), sample and pdf.
     ids = args.models.split(",") if args.models else [m["id"] for m in brdfx.models()]
     references = {"f416": numpy_f416, "ggx": numpy_ggx}
     for model_id in ids:
@@ -192,6 +192,7 @@ def main():
             "eval": lambda: m.eval(l, v),
             "eval_out": lambda: m.eval(l, v, out=out),
             "sample": lambda: m.sample(v, u),
+            "pdf": lambda: m.pdf(v, l),
         }
         row = {k: t * per_pair for k, t in alternate(contenders, args.repeats).items()}
         if model_id in references:
@@ -209,11 +210,11 @@ def main():
     print("GGX, α = 0.3, side by side (ns per pair):")
     for label, ns in results["ggx_side_by_side_ns_per_pair"].items():
         print(f"  {label:<20} {ns:8.2f}")
-    print(f"{'model':<18} {'eval':>7} {'eval out=':>9} {'sample':>7} {'numpy':>7} {'1-pair call µs':>15}")
+    print(f"{'model':<18} {'eval':>7} {'eval out=':>9} {'sample':>7} {'pdf':>7} {'numpy':>7} {'1-pair call µs':>15}")
     for model_id, r in results["models"].items():
         numpy_ns = f"{r['numpy_eval']:7.2f}" if "numpy_eval" in r else f"{'–':>7}"
         print(
-            f"{model_id:<18} {r['eval']:7.2f} {r['eval_out']:9.2f} {r['sample']:7.2f} {numpy_ns} "
+            f"{model_id:<18} {r['eval']:7.2f} {r['eval_out']:9.2f} {r['sample']:7.2f} {r['pdf']:7.2f} {numpy_ns} "
             f"{r['one_pair_call_us']:15.2f}"
         )
 

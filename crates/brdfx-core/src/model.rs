@@ -156,6 +156,16 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
         crate::sampling::columns::pdf_plan_columns(self, pairs, out);
     }
 
+    /// [`Brdf::pdf_columns`] over pairs held as rows (`l[i]`, `v[i]`: the layout of NumPy's
+    /// `(N, 3)` arrays, as [`Brdf::f_triples`] takes them), read where they lie: the same
+    /// densities bit for bit, from the same loops
+    /// ([`crate::sampling::columns::pdf_plan_rows`]). Pairs beyond the shortest of the three
+    /// slices are left alone. A model that overrides `pdf_columns` overrides this with the
+    /// same form ([`crate::sampling::columns::pdf_rows_by_pairs`]).
+    fn pdf_rows(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [f32]) {
+        crate::sampling::columns::pdf_plan_rows(self, l, v, out);
+    }
+
     /// A sample of `L` for any `v` and `u`: `v` is normalised ([`crate::geometry::unit_vector`]),
     /// `u` clamped to `[0, 1]`; a zero, non-finite or below-horizon `v` gives `None`, as does a
     /// draw that carries no weight. Never returns a NaN pdf or weight.

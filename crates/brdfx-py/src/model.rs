@@ -462,8 +462,10 @@ impl Model {
     /// The density per unit solid angle (sr⁻¹) with which :meth:`sample` draws ``l`` for
     /// ``v``; both ``(..., 3)``, broadcasting, float32 or float64, any strides, read in place.
     /// Returns float32 ``(...)``; zero below the horizon. Evaluated over many pairs at once by
-    /// the vectorised ``Brdf::pdf_columns`` (``Brdf::pdf``'s densities within float rounding),
-    /// in parallel with the GIL released for large arrays. Raises ``ValueError`` for a wrong
+    /// the vectorised ``Brdf::pdf_rows`` on rows that lie one after another (both arrays
+    /// C-contiguous) and by ``Brdf::pdf_columns`` on the rows gathered otherwise (the same
+    /// densities bit for bit; ``Brdf::pdf``'s within float rounding), in parallel with the GIL
+    /// released for large arrays. Raises ``ValueError`` for a wrong
     /// shape or a NaN/infinite component.
     fn pdf<'py>(
         &self,
@@ -476,20 +478,32 @@ impl Model {
         let (v, l) = (v.rows::<3>("v", &shape)?, l.rows::<3>("l", &shape)?);
         let output = Output::new(py, None, &shape, 0)?;
         let brdf = &*self.brdf;
-        output.write(|pdf| {
-            map_chunks(
-                py,
-                (&v, &l),
-                &shape,
-                [(pdf, 0)],
-                PdfColumns::default,
-                |s, [pdf]| {
-                    s.pdf.resize(s.pairs.len(), 0.0);
-                    brdf.pdf_columns(&s.pairs, &mut s.pdf);
-                    pdf.copy_from_slice(&s.pdf);
-                },
-            )
-        })?;
+        let count = shape.iter().product();
+        output.write(
+            |pdf| match (v.rows_in_place(count), l.rows_in_place(count)) {
+                (Some(rv), Some(rl)) => map_rows(
+                    py,
+                    (&v, rv),
+                    (&l, rl),
+                    &shape,
+                    [(pdf, 0)],
+                    || (),
+                    |_, v, l, [pdf]| brdf.pdf_rows(l, v, pdf),
+                ),
+                _ => map_chunks(
+                    py,
+                    (&v, &l),
+                    &shape,
+                    [(pdf, 0)],
+                    PdfColumns::default,
+                    |s, [pdf]| {
+                        s.pdf.resize(s.pairs.len(), 0.0);
+                        brdf.pdf_columns(&s.pairs, &mut s.pdf);
+                        pdf.copy_from_slice(&s.pdf);
+                    },
+                ),
+            },
+        )?;
         output.finish()
     }
 

@@ -1,5 +1,6 @@
 //! NumPy arrays read where they lie, for the kernels over columns and rows (`Brdf::f_columns`,
-//! `Brdf::f_triples`, `Brdf::sample_columns`, `Brdf::sample_rows`): the fast path of
+//! `Brdf::f_triples`, `Brdf::sample_columns`, `Brdf::sample_rows`, `Brdf::pdf_columns`,
+//! `Brdf::pdf_rows`): the fast path of
 //! `Model.eval`, `Model.sample` and `Model.pdf`.
 //!
 //! An input of shape `(..., W)` ([`Rows`]) is read straight from NumPy's memory, float32 or
@@ -13,7 +14,8 @@
 //! for a kernel over rows: [`map_rows`] hands float32 rows to it where they lie, and float64
 //! rows converted chunk by chunk into one buffer per task (GGX `eval` of C-contiguous `(N, 3)`
 //! float32 arrays, 10⁶ pairs on the README's 2-core VM: 3.0–3.1 ns a pair through columns,
-//! 1.9–2.2 so; `sample` 6.8–6.9 through columns, 5.3–6.4 so). Other dtypes (ints, bools,
+//! 1.9–2.2 so; `sample` 6.8–6.9 through columns, 5.3–6.4 so; `pdf` 4.6 through columns, 3.0
+//! so). Other dtypes (ints, bools,
 //! lists) are converted to float32 once by NumPy ([`crate::arrays::float_array`]).
 
 use crate::arrays::{Float, PARALLEL_MIN, float_array, index_text, shape_text};
@@ -444,7 +446,8 @@ pub const ROW_CHUNK: usize = 1024;
 /// with their numbers per element (width); for each chunk the kernel gets the scratch `S`
 /// (made by `scratch` once per rayon task), the chunk's float32 rows of each input and its
 /// part of every output, which it writes in place. No gathering into columns: for kernels
-/// over rows ([`brdfx_core::Brdf::f_triples`], [`brdfx_core::Brdf::sample_rows`]). Errors
+/// over rows ([`brdfx_core::Brdf::f_triples`], [`brdfx_core::Brdf::sample_rows`],
+/// [`brdfx_core::Brdf::pdf_rows`]). Errors
 /// as [`map_chunks`]'.
 pub fn map_rows<S, const W_A: usize, const W_B: usize, const K: usize>(
     py: Python<'_>,

@@ -73,6 +73,11 @@ def test_nan_directions_name_the_index():
     u[-2, 1] = np.nan
     with pytest.raises(ValueError, match=rf"u holds NaN at index \({brdfx.PARALLEL_MIN * 2 - 2},\)"):
         m.sample(np.ones_like(rows), u)
+    # pdf's rows path (C-contiguous v and l, float32 and float64): the same errors.
+    with pytest.raises(ValueError, match=r"l holds -inf at index \(5,\)"):
+        m.pdf(np.ones_like(rows), rows)
+    with pytest.raises(ValueError, match=r"v holds inf at index \(7,\)"):
+        m.pdf(huge, np.ones_like(big))
 
 
 @pytest.mark.parametrize(

@@ -91,6 +91,34 @@ def test_contiguous_draws_sample_as_gathered_columns(model_id):
 
 
 @pytest.mark.parametrize("model_id", MODELS)
+def test_contiguous_pairs_pdf_as_gathered_columns(model_id):
+    """``pdf`` of C-contiguous rows runs ``pdf_rows`` on them in place (float64 converted a
+    chunk at a time); any other layout (here Fortran order) gathers columns for
+    ``pdf_columns``: the same densities bit for bit, every model, float32 and float64, sampled
+    directions and arbitrary ones (below the horizon and zero among them)."""
+    m = brdfx.Model(model_id)
+    rng = np.random.default_rng(17)
+    count = 2 * brdfx.PARALLEL_MIN + 7
+    v64 = rng.normal(size=(count, 3))
+    v64[:, 2] = np.abs(v64[:, 2])
+    v64[:3] = [[0, 0, 0], [0, 0, -1], [3, -4, 1e-3]]
+    l64 = rng.normal(size=(count, 3))
+    half = count // 2
+    drawn, _, _ = m.sample(v64[:half], rng.uniform(size=(half, 2)))
+    l64[:half] = drawn
+    v, l = v64.astype(np.float32), l64.astype(np.float32)
+    rows = m.pdf(v, l)
+    assert np.count_nonzero(rows) > count // 3
+    for got in [
+        m.pdf(v64, l64),
+        m.pdf(np.asfortranarray(v), np.asfortranarray(l)),
+        m.pdf(v, l64),
+    ]:
+        assert np.array_equal(got.view(np.uint32), rows.view(np.uint32))
+    assert np.array_equal(m.pdf(v[:100], l[:100]).view(np.uint32), rows[:100].view(np.uint32))
+
+
+@pytest.mark.parametrize("model_id", MODELS)
 @pytest.mark.parametrize("configured", [False, True], ids=["defaults", "other"])
 def test_eval_equals_cli(cli, model_id, configured):
     info = next(m for m in brdfx.models() if m["id"] == model_id)

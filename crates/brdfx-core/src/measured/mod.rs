@@ -236,6 +236,11 @@ impl Brdf for Measured {
         crate::sampling::columns::pdf_by_pairs(self, pairs, out);
     }
 
+    /// Pair by pair, as `pdf_columns`.
+    fn pdf_rows(&self, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [f32]) {
+        crate::sampling::columns::pdf_rows_by_pairs(self, l, v, out);
+    }
+
     /// Draw by draw: the table has no vectorised form.
     fn sample_columns(
         &self,

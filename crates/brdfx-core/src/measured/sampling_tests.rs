@@ -72,7 +72,8 @@ fn measured_sampler_passes_the_chi2_test() {
     );
 }
 
-/// The rows sampler (draw by draw, as the columns') gives the columns' samples bit for bit.
+/// The rows sampler (draw by draw, as the columns') gives the columns' samples bit for bit, and
+/// the rows density the columns' densities.
 #[test]
 fn rows_and_columns_samplers_agree_bit_for_bit() {
     let draws: Vec<(Vec3, [f32; 2])> = [0.0, 45.0, 89.9]
@@ -83,6 +84,12 @@ fn rows_and_columns_samplers_agree_bit_for_bit() {
         .collect();
     for (label, model) in materials() {
         crate::models::sampling_tests::assert_rows_equal_columns(label, model, &draws);
+        let pairs: Vec<(Vec3, Vec3)> = draws
+            .iter()
+            .filter_map(|&(v, u)| Some((model.sample(v, u)?.l, v)))
+            .chain(draws.iter().map(|&(v, _)| (Vec3::new(0.3, -0.2, 0.9), v)))
+            .collect();
+        crate::models::sampling_tests::assert_pdf_rows_equal_columns(label, model, &pairs);
     }
 }
 

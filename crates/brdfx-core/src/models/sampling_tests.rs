@@ -239,6 +239,31 @@ fn rows_and_columns_samplers_agree_bit_for_bit() {
 /// `model.sample_rows(draws)` gives `model.sample_columns(draws)` bit for bit, with scratch
 /// columns of another length holding NaN beforehand, and leaves the output rows beyond the
 /// draws alone.
+/// `Brdf::pdf_rows` of `pairs` (`(l, v)`) equals `Brdf::pdf_columns` bit for bit, and leaves
+/// the output beyond the pairs alone.
+pub(crate) fn assert_pdf_rows_equal_columns(label: &str, model: &dyn Brdf, pairs: &[(Vec3, Vec3)]) {
+    let mut want = vec![f32::NAN; pairs.len()];
+    model.pdf_columns(&PairColumns::from_pairs(pairs), &mut want);
+    let (l, v): (Vec<[f32; 3]>, Vec<[f32; 3]>) = pairs
+        .iter()
+        .map(|(l, v)| (l.to_array(), v.to_array()))
+        .unzip();
+    const UNTOUCHED: f32 = -7.0;
+    let mut got = vec![UNTOUCHED; pairs.len() + 2];
+    model.pdf_rows(&l, &v, &mut got);
+    for (i, (&want, &got)) in want.iter().zip(&got).enumerate() {
+        assert!(
+            want.to_bits() == got.to_bits(),
+            "{label} pair {i} {:?}: rows {got}, columns {want}",
+            pairs[i]
+        );
+    }
+    assert!(
+        got[pairs.len()..].iter().all(|&x| x == UNTOUCHED),
+        "{label}"
+    );
+}
+
 pub(crate) fn assert_rows_equal_columns(label: &str, model: &dyn Brdf, draws: &[(Vec3, [f32; 2])]) {
     let n = draws.len();
     let mut want = SampleColumns::zeros(n);
@@ -302,7 +327,7 @@ pub(crate) fn assert_rows_equal_columns(label: &str, model: &dyn Brdf, draws: &[
 /// sampler draws (4096 uniform pairs per view) and a grid over the whole sphere (below the
 /// horizon and zero included): within `10⁻³` of the larger, or `10⁻⁶`, where `L` and `V` are
 /// both at least 0.05 above the horizon, within 5 % nearer it (the draw-by-draw test's
-/// tolerances, for the same reason).
+/// tolerances, for the same reason); and `Brdf::pdf_rows` equals `pdf_columns` bit for bit.
 #[test]
 fn pdf_columns_agrees_with_pdf_pair_by_pair() {
     let views: Vec<Vec3> = VIEW_THETA_DEGREES
@@ -330,6 +355,7 @@ fn pdf_columns_agrees_with_pdf_pair_by_pair() {
             pairs.extend(drawn.map(|s| (s.l, v)));
             pairs.extend(grid.iter().map(|&l| (l, v)));
         }
+        assert_pdf_rows_equal_columns(&label, model.as_ref(), &pairs);
         let mut got = vec![f32::NAN; pairs.len()];
         model.pdf_columns(&PairColumns::from_pairs(&pairs), &mut got);
         for (&(l, v), &got) in pairs.iter().zip(&got) {

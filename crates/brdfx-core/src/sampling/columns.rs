@@ -28,7 +28,8 @@
 //!
 //! [`crate::Brdf::pdf_columns`] ([`pdf_plan_columns`]) evaluates the plan's density over
 //! columns of pairs in two such loops (the mixture per view, then the density), as
-//! [`crate::Brdf::pdf`] does pair by pair ([`pdf_by_pairs`]).
+//! [`crate::Brdf::pdf`] does pair by pair ([`pdf_by_pairs`]); [`crate::Brdf::pdf_rows`]
+//! ([`pdf_plan_rows`]) runs them on pairs held as rows.
 
 use super::Sample;
 use super::half_vector::HalfVectorDensity;
@@ -392,13 +393,52 @@ pub fn pdf_by_pairs<B: Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &mut 
 /// ([`SamplingPlan::pdf_with`] with [`Vectorised`]). Pairs beyond the shorter of `pairs` and
 /// `out` are left alone.
 pub fn pdf_plan_columns<B: Brdf + ?Sized>(model: &B, pairs: &PairColumns, out: &mut [f32]) {
-    let plan = model.sampling_plan();
     let n = pairs.len().min(out.len());
-    let out = &mut out[..n];
+    pdf_plan(model, Pairs::Columns(pairs), &mut out[..n]);
+}
+
+/// [`pdf_plan_columns`] over pairs held as rows (`l[i]`, `v[i]`: the default
+/// [`crate::Brdf::pdf_rows`]): the same loops, reading the rows where they lie, so the same
+/// densities bit for bit. Pairs beyond the shortest of the three slices are left alone.
+pub fn pdf_plan_rows<B: Brdf + ?Sized>(model: &B, l: &[[f32; 3]], v: &[[f32; 3]], out: &mut [f32]) {
+    let n = l.len().min(v.len()).min(out.len());
+    let pairs = Pairs::Rows {
+        l: &l[..n],
+        v: &v[..n],
+    };
+    pdf_plan(model, pairs, &mut out[..n]);
+}
+
+/// [`crate::Brdf::pdf`] pair by pair from rows (the fallback of [`crate::Brdf::pdf_rows`] for
+/// the models whose `pdf_columns` is [`pdf_by_pairs`]).
+pub fn pdf_rows_by_pairs<B: Brdf + ?Sized>(
+    model: &B,
+    l: &[[f32; 3]],
+    v: &[[f32; 3]],
+    out: &mut [f32],
+) {
+    for ((p, &l), &v) in out.iter_mut().zip(l).zip(v) {
+        *p = model.pdf(Vec3::from_array(v), Vec3::from_array(l));
+    }
+}
+
+/// Where the density loops read a batch's pairs.
+#[derive(Clone, Copy)]
+enum Pairs<'a> {
+    Columns(&'a PairColumns),
+    Rows {
+        l: &'a [[f32; 3]],
+        v: &'a [[f32; 3]],
+    },
+}
+
+/// The density loops of [`pdf_plan_columns`] over the `out.len()` pairs of `pairs`.
+fn pdf_plan<B: Brdf + ?Sized>(model: &B, pairs: Pairs<'_>, out: &mut [f32]) {
+    let plan = model.sampling_plan();
     with_fixed_view_factor!(plan.view_factor, |factor| run_widest(Mixtures {
         plan: &plan,
         factor,
-        v: &pairs.v,
+        pairs,
         q: &mut *out,
     }));
     with_fixed_strategy!(plan.strategy, |strategy| run_widest(Densities {
@@ -516,12 +556,12 @@ impl<F: Fn() -> ViewFactor> Views<'_, F> {
     }
 }
 
-/// Loop 1 of [`pdf_plan_columns`]: `q` the mixture's specular probability for each view of `v`
-/// (as [`Views`], without keeping the unit views).
+/// Loop 1 of [`pdf_plan_columns`]: `q` the mixture's specular probability for each view of
+/// `pairs` (as [`Views`], without keeping the unit views).
 struct Mixtures<'a, F> {
     plan: &'a SamplingPlan<'a>,
     factor: F,
-    v: &'a [Vec<f32>; 3],
+    pairs: Pairs<'a>,
     q: &'a mut [f32],
 }
 
@@ -529,11 +569,27 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Mixtures<'_, F> {
     #[inline(always)]
     fn run(self) {
         let n = self.q.len();
-        let [vx, vy, vz] = self.v.each_ref().map(|c| &c[..n]);
+        match self.pairs {
+            Pairs::Columns(pairs) => {
+                let [vx, vy, vz] = pairs.v.each_ref().map(|c| &c[..n]);
+                self.run_reading(|i| Vec3::new(vx[i], vy[i], vz[i]));
+            }
+            Pairs::Rows { v, .. } => {
+                let v = &v[..n];
+                self.run_reading(|i| Vec3::from_array(v[i]));
+            }
+        }
+    }
+}
+
+impl<F: Fn() -> ViewFactor> Mixtures<'_, F> {
+    /// The loop, with `view(i)` pair `i`'s view (read from a slice of `n`, as
+    /// [`Views::run_reading`]).
+    #[inline(always)]
+    fn run_reading(self, view: impl Fn(usize) -> Vec3) {
         let plan = plan_with_factor(self.plan, &self.factor);
         for (i, q) in self.q.iter_mut().enumerate() {
-            let v = Vec3::new(vx[i], vy[i], vz[i]);
-            *q = unit_view_and_mixture(&plan, v).1;
+            *q = unit_view_and_mixture(&plan, view(i)).1;
         }
     }
 }
@@ -543,7 +599,7 @@ impl<F: Fn() -> ViewFactor> VectorLoop for Mixtures<'_, F> {
 struct Densities<'a, S> {
     plan: &'a SamplingPlan<'a>,
     strategy: S,
-    pairs: &'a PairColumns,
+    pairs: Pairs<'a>,
     pdf: &'a mut [f32],
 }
 
@@ -551,12 +607,34 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>> VectorLoop for Densities<'a, S> {
     #[inline(always)]
     fn run(self) {
         let n = self.pdf.len();
-        let [lx, ly, lz] = self.pairs.l.each_ref().map(|c| &c[..n]);
-        let [vx, vy, vz] = self.pairs.v.each_ref().map(|c| &c[..n]);
+        match self.pairs {
+            Pairs::Columns(pairs) => {
+                let [lx, ly, lz] = pairs.l.each_ref().map(|c| &c[..n]);
+                let [vx, vy, vz] = pairs.v.each_ref().map(|c| &c[..n]);
+                self.run_reading(|i| {
+                    (
+                        Vec3::new(lx[i], ly[i], lz[i]),
+                        Vec3::new(vx[i], vy[i], vz[i]),
+                    )
+                });
+            }
+            Pairs::Rows { l, v } => {
+                let (l, v) = (&l[..n], &v[..n]);
+                self.run_reading(|i| (Vec3::from_array(l[i]), Vec3::from_array(v[i])));
+            }
+        }
+    }
+}
+
+impl<'a, S: Fn() -> SpecularStrategy<'a>> Densities<'a, S> {
+    /// The loop, with `pair(i)` pair `i`'s `(l, v)` (read from slices of `n`, as
+    /// [`Views::run_reading`]).
+    #[inline(always)]
+    fn run_reading(self, pair: impl Fn(usize) -> (Vec3, Vec3)) {
         let plan = plan_with_strategy(self.plan, &self.strategy);
         for (i, pdf) in self.pdf.iter_mut().enumerate() {
-            let v = unit_above(Vec3::new(vx[i], vy[i], vz[i]));
-            let l = unit_above(Vec3::new(lx[i], ly[i], lz[i]));
+            let (l, v) = pair(i);
+            let (v, l) = (unit_above(v), unit_above(l));
             let mixture = LobeMixture {
                 specular_probability: *pdf,
             };
