@@ -7,7 +7,7 @@ use crate::arrays::{
     to_numpy,
 };
 use crate::gpu::{context, direction_pairs, rgb_array};
-use crate::strided::{ChunkColumns, FloatArray, Output, map_chunks, map_rows};
+use crate::strided::{ChunkColumns, FloatArray, Output, map_rows_or_chunks};
 use brdfx_core::albedo::{AlbedoStrategy, estimate_albedo};
 use brdfx_core::columns::{PairColumns, RgbColumns, write_triples};
 use brdfx_core::geometry::direction_from_spherical;
@@ -330,29 +330,22 @@ impl Model {
         let (l, v) = (l.rows::<3>("l", &shape)?, v.rows::<3>("v", &shape)?);
         let output = Output::new(py, out, &shape, 3)?;
         let brdf = &*self.brdf;
-        let count = shape.iter().product();
-        output.write(|f| match (l.rows_in_place(count), v.rows_in_place(count)) {
-            (Some(rl), Some(rv)) => map_rows(
-                py,
-                (&l, rl),
-                (&v, rv),
-                &shape,
-                [(f, 3)],
-                || (),
-                |(), l, v, [f]| brdf.f_triples(l, v, f.as_chunks_mut().0),
-            ),
-            _ => map_chunks(
+        output.write(|f| {
+            map_rows_or_chunks(
                 py,
                 (&l, &v),
                 &shape,
                 [(f, 3)],
-                EvalColumns::default,
-                |s, [f]| {
+                (
+                    || (),
+                    |(), l, v, [f]| brdf.f_triples(l, v, f.as_chunks_mut().0),
+                ),
+                (EvalColumns::default, |s, [f]| {
                     s.f.resize(s.pairs.len());
                     brdf.f_columns(&s.pairs, &mut s.f);
                     s.f.write_rgb(f);
-                },
-            ),
+                }),
+            )
         })?;
         output.finish()
     }
@@ -415,43 +408,30 @@ impl Model {
             Output::new(py, None, &shape, 3)?,
         ];
         let brdf = &*self.brdf;
-        let count = shape.iter().product();
         outputs[0].write(|l| {
             outputs[1].write(|pdf| {
                 outputs[2].write(|weight| {
-                    let outs = [(l, 3), (pdf, 0), (weight, 3)];
-                    match (v.rows_in_place(count), u.rows_in_place(count)) {
-                        (Some(rv), Some(ru)) => map_rows(
-                            py,
-                            (&v, rv),
-                            (&u, ru),
-                            &shape,
-                            outs,
-                            SampleColumns::default,
-                            |scratch, v, u, [l, pdf, weight]| {
-                                let out = SampleRows {
-                                    l: l.as_chunks_mut().0,
-                                    pdf,
-                                    weight: weight.as_chunks_mut().0,
-                                };
-                                brdf.sample_rows(DrawRows { v, u }, out, scratch);
-                            },
-                        ),
-                        _ => map_chunks(
-                            py,
-                            (&v, &u),
-                            &shape,
-                            outs,
-                            SampleScratch::default,
-                            |s, [l, pdf, weight]| {
-                                s.samples.resize(s.draws.len());
-                                brdf.sample_columns(&s.draws, &mut s.samples);
-                                write_triples(&s.samples.pairs.l, l);
-                                pdf.copy_from_slice(&s.samples.pdf);
-                                s.samples.weight.write_rgb(weight);
-                            },
-                        ),
-                    }
+                    map_rows_or_chunks(
+                        py,
+                        (&v, &u),
+                        &shape,
+                        [(l, 3), (pdf, 0), (weight, 3)],
+                        (SampleColumns::default, |scratch, v, u, [l, pdf, weight]| {
+                            let out = SampleRows {
+                                l: l.as_chunks_mut().0,
+                                pdf,
+                                weight: weight.as_chunks_mut().0,
+                            };
+                            brdf.sample_rows(DrawRows { v, u }, out, scratch);
+                        }),
+                        (SampleScratch::default, |s, [l, pdf, weight]| {
+                            s.samples.resize(s.draws.len());
+                            brdf.sample_columns(&s.draws, &mut s.samples);
+                            write_triples(&s.samples.pairs.l, l);
+                            pdf.copy_from_slice(&s.samples.pdf);
+                            s.samples.weight.write_rgb(weight);
+                        }),
+                    )
                 })
             })
         })?;
@@ -478,32 +458,20 @@ impl Model {
         let (v, l) = (v.rows::<3>("v", &shape)?, l.rows::<3>("l", &shape)?);
         let output = Output::new(py, None, &shape, 0)?;
         let brdf = &*self.brdf;
-        let count = shape.iter().product();
-        output.write(
-            |pdf| match (v.rows_in_place(count), l.rows_in_place(count)) {
-                (Some(rv), Some(rl)) => map_rows(
-                    py,
-                    (&v, rv),
-                    (&l, rl),
-                    &shape,
-                    [(pdf, 0)],
-                    || (),
-                    |_, v, l, [pdf]| brdf.pdf_rows(l, v, pdf),
-                ),
-                _ => map_chunks(
-                    py,
-                    (&v, &l),
-                    &shape,
-                    [(pdf, 0)],
-                    PdfColumns::default,
-                    |s, [pdf]| {
-                        s.pdf.resize(s.pairs.len(), 0.0);
-                        brdf.pdf_columns(&s.pairs, &mut s.pdf);
-                        pdf.copy_from_slice(&s.pdf);
-                    },
-                ),
-            },
-        )?;
+        output.write(|pdf| {
+            map_rows_or_chunks(
+                py,
+                (&v, &l),
+                &shape,
+                [(pdf, 0)],
+                (|| (), |(), v, l, [pdf]| brdf.pdf_rows(l, v, pdf)),
+                (PdfColumns::default, |s, [pdf]| {
+                    s.pdf.resize(s.pairs.len(), 0.0);
+                    brdf.pdf_columns(&s.pairs, &mut s.pdf);
+                    pdf.copy_from_slice(&s.pdf);
+                }),
+            )
+        })?;
         output.finish()
     }
 

@@ -364,6 +364,35 @@ impl<const W_A: usize, const W_B: usize> VectorLoop for Gather<'_, '_, W_A, W_B>
     }
 }
 
+/// A kernel with the scratch it runs in: the function that makes the scratch once per rayon
+/// task, and the kernel itself.
+pub type Kernel<F, K> = (F, K);
+
+/// Runs the kernel over rows (`rows`, [`map_rows`]) where both inputs' rows lie one after
+/// another, else the kernel over gathered columns (`columns`, [`map_chunks`]): how `eval`,
+/// `sample` and `pdf` pick their path. The two kernels must compute the same values.
+pub fn map_rows_or_chunks<R, S, const W_A: usize, const W_B: usize, const K: usize>(
+    py: Python<'_>,
+    (a, b): (&Input<'_, W_A>, &Input<'_, W_B>),
+    shape: &[usize],
+    outputs: [(&mut [f32], usize); K],
+    rows: Kernel<
+        impl Fn() -> R + Sync + Send,
+        impl Fn(&mut R, &[[f32; W_A]], &[[f32; W_B]], [&mut [f32]; K]) + Sync + Send,
+    >,
+    columns: Kernel<impl Fn() -> S + Sync + Send, impl Fn(&mut S, [&mut [f32]; K]) + Sync + Send>,
+) -> PyResult<()>
+where
+    R: Send,
+    S: ChunkColumns<W_A, W_B>,
+{
+    let count = shape.iter().product();
+    match (a.rows_in_place(count), b.rows_in_place(count)) {
+        (Some(ra), Some(rb)) => map_rows(py, (a, ra), (b, rb), shape, outputs, rows.0, rows.1),
+        _ => map_chunks(py, (a, b), shape, outputs, columns.0, columns.1),
+    }
+}
+
 /// Runs `kernel` over `count` elements of the inputs `a` and `b`, [`CHUNK`] at a time, in
 /// parallel (rayon, GIL released) from [`PARALLEL_MIN`] elements. `outputs` are the call's
 /// output arrays as C-order slices with their numbers per element (width); for each chunk the
