@@ -11,11 +11,11 @@ use crate::columns::{
 };
 use crate::geometry::unit_vector;
 use crate::params::{ParamError, ParamSpec, ParamValues};
-use crate::sampling::Sample;
 use crate::sampling::columns::{DrawColumns, DrawRows, SampleColumns, SampleRows};
 use crate::sampling::half_vector::HalfVectorDensity;
 use crate::sampling::mixture::mean;
 use crate::sampling::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
+use crate::sampling::{Sample, clamp_unit};
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
 
@@ -208,11 +208,6 @@ pub trait Brdf: Send + Sync + std::fmt::Debug {
 pub fn sample_towards<B: Brdf + ?Sized>(model: &B, v: Vec3, l: Option<Vec3>) -> Option<Sample> {
     let l = unit_vector(l?).filter(|l| l.z > 0.0)?;
     Sample::new(l, model.pdf_local(v, l), model.f(l, v))
-}
-
-/// `x` in `[0, 1]`, with NaN read as 0.
-fn clamp_unit(x: f32) -> f32 {
-    if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) }
 }
 
 /// What a model is, for listings, UIs and tests.

@@ -1,4 +1,4 @@
-//! `exp`, `ln`, `pow`, `atan2`, `sin_cos`, `tan`, `ln_1p` and `exp_m1` in plain `f32` arithmetic (no call, no table, no branch), so
+//! `exp`, `ln`, `pow`, `atan2`, `sin_cos` (of radians or of turns), `tan`, `ln_1p` and `exp_m1` in plain `f32` arithmetic (no call, no table, no branch), so
 //! that a loop calling them vectorises ([`crate::columns::eval_columns`]) and its scalar form
 //! gives the same bits ([`crate::Brdf::f`]).
 //!
@@ -111,8 +111,16 @@ pub fn atan2(y: f32, x: f32) -> f32 {
 pub fn ln(x: f32) -> f32 {
     let subnormal = x < f32::MIN_POSITIVE;
     let scaled = if subnormal { x * 8_388_608.0 } else { x };
-    let bits = scaled.to_bits();
-    let e = ((bits >> 23) & 0xff) as i32 - 126 - if subnormal { 23 } else { 0 };
+    let bias = if subnormal { 126 + 23 } else { 126 };
+    ln_ends(x, ln_reduced(scaled, bias))
+}
+
+/// [`ln`]'s work on a normal `x` (or on `x · 2²³` for a subnormal one, with `bias` 126 + 23
+/// rather than 126, the exponent's bias less one).
+#[inline(always)]
+fn ln_reduced(x: f32, bias: i32) -> f32 {
+    let bits = x.to_bits();
+    let e = ((bits >> 23) & 0xff) as i32 - bias;
     let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f00_0000);
     let below = m < std::f32::consts::FRAC_1_SQRT_2;
     let fe = (e - i32::from(below)) as f32;
@@ -128,7 +136,13 @@ pub fn ln(x: f32) -> f32 {
     let mut y = p * m * z;
     y += -2.121_944_4e-4 * fe;
     y += -0.5 * z;
-    let value = m + y + 0.693_359_4 * fe;
+    m + y + 0.693_359_4 * fe
+}
+
+/// `value` (computed by [`ln_reduced`]) with the ends of `ln` set: `−∞` at `0`, `+∞` at `+∞`,
+/// NaN below `0` and for NaN.
+#[inline(always)]
+fn ln_ends(x: f32, value: f32) -> f32 {
     let value = if x == 0.0 { f32::NEG_INFINITY } else { value };
     let value = if x == f32::INFINITY { x } else { value };
     if x < 0.0 || x.is_nan() {
@@ -162,6 +176,28 @@ pub fn sin_cos(x: f32) -> (f32, f32) {
     let n = shifted - ROUND;
     let quadrant = shifted.to_bits().wrapping_sub(ROUND.to_bits());
     let r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
+    sin_cos_reduced(r, quadrant)
+}
+
+/// `(sin 2πt, cos 2πt)` for an angle of `t` turns, `|t| ≤ 2¹⁸` (a sampler's azimuth `u`):
+/// reduced in turns, `4t = n + f` with `f = 4t − n` exact (`4t` is, and `n` is the integer
+/// nearest it), so the one rounding is of `r = f · π/2`; then [`sin_cos`]'s polynomials. Five
+/// operations where `sin_cos(2πt)` takes eleven (the product `2πt` and the three-part
+/// reduction), and more accurate: `2πt` rounded is up to `4 · 10⁻⁷` from the angle near a full
+/// turn. Within 2 ulp of `sin 2πt` and `cos 2πt`, or `10⁻⁷` absolute near their zeros (tested).
+#[inline(always)]
+pub fn sin_cos_turns(t: f32) -> (f32, f32) {
+    let quarters = 4.0 * t;
+    let shifted = quarters + ROUND;
+    let n = shifted - ROUND;
+    let quadrant = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    sin_cos_reduced((quarters - n) * FRAC_PI_2, quadrant)
+}
+
+/// `(sin, cos)` of `r + nπ/2` from `r ∈ [−π/4, π/4]` and the quadrant's low bits `n mod 4`
+/// (Cephes' `sinf`/`cosf` polynomials).
+#[inline(always)]
+fn sin_cos_reduced(r: f32, quadrant: u32) -> (f32, f32) {
     let z = r * r;
     let sin_r = ((-1.951_529_6e-4 * z + 8.332_161e-3) * z - 1.666_665_5e-1) * z * r + r;
     let cos_r =
@@ -190,11 +226,12 @@ pub fn tan(x: f32) -> f32 {
 
 /// `ln(1 + y)` for `y ≥ −1`, accurate for small `|y|`: `ln(w) · y/(w − 1)` with `w = 1 + y`
 /// (Goldberg 1991, Theorem 4), `y` itself where `w` rounds to 1; `−∞` at `−1`, NaN below.
+/// `w` is never subnormal (it is `0` or at least `2⁻²⁴`), so [`ln`]'s scaling is left out.
 #[inline(always)]
 pub fn ln_1p(y: f32) -> f32 {
     let w = 1.0 + y;
     let d = w - 1.0;
-    let value = ln(w) * (y / if d == 0.0 { 1.0 } else { d });
+    let value = ln_ends(w, ln_reduced(w, 126)) * (y / if d == 0.0 { 1.0 } else { d });
     let value = if d == 0.0 { y } else { value };
     if w == f32::INFINITY { w } else { value }
 }
@@ -224,6 +261,8 @@ pub fn angle_between(a: glam::Vec3, b: glam::Vec3) -> f32 {
 /// errors (a few ulp, see each function here).
 pub trait Maths {
     fn sin_cos(x: f32) -> (f32, f32);
+    /// `(sin 2πt, cos 2πt)`, an azimuth given in turns.
+    fn sin_cos_turns(t: f32) -> (f32, f32);
     fn ln_1p(x: f32) -> f32;
     fn exp_m1(x: f32) -> f32;
     fn exp(x: f32) -> f32;
@@ -233,13 +272,17 @@ pub trait Maths {
     fn atan(x: f32) -> f32;
 }
 
-/// libm's functions (`f32::sin_cos`, `ln_1p`, `exp_m1`, `exp`, `powf`, `atan2`, `tan`, `atan`).
+/// libm's functions (`f32::sin_cos`, the same of `2πt` for `sin_cos_turns`, `ln_1p`, `exp_m1`, `exp`, `powf`, `atan2`, `tan`, `atan`).
 pub struct Libm;
 
 impl Maths for Libm {
     #[inline(always)]
     fn sin_cos(x: f32) -> (f32, f32) {
         x.sin_cos()
+    }
+    #[inline(always)]
+    fn sin_cos_turns(t: f32) -> (f32, f32) {
+        (std::f32::consts::TAU * t).sin_cos()
     }
     #[inline(always)]
     fn ln_1p(x: f32) -> f32 {
@@ -278,6 +321,10 @@ impl Maths for Vectorised {
     #[inline(always)]
     fn sin_cos(x: f32) -> (f32, f32) {
         sin_cos(x)
+    }
+    #[inline(always)]
+    fn sin_cos_turns(t: f32) -> (f32, f32) {
+        sin_cos_turns(t)
     }
     #[inline(always)]
     fn ln_1p(x: f32) -> f32 {
@@ -341,6 +388,34 @@ mod tests {
             "worst {worst} (ulp, or 10⁻⁷ units near zeros)"
         );
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn sin_cos_turns_is_within_two_ulp_of_the_turns_angle() {
+        // Against f64's sin and cos of 2π t for the f32 t itself (not of 2πt rounded to f32),
+        // over every draw-sized step of [−3, 3] turns and the quarter turns exactly.
+        let mut worst = 0.0f64;
+        for i in 0..=600_000 {
+            let t = -3.0 + 6.0 * i as f32 / 600_000.0;
+            let (s, c) = sin_cos_turns(t);
+            let (ws, wc) = (std::f64::consts::TAU * f64::from(t)).sin_cos();
+            for (got, want) in [(s, ws), (c, wc)] {
+                let err = if want.abs() < 1e-2 {
+                    (got as f64 - want).abs() / 1e-7 * 2.0
+                } else {
+                    ulps(got, want)
+                };
+                worst = worst.max(err);
+            }
+        }
+        assert!(
+            worst <= 2.0,
+            "worst {worst} (ulp, or 10⁻⁷ units near zeros)"
+        );
+        for (t, want) in [(0.0, (0.0, 1.0)), (0.25, (1.0, 0.0)), (0.5, (0.0, -1.0))] {
+            assert_eq!(sin_cos_turns(t), want, "{t}");
+        }
+        assert_eq!(sin_cos_turns(0.75), (-1.0, 0.0));
     }
 
     #[test]

@@ -153,13 +153,18 @@ fn a_skewed_sampler_fails_the_chi2_test() {
 /// is within 0.01 of `−V` (back-scattered at grazing view: the half vector is the normalised
 /// `L + V`, a difference of nearly equal numbers, and one ulp of `L` moves the density by up to
 /// 12 % there: Beckmann's half vectors of Ward and Cook-Torrance at `α = 0.05`). A draw within `10⁻⁴`
-/// of the horizon may be kept by one and refused by the other (rounding of `L.z` there); at
-/// most 0.1 % of the draws are.
+/// of the horizon may be kept by one and refused by the other (rounding of `L.z` there), and so
+/// may a draw on the edge of its lobe's support, density below `10⁻¹²` sr⁻¹ (`f_4` at
+/// `n = 500` and `u = (1, 1)`: the lobe `(1 − x/4)⁴` is `10⁻²⁵` one ulp of the azimuth inside
+/// its end and zero outside, and the loops' azimuth, in turns, is libm's `2πu` less its
+/// rounding); at most 0.1 % of the draws are either. Edge draws kept by both need only agree
+/// in direction.
 #[test]
 fn columns_and_scalar_samplers_agree_draw_by_draw() {
     let draws = draws_at_every_view();
     let close =
         |a: f32, b: f32, relative: f32| (a - b).abs() <= relative * a.abs().max(b.abs()) + 1e-6;
+    let on_edge = |s: &Sample| s.pdf < 1e-12;
     let mut failures = Vec::new();
     for (label, model) in sampling_case_models() {
         let mut out = SampleColumns::zeros(draws.len());
@@ -169,6 +174,9 @@ fn columns_and_scalar_samplers_agree_draw_by_draw() {
             let (want, got) = (model.sample(v, u), out.get(i));
             let agree = match (want, got) {
                 (None, None) => true,
+                (Some(w), Some(g)) if on_edge(&w) || on_edge(&g) => {
+                    (w.l - g.l).abs().max_element() <= 1e-4
+                }
                 (Some(w), Some(g)) => {
                     let grazing = w.l.z.min(v.normalize().z) < 0.05;
                     let cancelling = (w.l + v.normalize()).length() < 0.01;
@@ -185,7 +193,7 @@ fn columns_and_scalar_samplers_agree_draw_by_draw() {
                 }
                 (Some(s), None) | (None, Some(s)) => {
                     horizon += 1;
-                    s.l.z < 1e-4
+                    s.l.z < 1e-4 || on_edge(&s)
                 }
             };
             if !agree {

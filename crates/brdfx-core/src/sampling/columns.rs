@@ -6,7 +6,7 @@
 //! unit the CPU has ([`crate::columns::run_widest`]):
 //! 1. the views normalised and checked as [`crate::Brdf::sample`] checks them, and the
 //!    mixture's selection probability per view ([`SamplingPlan::mixture`]);
-//! 2. the direction drawn and its density, by the very code of the scalar sampler
+//! 2. the direction drawn, then (a second pass) its density, by the very code of the scalar sampler
 //!    ([`SamplingPlan::sample_with`], [`SamplingPlan::pdf_with`], as
 //!    [`crate::model::sample_towards`] normalises), with the strategy fixed for the loop and
 //!    the transcendental functions of [`Vectorised`] instead of libm's, so the loop vectorises;
@@ -31,10 +31,10 @@
 //! [`crate::Brdf::pdf`] does pair by pair ([`pdf_by_pairs`]); [`crate::Brdf::pdf_rows`]
 //! ([`pdf_plan_rows`]) runs them on pairs held as rows.
 
-use super::Sample;
-use super::half_vector::HalfVectorDensity;
+use super::half_vector::{HalfVectorDensity, reflect};
 use super::mixture::LobeMixture;
 use super::plan::{SamplingPlan, SpecularStrategy, ViewFactor};
+use super::{Sample, clamp_unit};
 use crate::Brdf;
 use crate::columns::{PairColumns, RgbColumns, VectorLoop, run_widest};
 use crate::geometry::unit_or_zero;
@@ -680,6 +680,13 @@ fn all_specular(q: &[f32]) -> bool {
 /// selection probability loop 1 left there), zero where no direction is drawn; `strategy`
 /// makes the plan's strategy anew for each draw, so that its variant is a constant of the loop.
 /// With `ALL_SPECULAR` every draw's probability is 1 ([`all_specular`]).
+///
+/// Two passes over the draws, the directions ([`direction`]) and then their densities
+/// ([`density`]): one loop doing both had a body of about 300 instructions for `f416` (its
+/// `ln_1p`, `exp_m1`, `sin_cos`, then the half vector of `L + V` and the lobe again), too long
+/// for the core to overlap one draw's chain of dependent operations with the next draw's,
+/// and split in two it took 15 % less time (A/B binaries alternating, 2026-12-25; GGX, whose
+/// density is shorter, the same).
 struct Directions<'a, S, const ALL_SPECULAR: bool> {
     plan: &'a SamplingPlan<'a>,
     strategy: S,
@@ -700,12 +707,35 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>, const ALL_SPECULAR: bool> VectorLoop
         let [lx, ly, lz] = self.pairs.l.each_mut().map(|c| &mut c[..n]);
         let pdf = &mut self.pdf[..n];
         let plan = plan_with_strategy(self.plan, &self.strategy);
+        match (ALL_SPECULAR, plan.strategy) {
+            (true, SpecularStrategy::HalfVector(ref density)) => {
+                // What `direction` computes where the specular strategy is always chosen (its
+                // `u₀` rescaled by 1), in two passes: the polar coordinates, held in `lx`, then
+                // the half vectors and the reflections.
+                for (polar, &u0) in lx.iter_mut().zip(u0) {
+                    *polar = density.polar_with::<Vectorised>(clamp_unit(u0));
+                }
+                for i in 0..n {
+                    let v = Vec3::new(vx[i], vy[i], vz[i]);
+                    let h = density.from_polar_with::<Vectorised>(lx[i], clamp_unit(u1[i]));
+                    let l = kept_direction(v, Some(reflect(v, h)));
+                    (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+                }
+            }
+            _ => {
+                for i in 0..n {
+                    let v = Vec3::new(vx[i], vy[i], vz[i]);
+                    let q = if ALL_SPECULAR { 1.0 } else { pdf[i] };
+                    let l = direction(&plan, q, v, [u0[i], u1[i]]);
+                    (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
+                }
+            }
+        }
         for i in 0..n {
             let v = Vec3::new(vx[i], vy[i], vz[i]);
+            let l = Vec3::new(lx[i], ly[i], lz[i]);
             let q = if ALL_SPECULAR { 1.0 } else { pdf[i] };
-            let (l, density) = direction_and_density(&plan, q, v, [u0[i], u1[i]]);
-            (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
-            pdf[i] = density;
+            pdf[i] = density(&plan, q, v, l);
         }
     }
 }
@@ -728,27 +758,43 @@ fn uniform_columns<'a>(draws: Draws<'a>, spare: &'a mut [Vec<f32>; 3], n: usize)
     }
 }
 
-/// One draw of loop 2: the direction drawn for the unit view `v` (zero where loop 1 refused
-/// it) with the uniform numbers `u` (clamped) and the mixture's specular probability `q`, and
-/// its density; both zero where no direction is drawn.
+/// One draw of loop 2's first pass: the direction drawn for the unit view `v` (zero where
+/// loop 1 refused it) with the uniform numbers `u` (clamped) and the mixture's specular
+/// probability `q`; zero where no direction is drawn. `L` is normalised as `sample_towards`
+/// does (by `unit_vector`, so that `pdf`, normalising it again, sees this very `L`: where `L`
+/// is nearly `−V`, at a grazing view, the half vector is the rounding of `L + V`, and one ulp
+/// of `L` moves the density severalfold).
 #[inline(always)]
-fn direction_and_density(plan: &SamplingPlan, q: f32, v: Vec3, u: [f32; 2]) -> (Vec3, f32) {
+fn direction(plan: &SamplingPlan, q: f32, v: Vec3, u: [f32; 2]) -> Vec3 {
     let u = u.map(clamp_unit);
     let mixture = LobeMixture {
         specular_probability: q,
     };
-    let drawn = plan.sample_with::<Vectorised>(mixture, v, u);
-    // `sample_towards`: `L` normalised (by `unit_vector`, so that `pdf`, normalising it again,
-    // sees this very `L`: where `L` is nearly `−V`, at a grazing view, the half vector is the
-    // rounding of `L + V`, and one ulp of `L` moves the density severalfold).
+    kept_direction(v, plan.sample_with::<Vectorised>(mixture, v, u))
+}
+
+/// The direction `drawn` for the view `v` normalised as [`direction`] says, or zero where no
+/// direction is drawn (none, below the horizon, or a view loop 1 refused).
+#[inline(always)]
+fn kept_direction(v: Vec3, drawn: Option<Vec3>) -> Vec3 {
     let l = unit_above(drawn.unwrap_or(Vec3::ZERO));
-    let density = plan.pdf_with::<Vectorised>(mixture, v, l);
-    let valid = v.z > 0.0 && l.z > 0.0;
-    if valid {
-        (l, density)
+    if v.z > 0.0 && l.z > 0.0 {
+        l
     } else {
-        (Vec3::ZERO, 0.0)
+        Vec3::ZERO
     }
+}
+
+/// One draw of loop 2's second pass: the density with which the plan draws `l` (the first
+/// pass's direction) for the unit view `v` under the specular probability `q`; zero where no
+/// direction was drawn.
+#[inline(always)]
+fn density(plan: &SamplingPlan, q: f32, v: Vec3, l: Vec3) -> f32 {
+    let mixture = LobeMixture {
+        specular_probability: q,
+    };
+    let density = plan.pdf_with::<Vectorised>(mixture, v, l);
+    if v.z > 0.0 && l.z > 0.0 { density } else { 0.0 }
 }
 
 /// Loop 3: `weight = f cos θ_L / pdf` from the values `f` that `f_columns` left in `weight`,
@@ -801,10 +847,4 @@ fn weighed(l: Vec3, p: f32, f: Vec3) -> (Vec3, f32, Vec3) {
     } else {
         (Vec3::ZERO, 0.0, Vec3::ZERO)
     }
-}
-
-/// `x` in `[0, 1]`, with NaN read as 0 (as [`crate::Brdf::sample`] clamps `u`).
-#[inline(always)]
-fn clamp_unit(x: f32) -> f32 {
-    if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) }
 }

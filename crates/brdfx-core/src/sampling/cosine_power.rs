@@ -50,8 +50,8 @@ pub struct PowerPiece {
     q: f32,
     /// `∫_{x0}^{x1} (1 − x/a)^a dx`.
     integral: f32,
-    /// The exponent `a` as a number.
-    a: f32,
+    /// `a · t0`, the scale of the inversion's `expm1` (one number to pick per draw, not two).
+    a_t0: f32,
     /// `1/(a + 1)`, kept rather than taken where it is used: a loop whose draws pick one of
     /// two pieces would select between the two pieces' `a + 1` and divide by the one picked.
     recip_a1: f32,
@@ -77,7 +77,7 @@ impl PowerPiece {
             t0,
             q,
             integral,
-            a,
+            a_t0: a * t0,
             recip_a1: (a + 1.0).recip(),
         }
     }
@@ -110,19 +110,19 @@ impl PowerPiece {
     /// [`Self::sample`] with the `ln_1p` and `exp_m1` of `M` ([`crate::vector_math::Maths`]).
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: f32) -> f32 {
-        invert::<M>(self.x0, self.x1, self.t0, self.q, self.a, self.recip_a1, u)
+        invert::<M>(self.x0, self.x1, self.a_t0, self.q, self.recip_a1, u)
     }
 }
 
-/// The inversion of [`PowerPiece::sample_with`] on the piece's numbers: `x0, x1, t0, q, a` as
-/// [`PowerPiece`]'s fields, and `1/(a + 1)` (a multiplication in the loop: where the piece is
+/// The inversion of [`PowerPiece::sample_with`] on the piece's numbers: `x0, x1, q` as
+/// [`PowerPiece`]'s fields, `a_t0 = a · t0` and `1/(a + 1)` (a multiplication in the loop: where the piece is
 /// fixed for a loop over draws, so is this reciprocal, which the compiler then takes once, and
 /// a division costs several multiplications). `x` is kept in `[x0, x1]` by two selects rather than `f32::clamp`
 /// (whose check of its bounds is a branch to a panic), so that a loop whose draws use different
 /// pieces vectorises; the same value as `clamp` for `x0 ≤ x1`, NaN included.
 #[inline(always)]
-fn invert<M: Maths>(x0: f32, x1: f32, t0: f32, q: f32, a: f32, recip_a1: f32, u: f32) -> f32 {
-    let x = x0 - a * t0 * M::exp_m1(M::ln_1p(-u * q) * recip_a1);
+fn invert<M: Maths>(x0: f32, x1: f32, a_t0: f32, q: f32, recip_a1: f32, u: f32) -> f32 {
+    let x = x0 - a_t0 * M::exp_m1(M::ln_1p(-u * q) * recip_a1);
     let x = if x < x0 { x0 } else { x };
     if x > x1 { x1 } else { x }
 }
@@ -138,9 +138,12 @@ pub struct CosinePowerSampler {
     pieces: [PowerPiece; 2],
     /// Probability of the near piece.
     near_probability: f32,
-    /// `1/p` and `1/(1 − p)` of the near piece's probability `p`: the rescalings of the
-    /// uniform number into each piece, kept for the reason [`PowerPiece`] keeps `1/(a + 1)`.
-    recip_probabilities: [f32; 2],
+    /// `1/p` of the near piece's probability `p`: the rescaling of the uniform number into
+    /// the near piece, kept for the reason [`PowerPiece`] keeps `1/(a + 1)`.
+    recip_near_probability: f32,
+    /// `1/(1 − p)`, the far piece's rescaling (a field of its own: picked from an array, the
+    /// two were selected as a pair of 64-bit lanes and narrowed again).
+    recip_far_probability: f32,
     /// `I_near + I_far`, the lobe's integral over `x ∈ [0, n]`.
     integral_x: f32,
 }
@@ -171,7 +174,8 @@ impl CosinePowerSampler {
             x_merge,
             pieces,
             near_probability,
-            recip_probabilities: [near_probability.recip(), (1.0 - near_probability).recip()],
+            recip_near_probability: near_probability.recip(),
+            recip_far_probability: (1.0 - near_probability).recip(),
             integral_x,
         }
     }
@@ -203,7 +207,7 @@ impl CosinePowerSampler {
     }
 
     /// [`Self::sample_x`] with the functions of `M`. The piece is picked number by number (each
-    /// of its five numbers selected, not the piece), so that a loop whose draws fall in
+    /// of its numbers selected, not the piece), so that a loop whose draws fall in
     /// different pieces vectorises; the value is the picked piece's [`PowerPiece::sample_with`].
     #[inline(always)]
     pub fn sample_x_with<M: Maths>(&self, u: f32) -> f32 {
@@ -214,19 +218,17 @@ impl CosinePowerSampler {
         let pick = |a: f32, b: f32| if near { a } else { b };
         // `u/p` or `(u − p)/(1 − p)` as a multiplication by the piece's reciprocal width (a
         // division per draw costs as much as the rest of the rescaling).
-        let [recip_near, recip_far] = self.recip_probabilities;
-        let rescaled = pick(u, u - p) * pick(recip_near, recip_far);
-        let u = if near {
-            rescaled.min(1.0)
-        } else {
-            rescaled.clamp(0.0, 1.0)
-        };
+        let rescaled =
+            pick(u, u - p) * pick(self.recip_near_probability, self.recip_far_probability);
+        // At most 1 (the product may round above it); not below 0, as `u − p ≥ 0` where the
+        // far piece is picked, so no lower bound is taken (NaN reads as 1, and `invert` keeps
+        // `x` in the piece whatever `u` is).
+        let u = rescaled.min(1.0);
         invert::<M>(
             pick(n.x0, f.x0),
             pick(n.x1, f.x1),
-            pick(n.t0, f.t0),
+            pick(n.a_t0, f.a_t0),
             pick(n.q, f.q),
-            pick(n.a, f.a),
             pick(n.recip_a1, f.recip_a1),
             u,
         )

@@ -33,18 +33,18 @@ pub fn half_vector_of(l: Vec3, v: Vec3) -> Option<Vec3> {
 }
 
 /// The unit vector with `1 − cos θ = one_minus_c` (given directly, to keep precision near the
-/// pole) and azimuth `phi`.
+/// pole) and the azimuth of `turns` turns (`φ = 2π · turns`).
 #[inline]
-pub fn from_one_minus_cos(one_minus_c: f32, phi: f32) -> Vec3 {
-    from_one_minus_cos_with::<Libm>(one_minus_c, phi)
+pub fn from_one_minus_cos(one_minus_c: f32, turns: f32) -> Vec3 {
+    from_one_minus_cos_with::<Libm>(one_minus_c, turns)
 }
 
 /// [`from_one_minus_cos`] with the trigonometry of `M` ([`crate::vector_math::Maths`]).
 #[inline(always)]
-pub fn from_one_minus_cos_with<M: Maths>(one_minus_c: f32, phi: f32) -> Vec3 {
+pub fn from_one_minus_cos_with<M: Maths>(one_minus_c: f32, turns: f32) -> Vec3 {
     let d = one_minus_c.clamp(0.0, 1.0);
     let sin = (d * (2.0 - d)).max(0.0).sqrt();
-    let (s, c) = M::sin_cos(phi);
+    let (s, c) = M::sin_cos_turns(turns);
     Vec3::new(sin * c, sin * s, 1.0 - d)
 }
 
@@ -88,32 +88,51 @@ impl HalfVectorDensity {
         self.sample_with::<Libm>(u)
     }
 
-    /// [`Self::sample`] with the functions of `M` ([`crate::vector_math::Maths`]).
+    /// [`Self::sample`] with the functions of `M` ([`crate::vector_math::Maths`]): the polar
+    /// coordinate drawn from `u[0]` ([`Self::polar_with`]), then the half vector at it and at
+    /// the azimuth `u[1]` turns ([`Self::from_polar_with`]).
     #[inline(always)]
     pub fn sample_with<M: Maths>(&self, u: [f32; 2]) -> Vec3 {
-        let phi = 2.0 * PI * u[1];
+        self.from_polar_with::<M>(self.polar_with::<M>(u[0]), u[1])
+    }
+
+    /// The polar coordinate this density draws for `u₀ ∈ [0, 1]`: `1 − cos θ_H`, or for
+    /// [`Self::Rayleigh`] the half angle `γ` itself. A loop over columns runs this inversion
+    /// (the costly part: an `ln` and an `exp` for the cosine-power lobes) as a pass of its own
+    /// ([`crate::sampling::columns`]).
+    #[inline(always)]
+    pub fn polar_with<M: Maths>(&self, u0: f32) -> f32 {
         // By reference: a copy of the cosine-power sampler per draw would stay in memory and
         // keep a loop over draws from vectorising.
-        let one_minus_c = match self {
-            &HalfVectorDensity::Power { n } => 1.0 - M::pow(u[0], 1.0 / (n + 1.0)),
-            HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u[0]) * s.n().recip(),
+        match self {
+            &HalfVectorDensity::Power { n } => 1.0 - M::pow(u0, 1.0 / (n + 1.0)),
+            HalfVectorDensity::CosinePower(s) => s.sample_x_with::<M>(u0) * s.n().recip(),
             &HalfVectorDensity::Schlick { n } => {
                 if n - 1.0 > 1e-4 {
-                    M::exp_m1(u[0] * n.ln()) / (n - 1.0)
+                    M::exp_m1(u0 * n.ln()) / (n - 1.0)
                 } else {
-                    u[0]
+                    u0
                 }
             }
             &HalfVectorDensity::Rayleigh { n } => {
                 let m = -M::exp_m1(-n * PI * PI / 8.0);
-                let gamma = (-2.0 * M::ln_1p(-u[0] * m) / n).max(0.0).sqrt();
-                let gamma = gamma.min(FRAC_PI_2);
-                let (s, c) = M::sin_cos(gamma);
-                let (sp, cp) = M::sin_cos(phi);
-                return Vec3::new(s * cp, s * sp, c.max(0.0));
+                let gamma = (-2.0 * M::ln_1p(-u0 * m) / n).max(0.0).sqrt();
+                gamma.min(FRAC_PI_2)
             }
-        };
-        from_one_minus_cos_with::<M>(one_minus_c, phi)
+        }
+    }
+
+    /// The unit half vector at the polar coordinate `polar` ([`Self::polar_with`]'s) and the
+    /// azimuth of `u1` turns.
+    #[inline(always)]
+    pub fn from_polar_with<M: Maths>(&self, polar: f32, u1: f32) -> Vec3 {
+        if let HalfVectorDensity::Rayleigh { .. } = self {
+            let (s, c) = M::sin_cos(polar);
+            let (sp, cp) = M::sin_cos_turns(u1);
+            Vec3::new(s * cp, s * sp, c.max(0.0))
+        } else {
+            from_one_minus_cos_with::<M>(polar, u1)
+        }
     }
 
     /// The density of `c` per unit `c` at the unit half vector `h` (zero below the horizon).

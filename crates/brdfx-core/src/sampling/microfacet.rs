@@ -35,7 +35,7 @@ pub fn ggx_visible_normal_multiple_with<M: Maths>(
 ) -> Vec3 {
     let stretched = Vec3::new(alpha_x * v.x, alpha_y * v.y, v.z);
     let r = stretched.length();
-    let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
+    let (sin_phi, cos_phi) = M::sin_cos_turns(u[1]);
     let z = (1.0 - u[0]) * (r + stretched.z) - stretched.z;
     let sin_theta = ((r - z) * (r + z)).max(0.0).sqrt();
     let h = Vec3::new(sin_theta * cos_phi, sin_theta * sin_phi, z) + stretched;
@@ -96,7 +96,7 @@ pub fn beckmann_half_vector(alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
 /// vectorises.
 #[inline(always)]
 pub fn beckmann_half_vector_with<M: Maths>(alpha_x: f32, alpha_y: f32, u: [f32; 2]) -> Vec3 {
-    let (sin_angle, cos_angle) = M::sin_cos(2.0 * PI * u[1]);
+    let (sin_angle, cos_angle) = M::sin_cos_turns(u[1]);
     let phi = M::atan2(alpha_y * sin_angle, alpha_x * cos_angle);
     let (sp, cp) = M::sin_cos(phi);
     let denom = cp * cp / (alpha_x * alpha_x) + sp * sp / (alpha_y * alpha_y);
@@ -193,7 +193,7 @@ pub fn cosine_lobe_around(axis: Vec3, n: f32, u: [f32; 2]) -> Vec3 {
 pub fn cosine_lobe_around_with<M: Maths>(axis: Vec3, n: f32, u: [f32; 2]) -> Vec3 {
     let cos = M::pow(u[0], 1.0 / (n + 1.0));
     let sin = (1.0 - cos * cos).max(0.0).sqrt();
-    let (sin_phi, cos_phi) = M::sin_cos(2.0 * PI * u[1]);
+    let (sin_phi, cos_phi) = M::sin_cos_turns(u[1]);
     let (t, b) = frame_around(axis);
     (cos * axis + sin * (cos_phi * t + sin_phi * b)).normalize()
 }

@@ -67,6 +67,16 @@ pub fn cosine_hemisphere_with<M: Maths>(u: [f32; 2]) -> Vec3 {
     Vec3::new(d.x, d.y, (1.0 - d.length_squared()).max(0.0).sqrt())
 }
 
+/// A uniform number `x` clamped into `[0, 1]`, NaN read as 0: how [`crate::Brdf::sample`] and
+/// the loops over columns take their `u`. Two comparisons that NaN fails (`x > 0`, then
+/// `x < 1`), each a single `max` or `min` instruction on x86 (which yields its second operand
+/// for NaN), where `is_nan` and `clamp` compiled to four. `−0` reads as `+0`.
+#[inline(always)]
+pub(crate) fn clamp_unit(x: f32) -> f32 {
+    let x = if x > 0.0 { x } else { 0.0 };
+    if x < 1.0 { x } else { 1.0 }
+}
+
 /// The density of [`cosine_hemisphere`] at a direction with `cos θ = z` (sr⁻¹); zero below the
 /// horizon.
 pub fn cosine_hemisphere_pdf(z: f32) -> f32 {
