@@ -367,22 +367,29 @@ mod tests {
         (got as f64 - want).abs() / ulp
     }
 
-    #[test]
-    fn sin_cos_is_within_two_ulp_over_a_turn_and_beyond() {
-        let mut worst = 0.0f64;
-        for i in 0..=200_000 {
-            let x = -20.0 + 40.0 * i as f32 / 200_000.0;
-            let (s, c) = sin_cos(x);
-            let (ws, wc) = (x as f64).sin_cos();
-            for (got, want) in [(s, ws), (c, wc)] {
-                let err = if want.abs() < 1e-2 {
+    /// The error of `got = (sin, cos)` against `want` in f64: in ulp, or in units of `10⁻⁷ / 2`
+    /// absolute where the value is within `10⁻²` of zero.
+    fn sin_cos_error(got: (f32, f32), want: (f64, f64)) -> f64 {
+        [(got.0, want.0), (got.1, want.1)]
+            .into_iter()
+            .map(|(got, want)| {
+                if want.abs() < 1e-2 {
                     (got as f64 - want).abs() / 1e-7 * 2.0
                 } else {
                     ulps(got, want)
-                };
-                worst = worst.max(err);
-            }
-        }
+                }
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn sin_cos_is_within_two_ulp_over_a_turn_and_beyond() {
+        let worst = (0..=200_000)
+            .map(|i| {
+                let x = -20.0 + 40.0 * i as f32 / 200_000.0;
+                sin_cos_error(sin_cos(x), (x as f64).sin_cos())
+            })
+            .fold(0.0, f64::max);
         assert!(
             worst <= 2.0,
             "worst {worst} (ulp, or 10⁻⁷ units near zeros)"
@@ -393,29 +400,28 @@ mod tests {
     #[test]
     fn sin_cos_turns_is_within_two_ulp_of_the_turns_angle() {
         // Against f64's sin and cos of 2π t for the f32 t itself (not of 2πt rounded to f32),
-        // over every draw-sized step of [−3, 3] turns and the quarter turns exactly.
-        let mut worst = 0.0f64;
-        for i in 0..=600_000 {
-            let t = -3.0 + 6.0 * i as f32 / 600_000.0;
-            let (s, c) = sin_cos_turns(t);
-            let (ws, wc) = (std::f64::consts::TAU * f64::from(t)).sin_cos();
-            for (got, want) in [(s, ws), (c, wc)] {
-                let err = if want.abs() < 1e-2 {
-                    (got as f64 - want).abs() / 1e-7 * 2.0
-                } else {
-                    ulps(got, want)
-                };
-                worst = worst.max(err);
-            }
-        }
+        // over every draw-sized step of [−3, 3] turns, and the quarter turns exactly.
+        let worst = (0..=600_000)
+            .map(|i| {
+                let t = -3.0 + 6.0 * i as f32 / 600_000.0;
+                sin_cos_error(
+                    sin_cos_turns(t),
+                    (std::f64::consts::TAU * f64::from(t)).sin_cos(),
+                )
+            })
+            .fold(0.0, f64::max);
         assert!(
             worst <= 2.0,
             "worst {worst} (ulp, or 10⁻⁷ units near zeros)"
         );
-        for (t, want) in [(0.0, (0.0, 1.0)), (0.25, (1.0, 0.0)), (0.5, (0.0, -1.0))] {
+        for (t, want) in [
+            (0.0, (0.0, 1.0)),
+            (0.25, (1.0, 0.0)),
+            (0.5, (0.0, -1.0)),
+            (0.75, (-1.0, 0.0)),
+        ] {
             assert_eq!(sin_cos_turns(t), want, "{t}");
         }
-        assert_eq!(sin_cos_turns(0.75), (-1.0, 0.0));
     }
 
     #[test]

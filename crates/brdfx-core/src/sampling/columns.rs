@@ -686,7 +686,9 @@ fn all_specular(q: &[f32]) -> bool {
 /// `ln_1p`, `exp_m1`, `sin_cos`, then the half vector of `L + V` and the lobe again), too long
 /// for the core to overlap one draw's chain of dependent operations with the next draw's,
 /// and split in two it took 15 % less time (A/B binaries alternating, 2026-12-25; GGX, whose
-/// density is shorter, the same).
+/// density is shorter, the same). Where every draw takes a half-vector strategy, the
+/// directions are two passes themselves (the polar inversion, then the half vector and the
+/// reflection): 5 % less again for `f416`.
 struct Directions<'a, S, const ALL_SPECULAR: bool> {
     plan: &'a SamplingPlan<'a>,
     strategy: S,
