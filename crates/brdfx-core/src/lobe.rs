@@ -7,7 +7,7 @@
 //!
 //! The cosine-power family `f_a = max(0, 1 − (n/a)(1 − c))^a`, `a` a power of two, is R. F. Lyon's
 //! "Phong Shading Reformulation for Hardware Renderer Simplification" (Apple TR #43, 1993) and the
-//! paper's reference [8]. Writing `x = n (1 − c)`, `f_a = max(0, 1 − x/a)^a`: every member depends
+//! paper's reference \[8\]. Writing `x = n (1 − c)`, `f_a = max(0, 1 − x/a)^a`: every member depends
 //! on `c` and `n` only through `x`, and `f_B = c^n → e^{−x}` for large `n`.
 
 use crate::join::JoinRule;

@@ -84,7 +84,7 @@ pub fn f416<'py>(
 }
 
 /// The cosine-power lobe ``f_a(c, n) = max(0, 1 − (n/a)(1 − c))^a`` (R. F. Lyon, 1993; the
-/// paper's reference [8]) for ``a`` in 2, 4, 8, 16, 32, 64, by repeated squaring;
+/// paper's reference 8) for ``a`` in 2, 4, 8, 16, 32, 64, by repeated squaring;
 /// unnormalised, peak 1. ``c`` and ``n > 0`` broadcast; returns float64.
 #[pyfunction]
 pub fn f_a<'py>(

@@ -236,7 +236,7 @@ impl<const W: usize> Input<'_, W> {
     }
 
     /// The `count` rows in place, when they lie one after another (see
-    /// [`Rows::as_contiguous`]): what [`map_rows`] reads.
+    /// `Rows::as_contiguous`): what [`map_rows`] reads.
     pub fn rows_in_place(&self, count: usize) -> Option<RowsInPlace<'_, W>> {
         match self {
             Self::F32(r) => r.as_contiguous(count).map(RowsInPlace::F32),

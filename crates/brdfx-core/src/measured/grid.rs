@@ -9,7 +9,7 @@
 //!   `u = φd / π · 180`.
 //!
 //! Bin `i` of an axis covers `u ∈ [i, i + 1)`; its **centre** is `u = i + ½`, where
-//! [`crate::measured::tabulate`] samples a model and where trilinear interpolation reproduces the
+//! [`tabulate`](fn@crate::measured::tabulate::tabulate) samples a model and where trilinear interpolation reproduces the
 //! stored value. `φh` is ignored: the data are isotropic.
 //!
 //! The angles are computed in `f64` here (unlike [`crate::geometry::HalfDiffAngles`], which is

@@ -1,6 +1,6 @@
 //! The cosine-power family as BRDFs: `f = diffuse/π + specular · f_a(N·H)` with
 //! `f_a = max(0, (n/a)(N·H − 1) + 1)^a`, `a = 2, 4, …, 64`, unnormalised (Lyon 1993, Apple TR #43;
-//! the paper's reference [8]). `f_16` is the paper's accurate stand-in for Blinn, `f_4` its cheap one.
+//! the paper's reference \[8\]). `f_16` is the paper's accurate stand-in for Blinn, `f_4` its cheap one.
 //! Sampled through the half vector with density exactly proportional to `f_a(c)`, inverted in
 //! closed form ([`crate::sampling::cosine_power`], which states the derivation).
 

@@ -2,7 +2,7 @@
 //! about the normal, unnormalised (B. T. Phong, "Illumination for computer generated pictures",
 //! CACM 1975). Reciprocal, since `mirror(L)·V = mirror(V)·L`.
 //!
-//! Sampled as a one-sample mixture ([`LobeMixture`]) of cosine-weighted directions and the lobe
+//! Sampled as a one-sample mixture ([`LobeMixture`](crate::sampling::mixture::LobeMixture)) of cosine-weighted directions and the lobe
 //! itself around the mirror direction `R = mirror(V)`, density `(n+1)/(2π) (R·L)^n` (Lafortune &
 //! Willems 1994; draws behind the horizon are lost). Albedo estimates: `A_d = mean(diffuse)`,
 //! `A_s = mean(specular) · k · min(2π/(n+1) · N·V, π)` with `k` the lobe's scale (1 here,

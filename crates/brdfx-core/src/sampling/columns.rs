@@ -21,9 +21,9 @@
 //!
 //! [`crate::Brdf::sample_rows`] ([`sample_plan_rows`]) runs the same loops on draws held as
 //! rows ([`DrawRows`]: loop 1 reads the views' rows, loop 2 the uniform numbers copied into
-//! spare columns, [`uniform_columns`]) and writes loop 3's results as rows ([`SampleRows`]);
+//! spare columns, `uniform_columns`) and writes loop 3's results as rows ([`SampleRows`]);
 //! the columns between the loops are the caller's scratch. Loops 1 and 3 are each one per-draw
-//! function ([`unit_view_and_mixture`], [`weighed`]) run by a loop for each layout, and loop 2
+//! function (`unit_view_and_mixture`, `weighed`) run by a loop for each layout, and loop 2
 //! reads columns in both, so both layouts give the same numbers bit for bit.
 //!
 //! [`crate::Brdf::pdf_columns`] ([`pdf_plan_columns`]) evaluates the plan's density over

@@ -36,16 +36,16 @@ pub enum SpecularStrategy<'a> {
     /// Gauss), reflected: [`HalfVectorDensity`].
     HalfVector(HalfVectorDensity),
     /// GGX visible normals of `V` (Heitz 2018, drawn by Dupuy & Benyoub 2023's spherical
-    /// caps), reflected: [`ggx_visible_normal`].
+    /// caps), reflected: [`ggx_visible_normal`](super::microfacet::ggx_visible_normal).
     GgxVisible { alpha: f32 },
     /// Beckmann half vectors with density `D·(N·H)` (Walter 2005), reflected:
-    /// [`beckmann_half_vector`].
+    /// [`beckmann_half_vector`](super::microfacet::beckmann_half_vector).
     Beckmann { alpha_x: f32, alpha_y: f32 },
     /// Ashikhmin-Shirley's half vectors (2000, eq. 9), reflected:
-    /// [`ashikhmin_shirley_half_vector`].
+    /// [`ashikhmin_shirley_half_vector`](super::microfacet::ashikhmin_shirley_half_vector).
     AshikhminShirley { nu: f32, nv: f32 },
     /// `L` itself from `(n+1)/(2π) cos^n` around the mirror direction of `V` (Lafortune &
-    /// Willems 1994): [`cosine_lobe_around`].
+    /// Willems 1994): [`cosine_lobe_around`](super::microfacet::cosine_lobe_around).
     MirrorLobe { n: f32 },
     /// A tabulated distribution of `L` per view-angle bin: [`TabulatedSampler`].
     Tabulated(&'a TabulatedSampler),
