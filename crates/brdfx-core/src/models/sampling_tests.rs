@@ -244,9 +244,6 @@ fn rows_and_columns_samplers_agree_bit_for_bit() {
     }
 }
 
-/// `model.sample_rows(draws)` gives `model.sample_columns(draws)` bit for bit, with scratch
-/// columns of another length holding NaN beforehand, and leaves the output rows beyond the
-/// draws alone.
 /// `Brdf::pdf_rows` of `pairs` (`(l, v)`) equals `Brdf::pdf_columns` bit for bit, and leaves
 /// the output beyond the pairs alone.
 pub(crate) fn assert_pdf_rows_equal_columns(label: &str, model: &dyn Brdf, pairs: &[(Vec3, Vec3)]) {
@@ -272,6 +269,9 @@ pub(crate) fn assert_pdf_rows_equal_columns(label: &str, model: &dyn Brdf, pairs
     );
 }
 
+/// `model.sample_rows(draws)` gives `model.sample_columns(draws)` bit for bit, with scratch
+/// columns of another length holding NaN beforehand, and leaves the output rows beyond the
+/// draws alone.
 pub(crate) fn assert_rows_equal_columns(label: &str, model: &dyn Brdf, draws: &[(Vec3, [f32; 2])]) {
     let n = draws.len();
     let mut want = SampleColumns::zeros(n);

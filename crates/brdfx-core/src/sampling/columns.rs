@@ -710,16 +710,16 @@ impl<'a, S: Fn() -> SpecularStrategy<'a>, const ALL_SPECULAR: bool> VectorLoop
         let pdf = &mut self.pdf[..n];
         let plan = plan_with_strategy(self.plan, &self.strategy);
         match (ALL_SPECULAR, plan.strategy) {
-            (true, SpecularStrategy::HalfVector(ref density)) => {
+            (true, SpecularStrategy::HalfVector(ref half_vectors)) => {
                 // What `direction` computes where the specular strategy is always chosen (its
                 // `u₀` rescaled by 1), in two passes: the polar coordinates, held in `lx`, then
                 // the half vectors and the reflections.
                 for (polar, &u0) in lx.iter_mut().zip(u0) {
-                    *polar = density.polar_with::<Vectorised>(clamp_unit(u0));
+                    *polar = half_vectors.polar_with::<Vectorised>(clamp_unit(u0));
                 }
                 for i in 0..n {
                     let v = Vec3::new(vx[i], vy[i], vz[i]);
-                    let h = density.from_polar_with::<Vectorised>(lx[i], clamp_unit(u1[i]));
+                    let h = half_vectors.from_polar_with::<Vectorised>(lx[i], clamp_unit(u1[i]));
                     let l = kept_direction(v, Some(reflect(v, h)));
                     (lx[i], ly[i], lz[i]) = (l.x, l.y, l.z);
                 }
@@ -789,14 +789,14 @@ fn kept_direction(v: Vec3, drawn: Option<Vec3>) -> Vec3 {
 
 /// One draw of loop 2's second pass: the density with which the plan draws `l` (the first
 /// pass's direction) for the unit view `v` under the specular probability `q`; zero where no
-/// direction was drawn.
+/// direction was drawn (`l` zero: [`kept_direction`] keeps none for a refused view).
 #[inline(always)]
 fn density(plan: &SamplingPlan, q: f32, v: Vec3, l: Vec3) -> f32 {
     let mixture = LobeMixture {
         specular_probability: q,
     };
     let density = plan.pdf_with::<Vectorised>(mixture, v, l);
-    if v.z > 0.0 && l.z > 0.0 { density } else { 0.0 }
+    if l.z > 0.0 { density } else { 0.0 }
 }
 
 /// Loop 3: `weight = f cos θ_L / pdf` from the values `f` that `f_columns` left in `weight`,
